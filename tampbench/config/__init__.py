@@ -1,0 +1,1 @@
+"""Reading YAML configuration and problem files into typed values, with located errors."""

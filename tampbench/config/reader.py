@@ -1,0 +1,146 @@
+"""A small reader of nested YAML mappings whose every error names the file and the key path."""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from tampbench.errors import ConfigError
+
+_MISSING: Any = object()
+
+_TYPE_NAMES = {bool: "a boolean", int: "an integer", float: "a number", str: "a string",
+               list: "a list", dict: "a mapping"}
+
+
+def load_yaml(path: str | Path) -> Any:
+    path = Path(path)
+    if not path.is_file():
+        raise ConfigError("file not found", source=str(path))
+    try:
+        with path.open(encoding="utf-8") as handle:
+            return yaml.safe_load(handle)
+    except yaml.YAMLError as error:
+        mark = getattr(error, "problem_mark", None)
+        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
+        problem = getattr(error, "problem", None) or str(error)
+        raise ConfigError(f"not valid YAML{where}: {problem}", source=str(path)) from None
+
+
+class Section:
+    """One mapping of a YAML document; `take` values out of it, then `finish` to refuse the rest."""
+
+    def __init__(self, data: Any, source: str, path: str = "") -> None:
+        if not isinstance(data, dict):
+            raise ConfigError(f"expected a mapping, got {_describe(data)}", source=source,
+                              key=path or None)
+        self.data = data
+        self.source = source
+        self.path = path
+        self._taken: set[str] = set()
+
+    def key_path(self, key: str) -> str:
+        return f"{self.path} -> {key}" if self.path else key
+
+    def error(self, key: str, message: str) -> ConfigError:
+        return ConfigError(message, source=self.source, key=self.key_path(key))
+
+    def has(self, key: str) -> bool:
+        return key in self.data
+
+    def take(self, key: str, kind: type | tuple[type, ...], default: Any = _MISSING,
+             check: Callable[[Any], str | None] | None = None) -> Any:
+        """The value at `key`, of type `kind`; `check` returns a message when the value is wrong."""
+        self._taken.add(key)
+        if key not in self.data or self.data[key] is None:
+            if default is _MISSING:
+                raise self.error(key, f"missing (expected {_expected(kind)})")
+            return default
+        value = self.data[key]
+        kinds = kind if isinstance(kind, tuple) else (kind,)
+        if float in kinds and isinstance(value, int) and not isinstance(value, bool):
+            value = float(value)
+        if not isinstance(value, kinds) or (isinstance(value, bool) and bool not in kinds):
+            raise self.error(key, f"expected {_expected(kind)}, got {_describe(value)}")
+        if check is not None:
+            problem = check(value)
+            if problem:
+                raise self.error(key, problem)
+        return value
+
+    def section(self, key: str, required: bool = True) -> Section:
+        self._taken.add(key)
+        if key not in self.data or self.data[key] is None:
+            if required:
+                raise self.error(key, "missing (expected a mapping)")
+            return Section({}, self.source, self.key_path(key))
+        return Section(self.data[key], self.source, self.key_path(key))
+
+    def finish(self) -> None:
+        unknown = [k for k in self.data if k not in self._taken]
+        if unknown:
+            key = str(unknown[0])
+            close = difflib.get_close_matches(key, [str(k) for k in self._taken], n=1)
+            hint = f" (did you mean `{close[0]}`?)" if close else ""
+            known = ", ".join(sorted(self._taken))
+            raise self.error(key, f"unknown key{hint}; expected one of: {known}")
+
+
+def _expected(kind: type | tuple[type, ...]) -> str:
+    kinds = kind if isinstance(kind, tuple) else (kind,)
+    return " or ".join(_TYPE_NAMES.get(k, k.__name__) for k in kinds)
+
+
+def _describe(value: Any) -> str:
+    if value is None:
+        return "nothing"
+    if isinstance(value, bool):
+        return f"a boolean ({value})"
+    for kind, name in _TYPE_NAMES.items():
+        if isinstance(value, kind):
+            text = repr(value)
+            return f"{name} ({text[:40]})"
+    return type(value).__name__
+
+
+# value checks ------------------------------------------------------------------------------
+def positive(value: float) -> str | None:
+    return None if value > 0 else f"must be > 0, got {value}"
+
+
+def non_negative(value: float) -> str | None:
+    return None if value >= 0 else f"must be >= 0, got {value}"
+
+
+def number_range(value: Any) -> str | None:
+    """A number, or a [low, high] pair with low <= high."""
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        return None
+    if (isinstance(value, list) and len(value) == 2
+            and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value)
+            and value[0] <= value[1]):
+        return None
+    return f"expected a number or a [low, high] pair with low <= high, got {value!r}"
+
+
+def numbers(length: int) -> Callable[[Any], str | None]:
+    def check(value: Any) -> str | None:
+        if (isinstance(value, list) and len(value) == length
+                and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value)):
+            return None
+        return f"expected a list of {length} numbers, got {value!r}"
+    return check
+
+
+def one_of(*choices: str) -> Callable[[Any], str | None]:
+    def check(value: Any) -> str | None:
+        if value in choices:
+            return None
+        close = difflib.get_close_matches(str(value), choices, n=1)
+        hint = f" (did you mean `{close[0]}`?)" if close else ""
+        return f"unknown value `{value}`{hint}; expected one of: {', '.join(choices)}"
+    return check

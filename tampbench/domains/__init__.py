@@ -1,0 +1,1 @@
+"""The TAMP domains: each has a problem spec, an instance generator, a PDDL model and pose generators."""

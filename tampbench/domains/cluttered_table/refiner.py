@@ -1,0 +1,522 @@
+"""Pose generators and motion refinement of the cluttered-table actions (move, pick, putdown).
+
+Each action is refined into segments that start and end with both arms tucked:
+  move     base path in SE(2)                                  (OMPL)
+  pick     tucked -> pregrasp (OMPL), pregrasp -> grasp (straight), attach,
+           grasp -> raise (straight), raise -> tucked (OMPL)
+  putdown  tucked -> above (OMPL), above -> place (straight), detach,
+           place -> retreat (straight), retreat -> tucked (OMPL)
+Pose generators check only plan-independent conditions (IK, no collision with the static scene and
+the object itself); collisions with other movables are found by refinement and explained as
+`obstructs` / `pdobstructs` facts by planning the same motion with the movables ignored.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable, Iterator, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from tampbench.domains.cluttered_table import grasps
+from tampbench.domains.cluttered_table.model import INIT_BASE
+from tampbench.domains.cluttered_table.scene import Scene, resting_pose
+from tampbench.interface.refinement import (
+    Candidate,
+    GeoState,
+    StepFailure,
+    StepSuccess,
+)
+from tampbench.interface.trajectory import BASE, Segment
+from tampbench.motion.query import (
+    MotionPlanner,
+    MotionQuery,
+    MotionStatus,
+    SpaceKind,
+    Vector,
+    first_invalid,
+    interpolate,
+)
+from tampbench.taskplan.pddl import Atom, GroundAction
+from tampbench.world.collision import Attachment
+from tampbench.world.robot import ArmConf, RobotConf
+from tampbench.world.transforms import Pose, invert, multiply, planar_pose, yaw_quat
+
+# IK seeds that reach forward at table height (the arm's own frame); random seeds follow them.
+REACH_SEEDS: tuple[ArmConf, ...] = (
+    (0.0, 0.4, 0.0, -1.9, 0.0, 2.3, 0.785), (0.0, -0.2, 0.0, -2.4, 0.0, 2.2, 0.785),
+    (0.5, 0.4, 0.0, -1.9, 0.0, 2.3, 0.785), (-0.5, 0.4, 0.0, -1.9, 0.0, 2.3, 0.785),
+    (0.0, 0.6, 0.0, -1.2, 0.0, 1.8, 0.785))
+
+
+@dataclass(frozen=True)
+class RefinerSettings:
+    samples_per_reference: int = 4  # candidates a pose generator yields before it is exhausted
+    raw_samples: int = 40  # raw samples it may draw to find them
+    motion_time_s: float = 1.0  # time limit of one motion-planner call
+    resolution: float = 0.02  # step (rad or m) between checked states along a path
+    base_radius: tuple[float, float] = (0.30, 0.70)  # arm-base distance from the object
+    putdown_radius: float = 0.9  # put-down locations lie within this distance of the robot
+    putdown_clearance: float = 0.05  # free gap between a put-down location and other objects
+    approach_spread: float = 0.8  # radians either side of the arm-to-object direction
+
+
+@dataclass(frozen=True)
+class PickData:
+    arm: str
+    q_pre: ArmConf
+    q_grasp: ArmConf
+    q_raise: ArmConf
+    tool_to_object: Pose
+
+
+@dataclass(frozen=True)
+class PutdownData:
+    arm: str
+    q_above: ArmConf
+    q_place: ArmConf
+    q_retreat: ArmConf
+    object_pose: Pose
+
+
+@dataclass
+class RefinerCounters:
+    motion_planner_calls: int = 0
+    motion_time_s: float = 0.0
+
+
+class ClutteredTableRefiner:
+    """The domain's `Refiner`: pose generators and motion refinement over one `Scene`."""
+
+    def __init__(self, scene: Scene, motion_planner: MotionPlanner, settings: RefinerSettings,
+                 deadline: float) -> None:
+        self.scene = scene
+        self.planner = motion_planner
+        self.settings = settings
+        self.deadline = deadline
+        self.counters = RefinerCounters()
+        self.movables = frozenset(o.name for o in scene.instance.objects)
+        t = scene.instance.table
+        margin = 1.6
+        self.base_lower = (t.center[0] - t.size[0] / 2 - margin, t.center[1] - t.size[1] / 2 - margin,
+                           -math.pi)
+        self.base_upper = (t.center[0] + t.size[0] / 2 + margin, t.center[1] + t.size[1] / 2 + margin,
+                           math.pi)
+
+    # state of the pybullet scene -----------------------------------------------------------
+    def initial_state(self) -> GeoState:
+        start = tuple(self.scene.instance.robot_start)
+        return GeoState(conf=RobotConf.tucked(start),  # type: ignore[arg-type]
+                        object_poses=self.scene.initial_object_poses(),
+                        bindings={INIT_BASE: start})
+
+    def _load(self, state: GeoState, held: Sequence[Attachment] | None = None) -> None:
+        checker = self.scene.checker
+        checker.set_attachments(state.held if held is None else held)
+        checker.set_scene(state.object_poses)
+
+    def _free(self, conf: RobotConf, ignore: frozenset[str] = frozenset()) -> bool:
+        return self.scene.checker.is_free(conf, ignore)
+
+    def _arm_base(self, base: tuple[float, float, float], arm: str) -> Pose:
+        g = self.scene.robot.geometry
+        side = 1.0 if arm == "left" else -1.0
+        mount = ((g.arm_forward_offset, side * g.arm_lateral_offset, g.torso_height),
+                 (0.0, 0.0, 0.0, 1.0))
+        return multiply(planar_pose(*base), mount)
+
+    def _ik(self, arm_base: Pose, tool: Pose, seeds: Sequence[ArmConf],
+            rng: np.random.Generator, random_seeds: int = 2) -> ArmConf | None:
+        target = multiply(invert(arm_base), tool)
+        ik = self.scene.ik
+        return ik.solve(target, list(seeds) + ik.random_seeds(rng, random_seeds))
+
+    # pose generators ---------------------------------------------------------------------
+    def candidates(self, plan: Sequence[GroundAction], index: int, state: GeoState,
+                   seed: int) -> Iterator[Candidate]:
+        action = plan[index]
+        rng = np.random.default_rng(seed)
+        self._load(state)
+        if action.name == "move":
+            return self._move_candidates(plan, index, state, rng)
+        if action.name == "pick":
+            return self._pick_candidates(action, state, rng)
+        if action.name == "putdown":
+            return self._putdown_candidates(action, state, rng)
+        raise ValueError(f"no pose generator for action `{action.name}`")
+
+    def _move_candidates(self, plan: Sequence[GroundAction], index: int, state: GeoState,
+                         rng: np.random.Generator) -> Iterator[Candidate]:
+        target_ref = plan[index].args[1]
+        user = plan[index + 1] if index + 1 < len(plan) else None
+        bound = state.bindings.get(target_ref)
+        if bound is not None and (user is None or user.name != "pick"
+                                  or state.bindings.get(f"_for_{target_ref}")
+                                  == state.object_poses.get(user.args[0])):
+            yield Candidate({target_ref: bound}, tuple(bound), f"{target_ref} (bound)")
+            return
+        if user is None or user.args[2] != target_ref or user.name not in ("pick", "putdown"):
+            return  # a base pose that no later action explains: nothing sensible to sample
+        found = 0
+        for _ in range(self.settings.raw_samples):
+            if found >= self.settings.samples_per_reference or time.perf_counter() > self.deadline:
+                return
+            self._load(state)
+            obj, arm = user.args[0], user.args[1]
+            bindings: dict[str, object] = {}
+            if user.name == "pick":
+                focus = state.object_poses[obj][0]
+                bindings[f"_for_{target_ref}"] = state.object_poses[obj]
+            else:
+                loc = user.args[3]
+                focus_xy = state.bindings.get(loc) or self._sample_location(state, obj, rng)
+                if focus_xy is None:
+                    continue
+                bindings[loc] = focus_xy
+                focus = resting_pose(self.scene.instance.table,
+                                     self.scene.instance.obj(obj), *focus_xy)[0]
+            base = self._sample_base_near(focus, arm, state, rng)
+            if base is None:
+                continue
+            bindings[target_ref] = base
+            found += 1
+            yield Candidate(bindings, base, f"{target_ref}=({base[0]:.2f}, {base[1]:.2f}, "
+                                            f"{base[2]:.2f})")
+
+    def _sample_base_near(self, focus: tuple[float, float, float], arm: str, state: GeoState,
+                          rng: np.random.Generator) -> tuple[float, float, float] | None:
+        lo, hi = self.settings.base_radius
+        distance = float(rng.uniform(lo, hi))
+        angle = float(rng.uniform(-math.pi, math.pi))
+        arm_xy = (focus[0] + distance * math.cos(angle), focus[1] + distance * math.sin(angle))
+        yaw = math.atan2(focus[1] - arm_xy[1], focus[0] - arm_xy[0]) + float(rng.uniform(-0.3, 0.3))
+        g = self.scene.robot.geometry
+        side = 1.0 if arm == "left" else -1.0
+        ox, oy = g.arm_forward_offset, side * g.arm_lateral_offset
+        base = (arm_xy[0] - (ox * math.cos(yaw) - oy * math.sin(yaw)),
+                arm_xy[1] - (ox * math.sin(yaw) + oy * math.cos(yaw)), yaw)
+        if not all(lo_ <= v <= hi_ for v, lo_, hi_ in zip(base, self.base_lower, self.base_upper)):
+            return None
+        conf = state.conf.with_base(base)
+        if not self._free(conf):
+            return None
+        # reachable: a side grasp facing the arm has a collision-free IK answer (movables ignored)
+        approach = math.atan2(focus[1] - arm_xy[1], focus[0] - arm_xy[0])
+        tool = grasps.side_grasp_tool_pose(focus, approach, 0.0)
+        q = self._ik(self._arm_base(base, arm), tool, REACH_SEEDS, rng, random_seeds=1)
+        if q is None:
+            return None
+        held = state.holding(arm)
+        ignore = self.movables if held is None else self.movables - {held.obj}
+        if not self._free(conf.with_arm(arm, q), ignore):
+            return None
+        return base
+
+    def _sample_location(self, state: GeoState, obj: str,
+                         rng: np.random.Generator) -> tuple[float, float] | None:
+        instance = self.scene.instance
+        t = instance.table
+        me = instance.obj(obj)
+        base = state.conf.base
+        for _ in range(20):
+            x = t.center[0] + float(rng.uniform(-1, 1)) * (t.size[0] / 2 - me.radius - 0.02)
+            y = t.center[1] + float(rng.uniform(-1, 1)) * (t.size[1] / 2 - me.radius - 0.02)
+            if math.hypot(x - base[0], y - base[1]) > self.settings.putdown_radius + 0.6:
+                continue
+            clear = all(
+                math.hypot(x - pose[0][0], y - pose[0][1])
+                >= me.radius + instance.obj(other).radius + self.settings.putdown_clearance
+                for other, pose in state.object_poses.items()
+                if other != obj and not any(h.obj == other for h in state.held))
+            if clear:
+                return (round(x, 4), round(y, 4))
+        return None
+
+    def _approach_yaws(self, arm_base: Pose, focus: tuple[float, float, float],
+                       rng: np.random.Generator) -> Iterator[tuple[float, float]]:
+        direction = math.atan2(focus[1] - arm_base[0][1], focus[0] - arm_base[0][0])
+        spread = self.settings.approach_spread
+        for _ in range(self.settings.raw_samples):
+            yield (direction + float(rng.uniform(-spread, spread)),
+                   float(grasps.ROLLS[int(rng.integers(len(grasps.ROLLS)))]))
+
+    def _pick_candidates(self, action: GroundAction, state: GeoState,
+                         rng: np.random.Generator) -> Iterator[Candidate]:
+        obj, arm, _, grasp_ref = action.args
+        if state.holding(arm) is not None or obj not in state.object_poses:
+            return
+        robot = self.scene.robot
+        arm_base = self._arm_base(state.conf.base, arm)
+        object_pose = state.object_poses[obj]
+        others = self.movables - {obj}
+        found = 0
+        for approach, roll in self._approach_yaws(arm_base, object_pose[0], rng):
+            if found >= self.settings.samples_per_reference or time.perf_counter() > self.deadline:
+                return
+            tool = grasps.side_grasp_tool_pose(object_pose[0], approach, roll)
+            q_grasp = self._ik(arm_base, tool, REACH_SEEDS, rng)
+            if q_grasp is None:
+                continue
+            q_pre = self._ik(arm_base, grasps.backed_off(tool, approach), [q_grasp], rng)
+            q_raise = self._ik(arm_base, grasps.raised(tool), [q_grasp], rng)
+            if q_pre is None or q_raise is None:
+                continue
+            self._load(state)
+            if not (self._free(state.conf.with_arm(arm, q_pre), others)
+                    and self._free(state.conf.with_arm(arm, q_grasp), others)):
+                continue
+            robot.set_conf(state.conf.with_arm(arm, q_grasp))
+            tool_to_object = multiply(invert(robot.tool_pose(arm)), object_pose)
+            held = Attachment(arm, obj, tool_to_object)
+            self._load(state, (*state.held, held))
+            if not self._free(state.conf.with_arm(arm, q_raise), others):
+                continue
+            found += 1
+            yield Candidate({grasp_ref: (round(approach, 4), roll)},
+                            PickData(arm, q_pre, q_grasp, q_raise, tool_to_object),
+                            f"{grasp_ref}: approach {approach:.2f} rad")
+
+    def _putdown_candidates(self, action: GroundAction, state: GeoState,
+                            rng: np.random.Generator) -> Iterator[Candidate]:
+        obj, arm, _, loc = action.args
+        held = state.holding(arm)
+        location = state.bindings.get(loc)
+        if held is None or held.obj != obj or location is None:
+            return
+        robot = self.scene.robot
+        instance = self.scene.instance
+        arm_base = self._arm_base(state.conf.base, arm)
+        center = resting_pose(instance.table, instance.obj(obj), *location)[0]
+        others = self.movables - {obj}
+        found = 0
+        for approach, _roll in self._approach_yaws(arm_base, center, rng):
+            if found >= self.settings.samples_per_reference or time.perf_counter() > self.deadline:
+                return
+            # rotate the held object about its axis so that the gripper approaches along `approach`
+            spin = approach - _approach_of(invert(held.tool_to_object))
+            object_pose = (center, yaw_quat(spin))
+            tool = multiply(object_pose, invert(held.tool_to_object))
+            q_place = self._ik(arm_base, tool, REACH_SEEDS, rng)
+            if q_place is None:
+                continue
+            tool_dir = _approach_of(tool)
+            q_above = self._ik(arm_base, grasps.raised(tool), [q_place], rng)
+            q_retreat = self._ik(arm_base, grasps.backed_off(tool, tool_dir), [q_place], rng)
+            if q_above is None or q_retreat is None:
+                continue
+            self._load(state)
+            if not (self._free(state.conf.with_arm(arm, q_above), others)
+                    and self._free(state.conf.with_arm(arm, q_place), others)):
+                continue
+            robot.set_conf(state.conf.with_arm(arm, q_place))
+            placed = multiply(robot.tool_pose(arm), held.tool_to_object)
+            rest = [h for h in state.held if h.arm != arm]
+            self._load(state, rest)
+            self.scene.world.set_pose(obj, placed)
+            if not self._free(state.conf.with_arm(arm, q_retreat), others):
+                continue
+            found += 1
+            yield Candidate({f"gpd_{obj}_{loc}": round(approach, 4)},
+                            PutdownData(arm, q_above, q_place, q_retreat, placed),
+                            f"put {obj} at {loc}: approach {approach:.2f} rad")
+
+    # refinement --------------------------------------------------------------------------
+    def refine(self, action: GroundAction, candidate: Candidate, state: GeoState,
+               index: int) -> StepSuccess | StepFailure:
+        if action.name == "move":
+            return self._refine_move(action, candidate, state, index)
+        if action.name == "pick":
+            return self._refine_pick(action, candidate, state, index)
+        return self._refine_putdown(action, candidate, state, index)
+
+    def _plan(self, kind: SpaceKind, lower: Vector, upper: Vector, start: Vector, goal: Vector,
+              valid: Callable[[Vector], bool]) -> tuple[Vector, ...] | None:
+        if kind is SpaceKind.JOINTS and first_invalid(kind, (start, goal), valid,
+                                                      self.settings.resolution) is None:
+            return (start, goal)  # the straight line is free: no planner call needed
+        remaining = self.deadline - time.perf_counter()
+        if remaining <= 0:
+            return None
+        query = MotionQuery(kind, lower, upper, start, goal, valid, self.settings.resolution)
+        self.counters.motion_planner_calls += 1
+        result = self.planner.plan(query, min(self.settings.motion_time_s, remaining))
+        self.counters.motion_time_s += result.time_s
+        if result.status is not MotionStatus.SOLVED or result.path is None:
+            return None
+        # re-check at the validation resolution: a path that fails it is no path
+        if first_invalid(kind, result.path, valid, self.settings.resolution) is not None:
+            return None
+        return result.path
+
+    def _arm_valid(self, conf: RobotConf, arm: str,
+                   ignore: frozenset[str] = frozenset()) -> Callable[[Vector], bool]:
+        checker = self.scene.checker
+        return lambda q: checker.is_free(conf.with_arm(arm, q), ignore)
+
+    def _arm_bounds(self, arm: str) -> tuple[Vector, Vector]:
+        limits = self.scene.robot.arm_limits[arm]
+        return tuple(lo for lo, _ in limits), tuple(hi for _, hi in limits)
+
+    def _refine_move(self, action: GroundAction, candidate: Candidate, state: GeoState,
+                     index: int) -> StepSuccess | StepFailure:
+        self._load(state)
+        goal = tuple(candidate.data)
+        checker = self.scene.checker
+        conf = state.conf
+
+        def valid(base: Vector) -> bool:
+            return checker.is_free(conf.with_base(base))  # type: ignore[arg-type]
+
+        path = self._plan(SpaceKind.SE2, self.base_lower, self.base_upper, conf.base, goal, valid)
+        if path is None:
+            return StepFailure(f"no base path to {candidate.description}")
+        segment = Segment(index, str(action), "drive", BASE, path)
+        end = GeoState(conf=conf.with_base(goal), object_poses=state.object_poses,  # type: ignore[arg-type]
+                       held=state.held, bindings={**state.bindings, **candidate.bindings})
+        return StepSuccess((segment,), end)
+
+    def _refine_pick(self, action: GroundAction, candidate: Candidate, state: GeoState,
+                     index: int) -> StepSuccess | StepFailure:
+        obj, arm, _, grasp_ref = action.args
+        data: PickData = candidate.data
+        lower, upper = self._arm_bounds(arm)
+        conf = state.conf
+        held = Attachment(arm, obj, data.tool_to_object)
+        res = self.settings.resolution
+        tucked = conf.arm(arm)
+
+        def explain() -> list[Atom]:
+            blockers = self._pick_blockers(state, data, held, tucked)
+            return [("obstructs", b, grasp_ref, obj) for b in sorted(blockers - {obj})]
+
+        def fail(message: str) -> StepFailure:
+            return StepFailure(f"pick {obj}: {message}", explain)
+
+        self._load(state)
+        free_empty = self._arm_valid(conf, arm)
+        for name, q in (("pregrasp", data.q_pre), ("grasp", data.q_grasp)):
+            if not free_empty(q):
+                return fail(f"{name} pose in collision")
+        if first_invalid(SpaceKind.JOINTS, (data.q_pre, data.q_grasp), free_empty, res) is not None:
+            return fail("approach blocked")
+        self._load(state, (*state.held, held))
+        free_held = self._arm_valid(conf, arm)
+        if first_invalid(SpaceKind.JOINTS, (data.q_grasp, data.q_raise), free_held, res) is not None:
+            return fail("lift blocked")
+        self._load(state)
+        reach = self._plan(SpaceKind.JOINTS, lower, upper, tucked, data.q_pre, free_empty)
+        if reach is None:
+            return fail("no arm path to the pregrasp pose")
+        self._load(state, (*state.held, held))
+        retract = self._plan(SpaceKind.JOINTS, lower, upper, data.q_raise, tucked, free_held)
+        if retract is None:
+            return fail("no arm path back to the tucked pose with the object")
+        label = str(action)
+        segments = (Segment(index, label, "reach", arm, reach),
+                    Segment(index, label, "approach", arm, (data.q_pre, data.q_grasp), attach=obj),
+                    Segment(index, label, "lift", arm, (data.q_grasp, data.q_raise)),
+                    Segment(index, label, "retract", arm, retract))
+        end = GeoState(conf=conf, object_poses=state.object_poses, held=(*state.held, held),
+                       bindings={**state.bindings, **candidate.bindings})
+        return StepSuccess(segments, end)
+
+    def _refine_putdown(self, action: GroundAction, candidate: Candidate, state: GeoState,
+                        index: int) -> StepSuccess | StepFailure:
+        obj, arm, _, loc = action.args
+        data: PutdownData = candidate.data
+        lower, upper = self._arm_bounds(arm)
+        conf = state.conf
+        res = self.settings.resolution
+        tucked = conf.arm(arm)
+        rest = tuple(h for h in state.held if h.arm != arm)
+        after = GeoState(conf=conf, object_poses={**state.object_poses, obj: data.object_pose},
+                         held=rest, bindings={**state.bindings, **candidate.bindings})
+
+        def explain() -> list[Atom]:
+            blockers = self._putdown_blockers(state, after, data, tucked)
+            return [("pdobstructs", b, obj, loc) for b in sorted(blockers - {obj})]
+
+        def fail(message: str) -> StepFailure:
+            return StepFailure(f"putdown {obj} at {loc}: {message}", explain)
+
+        self._load(state)
+        free_held = self._arm_valid(conf, arm)
+        for name, q in (("above", data.q_above), ("place", data.q_place)):
+            if not free_held(q):
+                return fail(f"{name} pose in collision")
+        if first_invalid(SpaceKind.JOINTS, (data.q_above, data.q_place), free_held, res) is not None:
+            return fail("descent blocked")
+        self._load(after)
+        free_empty = self._arm_valid(conf, arm)
+        if first_invalid(SpaceKind.JOINTS, (data.q_place, data.q_retreat), free_empty,
+                         res) is not None:
+            return fail("retreat blocked")
+        self._load(state)
+        carry = self._plan(SpaceKind.JOINTS, lower, upper, tucked, data.q_above, free_held)
+        if carry is None:
+            return fail("no arm path to above the location")
+        self._load(after)
+        back = self._plan(SpaceKind.JOINTS, lower, upper, data.q_retreat, tucked, free_empty)
+        if back is None:
+            return fail("no arm path back to the tucked pose")
+        label = str(action)
+        segments = (Segment(index, label, "carry", arm, carry),
+                    Segment(index, label, "descend", arm, (data.q_above, data.q_place), detach=obj),
+                    Segment(index, label, "retreat", arm, (data.q_place, data.q_retreat)),
+                    Segment(index, label, "tuck", arm, back))
+        return StepSuccess(segments, after)
+
+    # failure explanation (GetMPErrors) ---------------------------------------------------
+    def _blockers_along(self, state: GeoState, held: Sequence[Attachment], conf: RobotConf,
+                        arm: str, start: ArmConf, goal: ArmConf, plan_around: bool) -> set[str]:
+        """Movables that a motion collides with when it is planned with every movable ignored."""
+        self._load(state, held)
+        carried = {h.obj for h in held}
+        ignore = self.movables - carried
+        path: tuple[Vector, ...] | None = (start, goal)
+        if plan_around:
+            lower, upper = self._arm_bounds(arm)
+            path = self._plan(SpaceKind.JOINTS, lower, upper, start, goal,
+                              self._arm_valid(conf, arm, ignore))
+        if path is None:
+            return set()
+        checker = self.scene.checker
+        blockers: set[str] = set()
+        for a, b in zip(path, path[1:]):
+            for q in interpolate(SpaceKind.JOINTS, a, b, self.settings.resolution):
+                blockers |= checker.colliding(conf.with_arm(arm, q), stop_at_first=False)
+        return (blockers & self.movables) - carried
+
+    def _pick_blockers(self, state: GeoState, data: PickData, held: Attachment,
+                       tucked: ArmConf) -> set[str]:
+        conf, arm = state.conf, data.arm
+        with_object = (*state.held, held)
+        blockers = self._blockers_along(state, state.held, conf, arm, tucked, data.q_pre, True)
+        blockers |= self._blockers_along(state, state.held, conf, arm, data.q_pre, data.q_grasp,
+                                         False)
+        blockers |= self._blockers_along(state, with_object, conf, arm, data.q_grasp,
+                                         data.q_raise, False)
+        blockers |= self._blockers_along(state, with_object, conf, arm, data.q_raise, tucked, True)
+        return blockers
+
+    def _putdown_blockers(self, state: GeoState, after: GeoState, data: PutdownData,
+                          tucked: ArmConf) -> set[str]:
+        conf, arm = state.conf, data.arm
+        blockers = self._blockers_along(state, state.held, conf, arm, tucked, data.q_above, True)
+        blockers |= self._blockers_along(state, state.held, conf, arm, data.q_above, data.q_place,
+                                         False)
+        blockers |= self._blockers_along(after, after.held, conf, arm, data.q_place,
+                                         data.q_retreat, False)
+        blockers |= self._blockers_along(after, after.held, conf, arm, data.q_retreat, tucked, True)
+        return blockers
+
+
+def _approach_of(tool: Pose) -> float:
+    """The yaw of a tool frame's z axis (its approach direction) projected on the floor."""
+    x, y, z, w = tool[1]
+    zx = 2 * (x * z + w * y)
+    zy = 2 * (y * z - w * x)
+    return math.atan2(zy, zx)
+

@@ -1,0 +1,241 @@
+"""The cluttered-table problem spec (`problems/cluttered_table.yaml`) and its random instances."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, field
+from typing import Any
+
+import numpy as np
+
+from tampbench.config.reader import Section, non_negative, number_range, numbers, one_of, positive
+from tampbench.errors import ConfigError, InstanceGenerationError
+
+GRIPPER_OPENING = 0.08  # metres; objects must be thinner than this to be grasped
+TARGET_RULES = ("random", "center", "farthest")
+PLACEMENT_ATTEMPTS = 20000
+
+
+@dataclass(frozen=True)
+class Cylinder:
+    name: str
+    x: float
+    y: float
+    radius: float
+    height: float
+
+
+@dataclass(frozen=True)
+class TableSpec:
+    center: tuple[float, float]
+    size: tuple[float, float]
+    height: float  # height of the top surface
+    thickness: float = 0.04
+
+
+@dataclass(frozen=True)
+class ClutteredTableSpec:
+    """Everything an instance is generated from; an instance is a pure function of (spec, seed)."""
+
+    name: str
+    table: TableSpec
+    count: tuple[int, int]
+    radius: tuple[float, float]
+    height: tuple[float, float]
+    min_spacing: float
+    edge_margin: float
+    target: str
+    robot_start: tuple[float, float, float]
+    putdown_locations: int
+    seeds: tuple[int, ...]
+    fixed_objects: tuple[Cylinder, ...] = ()
+    grasps: str = "side"
+
+    def to_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+
+@dataclass(frozen=True)
+class ClutteredTableInstance:
+    """One generated problem: the table, the objects with their poses, the target, the robot start."""
+
+    problem: str
+    seed: int
+    table: TableSpec
+    objects: tuple[Cylinder, ...]
+    target: str
+    robot_start: tuple[float, float, float]
+    putdown_locations: int
+    domain: str = "cluttered-table-v0"
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    def to_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+    @property
+    def object_names(self) -> list[str]:
+        return [o.name for o in self.objects]
+
+    def obj(self, name: str) -> Cylinder:
+        for o in self.objects:
+            if o.name == name:
+                return o
+        raise KeyError(name)
+
+
+def _pair(value: Any) -> tuple[float, float]:
+    if isinstance(value, list):
+        return (float(value[0]), float(value[1]))
+    return (float(value), float(value))
+
+
+def read_spec(section: Section, name: str) -> ClutteredTableSpec:
+    """Validate a cluttered-table problem mapping (already past its `domain` key)."""
+    table_s = section.section("table")
+    table = TableSpec(
+        center=tuple(table_s.take("center", list, [1.05, 0.0], numbers(2))),  # type: ignore[arg-type]
+        size=tuple(table_s.take("size", list, [0.8, 1.2], numbers(2))),  # type: ignore[arg-type]
+        height=table_s.take("height", float, 0.64, positive),
+    )
+    if min(table.size) <= 0:
+        raise table_s.error("size", f"both sides must be > 0, got {list(table.size)}")
+    table_s.finish()
+
+    obj_s = section.section("objects")
+    count = obj_s.take("count", (int, list), 5, _count_check)
+    radius = _pair(obj_s.take("radius", (float, list), [0.02, 0.026], number_range))
+    height = _pair(obj_s.take("height", (float, list), [0.12, 0.16], number_range))
+    if radius[0] <= 0:
+        raise obj_s.error("radius", f"must be > 0, got {radius[0]}")
+    if 2 * radius[1] >= GRIPPER_OPENING - 0.01:
+        raise obj_s.error("radius", f"objects must be thinner than the gripper's opening "
+                                    f"({GRIPPER_OPENING * 100:.0f} cm) less 1 cm: radius "
+                                    f"{radius[1]} is too large (at most 0.034)")
+    spacing = obj_s.take("min_spacing", float, 0.09, positive)
+    edge = obj_s.take("edge_margin", float, 0.05, non_negative)
+    fixed = tuple(_read_fixed(obj_s))
+    obj_s.finish()
+    count_pair = (count, count) if isinstance(count, int) else (int(count[0]), int(count[1]))
+    if fixed:
+        count_pair = (len(fixed), len(fixed))
+
+    target = section.take("target", str, "random")
+    if target not in TARGET_RULES and target not in {o.name for o in fixed}:
+        raise section.error("target", one_of(*TARGET_RULES)(target) or "")
+    grasps = section.take("grasps", str, "side", one_of("side"))
+    start = tuple(section.take("robot_start", list, [0.15, 0.0, 0.0], numbers(3)))
+    locations = section.take("putdown_locations", int, 2,
+                             lambda v: None if 1 <= v <= 20 else f"must be 1..20, got {v}")
+    seeds = section.take("seeds", list, [0, 1, 2], _seeds_check)
+    section.finish()
+    return ClutteredTableSpec(name=name, table=table, count=count_pair, radius=radius,
+                              height=height, min_spacing=spacing, edge_margin=edge,
+                              target=target, robot_start=start,  # type: ignore[arg-type]
+                              putdown_locations=locations, seeds=tuple(seeds),
+                              fixed_objects=fixed, grasps=grasps)
+
+
+def _count_check(value: Any) -> str | None:
+    if isinstance(value, int):
+        return None if value >= 1 else f"must be >= 1, got {value}"
+    if (isinstance(value, list) and len(value) == 2 and all(isinstance(v, int) for v in value)
+            and 1 <= value[0] <= value[1]):
+        return None
+    return f"expected a number of objects or a [min, max] pair, got {value!r}"
+
+
+def _seeds_check(value: Any) -> str | None:
+    if value and all(isinstance(v, int) and not isinstance(v, bool) and v >= 0 for v in value):
+        return None
+    return f"expected a non-empty list of non-negative integers, got {value!r}"
+
+
+def _read_fixed(obj_s: Section) -> list[Cylinder]:
+    entries = obj_s.take("fixed", list, [])
+    result: list[Cylinder] = []
+    for index, entry in enumerate(entries):
+        item = Section(entry, obj_s.source, obj_s.key_path(f"fixed[{index}]"))
+        result.append(Cylinder(
+            name=item.take("name", str, f"b{index + 1}"),
+            x=item.take("x", float), y=item.take("y", float),
+            radius=item.take("radius", float, 0.024, positive),
+            height=item.take("height", float, 0.14, positive)))
+        item.finish()
+    names = [c.name for c in result]
+    if len(set(names)) != len(names):
+        raise obj_s.error("fixed", f"object names must be unique, got {names}")
+    return result
+
+
+def generate(spec: ClutteredTableSpec, seed: int) -> ClutteredTableInstance:
+    """The instance for `seed`: objects placed uniformly with rejection, then the target chosen."""
+    rng = np.random.default_rng([seed, 0xC1])
+    if spec.fixed_objects:
+        objects = list(spec.fixed_objects)
+    else:
+        count = int(rng.integers(spec.count[0], spec.count[1] + 1))
+        objects = _place(spec, count, rng)
+    target = _choose_target(spec, objects, rng)
+    return ClutteredTableInstance(problem=spec.name, seed=seed, table=spec.table,
+                                  objects=tuple(objects), target=target,
+                                  robot_start=spec.robot_start,
+                                  putdown_locations=spec.putdown_locations)
+
+
+def _place(spec: ClutteredTableSpec, count: int, rng: np.random.Generator) -> list[Cylinder]:
+    t = spec.table
+    half_x = t.size[0] / 2 - spec.edge_margin - spec.radius[1]
+    half_y = t.size[1] / 2 - spec.edge_margin - spec.radius[1]
+    if half_x <= 0 or half_y <= 0:
+        raise InstanceGenerationError(f"{spec.name}: the table is too small for its edge margin")
+    capacity = (2 * half_x / spec.min_spacing + 1) * (2 * half_y / spec.min_spacing + 1)
+    if count > capacity:
+        raise InstanceGenerationError(
+            f"{spec.name}: {count} objects with min_spacing {spec.min_spacing} m cannot fit on a "
+            f"{t.size[0]} x {t.size[1]} m table (at most about {int(capacity)}); "
+            "lower objects.count or objects.min_spacing")
+    placed: list[Cylinder] = []
+    attempts = 0
+    while len(placed) < count:
+        attempts += 1
+        if attempts > PLACEMENT_ATTEMPTS:
+            raise InstanceGenerationError(
+                f"{spec.name}: could place only {len(placed)} of {count} objects with min_spacing "
+                f"{spec.min_spacing} m after {PLACEMENT_ATTEMPTS} attempts; lower objects.count or "
+                "objects.min_spacing")
+        x = t.center[0] + float(rng.uniform(-half_x, half_x))
+        y = t.center[1] + float(rng.uniform(-half_y, half_y))
+        if any(math.hypot(x - o.x, y - o.y) < spec.min_spacing for o in placed):
+            continue
+        placed.append(Cylinder(name=f"b{len(placed) + 1}", x=round(x, 4), y=round(y, 4),
+                               radius=round(float(rng.uniform(*spec.radius)), 4),
+                               height=round(float(rng.uniform(*spec.height)), 4)))
+    return placed
+
+
+def _choose_target(spec: ClutteredTableSpec, objects: list[Cylinder],
+                   rng: np.random.Generator) -> str:
+    if spec.target == "random":
+        return objects[int(rng.integers(len(objects)))].name
+    if spec.target in ("center", "farthest"):
+        sx, sy = spec.robot_start[0], spec.robot_start[1]
+        cx, cy = spec.table.center
+        def key(o: Cylinder) -> float:
+            if spec.target == "center":
+                return math.hypot(o.x - cx, o.y - cy)
+            return -math.hypot(o.x - sx, o.y - sy)
+        return min(objects, key=key).name
+    return spec.target
+
+
+def check_instance(instance: ClutteredTableInstance) -> None:
+    """Refuse fixed instances whose objects overlap or stand off the table."""
+    t = instance.table
+    for o in instance.objects:
+        if (abs(o.x - t.center[0]) > t.size[0] / 2 - o.radius
+                or abs(o.y - t.center[1]) > t.size[1] / 2 - o.radius):
+            raise ConfigError(f"object `{o.name}` at ({o.x}, {o.y}) is not on the table")
+    for i, a in enumerate(instance.objects):
+        for b in instance.objects[i + 1:]:
+            if math.hypot(a.x - b.x, a.y - b.y) < a.radius + b.radius + 0.005:
+                raise ConfigError(f"objects `{a.name}` and `{b.name}` overlap")

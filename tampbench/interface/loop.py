@@ -1,0 +1,152 @@
+"""The interface layer's outer loop (the paper's Alg. 1): refine, explain failures, replan, reset."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+from tampbench.interface.refinement import GeoState, RefinedStep, Refiner
+from tampbench.interface.state_update import state_at, updated_state
+from tampbench.interface.tryrefine import (
+    Mode,
+    PartialRefinement,
+    RefinementFound,
+    SearchLimits,
+    SearchStats,
+    try_refine,
+)
+from tampbench.taskplan.base import TaskPlanResult, TaskStatus
+from tampbench.taskplan.pddl import GroundAction, Problem, State
+
+
+@dataclass(frozen=True)
+class InterfaceSettings:
+    max_traj_count: int = 5  # partial trajectories tried per plan before a reset (MaxTrajCount)
+    max_refine_attempts: int = 60  # refine() calls per TryRefine invocation
+    max_resets: int | None = None  # None: keep going until the time limit
+
+
+@dataclass
+class LoopResult:
+    status: str  # "refined", "unsolvable", "timeout", "task-planner-failed", "unsupported",
+    #              "motion-failed"
+    steps: tuple[RefinedStep, ...] = ()
+    plan: tuple[GroundAction, ...] = ()
+    message: str = ""
+    trace: list[dict[str, Any]] = field(default_factory=list)
+    task_planner_calls: int = 0
+    state_updates: int = 0
+    resets: int = 0
+    task_plan_time_s: float = 0.0
+    learned_facts: list[str] = field(default_factory=list)
+
+
+TaskPlanFn = Callable[[Problem, float], TaskPlanResult]
+
+
+def _fact(atom: tuple[str, ...]) -> str:
+    return f"({' '.join(atom)})"
+
+
+def interface_loop(problem: Problem, refiner: Refiner, start: GeoState, plan_task: TaskPlanFn,
+                   settings: InterfaceSettings, *, seed: int, deadline: float,
+                   task_time_limit_s: float) -> LoopResult:
+    """Run Alg. 1 until a refinement is found or a limit is reached."""
+    result = LoopResult(status="timeout")
+    initial_state: State = problem.init
+
+    def call_planner(state: State) -> TaskPlanResult | None:
+        remaining = deadline - time.perf_counter()
+        if remaining <= 0.05:
+            return None
+        answer = plan_task(problem.with_init(state), min(task_time_limit_s, remaining))
+        result.task_planner_calls += 1
+        result.task_plan_time_s += answer.time_s
+        return answer
+
+    first = call_planner(initial_state)
+    if first is None:
+        return result
+    if first.status is not TaskStatus.SOLVED:
+        result.status = {TaskStatus.UNSOLVABLE: "unsolvable",
+                         TaskStatus.UNSUPPORTED: "unsupported",
+                         TaskStatus.TIMEOUT: "timeout"}.get(first.status, "task-planner-failed")
+        result.message = f"first task plan: {first.status.value}: {first.message}"
+        return result
+    assert first.plan is not None
+    plan: tuple[GroundAction, ...] = first.plan
+    step, prefix, start_state = 0, (), start
+    anchor_step, anchor_state = 0, initial_state
+    epoch = 0
+    iteration = 0
+    while time.perf_counter() < deadline:
+        iteration += 1
+        record: dict[str, Any] = {"iteration": iteration, "epoch": epoch, "step": step,
+                                  "plan": [str(a) for a in plan]}
+        result.trace.append(record)
+        limits = SearchLimits(deadline=deadline, max_attempts=settings.max_refine_attempts)
+        stats = SearchStats()
+        found = next(try_refine(refiner, plan, step, prefix, start_state, Mode.ERROR_FREE,
+                                seed=seed, epoch=epoch, limits=limits, stats=stats), None)
+        record["error_free_attempts"] = stats.attempts
+        if isinstance(found, RefinementFound):
+            record["result"] = "refined"
+            result.status, result.steps, result.plan = "refined", found.steps, plan
+            return result
+        if time.perf_counter() >= deadline:
+            break
+        partial_stats = SearchStats()
+        partial = try_refine(refiner, plan, step, prefix, start_state, Mode.PARTIAL, seed=seed,
+                             epoch=epoch, limits=SearchLimits(deadline, settings.max_refine_attempts),
+                             stats=partial_stats)
+        tried = 0
+        new_plan_found = False
+        updates: list[dict[str, Any]] = []
+        record["updates"] = updates
+        for failure in partial:
+            if isinstance(failure, RefinementFound):  # a refinement the error-free budget missed
+                record["result"] = "refined"
+                result.status, result.steps, result.plan = "refined", failure.steps, plan
+                return result
+            assert isinstance(failure, PartialRefinement)
+            tried += 1
+            update: dict[str, Any] = {"fail_step": failure.fail_step,
+                                      "failed_action": str(plan[failure.fail_step]),
+                                      "cause": failure.message,
+                                      "facts": [_fact(f) for f in failure.facts]}
+            updates.append(update)
+            if failure.facts:
+                symbolic = state_at(problem, anchor_state, plan, anchor_step, failure.fail_step)
+                new_state = updated_state(symbolic, failure.facts)
+                answer = call_planner(new_state)
+                result.state_updates += 1
+                update["replan"] = answer.status.value if answer else "no time"
+                if answer is not None and answer.status is TaskStatus.SOLVED:
+                    assert answer.plan is not None
+                    plan = plan[:failure.fail_step] + answer.plan
+                    step, prefix, start_state = failure.fail_step, failure.prefix, failure.end
+                    anchor_step, anchor_state = failure.fail_step, new_state
+                    result.learned_facts += [_fact(f) for f in failure.facts]
+                    update["new_plan"] = [str(a) for a in answer.plan]
+                    new_plan_found = True
+                    break
+            if tried >= settings.max_traj_count or time.perf_counter() >= deadline:
+                break
+        record["partial_attempts"] = partial_stats.attempts
+        if new_plan_found:
+            record["result"] = "replanned"
+            continue
+        # MaxTrajCount reached (or nothing left to try): clear learned facts, reseed, start over
+        record["result"] = "reset"
+        result.resets += 1
+        if settings.max_resets is not None and result.resets > settings.max_resets:
+            result.status = "motion-failed"
+            result.message = f"no refinement after {settings.max_resets} resets"
+            return result
+        epoch += 1
+        step, prefix, start_state = 0, (), start
+        anchor_step, anchor_state = 0, initial_state
+    result.status = "timeout"
+    return result

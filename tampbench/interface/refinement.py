@@ -1,0 +1,80 @@
+"""The seam between the generic interface layer and a domain's geometry.
+
+A domain supplies a `Refiner`: for each action of a task plan, a pose generator (`candidates`) that
+instantiates the action's pose references, and `refine`, which calls the motion planner to reach the
+candidate's target poses from the current geometric state. A failed refinement can `explain` itself
+as symbolic facts over pose references (the paper's GetMPErrors).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterator, Mapping, Sequence
+from dataclasses import dataclass, field, replace
+from typing import Any, Protocol
+
+from tampbench.interface.trajectory import Segment
+from tampbench.taskplan.pddl import Atom, GroundAction
+from tampbench.world.collision import Attachment
+from tampbench.world.robot import RobotConf
+from tampbench.world.transforms import Pose
+
+
+@dataclass(frozen=True)
+class GeoState:
+    """The geometric state between two actions, and the values bound to pose references so far."""
+
+    conf: RobotConf
+    object_poses: Mapping[str, Pose]
+    held: tuple[Attachment, ...] = ()
+    bindings: Mapping[str, Any] = field(default_factory=dict)
+
+    def bind(self, values: Mapping[str, Any]) -> GeoState:
+        return replace(self, bindings={**self.bindings, **values})
+
+    def holding(self, arm: str) -> Attachment | None:
+        for attachment in self.held:
+            if attachment.arm == arm:
+                return attachment
+        return None
+
+
+@dataclass(frozen=True)
+class Candidate:
+    """One instantiation of an action's pose references, with what motion planning needs."""
+
+    bindings: Mapping[str, Any]
+    data: Any = None
+    description: str = ""
+
+
+@dataclass(frozen=True)
+class StepSuccess:
+    segments: tuple[Segment, ...]
+    end: GeoState
+
+
+@dataclass
+class StepFailure:
+    """A motion-planning failure; `explain()` computes the facts (expensive, only when needed)."""
+
+    message: str
+    explain: Callable[[], list[Atom]] = lambda: []
+    segments: tuple[Segment, ...] = ()  # what was refined of the action before it failed
+
+
+@dataclass(frozen=True)
+class RefinedStep:
+    action: GroundAction
+    candidate: Candidate
+    segments: tuple[Segment, ...]
+    end: GeoState
+
+
+class Refiner(Protocol):
+    """A domain's pose generators and motion refinement of its actions."""
+
+    def candidates(self, plan: Sequence[GroundAction], index: int, state: GeoState,
+                   seed: int) -> Iterator[Candidate]: ...
+
+    def refine(self, action: GroundAction, candidate: Candidate, state: GeoState,
+               index: int) -> StepSuccess | StepFailure: ...

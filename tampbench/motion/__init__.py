@@ -1,0 +1,1 @@
+"""Motion planning: OMPL planners behind one interface, and straight-line segment checks."""

@@ -1,0 +1,112 @@
+"""OMPL's geometric planners (the `ompl` wheel's Python bindings) behind `MotionPlanner`."""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+
+from tampbench.motion.query import MotionQuery, MotionResult, MotionStatus, SpaceKind, Vector
+
+OMPL_PLANNERS = ("RRTConnect", "RRT", "RRTstar", "InformedRRTstar", "SORRTstar", "BITstar",
+                 "AORRTC", "PRM", "PRMstar", "FMT", "BFMT", "KPIECE1", "BKPIECE1", "LBKPIECE1")
+OPTIMIZING = {"RRTstar", "InformedRRTstar", "SORRTstar", "BITstar", "AORRTC", "PRMstar", "FMT",
+              "BFMT"}
+
+
+def configure_ompl(seed: int | None) -> None:
+    """Quiet OMPL's DEBUG-level default log and seed its process-global RNG (before any sample)."""
+    from ompl import util as ou
+
+    ou.setLogLevel(ou.LogLevel.LOG_ERROR)
+    if seed is not None:
+        ou.RNG.setSeed(int(seed) + 1)  # OMPL treats seed 0 as "unseeded"
+
+
+def ompl_version() -> str:
+    from importlib import metadata
+
+    try:
+        return f"ompl {metadata.version('ompl')}"
+    except metadata.PackageNotFoundError:
+        return "unavailable"
+
+
+@dataclass
+class OmplPlanner:
+    """One OMPL planner by class name; optimizing planners stop at their first solution."""
+
+    name: str
+    planner: str = "RRTConnect"
+    simplify: bool = True
+
+    def plan(self, query: MotionQuery, time_limit_s: float) -> MotionResult:
+        from ompl import base as ob
+        from ompl import geometric as og
+
+        start_time = time.perf_counter()
+        if not query.is_valid(query.start):
+            return MotionResult(MotionStatus.INVALID_START, None, time.perf_counter() - start_time)
+        if not query.is_valid(query.goal):
+            return MotionResult(MotionStatus.INVALID_GOAL, None, time.perf_counter() - start_time)
+        dimension = len(query.start)
+        if query.kind is SpaceKind.SE2:
+            space = ob.SE2StateSpace()
+            bounds = ob.RealVectorBounds(2)
+            for i in range(2):
+                bounds.setLow(i, query.lower[i])
+                bounds.setHigh(i, query.upper[i])
+        else:
+            space = ob.RealVectorStateSpace(dimension)
+            bounds = ob.RealVectorBounds(dimension)
+            for i in range(dimension):
+                bounds.setLow(i, query.lower[i])
+                bounds.setHigh(i, query.upper[i])
+        space.setBounds(bounds)
+        setup = og.SimpleSetup(space)
+        to_vector = _reader(query.kind, dimension)
+
+        def valid(state: object) -> bool:
+            return bool(query.is_valid(to_vector(state)))
+
+        setup.setStateValidityChecker(valid)
+        start = space.allocState()
+        goal = space.allocState()
+        _write(query.kind, start, query.start)
+        _write(query.kind, goal, query.goal)
+        setup.setStartAndGoalStates(start, goal)
+        info = setup.getSpaceInformation()
+        extent = space.getMaximumExtent()
+        info.setStateValidityCheckingResolution(min(0.5, query.resolution / max(extent, 1e-9)))
+        planner = getattr(og, self.planner)(info)
+        setup.setPlanner(planner)
+        if self.planner in OPTIMIZING:
+            objective = ob.PathLengthOptimizationObjective(info)
+            objective.setCostThreshold(ob.Cost(math.inf))
+            setup.setOptimizationObjective(objective)
+        solved = setup.solve(time_limit_s)
+        if not solved or not setup.haveExactSolutionPath():
+            return MotionResult(MotionStatus.FAILED, None, time.perf_counter() - start_time)
+        if self.simplify:
+            setup.simplifySolution(max(0.0, min(0.5, time_limit_s / 4)))
+        path = setup.getSolutionPath()
+        states = tuple(to_vector(path.getState(i)) for i in range(path.getStateCount()))
+        # the path's ends are exactly the query's (simplification keeps them)
+        states = (tuple(query.start), *states[1:-1], tuple(query.goal))
+        return MotionResult(MotionStatus.SOLVED, states, time.perf_counter() - start_time)
+
+
+def _reader(kind: SpaceKind, dimension: int):  # type: ignore[no-untyped-def]
+    if kind is SpaceKind.SE2:
+        return lambda s: (float(s.getX()), float(s.getY()), float(s.getYaw()))
+    return lambda s: tuple(float(s[i]) for i in range(dimension))
+
+
+def _write(kind: SpaceKind, state: object, values: Vector) -> None:
+    if kind is SpaceKind.SE2:
+        state.setX(values[0])  # type: ignore[attr-defined]
+        state.setY(values[1])  # type: ignore[attr-defined]
+        state.setYaw(values[2])  # type: ignore[attr-defined]
+    else:
+        for i, v in enumerate(values):
+            state[i] = v  # type: ignore[index]

@@ -1,0 +1,78 @@
+"""What a motion planner is asked and what it answers."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from enum import Enum
+from typing import Protocol
+
+Vector = tuple[float, ...]
+
+
+class SpaceKind(str, Enum):
+    JOINTS = "joints"  # a box of joint values
+    SE2 = "se2"  # x, y, yaw (yaw wraps around)
+
+
+@dataclass(frozen=True)
+class MotionQuery:
+    kind: SpaceKind
+    lower: Vector
+    upper: Vector
+    start: Vector
+    goal: Vector
+    is_valid: Callable[[Vector], bool]
+    resolution: float = 0.01  # largest step between checked states (radians or metres)
+
+
+class MotionStatus(str, Enum):
+    SOLVED = "solved"
+    FAILED = "failed"  # no path within the time limit
+    INVALID_START = "invalid-start"
+    INVALID_GOAL = "invalid-goal"
+
+
+@dataclass(frozen=True)
+class MotionResult:
+    status: MotionStatus
+    path: tuple[Vector, ...] | None
+    time_s: float
+
+    def __post_init__(self) -> None:
+        if (self.status is MotionStatus.SOLVED) != (self.path is not None):
+            raise ValueError("a motion result has a path exactly when it is solved")
+
+
+class MotionPlanner(Protocol):
+    name: str
+
+    def plan(self, query: MotionQuery, time_limit_s: float) -> MotionResult: ...
+
+
+def difference(kind: SpaceKind, a: Vector, b: Vector) -> Vector:
+    """b - a, with yaw wrapped for SE(2)."""
+    delta = [y - x for x, y in zip(a, b)]
+    if kind is SpaceKind.SE2:
+        delta[2] = (delta[2] + math.pi) % (2 * math.pi) - math.pi
+    return tuple(delta)
+
+
+def interpolate(kind: SpaceKind, a: Vector, b: Vector, resolution: float) -> list[Vector]:
+    """States from a to b (both included) no further apart than `resolution` in any coordinate."""
+    delta = difference(kind, a, b)
+    steps = max(1, math.ceil(max((abs(d) for d in delta), default=0.0) / resolution))
+    return [tuple(x + d * i / steps for x, d in zip(a, delta)) for i in range(steps + 1)]
+
+
+def first_invalid(kind: SpaceKind, path: Sequence[Vector], is_valid: Callable[[Vector], bool],
+                  resolution: float) -> int | None:
+    """The index of the first segment of `path` with an invalid state, or None when all are valid."""
+    if path and not is_valid(path[0]):
+        return 0
+    for index, (a, b) in enumerate(zip(path, path[1:])):
+        for state in interpolate(kind, a, b, resolution)[1:]:
+            if not is_valid(state):
+                return index
+    return None

@@ -1,0 +1,1 @@
+"""Task planning: PDDL models, off-the-shelf planners behind one interface, plan parsing."""

@@ -1,0 +1,120 @@
+"""The task-planner interface and the shared machinery for planners run as subprocesses.
+
+A concrete planner says which PDDL features it supports, how to build its command line and how to read
+its answer; this module writes the PDDL files, runs the command in its own process group with a time
+limit, and maps what came back to a `TaskStatus` (after unified-planning's `PDDLPlanner`).
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import time
+from dataclasses import dataclass, field
+from enum import Enum
+from pathlib import Path
+from typing import Protocol
+
+from tampbench.features import Feature
+from tampbench.taskplan.pddl import GroundAction, Problem, parse_plan, render_domain, render_problem
+
+
+class TaskStatus(str, Enum):
+    SOLVED = "solved"
+    UNSOLVABLE = "unsolvable"
+    GAVE_UP = "gave-up"  # an incomplete search found nothing
+    TIMEOUT = "timeout"
+    MEMOUT = "memout"
+    UNSUPPORTED = "unsupported"
+    ERROR = "error"
+    UNEXPLAINED = "unexplained"
+
+
+@dataclass(frozen=True)
+class TaskPlanResult:
+    status: TaskStatus
+    plan: tuple[GroundAction, ...] | None
+    time_s: float
+    exit_code: int | None
+    folder: str
+    message: str = ""
+
+    def __post_init__(self) -> None:
+        if (self.status is TaskStatus.SOLVED) != (self.plan is not None):
+            raise ValueError("a task plan result has a plan exactly when it is solved")
+
+
+@dataclass(frozen=True)
+class PlannerLimits:
+    time_s: float = 30.0
+    memory_mb: int = 4096
+
+
+class TaskPlanner(Protocol):
+    name: str
+    features: frozenset[Feature]
+
+    def solve(self, problem: Problem, folder: Path, limits: PlannerLimits) -> TaskPlanResult: ...
+
+
+@dataclass
+class Command:
+    argv: list[str]
+    plan_file: Path
+
+
+@dataclass
+class SubprocessPlanner:
+    """A planner run as a command on PDDL files written to `folder`."""
+
+    name: str
+    features: frozenset[Feature] = field(default_factory=frozenset)
+
+    def command(self, domain: Path, problem: Path, folder: Path, limits: PlannerLimits) -> Command:
+        raise NotImplementedError
+
+    def interpret(self, exit_code: int, output: str, plan_file: Path) -> tuple[TaskStatus, str]:
+        raise NotImplementedError
+
+    def version(self) -> str:
+        return "unknown"
+
+    def solve(self, problem: Problem, folder: Path, limits: PlannerLimits) -> TaskPlanResult:
+        folder.mkdir(parents=True, exist_ok=True)
+        domain_file = folder / "domain.pddl"
+        problem_file = folder / "problem.pddl"
+        domain_file.write_text(render_domain(problem.domain), encoding="utf-8")
+        problem_file.write_text(render_problem(problem), encoding="utf-8")
+        command = self.command(domain_file, problem_file, folder, limits)
+        (folder / "command.txt").write_text(" ".join(command.argv) + "\n", encoding="utf-8")
+        start = time.perf_counter()
+        exit_code, output, timed_out = run_in_process_group(command.argv, folder, limits.time_s)
+        elapsed = time.perf_counter() - start
+        (folder / "planner.log").write_text(output, encoding="utf-8")
+        if timed_out:
+            return TaskPlanResult(TaskStatus.TIMEOUT, None, elapsed, None, str(folder),
+                                  f"killed after {limits.time_s:.1f} s")
+        status, message = self.interpret(exit_code, output, command.plan_file)
+        plan = None
+        if status is TaskStatus.SOLVED:
+            plan = tuple(parse_plan(command.plan_file.read_text(encoding="utf-8")))
+            (folder / "plan.txt").write_text("\n".join(map(str, plan)) + "\n", encoding="utf-8")
+        return TaskPlanResult(status, plan, elapsed, exit_code, str(folder), message)
+
+
+def run_in_process_group(argv: list[str], cwd: Path, time_limit: float) -> tuple[int, str, bool]:
+    """Run `argv` in a new session; on timeout kill the whole group. Returns (code, output, timed_out)."""
+    process = subprocess.Popen(argv, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                               stdin=subprocess.DEVNULL, start_new_session=True, text=True,
+                               errors="replace")
+    try:
+        output, _ = process.communicate(timeout=max(time_limit, 0.01))
+        return process.returncode, output, False
+    except subprocess.TimeoutExpired:
+        try:
+            os.killpg(process.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+        output, _ = process.communicate()
+        return -signal.SIGKILL, output or "", True

@@ -1,0 +1,62 @@
+"""LAPKT's BFWS planners, from the `lapkt` wheel's `lapkt_cmd.py` (grounding with Tarski + clingo)."""
+
+from __future__ import annotations
+
+import shutil
+import sys
+from dataclasses import dataclass, field
+from importlib import metadata
+from pathlib import Path
+
+from tampbench.errors import PlannerNotAvailableError
+from tampbench.features import Feature
+from tampbench.taskplan.base import Command, PlannerLimits, SubprocessPlanner, TaskStatus
+
+# LAPKT ignores action costs, so a domain that needs them is refused.
+LAPKT_FEATURES = frozenset({Feature.TYPING, Feature.NEGATIVE_PRECONDITIONS,
+                            Feature.QUANTIFIED_PRECONDITIONS, Feature.UNIVERSAL_EFFECTS,
+                            Feature.CONDITIONAL_EFFECTS})
+
+
+def lapkt_command() -> str:
+    found = shutil.which("lapkt_cmd.py", path=str(Path(sys.executable).parent))
+    if found is None:
+        found = shutil.which("lapkt_cmd.py")
+    if found is None:
+        raise PlannerNotAvailableError("LAPKT is not installed: `pip install lapkt clingo`")
+    return found
+
+
+@dataclass
+class Lapkt(SubprocessPlanner):
+    planner: str = "BFWS"
+    search_type: str | None = None
+    features: frozenset[Feature] = field(default_factory=lambda: LAPKT_FEATURES)
+
+    def command(self, domain: Path, problem: Path, folder: Path, limits: PlannerLimits) -> Command:
+        plan_file = folder / "plan.ipc"
+        argv = [sys.executable, lapkt_command(), self.planner, "-d", str(domain), "-p",
+                str(problem), "--plan_file", str(plan_file)]
+        if self.search_type:
+            argv += ["--search_type", self.search_type]
+        return Command(argv, plan_file)
+
+    def interpret(self, exit_code: int, output: str, plan_file: Path) -> tuple[TaskStatus, str]:
+        if "ReachabilityLPUnsolvable" in output:
+            return TaskStatus.UNSOLVABLE, "grounding proved the goal unreachable"
+        if exit_code == 0 and plan_file.is_file() and "PLANNER_EXIT_CODE: SUCCESS" in output:
+            return TaskStatus.SOLVED, "plan found"
+        if exit_code == 0 and "PLANNER_EXIT_CODE:" in output:
+            code = output.split("PLANNER_EXIT_CODE:", 1)[1].split()[0]
+            if "UNSOLVABLE" in code.upper() or "FAIL" in code.upper():
+                return TaskStatus.UNSOLVABLE, f"LAPKT: {code}"
+            return TaskStatus.UNEXPLAINED, f"LAPKT: {code}"
+        if exit_code < 0:
+            return TaskStatus.ERROR, f"killed by signal {-exit_code}"
+        return TaskStatus.UNEXPLAINED, f"exit code {exit_code}"
+
+    def version(self) -> str:
+        try:
+            return f"lapkt {metadata.version('lapkt')}"
+        except metadata.PackageNotFoundError:
+            return "unavailable"

@@ -1,0 +1,1 @@
+"""Geometry: the pybullet world, the two-armed mobile robot, collision checking, IK and grasps."""

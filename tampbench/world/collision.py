@@ -1,0 +1,121 @@
+"""Collision checking of robot configurations, with held objects rigidly attached to their grippers.
+
+One check = `resetJointStatesMultiDof` + `performCollisionDetection` + `getContactPoints(bodyA=...)`,
+the fastest combination measured with pybullet. Collision filter groups keep the scene's resting
+objects from being tested against each other: only the robot and held objects are tested.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+
+import pybullet as p
+
+from tampbench.world.robot import Robot, RobotConf
+from tampbench.world.transforms import Pose, multiply
+from tampbench.world.world import World
+
+SCENE_GROUP, ROBOT_GROUP, HELD_GROUP = 1, 2, 4
+
+
+@dataclass(frozen=True)
+class Attachment:
+    """An object held by a gripper: the object's pose in the gripper's tool frame."""
+
+    arm: str
+    obj: str
+    tool_to_object: Pose
+
+
+class CollisionChecker:
+    """Answers "is this configuration collision-free?" and "which bodies does it touch?"."""
+
+    def __init__(self, world: World, robot: Robot, margin: float = 0.004) -> None:
+        self.world = world
+        self.robot = robot
+        self.margin = margin
+        self.checks = 0
+        self._held: dict[str, Attachment] = {}
+        self._names = {info.body_id: name for name, info in world.bodies.items()}
+        for name, info in world.bodies.items():
+            if info.body_id != robot.body:
+                self._set_group(info.body_id, SCENE_GROUP, ROBOT_GROUP | HELD_GROUP)
+        robot_links = range(-1, p.getNumJoints(robot.body, physicsClientId=world.client))
+        for link in robot_links:
+            p.setCollisionFilterGroupMask(robot.body, link, ROBOT_GROUP,
+                                          SCENE_GROUP | ROBOT_GROUP | HELD_GROUP,
+                                          physicsClientId=world.client)
+
+    def _set_group(self, body: int, group: int, mask: int) -> None:
+        p.setCollisionFilterGroupMask(body, -1, group, mask, physicsClientId=self.world.client)
+
+    # attachments -------------------------------------------------------------------------
+    def set_attachments(self, attachments: Iterable[Attachment]) -> None:
+        """Declare which objects are held now (others rest in the scene)."""
+        wanted = {a.obj: a for a in attachments}
+        for name in list(self._held):
+            if name not in wanted:
+                self._set_group(self.world.bodies[name].body_id, SCENE_GROUP,
+                                ROBOT_GROUP | HELD_GROUP)
+                del self._held[name]
+        for name, attachment in wanted.items():
+            if name not in self._held:
+                self._set_group(self.world.bodies[name].body_id, HELD_GROUP,
+                                SCENE_GROUP | ROBOT_GROUP | HELD_GROUP)
+            self._held[name] = attachment
+
+    def place_held_objects(self) -> None:
+        for attachment in self._held.values():
+            tool = self.robot.tool_pose(attachment.arm)
+            self.world.set_pose(attachment.obj, multiply(tool, attachment.tool_to_object))
+
+    # checks ------------------------------------------------------------------------------
+    def set_scene(self, object_poses: Mapping[str, Pose]) -> None:
+        for name, object_pose in object_poses.items():
+            if name not in self._held:
+                self.world.set_pose(name, object_pose)
+
+    def colliding(self, conf: RobotConf, ignore: frozenset[str] = frozenset(),
+                  stop_at_first: bool = True) -> set[str]:
+        """Names of the bodies in collision at `conf` ("robot" for self collision)."""
+        client = self.world.client
+        self.checks += 1
+        self.robot.set_conf(conf)
+        if self._held:
+            self.place_held_objects()
+        p.performCollisionDetection(physicsClientId=client)
+        hits: set[str] = set()
+        robot_body = self.robot.body
+        for contact in p.getContactPoints(bodyA=robot_body, physicsClientId=client):
+            other, distance = contact[2], contact[8]
+            if other == robot_body:
+                if distance < 0.0:
+                    hits.add("robot")
+                continue
+            name = self._names.get(other, "?")
+            if name in ignore:
+                continue
+            held = self._held.get(name)
+            if held is not None:
+                if contact[3] in self.robot.hand_links[held.arm] or distance >= 0.0:
+                    continue
+            elif distance >= self.margin:
+                continue
+            hits.add(name)
+            if stop_at_first:
+                return hits
+        for name in self._held:
+            body = self.world.bodies[name].body_id
+            for contact in p.getContactPoints(bodyA=body, physicsClientId=client):
+                other, distance = contact[2], contact[8]
+                other_name = self._names.get(other, "?")
+                if other == robot_body or other_name in ignore or distance >= 0.0:
+                    continue
+                hits.add(other_name)
+                if stop_at_first:
+                    return hits
+        return hits
+
+    def is_free(self, conf: RobotConf, ignore: frozenset[str] = frozenset()) -> bool:
+        return not self.colliding(conf, ignore)

@@ -1,0 +1,81 @@
+"""Inverse kinematics of one Panda arm, on a private pybullet client, verified by forward kinematics."""
+
+from __future__ import annotations
+
+import math
+import os
+
+import numpy as np
+import pybullet as p
+import pybullet_data
+
+from tampbench.world.panda_kinematics import panda_kinematics
+from tampbench.world.robot import ARM_DOF
+from tampbench.world.transforms import Pose
+from tampbench.world.world import World
+
+TOOL_LINK = 11  # panda_grasptarget in panda.urdf
+POSITION_TOLERANCE = 1e-3  # metres
+ANGLE_TOLERANCE = 2e-2  # radians
+
+
+class ArmIK:
+    """IK for a Panda whose base frame is the origin: give targets in the arm's base frame.
+
+    Answers come from `PandaKinematics` and are verified by forward kinematics on a Panda loaded
+    alone on a private pybullet client (closed with the world).
+    """
+
+    def __init__(self, world: World) -> None:
+        self.client = p.connect(p.DIRECT)
+        path = os.path.join(pybullet_data.getDataPath(), "franka_panda", "panda.urdf")
+        self.body = p.loadURDF(path, useFixedBase=True, physicsClientId=self.client)
+        self.joints = list(range(ARM_DOF))
+        infos = [p.getJointInfo(self.body, j, physicsClientId=self.client) for j in self.joints]
+        self.lower = [float(i[8]) for i in infos]
+        self.upper = [float(i[9]) for i in infos]
+        self.kinematics = panda_kinematics()
+        self.calls = 0
+        world.on_close(self.close)
+
+    def close(self) -> None:
+        if self.client >= 0:
+            p.disconnect(physicsClientId=self.client)
+            self.client = -1
+
+    def solve(self, target: Pose, seeds: list[tuple[float, ...]]) -> tuple[float, ...] | None:
+        """A joint vector reaching `target` (tool frame, arm base frame); seeds are tried together.
+
+        The damped-least-squares solver works on all seeds at once and answers with the first that
+        converges within the joint limits; the answer is then checked by pybullet's own FK.
+        """
+        if not seeds:
+            return None
+        self.calls += 1
+        matrix = np.eye(4)
+        matrix[:3, :3] = np.array(p.getMatrixFromQuaternion(target[1])).reshape(3, 3)
+        matrix[:3, 3] = target[0]
+        answer = self.kinematics.solve(matrix, np.array(seeds, dtype=float))
+        if answer is None:
+            return None
+        q = tuple(float(v) for v in answer)
+        return q if self._verified(q, target) else None
+
+    def _verified(self, q: tuple[float, ...], target: Pose) -> bool:
+        if any(v < lo - 1e-6 or v > hi + 1e-6 for v, lo, hi in zip(q, self.lower, self.upper)):
+            return False
+        for joint, value in zip(self.joints, q):
+            p.resetJointState(self.body, joint, value, physicsClientId=self.client)
+        state = p.getLinkState(self.body, TOOL_LINK, computeForwardKinematics=True,
+                               physicsClientId=self.client)
+        position_error = math.dist(state[4], target[0])
+        dot = abs(float(np.dot(state[5], target[1])))
+        angle_error = 2.0 * math.acos(min(1.0, dot))
+        return position_error <= POSITION_TOLERANCE and angle_error <= ANGLE_TOLERANCE
+
+    def random_seeds(self, rng: np.random.Generator, count: int,
+                     first: tuple[float, ...] | None = None) -> list[tuple[float, ...]]:
+        seeds = [first] if first is not None else []
+        for _ in range(count):
+            seeds.append(tuple(float(rng.uniform(lo, hi)) for lo, hi in zip(self.lower, self.upper)))
+        return seeds

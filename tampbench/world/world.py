@@ -1,0 +1,120 @@
+"""A `World` owns one pybullet DIRECT client and the bodies in it; close it (or use `with`)."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import tempfile
+from collections.abc import Callable
+from dataclasses import dataclass
+from types import TracebackType
+
+import pybullet as p
+
+from tampbench.world.transforms import Pose, Vec3
+
+
+@dataclass(frozen=True)
+class BodyInfo:
+    """A body of the world with what collision checking needs to know of it."""
+
+    name: str
+    body_id: int
+    movable: bool
+
+
+class World:
+    """One pybullet physics client in DIRECT mode; no global state, several worlds may coexist."""
+
+    def __init__(self) -> None:
+        self.client = p.connect(p.DIRECT)
+        if self.client < 0:
+            raise RuntimeError("pybullet could not start a DIRECT client")
+        self._tmpdir = tempfile.mkdtemp(prefix="tampbench-world-")
+        self.bodies: dict[str, BodyInfo] = {}
+        self._closers: list[Callable[[], None]] = []
+
+    # context manager -------------------------------------------------------------------------
+    def __enter__(self) -> World:
+        return self
+
+    def __exit__(self, exc_type: type[BaseException] | None, exc: BaseException | None,
+                 tb: TracebackType | None) -> None:
+        self.close()
+
+    def on_close(self, closer: Callable[[], None]) -> None:
+        """Run `closer` when the world closes (helpers that own a client of their own)."""
+        self._closers.append(closer)
+
+    def close(self) -> None:
+        for closer in reversed(self._closers):
+            closer()
+        self._closers.clear()
+        if self.client >= 0:
+            p.disconnect(physicsClientId=self.client)
+            self.client = -1
+        shutil.rmtree(self._tmpdir, ignore_errors=True)
+
+    # bodies ----------------------------------------------------------------------------------
+    def write_file(self, name: str, text: str) -> str:
+        path = os.path.join(self._tmpdir, name)
+        with open(path, "w", encoding="utf-8") as handle:
+            handle.write(text)
+        return path
+
+    def add_box(self, name: str, half_extents: Vec3, pose: Pose, *, movable: bool,
+                rgba: tuple[float, float, float, float] = (0.7, 0.55, 0.4, 1.0)) -> int:
+        collision = p.createCollisionShape(p.GEOM_BOX, halfExtents=half_extents,
+                                           physicsClientId=self.client)
+        visual = p.createVisualShape(p.GEOM_BOX, halfExtents=half_extents, rgbaColor=rgba,
+                                     physicsClientId=self.client)
+        return self._add(name, collision, visual, pose, movable)
+
+    def add_cylinder(self, name: str, radius: float, height: float, pose: Pose, *, movable: bool,
+                     rgba: tuple[float, float, float, float] = (0.2, 0.4, 0.8, 1.0)) -> int:
+        collision = p.createCollisionShape(p.GEOM_CYLINDER, radius=radius, height=height,
+                                           physicsClientId=self.client)
+        visual = p.createVisualShape(p.GEOM_CYLINDER, radius=radius, length=height, rgbaColor=rgba,
+                                     physicsClientId=self.client)
+        return self._add(name, collision, visual, pose, movable)
+
+    def add_visual_box(self, half_extents: Vec3, pose: Pose,
+                       rgba: tuple[float, float, float, float]) -> int:
+        """A body with no collision shape (table legs, markers): seen in pictures, never checked."""
+        visual = p.createVisualShape(p.GEOM_BOX, halfExtents=half_extents, rgbaColor=rgba,
+                                     physicsClientId=self.client)
+        return p.createMultiBody(baseMass=0, baseCollisionShapeIndex=-1,
+                                 baseVisualShapeIndex=visual, basePosition=pose[0],
+                                 baseOrientation=pose[1], physicsClientId=self.client)
+
+    def _add(self, name: str, collision: int, visual: int, pose: Pose, movable: bool) -> int:
+        if name in self.bodies:
+            raise ValueError(f"body `{name}` already exists")
+        body_id = p.createMultiBody(baseMass=0, baseCollisionShapeIndex=collision,
+                                    baseVisualShapeIndex=visual, basePosition=pose[0],
+                                    baseOrientation=pose[1], physicsClientId=self.client)
+        self.bodies[name] = BodyInfo(name, body_id, movable)
+        return body_id
+
+    def load_urdf(self, name: str, path: str, *, flags: int = 0) -> int:
+        body_id = p.loadURDF(path, useFixedBase=True, flags=flags, physicsClientId=self.client)
+        self.bodies[name] = BodyInfo(name, body_id, movable=False)
+        return body_id
+
+    def set_pose(self, name: str, pose: Pose) -> None:
+        p.resetBasePositionAndOrientation(self.bodies[name].body_id, pose[0], pose[1],
+                                          physicsClientId=self.client)
+
+    def get_pose(self, name: str) -> Pose:
+        position, orientation = p.getBasePositionAndOrientation(self.bodies[name].body_id,
+                                                                physicsClientId=self.client)
+        return (tuple(position), tuple(orientation))  # type: ignore[return-value]
+
+    def movable_names(self) -> list[str]:
+        return [b.name for b in self.bodies.values() if b.movable]
+
+    def name_of(self, body_id: int) -> str | None:
+        for info in self.bodies.values():
+            if info.body_id == body_id:
+                return info.name
+        return None
