@@ -10,6 +10,9 @@ from typing import Protocol
 
 Vector = tuple[float, ...]
 
+# Paths are accepted, and solutions validated, with states no further apart than this (rad or m).
+CHECK_RESOLUTION = 0.005
+
 
 class SpaceKind(str, Enum):
     JOINTS = "joints"  # a box of joint values

@@ -1,9 +1,10 @@
 """The symbolic model of the cluttered table: the paper's Fig. 2 actions over pose references.
 
 Pose references are PDDL objects that stand for continuous values found later by pose generators:
-`bp_<o>` a base pose for grasping object o, `gp_<o>` a grasping pose for o, `loc<k>` a put-down
-location on the table, `bpd_loc<k>` a base pose for putting down at that location, `base_init` the
-robot's start. `Obstructs(b, gp_o, o)` and `PDObstructs(b, o, loc)` start false and are learned.
+`bp_<o>` a base pose for grasping object o, `gp_<o>` a grasping pose for o, `pdp_<o>` a put-down
+pose for o on the table (the paper's `pdp_obj_S`), `bpd_<o>` a base pose for putting o down there,
+`base_init` the robot's start. `Obstructs(b, gp_o, o)` and `PDObstructs(b, o, pdp_o)` start false
+and are learned from motion-planning failures.
 """
 
 from __future__ import annotations
@@ -13,22 +14,24 @@ from tampbench.taskplan.pddl import ActionSchema, Domain, Problem, Quantified
 
 GRIPPERS = ("left", "right")
 INIT_BASE = "base_init"
+GRASP_BASE_PREFIX = "bp_"
+PUTDOWN_BASE_PREFIX = "bpd_"
 
 
 def grasp_base_ref(obj: str) -> str:
-    return f"bp_{obj}"
+    return f"{GRASP_BASE_PREFIX}{obj}"
 
 
 def grasp_ref(obj: str) -> str:
     return f"gp_{obj}"
 
 
-def location_ref(index: int) -> str:
-    return f"loc{index}"
+def putdown_ref(obj: str) -> str:
+    return f"pdp_{obj}"
 
 
-def putdown_base_ref(location: str) -> str:
-    return f"bpd_{location}"
+def putdown_base_ref(obj: str) -> str:
+    return f"{PUTDOWN_BASE_PREFIX}{obj}"
 
 
 DOMAIN = Domain(
@@ -40,12 +43,10 @@ DOMAIN = Domain(
         ("in", (("?o", "obj"), ("?g", "gripper"))),
         ("holding", (("?o", "obj"),)),
         ("on-table", (("?o", "obj"),)),
-        ("at", (("?o", "obj"), ("?l", "loc"))),
         ("is-bpfg", (("?p", "bpose"), ("?o", "obj"))),
         ("is-gpfg", (("?q", "gpose"), ("?o", "obj"))),
-        ("is-bpfpd", (("?p", "bpose"), ("?l", "loc"))),
-        ("is-pdl", (("?l", "loc"),)),
-        ("loc-free", (("?l", "loc"),)),
+        ("is-bpfpd", (("?p", "bpose"), ("?o", "obj"))),
+        ("is-pdp", (("?l", "loc"), ("?o", "obj"))),
         ("obstructs", (("?b", "obj"), ("?q", "gpose"), ("?o", "obj"))),
         ("pdobstructs", (("?b", "obj"), ("?o", "obj"), ("?l", "loc"))),
     ),
@@ -73,11 +74,11 @@ DOMAIN = Domain(
         ActionSchema(
             name="putdown",
             parameters=(("?o", "obj"), ("?g", "gripper"), ("?p", "bpose"), ("?l", "loc")),
-            pre=(("in", "?o", "?g"), ("robot-at", "?p"), ("is-bpfpd", "?p", "?l"),
-                 ("is-pdl", "?l"), ("loc-free", "?l")),
+            pre=(("in", "?o", "?g"), ("robot-at", "?p"), ("is-bpfpd", "?p", "?o"),
+                 ("is-pdp", "?l", "?o")),
             pre_forall_not=(Quantified((("?b", "obj"),), ("pdobstructs", "?b", "?o", "?l")),),
-            add=(("empty", "?g"), ("on-table", "?o"), ("at", "?o", "?l")),
-            delete=(("in", "?o", "?g"), ("holding", "?o"), ("loc-free", "?l")),
+            add=(("empty", "?g"), ("on-table", "?o")),
+            delete=(("in", "?o", "?g"), ("holding", "?o")),
         ),
     ),
 )
@@ -97,10 +98,10 @@ def initial_problem(instance: ClutteredTableInstance) -> Problem:
         objects[grasp_ref(name)] = "gpose"
         init |= {("on-table", name), ("is-bpfg", grasp_base_ref(name), name),
                  ("is-gpfg", grasp_ref(name), name)}
-    for k in range(1, instance.putdown_locations + 1):
-        loc = location_ref(k)
-        objects[loc] = "loc"
-        objects[putdown_base_ref(loc)] = "bpose"
-        init |= {("is-pdl", loc), ("loc-free", loc), ("is-bpfpd", putdown_base_ref(loc), loc)}
+    for name in instance.object_names:
+        objects[putdown_ref(name)] = "loc"
+        objects[putdown_base_ref(name)] = "bpose"
+        init |= {("is-pdp", putdown_ref(name), name),
+                 ("is-bpfpd", putdown_base_ref(name), name)}
     return Problem(name=f"{instance.problem}-seed{instance.seed}", domain=DOMAIN, objects=objects,
                    init=frozenset(init), goal=(("holding", instance.target),))

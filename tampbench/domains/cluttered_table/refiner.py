@@ -21,7 +21,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from tampbench.domains.cluttered_table import grasps
-from tampbench.domains.cluttered_table.model import INIT_BASE
+from tampbench.domains.cluttered_table.model import (
+    GRASP_BASE_PREFIX,
+    INIT_BASE,
+    PUTDOWN_BASE_PREFIX,
+    putdown_ref,
+)
 from tampbench.domains.cluttered_table.scene import Scene, resting_pose
 from tampbench.interface.refinement import (
     Candidate,
@@ -32,6 +37,7 @@ from tampbench.interface.refinement import (
 from tampbench.interface.trajectory import BASE, Segment
 from tampbench.motion.query import (
     MotionPlanner,
+    CHECK_RESOLUTION,
     MotionQuery,
     MotionStatus,
     SpaceKind,
@@ -56,7 +62,8 @@ class RefinerSettings:
     samples_per_reference: int = 4  # candidates a pose generator yields before it is exhausted
     raw_samples: int = 40  # raw samples it may draw to find them
     motion_time_s: float = 1.0  # time limit of one motion-planner call
-    resolution: float = 0.02  # step (rad or m) between checked states along a path
+    resolution: float = 0.02  # step (rad or m) between states the motion planner checks
+    check_resolution: float = CHECK_RESOLUTION  # step at which every accepted path is re-checked
     base_radius: tuple[float, float] = (0.30, 0.70)  # arm-base distance from the object
     putdown_radius: float = 0.9  # put-down locations lie within this distance of the robot
     putdown_clearance: float = 0.05  # free gap between a put-down location and other objects
@@ -149,34 +156,39 @@ class ClutteredTableRefiner:
 
     def _move_candidates(self, plan: Sequence[GroundAction], index: int, state: GeoState,
                          rng: np.random.Generator) -> Iterator[Candidate]:
+        """Base poses for the move's target reference, sampled by what the reference means."""
         target_ref = plan[index].args[1]
-        user = plan[index + 1] if index + 1 < len(plan) else None
+        obj, placing = reference_subject(target_ref)
+        user = next((a for a in plan[index + 1:] if a.name in ("pick", "putdown")
+                     and a.args[2] == target_ref), None)
         bound = state.bindings.get(target_ref)
-        if bound is not None and (user is None or user.name != "pick"
-                                  or state.bindings.get(f"_for_{target_ref}")
-                                  == state.object_poses.get(user.args[0])):
+        fresh = obj is None or state.bindings.get(f"_for_{target_ref}") == state.object_poses.get(obj)
+        if bound is not None and fresh:
             yield Candidate({target_ref: bound}, tuple(bound), f"{target_ref} (bound)")
             return
-        if user is None or user.args[2] != target_ref or user.name not in ("pick", "putdown"):
-            return  # a base pose that no later action explains: nothing sensible to sample
+        if obj is None and placing is None:
+            return  # base_init is always bound
+        if obj is not None and (obj not in state.object_poses
+                                or any(h.obj == obj for h in state.held)):
+            return  # a base pose for grasping an object that is in a hand means nothing
         found = 0
         for _ in range(self.settings.raw_samples):
             if found >= self.settings.samples_per_reference or time.perf_counter() > self.deadline:
                 return
             self._load(state)
-            obj, arm = user.args[0], user.args[1]
+            arm = user.args[1] if user is not None else ("left", "right")[int(rng.integers(2))]
             bindings: dict[str, object] = {}
-            if user.name == "pick":
+            if obj is not None:
                 focus = state.object_poses[obj][0]
                 bindings[f"_for_{target_ref}"] = state.object_poses[obj]
             else:
-                loc = user.args[3]
-                focus_xy = state.bindings.get(loc) or self._sample_location(state, obj, rng)
+                assert placing is not None
+                loc = putdown_ref(placing)
+                focus_xy = state.bindings.get(loc) or self._sample_location(state, placing, rng)
                 if focus_xy is None:
                     continue
                 bindings[loc] = focus_xy
-                focus = resting_pose(self.scene.instance.table,
-                                     self.scene.instance.obj(obj), *focus_xy)[0]
+                focus = (focus_xy[0], focus_xy[1], self.scene.instance.table.height + 0.07)
             base = self._sample_base_near(focus, arm, state, rng)
             if base is None:
                 continue
@@ -216,6 +228,7 @@ class ClutteredTableRefiner:
 
     def _sample_location(self, state: GeoState, obj: str,
                          rng: np.random.Generator) -> tuple[float, float] | None:
+        """A put-down location for `obj` on the table, clear of the objects resting there now."""
         instance = self.scene.instance
         t = instance.table
         me = instance.obj(obj)
@@ -333,8 +346,8 @@ class ClutteredTableRefiner:
 
     def _plan(self, kind: SpaceKind, lower: Vector, upper: Vector, start: Vector, goal: Vector,
               valid: Callable[[Vector], bool]) -> tuple[Vector, ...] | None:
-        if kind is SpaceKind.JOINTS and first_invalid(kind, (start, goal), valid,
-                                                      self.settings.resolution) is None:
+        check = self.settings.check_resolution
+        if kind is SpaceKind.JOINTS and first_invalid(kind, (start, goal), valid, check) is None:
             return (start, goal)  # the straight line is free: no planner call needed
         remaining = self.deadline - time.perf_counter()
         if remaining <= 0:
@@ -346,7 +359,7 @@ class ClutteredTableRefiner:
         if result.status is not MotionStatus.SOLVED or result.path is None:
             return None
         # re-check at the validation resolution: a path that fails it is no path
-        if first_invalid(kind, result.path, valid, self.settings.resolution) is not None:
+        if first_invalid(kind, result.path, valid, check) is not None:
             return None
         return result.path
 
@@ -384,7 +397,7 @@ class ClutteredTableRefiner:
         lower, upper = self._arm_bounds(arm)
         conf = state.conf
         held = Attachment(arm, obj, data.tool_to_object)
-        res = self.settings.resolution
+        res = self.settings.check_resolution
         tucked = conf.arm(arm)
 
         def explain() -> list[Atom]:
@@ -428,7 +441,7 @@ class ClutteredTableRefiner:
         data: PutdownData = candidate.data
         lower, upper = self._arm_bounds(arm)
         conf = state.conf
-        res = self.settings.resolution
+        res = self.settings.check_resolution
         tucked = conf.arm(arm)
         rest = tuple(h for h in state.held if h.arm != arm)
         after = GeoState(conf=conf, object_poses={**state.object_poses, obj: data.object_pose},
@@ -511,6 +524,15 @@ class ClutteredTableRefiner:
                                          data.q_retreat, False)
         blockers |= self._blockers_along(after, after.held, conf, arm, data.q_retreat, tucked, True)
         return blockers
+
+
+def reference_subject(base_ref: str) -> tuple[str | None, str | None]:
+    """What a base-pose reference is about: (o, None) for bp_<o>, (None, o) for bpd_<o>."""
+    if base_ref.startswith(GRASP_BASE_PREFIX):
+        return base_ref[len(GRASP_BASE_PREFIX):], None
+    if base_ref.startswith(PUTDOWN_BASE_PREFIX):
+        return None, base_ref[len(PUTDOWN_BASE_PREFIX):]
+    return None, None
 
 
 def _approach_of(tool: Pose) -> float:

@@ -46,7 +46,6 @@ class ClutteredTableSpec:
     edge_margin: float
     target: str
     robot_start: tuple[float, float, float]
-    putdown_locations: int
     seeds: tuple[int, ...]
     fixed_objects: tuple[Cylinder, ...] = ()
     grasps: str = "side"
@@ -65,7 +64,6 @@ class ClutteredTableInstance:
     objects: tuple[Cylinder, ...]
     target: str
     robot_start: tuple[float, float, float]
-    putdown_locations: int
     domain: str = "cluttered-table-v0"
     extra: dict[str, Any] = field(default_factory=dict)
 
@@ -124,14 +122,12 @@ def read_spec(section: Section, name: str) -> ClutteredTableSpec:
         raise section.error("target", one_of(*TARGET_RULES)(target) or "")
     grasps = section.take("grasps", str, "side", one_of("side"))
     start = tuple(section.take("robot_start", list, [0.15, 0.0, 0.0], numbers(3)))
-    locations = section.take("putdown_locations", int, 2,
-                             lambda v: None if 1 <= v <= 20 else f"must be 1..20, got {v}")
     seeds = section.take("seeds", list, [0, 1, 2], _seeds_check)
     section.finish()
     return ClutteredTableSpec(name=name, table=table, count=count_pair, radius=radius,
                               height=height, min_spacing=spacing, edge_margin=edge,
                               target=target, robot_start=start,  # type: ignore[arg-type]
-                              putdown_locations=locations, seeds=tuple(seeds),
+                              seeds=tuple(seeds),
                               fixed_objects=fixed, grasps=grasps)
 
 
@@ -178,8 +174,7 @@ def generate(spec: ClutteredTableSpec, seed: int) -> ClutteredTableInstance:
     target = _choose_target(spec, objects, rng)
     return ClutteredTableInstance(problem=spec.name, seed=seed, table=spec.table,
                                   objects=tuple(objects), target=target,
-                                  robot_start=spec.robot_start,
-                                  putdown_locations=spec.putdown_locations)
+                                  robot_start=spec.robot_start)
 
 
 def _place(spec: ClutteredTableSpec, count: int, rng: np.random.Generator) -> list[Cylinder]:
@@ -239,3 +234,15 @@ def check_instance(instance: ClutteredTableInstance) -> None:
         for b in instance.objects[i + 1:]:
             if math.hypot(a.x - b.x, a.y - b.y) < a.radius + b.radius + 0.005:
                 raise ConfigError(f"objects `{a.name}` and `{b.name}` overlap")
+
+
+def instance_from_dict(data: Any) -> ClutteredTableInstance:
+    """The inverse of `ClutteredTableInstance.to_dict` (instances travel to run processes as JSON)."""
+    table = data["table"]
+    return ClutteredTableInstance(
+        problem=data["problem"], seed=int(data["seed"]),
+        table=TableSpec(center=tuple(table["center"]), size=tuple(table["size"]),  # type: ignore[arg-type]
+                        height=float(table["height"]), thickness=float(table["thickness"])),
+        objects=tuple(Cylinder(**o) for o in data["objects"]), target=data["target"],
+        robot_start=tuple(data["robot_start"]),  # type: ignore[arg-type]
+        domain=data.get("domain", "cluttered-table-v0"), extra=dict(data.get("extra", {})))

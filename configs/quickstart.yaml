@@ -1,0 +1,20 @@
+# A first experiment: five small randomized cluttered tables, about a minute on two cores.
+#   tampbench run configs/quickstart.yaml
+experiment: quickstart
+problem: ../problems/cluttered_table.yaml
+problem_overrides:
+  objects: {count: 8}
+  target: center
+instance_seeds: [0, 1, 2, 3, 4]
+planner_seed: 0
+task_planner: fd-lama-first       # see `tampbench list`
+motion_planner: ompl-rrtconnect
+limits:
+  time_s: 30                      # per run
+  memory_mb: 4096
+  task_planner_time_s: 10
+  motion_planner_time_s: 1.0
+interface:
+  max_traj_count: 5               # MaxTrajCount of Alg. 1
+  max_refine_attempts: 60         # motion refinements per TryRefine call
+  samples_per_reference: 4        # values a pose generator draws per reference

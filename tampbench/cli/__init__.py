@@ -1,0 +1,1 @@
+"""The `tampbench` command line (click): one module per command, heavy imports inside commands."""

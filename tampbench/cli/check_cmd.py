@@ -1,0 +1,26 @@
+"""`tampbench check CONFIG`: validate a config and generate its instances without running them."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import click
+
+from tampbench.cli.main import reports_errors
+
+
+@click.command()
+@click.argument("config", type=click.Path(path_type=Path))
+@reports_errors
+def check(config: Path) -> None:
+    """Check CONFIG (keys, planners, feature support, instances) and print what would run."""
+    from tampbench.config.run_config import load_run_config
+    from tampbench.execution.request import requests_for
+
+    run_config = load_run_config(config)
+    requests = requests_for(run_config)
+    click.echo(f"{config}: ok, {len(requests)} runs")
+    for request in requests:
+        objects = len(request.instance.get("objects", ()))
+        click.echo(f"  {request.run_id}  objects {objects}  target "
+                   f"{request.instance.get('target')}")

@@ -1,0 +1,53 @@
+"""`tampbench`: the command group, error handling and `--debug`."""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Callable
+from functools import wraps
+from typing import Any, TypeVar
+
+import click
+
+from tampbench import __version__
+
+F = TypeVar("F", bound=Callable[..., Any])
+USAGE_ERROR = 2
+
+
+def reports_errors(command: F) -> F:
+    """Turn tampbench's own errors into a one-line message and exit code 2 (traceback: --debug)."""
+
+    @wraps(command)
+    def wrapper(*args: Any, **kwargs: Any) -> Any:
+        from tampbench.errors import TampbenchError
+
+        debug = click.get_current_context().find_root().params.get("debug", False)
+        try:
+            return command(*args, **kwargs)
+        except TampbenchError as error:
+            if debug:
+                raise
+            click.echo(f"error: {error}", err=True)
+            sys.exit(USAGE_ERROR)
+
+    return wrapper  # type: ignore[return-value]
+
+
+@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+@click.option("--debug", is_flag=True, envvar="TAMPBENCH_DEBUG",
+              help="Show tracebacks instead of one-line errors.")
+@click.version_option(__version__, prog_name="tampbench")
+def cli(debug: bool) -> None:
+    """Benchmark task and motion planners with the Srivastava et al. (2014) interface layer."""
+
+
+def _register() -> None:
+    from tampbench.cli import check_cmd, list_cmd, run_cmd
+
+    cli.add_command(run_cmd.run)
+    cli.add_command(check_cmd.check)
+    cli.add_command(list_cmd.list_names)
+
+
+_register()

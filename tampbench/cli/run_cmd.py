@@ -1,0 +1,82 @@
+"""`tampbench run CONFIG`: generate the instances and run each in its own process."""
+
+from __future__ import annotations
+
+import shutil
+import statistics
+from pathlib import Path
+
+import click
+
+from tampbench.cli.main import reports_errors
+
+
+@click.command()
+@click.argument("config", type=click.Path(path_type=Path))
+@click.option("--output", "-o", type=click.Path(path_type=Path), default=None,
+              help="Results root (default: the config's `output`, else ./results).")
+@click.option("--seeds", default=None, help="Comma-separated instance seeds overriding the config.")
+@click.option("--overwrite", is_flag=True, help="Delete earlier results of this experiment first.")
+@reports_errors
+def run(config: Path, output: Path | None, seeds: str | None, overwrite: bool) -> None:
+    """Run the experiment described by CONFIG; results go to RESULTS/<experiment>/."""
+    from dataclasses import replace
+
+    from tampbench.config.run_config import load_run_config
+    from tampbench.errors import ConfigError
+    from tampbench.execution.request import requests_for
+    from tampbench.execution.runner import execute_in_process
+    from tampbench.results.experiment import prepare_experiment
+    from tampbench.results.store import ResultStore
+
+    run_config = load_run_config(config, output)
+    if seeds is not None:
+        try:
+            chosen = tuple(int(s) for s in seeds.split(",") if s.strip())
+        except ValueError:
+            raise ConfigError(f"--seeds: expected comma-separated integers, got {seeds!r}") from None
+        if not chosen or min(chosen) < 0:
+            raise ConfigError(f"--seeds: expected non-negative integers, got {seeds!r}")
+        run_config = replace(run_config, instance_seeds=chosen)
+    requests = requests_for(run_config)
+    folder = run_config.output / run_config.experiment
+    if overwrite and folder.exists():
+        shutil.rmtree(folder)
+    prepare_experiment(folder, run_config)
+    store = ResultStore(folder)
+    click.echo(f"{run_config.experiment}: {len(requests)} runs of {run_config.problem.name} with "
+               f"{run_config.task_planner} + {run_config.motion_planner} -> {folder}")
+    records = []
+    for number, request in enumerate(requests, start=1):
+        done = store.finished(request.run_id)
+        prefix = f"[{number}/{len(requests)}] seed {request.instance_seed:>3}"
+        if done is not None:
+            records.append(done)
+            click.echo(f"{prefix}  {done.outcome:<20} (already done)")
+            continue
+        record = execute_in_process(request, store.run_folder(request.run_id))
+        store.record(record)
+        records.append(record)
+        click.echo(f"{prefix}  {record.outcome:<20} {record.wall_time_s:7.1f} s  "
+                   f"replans {record.state_updates:>3}  objects {record.n_objects:>3}")
+    click.echo(summary_table(records))
+    click.echo(f"results: {folder / 'runs.csv'}")
+
+
+def summary_table(records: list) -> str:  # type: ignore[type-arg]
+    """Outcome counts, solved rate and median times, as a small text table."""
+    if not records:
+        return "no runs"
+    counts: dict[str, int] = {}
+    for record in records:
+        counts[record.outcome] = counts.get(record.outcome, 0) + 1
+    solved = [r for r in records if r.solved]
+    lines = ["", "outcome              runs"]
+    lines += [f"{outcome:<20} {count:>4}" for outcome, count in sorted(counts.items())]
+    lines.append(f"{'solved rate':<20} {len(solved)}/{len(records)}")
+    if solved:
+        lines.append(f"{'median time (solved)':<20} "
+                     f"{statistics.median(r.wall_time_s for r in solved):.2f} s")
+        lines.append(f"{'median state updates':<20} "
+                     f"{statistics.median(r.state_updates for r in solved):g}")
+    return "\n".join(lines)

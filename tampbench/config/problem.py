@@ -1,0 +1,50 @@
+"""Problem files (`problems/*.yaml`): which domain, and the domain's own spec keys."""
+
+from __future__ import annotations
+
+import copy
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from tampbench.config.reader import Section, load_yaml
+from tampbench.domains.registry import DOMAINS, make_domain
+
+
+@dataclass(frozen=True)
+class ProblemFile:
+    path: Path
+    name: str
+    domain: Any  # a DomainDefinition
+    spec: Any  # the domain's typed spec
+    raw: dict[str, Any]  # the mapping after overrides (what the spec was read from)
+
+
+def merge(base: dict[str, Any], overrides: dict[str, Any]) -> dict[str, Any]:
+    """Deep-merge `overrides` into a copy of `base` (mappings merge, everything else replaces)."""
+    merged = copy.deepcopy(base)
+    for key, value in overrides.items():
+        if isinstance(value, dict) and isinstance(merged.get(key), dict):
+            merged[key] = merge(merged[key], value)
+        else:
+            merged[key] = copy.deepcopy(value)
+    return merged
+
+
+def load_problem(path: Path, overrides: dict[str, Any] | None = None,
+                 override_source: str | None = None) -> ProblemFile:
+    data = load_yaml(path)
+    source = str(path)
+    if not isinstance(data, dict):
+        Section(data, source)  # raises the located "expected a mapping" error
+    if overrides:
+        data = merge(data, overrides)
+        source = f"{path} (with overrides from {override_source})" if override_source else source
+    section = Section(data, source)
+    domain_name = section.take("domain", str)
+    if domain_name not in DOMAINS:
+        raise section.error("domain", DOMAINS.unknown_message(domain_name))
+    domain = make_domain(domain_name)
+    name = section.take("name", str, path.stem.replace("_", "-"))
+    spec = domain.read_spec(section, name)
+    return ProblemFile(path=path, name=name, domain=domain, spec=spec, raw=data)

@@ -1,0 +1,126 @@
+"""Run configs (`configs/*.yaml`): a problem, seeds, planners, limits and interface settings."""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+from tampbench.config.problem import ProblemFile, load_problem
+from tampbench.config.reader import Section, load_yaml, positive
+from tampbench.errors import ConfigError
+from tampbench.motion.registry import MOTION_PLANNERS
+from tampbench.taskplan.registry import TASK_PLANNERS, check_support, make_task_planner
+
+
+@dataclass(frozen=True)
+class Limits:
+    time_s: float = 60.0  # wall clock of one run (interface layer + validation excluded)
+    memory_mb: int = 4096  # address-space limit of the run's process
+    task_planner_time_s: float = 10.0  # one task-planner call
+    motion_planner_time_s: float = 1.0  # one motion-planner call
+
+
+@dataclass(frozen=True)
+class InterfaceConfig:
+    max_traj_count: int = 5
+    max_refine_attempts: int = 60
+    max_resets: int | None = None
+    samples_per_reference: int = 4
+
+
+@dataclass(frozen=True)
+class RunConfig:
+    source: Path
+    experiment: str
+    problem: ProblemFile
+    instance_seeds: tuple[int, ...]
+    planner_seed: int
+    task_planner: str
+    motion_planner: str
+    limits: Limits
+    interface: InterfaceConfig
+    output: Path
+
+    def resolved(self) -> dict[str, Any]:
+        """Everything that decides what runs, as plain data (goes into config.json)."""
+        return {"experiment": self.experiment, "source": str(self.source),
+                "problem": {"file": str(self.problem.path), "name": self.problem.name,
+                            "domain": self.problem.domain.name, "spec": self.problem.spec.to_dict()},
+                "instance_seeds": list(self.instance_seeds), "planner_seed": self.planner_seed,
+                "task_planner": self.task_planner, "motion_planner": self.motion_planner,
+                "limits": asdict(self.limits), "interface": asdict(self.interface),
+                "output": str(self.output)}
+
+
+def _seed_list(value: Any) -> str | None:
+    if isinstance(value, list) and value and all(
+            isinstance(v, int) and not isinstance(v, bool) and v >= 0 for v in value):
+        return None
+    return f"expected a non-empty list of non-negative integers, got {value!r}"
+
+
+def _check_name(registry: Any) -> Any:
+    def check(value: str) -> str | None:
+        return None if value in registry else registry.unknown_message(value)
+    return check
+
+
+def load_run_config(path: str | Path, output: str | Path | None = None) -> RunConfig:
+    path = Path(path)
+    section = Section(load_yaml(path), str(path))
+    experiment = section.take("experiment", str, path.stem,
+                              lambda v: None if v and "/" not in v else "must be a plain name")
+    problem_path = section.take("problem", str)
+    overrides = section.take("problem_overrides", dict, {})
+    resolved_problem = (path.parent / problem_path).resolve()
+    if not resolved_problem.is_file():
+        raise section.error("problem", f"file not found: {resolved_problem}")
+    problem = load_problem(resolved_problem, overrides, override_source=str(path))
+    seeds = section.take("instance_seeds", list, list(problem.spec.seeds), _seed_list)
+    planner_seed = section.take("planner_seed", int, 0,
+                                lambda v: None if v >= 0 else f"must be >= 0, got {v}")
+    task_planner = section.take("task_planner", str, "fd-lama-first", _check_name(TASK_PLANNERS))
+    motion_planner = section.take("motion_planner", str, "ompl-rrtconnect",
+                                  _check_name(MOTION_PLANNERS))
+    limits_s = section.section("limits", required=False)
+    defaults = Limits()
+    limits = Limits(
+        time_s=limits_s.take("time_s", float, defaults.time_s, positive),
+        memory_mb=limits_s.take("memory_mb", int, defaults.memory_mb,
+                                lambda v: None if v >= 256 else f"must be >= 256, got {v}"),
+        task_planner_time_s=limits_s.take("task_planner_time_s", float,
+                                          defaults.task_planner_time_s, positive),
+        motion_planner_time_s=limits_s.take("motion_planner_time_s", float,
+                                            defaults.motion_planner_time_s, positive))
+    limits_s.finish()
+    interface_s = section.section("interface", required=False)
+    d = InterfaceConfig()
+
+    def at_least_one(v: int) -> str | None:
+        return None if v >= 1 else f"must be >= 1, got {v}"
+
+    interface = InterfaceConfig(
+        max_traj_count=interface_s.take("max_traj_count", int, d.max_traj_count, at_least_one),
+        max_refine_attempts=interface_s.take("max_refine_attempts", int, d.max_refine_attempts,
+                                             at_least_one),
+        max_resets=interface_s.take("max_resets", int, d.max_resets,
+                                    lambda v: None if v >= 0 else f"must be >= 0, got {v}"),
+        samples_per_reference=interface_s.take("samples_per_reference", int,
+                                               d.samples_per_reference, at_least_one))
+    interface_s.finish()
+    out = section.take("output", str, "results")
+    section.finish()
+    planner = make_task_planner(task_planner)
+    check_support(task_planner, planner.features, problem.domain.name, problem.domain.features,
+                  source=str(path), key="task_planner")
+    output_dir = Path(output) if output is not None else Path(out)
+    if not output_dir.is_absolute() and output is None:
+        output_dir = Path.cwd() / output_dir
+    if limits.task_planner_time_s > limits.time_s:
+        raise ConfigError("must not exceed limits -> time_s", source=str(path),
+                          key="limits -> task_planner_time_s")
+    return RunConfig(source=path, experiment=experiment, problem=problem,
+                     instance_seeds=tuple(seeds), planner_seed=planner_seed,
+                     task_planner=task_planner, motion_planner=motion_planner, limits=limits,
+                     interface=interface, output=output_dir.resolve())

@@ -1,0 +1,134 @@
+"""Independent validation of a cluttered-table solution.
+
+The whole trajectory is replayed in a freshly built world at fine resolution with no safety margin:
+every state must be collision-free, every segment must start where the last one ended, an object is
+taken only when it sits between the open fingers, and is let go only resting upright on the table.
+Held objects follow the gripper by the transform measured at the moment of grasping (the refiner's
+own numbers are not trusted). Finally the target must be held and the symbolic plan must reach the
+goal from the initial state.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from tampbench.domains.cluttered_table.model import initial_problem
+from tampbench.domains.cluttered_table.scene import REST_GAP, build_scene
+from tampbench.domains.cluttered_table.spec import ClutteredTableInstance
+from tampbench.interface.trajectory import BASE, Segment
+from tampbench.motion.query import CHECK_RESOLUTION, SpaceKind, interpolate
+from tampbench.taskplan.pddl import GroundAction, reaches_goal
+from tampbench.world.collision import Attachment
+from tampbench.world.robot import RobotConf
+from tampbench.world.transforms import invert, multiply
+
+GRASP_TOLERANCE = 0.015  # metres between the tool point and the object's axis
+CONTINUITY_TOLERANCE = 1e-6
+
+
+@dataclass(frozen=True)
+class ValidationReport:
+    valid: bool
+    reason: str
+    states_checked: int
+
+
+def validate(instance: ClutteredTableInstance, plan: Sequence[GroundAction],
+             segments: Sequence[Segment], resolution: float = CHECK_RESOLUTION) -> ValidationReport:
+    if not reaches_goal(initial_problem(instance), plan):
+        return ValidationReport(False, "the symbolic plan does not reach the goal", 0)
+    scene = build_scene(instance, margin=0.0)
+    try:
+        return _replay(scene, instance, segments, resolution)
+    finally:
+        scene.close()
+
+
+def _replay(scene, instance: ClutteredTableInstance, segments: Sequence[Segment],  # type: ignore[no-untyped-def]
+            resolution: float) -> ValidationReport:
+    checker, robot = scene.checker, scene.robot
+    conf = RobotConf.tucked(tuple(instance.robot_start))  # type: ignore[arg-type]
+    poses = scene.initial_object_poses()
+    held: dict[str, Attachment] = {}
+    checked = 0
+
+    def load() -> None:
+        checker.set_attachments(held.values())
+        checker.set_scene(poses)
+
+    load()
+    hits = checker.colliding(conf, stop_at_first=False)
+    if hits:
+        return ValidationReport(False, f"the start is in collision with {sorted(hits)}", 1)
+    for number, segment in enumerate(segments):
+        where = f"segment {number} ({segment.label} of {segment.action})"
+        kind = SpaceKind.SE2 if segment.part == BASE else SpaceKind.JOINTS
+        current = conf.base if segment.part == BASE else conf.arm(segment.part)
+        if not segment.path or max(abs(a - b) for a, b in zip(segment.path[0], current)) > \
+                CONTINUITY_TOLERANCE:
+            return ValidationReport(False, f"{where} does not start where the robot is", checked)
+        for a, b in zip(segment.path, segment.path[1:]):
+            for state in interpolate(kind, a, b, resolution)[1:]:
+                moved = conf.with_base(state) if segment.part == BASE else conf.with_arm(  # type: ignore[arg-type]
+                    segment.part, state)
+                checked += 1
+                hits = checker.colliding(moved, stop_at_first=False)
+                if hits:
+                    return ValidationReport(False, f"{where} collides with {sorted(hits)}", checked)
+        end = segment.path[-1]
+        conf = conf.with_base(end) if segment.part == BASE else conf.with_arm(segment.part, end)  # type: ignore[arg-type]
+        if segment.attach:
+            problem = _attach(scene, conf, segment.part, segment.attach, poses, held)
+            if problem:
+                return ValidationReport(False, f"{where}: {problem}", checked)
+            load()
+        if segment.detach:
+            problem = _detach(scene, instance, conf, segment.part, segment.detach, poses, held)
+            if problem:
+                return ValidationReport(False, f"{where}: {problem}", checked)
+            load()
+    if instance.target not in held:
+        return ValidationReport(False, f"the target `{instance.target}` is not held at the end",
+                                checked)
+    return ValidationReport(True, "every state collision-free and the goal reached", checked)
+
+
+def _attach(scene, conf: RobotConf, arm: str, obj: str, poses, held) -> str | None:  # type: ignore[no-untyped-def]
+    if arm not in ("left", "right"):
+        return f"the base cannot take `{obj}`"
+    if obj in held or any(a.arm == arm for a in held.values()):
+        return f"cannot take `{obj}`: it or the {arm} gripper is already busy"
+    scene.robot.set_conf(conf)
+    tool = scene.robot.tool_pose(arm)
+    centre = poses[obj][0]
+    offset = math.dist(tool[0], centre)
+    if offset > GRASP_TOLERANCE:
+        return f"`{obj}` is {offset * 100:.1f} cm from the {arm} gripper's fingers"
+    held[obj] = Attachment(arm, obj, multiply(invert(tool), poses[obj]))
+    return None
+
+
+def _detach(scene, instance: ClutteredTableInstance, conf: RobotConf, arm: str, obj: str,  # type: ignore[no-untyped-def]
+            poses, held) -> str | None:
+    attachment = held.get(obj)
+    if attachment is None or attachment.arm != arm:
+        return f"the {arm} gripper does not hold `{obj}`"
+    scene.robot.set_conf(conf)
+    placed = multiply(scene.robot.tool_pose(arm), attachment.tool_to_object)
+    cylinder = instance.obj(obj)
+    bottom = placed[0][2] - cylinder.height / 2
+    table = instance.table
+    if not (table.height - 1e-4 <= bottom <= table.height + REST_GAP + 0.01):
+        return f"`{obj}` let go {100 * (bottom - table.height):.1f} cm above the table"
+    x, y, z, w = placed[1]
+    tilt = math.acos(max(-1.0, min(1.0, 1 - 2 * (x * x + y * y))))
+    if tilt > 0.05:
+        return f"`{obj}` let go tilted by {tilt:.2f} rad"
+    if (abs(placed[0][0] - table.center[0]) > table.size[0] / 2 - cylinder.radius
+            or abs(placed[0][1] - table.center[1]) > table.size[1] / 2 - cylinder.radius):
+        return f"`{obj}` let go off the table"
+    del held[obj]
+    poses[obj] = placed
+    return None

@@ -1,0 +1,16 @@
+"""The domains tampbench knows, by versioned id."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from tampbench.registry import Registry
+
+DOMAINS: Registry[Any] = Registry("domain")
+DOMAINS.register("cluttered-table-v0", "tampbench.domains.cluttered_table.domain:ClutteredTable",
+                 "pick a target from a table crowded with cylinders (side grasps only)")
+
+
+def make_domain(name: str, *, source: str | None = None, key: str | None = None) -> Any:
+    entry = DOMAINS.entry(name, source=source, key=key)
+    return entry.load()(name=name, **entry.kwargs)

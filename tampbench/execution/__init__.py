@@ -1,0 +1,1 @@
+"""Running runs: each in its own process with wall-clock and memory limits."""

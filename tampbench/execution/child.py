@@ -1,0 +1,127 @@
+"""The body of one run, executed in its own process: `python -m tampbench.execution.child DIR`.
+
+It reads DIR/request.json, runs the interface layer with the configured planners, validates the
+solution independently, and writes DIR/outcome.json (plus plan, trace and trajectory files).
+"""
+
+from __future__ import annotations
+
+import json
+import resource
+import sys
+import time
+import traceback
+from pathlib import Path
+from typing import Any
+
+from tampbench.execution.request import RunRequest
+from tampbench.outcomes import Outcome
+from tampbench.results.store import write_json
+
+LOOP_OUTCOMES = {
+    "unsolvable": Outcome.UNSOLVABLE, "timeout": Outcome.TIMEOUT,
+    "task-planner-failed": Outcome.TASK_PLANNER_FAILED, "unsupported": Outcome.UNSUPPORTED,
+    "motion-failed": Outcome.MOTION_FAILED,
+}
+
+
+def peak_rss_mb(who: int) -> float:
+    return resource.getrusage(who).ru_maxrss / 1024.0  # kilobytes on Linux
+
+
+def set_memory_limit(memory_mb: int) -> None:
+    limit = memory_mb * 1024 * 1024
+    resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+
+
+def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
+    """Run one request; returns the outcome mapping that becomes the run's row."""
+    from tampbench.domains.registry import make_domain
+    from tampbench.interface.loop import InterfaceSettings, interface_loop
+    from tampbench.interface.trajectory import path_length
+    from tampbench.motion.ompl_planner import configure_ompl
+    from tampbench.motion.registry import MOTION_PLANNERS
+    from tampbench.taskplan.base import PlannerLimits
+    from tampbench.taskplan.registry import make_task_planner
+
+    configure_ompl(request.planner_seed)
+    domain = make_domain(request.domain)
+    instance = domain.instance_from_dict(request.instance)
+    problem = domain.initial_problem(instance)
+    task_planner = make_task_planner(request.task_planner)
+    motion_planner = MOTION_PLANNERS.make(request.motion_planner)
+    limits = request.limits
+    calls = 0
+
+    def plan_task(task: Any, time_limit: float) -> Any:
+        nonlocal calls
+        calls += 1
+        return task_planner.solve(task, folder / "task" / f"call-{calls:03d}",
+                                  PlannerLimits(time_s=time_limit,
+                                                memory_mb=max(256, limits.memory_mb // 2)))
+
+    start = time.perf_counter()
+    deadline = start + limits.time_s
+    scene = domain.build_scene(instance)
+    try:
+        interface = request.interface
+        refiner = domain.make_refiner(scene, motion_planner, interface.samples_per_reference,
+                                      limits.motion_planner_time_s, deadline)
+        loop = interface_loop(
+            problem, refiner, refiner.initial_state(), plan_task,
+            InterfaceSettings(max_traj_count=interface.max_traj_count,
+                              max_refine_attempts=interface.max_refine_attempts,
+                              max_resets=interface.max_resets),
+            seed=request.planner_seed, deadline=deadline,
+            task_time_limit_s=limits.task_planner_time_s)
+        wall = time.perf_counter() - start
+        counters = refiner.counters
+        ik_calls, checks = scene.ik.calls, scene.checker.checks
+    finally:
+        scene.close()
+    segments = [s for step in loop.steps for s in step.segments]
+    plan = list(loop.plan)
+    write_json(folder / "trace.json", {"iterations": loop.trace,
+                                       "learned_facts": loop.learned_facts})
+    outcome, reason, states = Outcome.UNEXPLAINED, loop.message, 0
+    if loop.status == "refined":
+        report = domain.validate(instance, plan, segments)
+        states = report.states_checked
+        outcome = Outcome.SOLVED if report.valid else Outcome.INVALID_PLAN
+        reason = report.reason
+        (folder / "plan.txt").write_text("\n".join(map(str, plan)) + "\n", encoding="utf-8")
+        write_json(folder / "trajectory.json", {"segments": [s.to_dict() for s in segments]})
+    else:
+        outcome = LOOP_OUTCOMES.get(loop.status, Outcome.UNEXPLAINED)
+        reason = loop.message or loop.status
+    return {
+        "outcome": outcome.value, "reason": reason, "wall_time_s": wall,
+        "task_plan_time_s": loop.task_plan_time_s, "motion_plan_time_s": counters.motion_time_s,
+        "task_planner_calls": loop.task_planner_calls, "state_updates": loop.state_updates,
+        "resets": loop.resets, "motion_planner_calls": counters.motion_planner_calls,
+        "ik_calls": ik_calls, "collision_checks": checks,
+        "plan_length": len(plan) if outcome in (Outcome.SOLVED, Outcome.INVALID_PLAN) else 0,
+        "trajectory_length": path_length(segments), "validation_states": states,
+        "n_objects": domain.n_objects(instance),
+    }
+
+
+def main(argv: list[str]) -> int:
+    folder = Path(argv[1])
+    request = RunRequest.from_dict(json.loads((folder / "request.json").read_text("utf-8")))
+    set_memory_limit(request.limits.memory_mb)
+    try:
+        result = execute(request, folder)
+    except MemoryError:
+        result = {"outcome": Outcome.MEMOUT.value, "reason": "MemoryError"}
+    except Exception as error:  # noqa: BLE001 - a run's crash is an outcome, recorded with its cause
+        traceback.print_exc()
+        result = {"outcome": Outcome.CRASH.value, "reason": f"{type(error).__name__}: {error}"}
+    result["peak_rss_mb"] = peak_rss_mb(resource.RUSAGE_SELF)
+    result["planner_peak_rss_mb"] = peak_rss_mb(resource.RUSAGE_CHILDREN)
+    write_json(folder / "outcome.json", result)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))

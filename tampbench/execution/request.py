@@ -1,0 +1,62 @@
+"""What one run is: everything its process needs, as JSON, and a stable id."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from dataclasses import asdict, dataclass
+from typing import Any
+
+from tampbench.config.run_config import InterfaceConfig, Limits, RunConfig
+
+
+@dataclass(frozen=True)
+class RunRequest:
+    run_id: str
+    problem: str
+    domain: str
+    instance: dict[str, Any]
+    instance_seed: int
+    planner_seed: int
+    task_planner: str
+    motion_planner: str
+    limits: Limits
+    interface: InterfaceConfig
+
+    def to_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+    @staticmethod
+    def from_dict(data: dict[str, Any]) -> RunRequest:
+        return RunRequest(**{**data, "limits": Limits(**data["limits"]),
+                             "interface": InterfaceConfig(**data["interface"])})
+
+
+def run_id_for(problem: str, spec: dict[str, Any], instance_seed: int, planner_seed: int,
+               task_planner: str, motion_planner: str, limits: Limits,
+               interface: InterfaceConfig) -> str:
+    """A readable, stable id: the same problem, seeds and planner settings give the same id."""
+    identity = json.dumps({"problem": problem, "spec": spec, "instance_seed": instance_seed,
+                           "planner_seed": planner_seed, "task_planner": task_planner,
+                           "motion_planner": motion_planner, "limits": asdict(limits),
+                           "interface": asdict(interface)}, sort_keys=True, default=str)
+    digest = hashlib.sha256(identity.encode()).hexdigest()[:10]
+    return f"{problem}-s{instance_seed}-p{planner_seed}-{task_planner}-{motion_planner}-{digest}"
+
+
+def requests_for(config: RunConfig) -> list[RunRequest]:
+    """One request per instance seed; instances are generated here (a pure function of the seed)."""
+    problem = config.problem
+    spec_dict = problem.spec.to_dict()
+    requests = []
+    for seed in config.instance_seeds:
+        instance = problem.domain.generate(problem.spec, seed)
+        requests.append(RunRequest(
+            run_id=run_id_for(problem.name, spec_dict, seed, config.planner_seed,
+                              config.task_planner, config.motion_planner, config.limits,
+                              config.interface),
+            problem=problem.name, domain=problem.domain.name, instance=instance.to_dict(),
+            instance_seed=seed, planner_seed=config.planner_seed,
+            task_planner=config.task_planner, motion_planner=config.motion_planner,
+            limits=config.limits, interface=config.interface))
+    return requests

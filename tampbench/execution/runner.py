@@ -1,0 +1,110 @@
+"""Start one run's process, enforce its wall-clock limit, and turn how it ended into a record."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+from tampbench.execution.request import RunRequest
+from tampbench.outcomes import Outcome
+from tampbench.results.record import RunRecord
+from tampbench.results.store import write_json
+
+# Validation and process start-up come on top of the run's own time limit.
+GRACE_S = 60.0
+ZERO_METRICS = {"wall_time_s": 0.0, "task_plan_time_s": 0.0, "motion_plan_time_s": 0.0,
+                "task_planner_calls": 0, "state_updates": 0, "resets": 0,
+                "motion_planner_calls": 0, "ik_calls": 0, "collision_checks": 0, "plan_length": 0,
+                "trajectory_length": 0.0, "validation_states": 0, "peak_rss_mb": 0.0,
+                "planner_peak_rss_mb": 0.0}
+
+
+def hard_limit_s(request: RunRequest) -> float:
+    return request.limits.time_s * 1.5 + GRACE_S
+
+
+def execute_in_process(request: RunRequest, folder: Path) -> RunRecord:
+    """Run `request` in a child process (its own session) and return its record."""
+    folder.mkdir(parents=True, exist_ok=True)
+    outcome_file = folder / "outcome.json"
+    if outcome_file.exists():
+        outcome_file.unlink()
+    write_json(folder / "request.json", request.to_dict())
+    start = time.perf_counter()
+    with (folder / "run.log").open("w", encoding="utf-8") as log:
+        process = subprocess.Popen(
+            [sys.executable, "-m", "tampbench.execution.child", str(folder)],
+            stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+            start_new_session=True, env={**os.environ, "PYTHONUNBUFFERED": "1"})
+        timed_out = False
+        try:
+            process.wait(timeout=hard_limit_s(request))
+        except subprocess.TimeoutExpired:
+            timed_out = True
+            _kill_group(process)
+    elapsed = time.perf_counter() - start
+    data: dict[str, Any] = {}
+    if outcome_file.is_file():
+        try:
+            data = json.loads(outcome_file.read_text(encoding="utf-8"))
+        except ValueError:
+            data = {}
+    if not data:
+        data = {"outcome": _death_outcome(process.returncode, timed_out, folder).value,
+                "reason": _death_reason(process.returncode, timed_out, folder),
+                "wall_time_s": elapsed}
+    return _record(request, data)
+
+
+def _kill_group(process: subprocess.Popen[bytes]) -> None:
+    try:
+        os.killpg(process.pid, signal.SIGKILL)
+    except ProcessLookupError:
+        pass
+    process.wait()
+
+
+def _log_tail(folder: Path, lines: int = 200) -> str:
+    try:
+        return "\n".join((folder / "run.log").read_text(encoding="utf-8",
+                                                        errors="replace").splitlines()[-lines:])
+    except OSError:
+        return ""
+
+
+def _death_outcome(code: int | None, timed_out: bool, folder: Path) -> Outcome:
+    if timed_out:
+        return Outcome.TIMEOUT
+    tail = _log_tail(folder)
+    if "MemoryError" in tail or "std::bad_alloc" in tail or code == -signal.SIGKILL:
+        return Outcome.MEMOUT
+    return Outcome.CRASH
+
+
+def _death_reason(code: int | None, timed_out: bool, folder: Path) -> str:
+    if timed_out:
+        return "killed at the hard wall-clock limit"
+    if code is not None and code < 0:
+        return f"the run's process died of signal {signal.Signals(-code).name}"
+    last = [line for line in _log_tail(folder, 20).splitlines() if line.strip()]
+    return f"the run's process exited with code {code}" + (f": {last[-1][:200]}" if last else "")
+
+
+def _record(request: RunRequest, data: dict[str, Any]) -> RunRecord:
+    metrics = {**ZERO_METRICS, **{k: v for k, v in data.items() if k in ZERO_METRICS}}
+    outcome = data.get("outcome", Outcome.UNEXPLAINED.value)
+    if outcome not in {o.value for o in Outcome}:
+        outcome = Outcome.UNEXPLAINED.value
+    return RunRecord(
+        run_id=request.run_id, problem=request.problem, domain=request.domain,
+        instance_seed=request.instance_seed, planner_seed=request.planner_seed,
+        task_planner=request.task_planner, motion_planner=request.motion_planner,
+        n_objects=int(data.get("n_objects", len(request.instance.get("objects", ())))),
+        outcome=outcome, solved=outcome == Outcome.SOLVED.value,
+        reason=str(data.get("reason", "")), time_limit_s=request.limits.time_s, **metrics)

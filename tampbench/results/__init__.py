@@ -1,0 +1,1 @@
+"""Result records, experiment metadata and the results folder."""

@@ -1,0 +1,42 @@
+"""An experiment's config.json: the resolved config with its provenance, written once."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+from tampbench.errors import ConfigError
+from tampbench.results.metadata import git_commit, machine, package_versions
+from tampbench.results.store import write_json
+
+
+def planner_versions(task_planner: str) -> dict[str, str]:
+    from tampbench.motion.ompl_planner import ompl_version
+    from tampbench.taskplan.registry import make_task_planner
+
+    planner = make_task_planner(task_planner)
+    version = planner.version() if hasattr(planner, "version") else "unknown"
+    return {"task_planner": f"{task_planner}: {version}", "motion_planner": ompl_version()}
+
+
+def prepare_experiment(folder: Path, run_config: Any) -> None:
+    """Create the folder and its config.json, or check that an earlier one ran the same config."""
+    resolved = run_config.resolved()
+    path = folder / "config.json"
+    if path.is_file():
+        try:
+            earlier = json.loads(path.read_text(encoding="utf-8")).get("config")
+        except ValueError:
+            earlier = None
+        comparable = {k: v for k, v in resolved.items() if k not in ("instance_seeds", "source")}
+        before = {k: v for k, v in (earlier or {}).items() if k not in ("instance_seeds", "source")}
+        if comparable != before:
+            raise ConfigError(
+                f"{folder} holds results of a different configuration; use --overwrite to "
+                "replace them, or another experiment name / --output")
+        return
+    folder.mkdir(parents=True, exist_ok=True)
+    write_json(path, {"config": resolved, "packages": package_versions(),
+                      "planners": planner_versions(run_config.task_planner),
+                      "git_commit": git_commit(), "machine": machine()})

@@ -1,0 +1,74 @@
+"""One run's result row: typed metrics (never strings for numbers), with invariants checked."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, fields
+from typing import Any
+
+from tampbench.outcomes import Outcome
+
+
+@dataclass(frozen=True)
+class RunRecord:
+    run_id: str
+    problem: str
+    domain: str
+    instance_seed: int
+    planner_seed: int
+    task_planner: str
+    motion_planner: str
+    n_objects: int
+    outcome: str
+    solved: bool
+    reason: str
+    wall_time_s: float
+    task_plan_time_s: float
+    motion_plan_time_s: float
+    task_planner_calls: int
+    state_updates: int
+    resets: int
+    motion_planner_calls: int
+    ik_calls: int
+    collision_checks: int
+    plan_length: int
+    trajectory_length: float
+    validation_states: int
+    peak_rss_mb: float
+    planner_peak_rss_mb: float
+    time_limit_s: float
+
+    def __post_init__(self) -> None:
+        valid_outcomes = {o.value for o in Outcome}
+        if self.outcome not in valid_outcomes:
+            raise ValueError(f"unknown outcome `{self.outcome}`")
+        if self.solved != (self.outcome == Outcome.SOLVED.value):
+            raise ValueError("`solved` is true exactly for the outcome `solved`")
+        if self.solved and self.plan_length <= 0:
+            raise ValueError("a solved run has a plan")
+        for f in fields(self):
+            value = getattr(self, f.name)
+            if isinstance(value, float) and (math.isnan(value) or value < 0):
+                raise ValueError(f"{f.name} must be a non-negative number, got {value}")
+
+    def to_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+    @staticmethod
+    def columns() -> list[str]:
+        return [f.name for f in fields(RunRecord)]
+
+    @staticmethod
+    def from_dict(data: dict[str, Any]) -> RunRecord:
+        kwargs = {}
+        for f in fields(RunRecord):
+            value = data[f.name]
+            kind = f.type if isinstance(f.type, str) else f.type.__name__
+            if kind == "int":
+                value = int(value)
+            elif kind == "float":
+                value = float(value)
+            elif kind == "bool":
+                value = value if isinstance(value, bool) else str(value).lower() == "true"
+            kwargs[f.name] = value
+        return RunRecord(**kwargs)
