@@ -22,7 +22,7 @@ def planner_versions(task_planner: str) -> dict[str, str]:
 
 def prepare_experiment(folder: Path, run_config: Any) -> None:
     """Create the folder and its config.json, or check that an earlier one ran the same config."""
-    resolved = run_config.resolved()
+    resolved = json.loads(json.dumps(run_config.resolved(), default=str))  # as it is stored
     path = folder / "config.json"
     if path.is_file():
         try:

@@ -44,8 +44,13 @@ class Lapkt(SubprocessPlanner):
     def interpret(self, exit_code: int, output: str, plan_file: Path) -> tuple[TaskStatus, str]:
         if "ReachabilityLPUnsolvable" in output:
             return TaskStatus.UNSOLVABLE, "grounding proved the goal unreachable"
-        if exit_code == 0 and plan_file.is_file() and "PLANNER_EXIT_CODE: SUCCESS" in output:
-            return TaskStatus.SOLVED, "plan found"
+        if exit_code == 0 and "PLANNER_EXIT_CODE: SUCCESS" in output:
+            last_search = output.rsplit("Plan found with cost:", 1)
+            if len(last_search) == 2 and last_search[1].split()[0] == "NOTFOUND":
+                # DUAL-BFWS ends with a complete best-first search: NOTFOUND means exhausted
+                return TaskStatus.UNSOLVABLE, "search exhausted without a plan"
+            if plan_file.is_file():
+                return TaskStatus.SOLVED, "plan found"
         if exit_code == 0 and "PLANNER_EXIT_CODE:" in output:
             code = output.split("PLANNER_EXIT_CODE:", 1)[1].split()[0]
             if "UNSOLVABLE" in code.upper() or "FAIL" in code.upper():

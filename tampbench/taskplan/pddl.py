@@ -234,9 +234,9 @@ def parse_plan(text: str) -> list[GroundAction]:
             continue
         if line[0].isdigit() and ":" in line:  # "0: (pick ...)" style
             line = line.split(":", 1)[1].strip()
-        line = line.strip("()").strip()
         if "[" in line:  # durations in brackets
             line = line.split("[", 1)[0].strip()
+        line = line.strip().strip("()").strip()
         parts = line.lower().split()
         if parts:
             actions.append(GroundAction(parts[0], tuple(parts[1:])))

@@ -89,7 +89,7 @@ def _pair(value: Any) -> tuple[float, float]:
 
 def read_spec(section: Section, name: str) -> ClutteredTableSpec:
     """Validate a cluttered-table problem mapping (already past its `domain` key)."""
-    table_s = section.section("table")
+    table_s = section.section("table", required=False)
     table = TableSpec(
         center=tuple(table_s.take("center", list, [1.05, 0.0], numbers(2))),  # type: ignore[arg-type]
         size=tuple(table_s.take("size", list, [0.8, 1.2], numbers(2))),  # type: ignore[arg-type]
@@ -99,7 +99,7 @@ def read_spec(section: Section, name: str) -> ClutteredTableSpec:
         raise table_s.error("size", f"both sides must be > 0, got {list(table.size)}")
     table_s.finish()
 
-    obj_s = section.section("objects")
+    obj_s = section.section("objects", required=False)
     count = obj_s.take("count", (int, list), 5, _count_check)
     radius = _pair(obj_s.take("radius", (float, list), [0.02, 0.026], number_range))
     height = _pair(obj_s.take("height", (float, list), [0.12, 0.16], number_range))

@@ -1,0 +1,111 @@
+"""Every user-facing configuration error: a located message, exit code 2, no traceback."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from click.testing import CliRunner
+
+from tampbench.cli.main import cli
+
+
+def write(folder: Path, name: str, text: str) -> Path:
+    path = folder / name
+    path.write_text(text)
+    return path
+
+
+@pytest.fixture
+def problem(tmp_path: Path) -> Path:
+    return write(tmp_path, "table.yaml", "domain: cluttered-table-v0\nobjects: {count: 3}\n")
+
+
+def check(tmp_path: Path, config: str, *expected: str) -> str:
+    path = write(tmp_path, "config.yaml", config)
+    result = CliRunner().invoke(cli, ["check", str(path)])
+    assert result.exit_code == 2, result.output
+    assert "Traceback" not in result.output
+    for text in expected:
+        assert text in result.output
+    return result.output
+
+
+def test_missing_config_file(tmp_path: Path) -> None:
+    result = CliRunner().invoke(cli, ["run", str(tmp_path / "nope.yaml")])
+    assert result.exit_code == 2
+    assert "nope.yaml: file not found" in result.output
+
+
+def test_invalid_yaml(tmp_path: Path) -> None:
+    check(tmp_path, "problem: [unclosed\n", "config.yaml: not valid YAML at line")
+
+
+def test_unknown_key_with_suggestion(tmp_path: Path, problem: Path) -> None:
+    check(tmp_path, f"problem: {problem.name}\ntask_planer: fd-lama-first\n",
+          "config.yaml: task_planer: unknown key (did you mean `task_planner`?)")
+
+
+def test_unknown_planner_with_suggestion(tmp_path: Path, problem: Path) -> None:
+    check(tmp_path, f"problem: {problem.name}\ntask_planner: fd-lama-frist\n",
+          "task_planner: unknown task planner `fd-lama-frist` (did you mean `fd-lama-first`?)")
+
+
+def test_unknown_motion_planner(tmp_path: Path, problem: Path) -> None:
+    check(tmp_path, f"problem: {problem.name}\nmotion_planner: rrtconnect\n",
+          "unknown motion planner `rrtconnect` (did you mean `ompl-rrtconnect`")
+
+
+def test_wrong_type(tmp_path: Path, problem: Path) -> None:
+    check(tmp_path, f"problem: {problem.name}\nlimits: {{time_s: soon}}\n",
+          "limits -> time_s: expected a number, got a string ('soon')")
+
+
+def test_impossible_value(tmp_path: Path, problem: Path) -> None:
+    check(tmp_path, f"problem: {problem.name}\nlimits: {{time_s: -5}}\n",
+          "limits -> time_s: must be > 0, got -5.0")
+
+
+def test_missing_problem_file(tmp_path: Path) -> None:
+    check(tmp_path, "problem: missing.yaml\n", "problem: file not found")
+
+
+def test_missing_required_key(tmp_path: Path) -> None:
+    check(tmp_path, "experiment: x\n", "config.yaml: problem: missing (expected a string)")
+
+
+def test_unsupported_planner_for_domain(tmp_path: Path, problem: Path) -> None:
+    check(tmp_path, f"problem: {problem.name}\ntask_planner: fd-seq-opt-lmcut\n",
+          "planner `fd-seq-opt-lmcut` does not support: quantified preconditions "
+          "(needed by domain `cluttered-table-v0`)")
+    check(tmp_path, f"problem: {problem.name}\ntask_planner: pyperplan-gbf-hff\n",
+          "planner `pyperplan-gbf-hff` does not support: negative preconditions, quantified "
+          "preconditions, universal effects")
+
+
+def test_unknown_domain(tmp_path: Path) -> None:
+    write(tmp_path, "bad.yaml", "domain: cluttered-tabel-v0\n")
+    check(tmp_path, "problem: bad.yaml\n",
+          "bad.yaml: domain: unknown domain `cluttered-tabel-v0` (did you mean "
+          "`cluttered-table-v0`?)")
+
+
+def test_problem_override_errors_name_both_files(tmp_path: Path, problem: Path) -> None:
+    check(tmp_path, f"problem: {problem.name}\nproblem_overrides: {{objects: {{count: -1}}}}\n",
+          "table.yaml (with overrides from", "objects -> count: must be >= 1")
+
+
+def test_instance_that_cannot_be_generated(tmp_path: Path, problem: Path) -> None:
+    check(tmp_path, f"problem: {problem.name}\nproblem_overrides: {{objects: {{count: 400}}}}\n",
+          "cannot fit")
+
+
+def test_bad_seeds_option(tmp_path: Path, problem: Path) -> None:
+    path = write(tmp_path, "config.yaml", f"problem: {problem.name}\n")
+    result = CliRunner().invoke(cli, ["run", str(path), "--seeds", "a,b"])
+    assert result.exit_code == 2 and "--seeds: expected comma-separated integers" in result.output
+
+
+def test_debug_shows_the_traceback(tmp_path: Path) -> None:
+    result = CliRunner().invoke(cli, ["--debug", "check", str(tmp_path / "nope.yaml")])
+    assert result.exit_code != 0 and result.exception is not None

@@ -1,0 +1,131 @@
+"""`tampbench run` end to end with the real planners: Fast Downward, OMPL and pybullet."""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+from pathlib import Path
+
+import pytest
+from click.testing import CliRunner
+
+from tampbench.cli.main import cli
+from tampbench.domains.cluttered_table.spec import instance_from_dict
+from tampbench.domains.cluttered_table.validation import validate
+from tampbench.interface.trajectory import Segment
+from tampbench.results.record import RunRecord
+from tampbench.taskplan.pddl import parse_plan
+
+pytestmark = pytest.mark.slow
+
+
+def run_config(config: Path, output: Path, *extra: str) -> str:
+    result = CliRunner().invoke(cli, ["run", str(config), "--output", str(output), *extra])
+    assert result.exit_code == 0, result.output
+    return result.output
+
+
+def only_run(folder: Path) -> Path:
+    runs = sorted((folder / "runs").iterdir())
+    assert len(runs) == 1
+    return runs[0]
+
+
+@pytest.fixture(scope="module")
+def blocked(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    output = tmp_path_factory.mktemp("blocked")
+    run_config(Path(__file__).parent / "data" / "blocked_run.yaml", output)
+    return output / "blocked"
+
+
+def test_blocked_target_is_solved_by_learning_an_obstruction(blocked: Path) -> None:
+    run = only_run(blocked)
+    record = RunRecord.from_dict(json.loads((run / "result.json").read_text()))
+    assert record.outcome == "solved" and record.solved, record.reason
+    assert record.state_updates >= 1 and record.task_planner_calls >= 2
+    trace = json.loads((run / "trace.json").read_text())
+    facts = [f for it in trace["iterations"] for u in it.get("updates", []) for f in u["facts"]]
+    assert facts and all(f.startswith("(obstructs ") and f.endswith(" gp_b1 b1)") for f in facts)
+    instance = json.loads((run / "request.json").read_text())["instance"]
+    ring = {o["name"] for o in instance["objects"]
+            if o["name"] != "b1" and math.hypot(o["x"] - 1.05, o["y"]) < 0.1}
+    named = {f.split()[1] for f in facts}
+    assert named <= ring  # the learned blockers are the real neighbours of b1
+    plan = parse_plan((run / "plan.txt").read_text())
+    picks = [a.args[0] for a in plan if a.name == "pick"]
+    assert picks[-1] == "b1" and set(picks[:-1]) & named
+    # every task planner call left its PDDL files behind
+    calls = sorted((run / "task").iterdir())
+    assert len(calls) == record.task_planner_calls
+    assert all((c / "domain.pddl").is_file() and (c / "problem.pddl").is_file() for c in calls)
+    assert "(obstructs" in (calls[-1] / "problem.pddl").read_text()
+
+
+def test_result_files_carry_metrics_and_provenance(blocked: Path) -> None:
+    rows = list(csv.DictReader((blocked / "runs.csv").open()))
+    assert len(rows) == 1
+    required = ["run_id", "problem", "instance_seed", "planner_seed", "task_planner",
+                "motion_planner", "n_objects", "outcome", "solved", "wall_time_s",
+                "task_plan_time_s", "motion_plan_time_s", "task_planner_calls", "state_updates",
+                "motion_planner_calls", "ik_calls", "collision_checks", "plan_length",
+                "trajectory_length", "peak_rss_mb"]
+    assert all(column in rows[0] for column in required)
+    assert float(rows[0]["peak_rss_mb"]) > 10 and int(rows[0]["collision_checks"]) > 100
+    config = json.loads((blocked / "config.json").read_text())
+    assert config["config"]["task_planner"] == "fd-lama-first"
+    assert config["packages"]["pybullet"] and config["git_commit"]
+    assert "Fast Downward" in config["planners"]["task_planner"]
+    assert len((blocked / "runs.jsonl").read_text().splitlines()) == 1
+
+
+def test_validation_rejects_a_tampered_solution(blocked: Path) -> None:
+    run = only_run(blocked)
+    instance = instance_from_dict(json.loads((run / "request.json").read_text())["instance"])
+    plan = parse_plan((run / "plan.txt").read_text())
+    segments = [Segment.from_dict(s)
+                for s in json.loads((run / "trajectory.json").read_text())["segments"]]
+    assert validate(instance, plan, segments).valid
+    assert "does not reach the goal" in validate(instance, plan[:-1], segments).reason
+    # drive the base straight through the table
+    through = Segment(0, "(move)", "drive", "base", ((0.15, 0.0, 0.0), (1.05, 0.0, 0.0)))
+    report = validate(instance, plan, [through, *segments])
+    assert not report.valid and "table" in report.reason
+    # skip the grasp: the object is never taken
+    no_grasp = [s for s in segments if s.attach != "b1"]
+    assert not validate(instance, plan, no_grasp).valid
+
+
+def test_unblocked_target_is_solved_without_state_update(tmp_path: Path) -> None:
+    output = run_config(Path(__file__).parent / "data" / "open_run.yaml", tmp_path)
+    assert "solved" in output and "replans   0" in output
+    record = RunRecord.from_dict(json.loads((only_run(tmp_path / "open") / "result.json")
+                                            .read_text()))
+    assert record.solved and record.state_updates == 0 and record.plan_length == 2
+
+
+def test_same_seed_twice_gives_the_same_instance_and_plan(tmp_path: Path) -> None:
+    config = Path(__file__).parent / "data" / "blocked_run.yaml"
+    run_config(config, tmp_path / "a")
+    run_config(config, tmp_path / "b")
+    first, second = only_run(tmp_path / "a" / "blocked"), only_run(tmp_path / "b" / "blocked")
+    assert first.name == second.name  # the same run id
+    for name in ("request.json", "plan.txt", "trajectory.json"):
+        assert (first / name).read_text() == (second / name).read_text(), name
+
+
+def test_running_again_skips_finished_runs(blocked: Path, tmp_path: Path) -> None:
+    output = run_config(Path(__file__).parent / "data" / "blocked_run.yaml", blocked.parent)
+    assert "(already done)" in output
+    assert len((blocked / "runs.jsonl").read_text().splitlines()) == 1
+
+
+def test_a_run_that_dies_is_recorded_and_the_others_go_on(tmp_path: Path, data_dir: Path) -> None:
+    config = tmp_path / "starved.yaml"
+    config.write_text(f"experiment: starved\nproblem: {data_dir / 'open_table.yaml'}\n"
+                      "limits: {time_s: 30, memory_mb: 256}\n")
+    output = run_config(config, tmp_path)
+    record = RunRecord.from_dict(json.loads((only_run(tmp_path / "starved") / "result.json")
+                                            .read_text()))
+    assert record.outcome in {"memout", "crash"} and not record.solved
+    assert record.outcome in output

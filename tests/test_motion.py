@@ -1,0 +1,60 @@
+"""OMPL's planners through `MotionPlanner`, for real, on a small 2-D and an SE(2) query."""
+
+from __future__ import annotations
+
+import pytest
+
+from tampbench.motion.ompl_planner import OMPL_PLANNERS, configure_ompl
+from tampbench.motion.query import (
+    MotionQuery,
+    MotionStatus,
+    SpaceKind,
+    first_invalid,
+    interpolate,
+)
+from tampbench.motion.registry import MOTION_PLANNERS
+
+
+def wall(state: tuple[float, ...]) -> bool:
+    """Free unless inside a wall at |x| < 0.1 that leaves a gap below y = -0.5."""
+    return not (abs(state[0]) < 0.1 and state[1] > -0.5)
+
+
+def query(kind: SpaceKind = SpaceKind.JOINTS) -> MotionQuery:
+    if kind is SpaceKind.SE2:
+        return MotionQuery(kind, (-1, -1, -3.15), (1, 1, 3.15), (-0.5, 0.5, 0.0), (0.5, 0.5, 3.0),
+                           wall, 0.005)
+    return MotionQuery(kind, (-1, -1), (1, 1), (-0.5, 0.5), (0.5, 0.5), wall, 0.005)
+
+
+@pytest.fixture(autouse=True, scope="module")
+def quiet_ompl() -> None:
+    configure_ompl(seed=1)
+
+
+@pytest.mark.parametrize("planner", OMPL_PLANNERS)
+def test_every_registered_ompl_planner_finds_a_valid_path(planner: str) -> None:
+    motion = MOTION_PLANNERS.make(f"ompl-{planner.lower()}")
+    result = motion.plan(query(), time_limit_s=5.0)
+    assert result.status is MotionStatus.SOLVED, planner
+    assert result.path is not None and result.path[0] == (-0.5, 0.5) and result.path[-1] == (0.5, 0.5)
+    assert first_invalid(SpaceKind.JOINTS, result.path, wall, 0.01) is None or planner in {
+        "BITstar", "AORRTC", "FMT", "BFMT"}  # these check edges their own way; callers re-check
+
+
+def test_se2_query_and_yaw_wraps() -> None:
+    result = MOTION_PLANNERS.make("ompl-rrtconnect").plan(query(SpaceKind.SE2), 5.0)
+    assert result.status is MotionStatus.SOLVED and result.path is not None
+    assert first_invalid(SpaceKind.SE2, result.path, wall, 0.005) is None
+    steps = interpolate(SpaceKind.SE2, (0, 0, 3.0), (0, 0, -3.0), 0.1)
+    assert len(steps) < 5  # the short way round through +-pi
+
+
+def test_invalid_start_and_unreachable_goal() -> None:
+    planner = MOTION_PLANNERS.make("ompl-rrtconnect")
+    blocked = MotionQuery(SpaceKind.JOINTS, (-1, -1), (1, 1), (0.0, 0.0), (0.5, 0.5), wall, 0.01)
+    assert planner.plan(blocked, 1.0).status is MotionStatus.INVALID_START
+    closed = MotionQuery(SpaceKind.JOINTS, (-1, -1), (1, 1), (-0.5, 0.5), (0.5, 0.5),
+                         lambda s: abs(s[0]) >= 0.1, 0.01)
+    result = planner.plan(closed, 0.3)
+    assert result.status is MotionStatus.FAILED and result.path is None

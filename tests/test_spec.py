@@ -1,0 +1,66 @@
+from __future__ import annotations
+
+import pytest
+
+from tampbench.domains.cluttered_table.domain import ClutteredTable
+from tampbench.domains.cluttered_table.spec import generate, instance_from_dict
+from tampbench.errors import ConfigError, InstanceGenerationError
+from tests.helpers import spec_from
+
+
+def test_same_seed_gives_equal_instances_and_other_seeds_differ() -> None:
+    """After Gymnasium's check_reset_seed_determinism: generate twice from one seed, compare."""
+    spec = spec_from({"objects": {"count": [5, 12]}})
+    first, again = generate(spec, 7), generate(spec, 7)
+    assert first == again
+    assert first.to_dict() == again.to_dict()
+    assert generate(spec, 8) != first
+
+
+def test_instances_respect_spacing_and_stay_on_the_table() -> None:
+    spec = spec_from({"objects": {"count": 25, "min_spacing": 0.09}})
+    instance = generate(spec, 3)
+    assert len(instance.objects) == 25
+    for i, a in enumerate(instance.objects):
+        assert abs(a.x - 1.05) <= 0.4 and abs(a.y) <= 0.6
+        for b in instance.objects[i + 1:]:
+            assert ((a.x - b.x) ** 2 + (a.y - b.y) ** 2) ** 0.5 >= 0.09
+
+
+def test_instance_round_trips_through_json() -> None:
+    instance = generate(spec_from({"objects": {"count": 6}}), 1)
+    assert instance_from_dict(instance.to_dict()) == instance
+
+
+def test_fixed_objects_are_used_as_given() -> None:
+    spec = spec_from({"objects": {"fixed": [{"name": "cup", "x": 0.9, "y": 0.1}]},
+                      "target": "cup"})
+    instance = generate(spec, 0)
+    assert [o.name for o in instance.objects] == ["cup"] and instance.target == "cup"
+
+
+def test_too_many_objects_is_a_clear_error() -> None:
+    spec = spec_from({"objects": {"count": 500}})
+    with pytest.raises(InstanceGenerationError, match="cannot fit"):
+        generate(spec, 0)
+
+
+def test_overlapping_fixed_objects_are_refused() -> None:
+    spec = spec_from({"objects": {"fixed": [{"name": "a", "x": 0.9, "y": 0.0},
+                                            {"name": "b", "x": 0.91, "y": 0.0}]}})
+    with pytest.raises(ConfigError, match="overlap"):
+        ClutteredTable().generate(spec, 0)
+
+
+@pytest.mark.parametrize(("data", "message"), [
+    ({"objects": {"radius": 0.05}}, "thinner than the gripper"),
+    ({"objects": {"count": 0}}, "must be >= 1"),
+    ({"objects": {"count": "many"}}, "expected an integer or a list"),
+    ({"objects": {"colour": "red"}}, "objects -> colour: unknown key"),
+    ({"target": "middle"}, "unknown value `middle`"),
+    ({"table": {"size": [1.0]}}, "expected a list of 2 numbers"),
+    ({"grasps": "top"}, "expected one of: side"),
+])
+def test_bad_spec_values_name_the_key(data: dict, message: str) -> None:  # type: ignore[type-arg]
+    with pytest.raises(ConfigError, match=message):
+        spec_from(data)

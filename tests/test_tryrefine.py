@@ -1,0 +1,131 @@
+"""TryRefine and the outer loop with small fakes (the real planners are tested end to end)."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Iterator, Sequence
+from pathlib import Path
+
+from tampbench.interface.loop import InterfaceSettings, interface_loop
+from tampbench.interface.refinement import Candidate, GeoState, StepFailure, StepSuccess
+from tampbench.interface.tryrefine import (
+    Mode,
+    PartialRefinement,
+    RefinementFound,
+    SearchLimits,
+    SearchStats,
+    try_refine,
+)
+from tampbench.taskplan.base import TaskPlanResult, TaskStatus
+from tampbench.taskplan.pddl import GroundAction, Problem
+from tampbench.world.robot import RobotConf
+
+START = GeoState(conf=RobotConf.tucked((0.0, 0.0, 0.0)), object_poses={})
+
+
+class GridRefiner:
+    """Action i has candidates 0..2; (action, candidate) pairs in `bad` fail with a fact."""
+
+    def __init__(self, bad: set[tuple[str, int]], fact: tuple[str, ...] = ("blocked", "x")) -> None:
+        self.bad = bad
+        self.fact = fact
+        self.calls: list[tuple[str, int]] = []
+
+    def candidates(self, plan: Sequence[GroundAction], index: int, state: GeoState,
+                   seed: int) -> Iterator[Candidate]:
+        for value in range(3):
+            yield Candidate({plan[index].name: value}, value)
+
+    def refine(self, action: GroundAction, candidate: Candidate, state: GeoState,
+               index: int) -> StepSuccess | StepFailure:
+        self.calls.append((action.name, candidate.data))
+        if (action.name, candidate.data) in self.bad:
+            return StepFailure(f"{action.name} #{candidate.data} fails", lambda: [self.fact])
+        return StepSuccess((), state.bind(candidate.bindings))
+
+
+def plan_of(*names: str) -> tuple[GroundAction, ...]:
+    return tuple(GroundAction(n, ()) for n in names)
+
+
+def run(refiner: GridRefiner, plan: tuple[GroundAction, ...], mode: Mode):  # type: ignore[no-untyped-def]
+    return try_refine(refiner, plan, 0, (), START, mode, seed=0, epoch=0,
+                      limits=SearchLimits(time.perf_counter() + 10, 100), stats=SearchStats())
+
+
+def test_error_free_mode_backtracks_to_an_earlier_action() -> None:
+    # b fails after a=0 and a=1 only through c: every c fails unless a == 2
+    bad = {("c", 0), ("c", 1), ("c", 2)}
+
+    class Coupled(GridRefiner):
+        def refine(self, action, candidate, state, index):  # type: ignore[no-untyped-def]
+            if action.name == "c" and state.bindings.get("a") == 2:
+                return StepSuccess((), state.bind(candidate.bindings))
+            return super().refine(action, candidate, state, index)
+
+    refiner = Coupled(bad)
+    found = next(run(refiner, plan_of("a", "b", "c"), Mode.ERROR_FREE))
+    assert isinstance(found, RefinementFound)
+    assert found.steps[-1].end.bindings == {"a": 2, "b": 0, "c": 0}
+    assert ("a", 1) in refiner.calls and ("a", 2) in refiner.calls
+
+
+def test_partial_mode_yields_each_failure_and_resumes() -> None:
+    refiner = GridRefiner({("b", 0), ("b", 1), ("b", 2), ("b", 0)})
+    failures = list(run(refiner, plan_of("a", "b"), Mode.PARTIAL))
+    assert all(isinstance(f, PartialRefinement) for f in failures)
+    assert len(failures) == 9  # 3 candidates of a x 3 failing candidates of b
+    first = failures[0]
+    assert first.fail_step == 1 and first.facts == (("blocked", "x"),)
+    assert [s.action.name for s in first.prefix] == ["a"]
+
+
+def test_error_free_mode_stops_at_its_budget() -> None:
+    refiner = GridRefiner({("b", 0), ("b", 1), ("b", 2)})
+    stats = SearchStats()
+    result = list(try_refine(refiner, plan_of("a", "b"), 0, (), START, Mode.ERROR_FREE, seed=0,
+                             epoch=0, limits=SearchLimits(time.perf_counter() + 10, 4),
+                             stats=stats))
+    assert result == [] and stats.exhausted_budget and stats.attempts == 4
+
+
+def test_loop_updates_the_state_replans_and_keeps_the_refined_prefix(tmp_path: Path) -> None:
+    """The first plan's step 1 fails with a fact; the planner then returns a plan that avoids it."""
+    problem = Problem("p", _toy_domain(), {}, frozenset(), ())
+    seen_states: list[frozenset] = []  # type: ignore[type-arg]
+
+    def plan_task(task: Problem, limit: float) -> TaskPlanResult:
+        seen_states.append(task.init)
+        plan = plan_of("a", "b") if ("blocked", "x") not in task.init else plan_of("c")
+        return TaskPlanResult(TaskStatus.SOLVED, plan, 0.0, 0, str(tmp_path))
+
+    refiner = GridRefiner({("b", 0), ("b", 1), ("b", 2)})
+    result = interface_loop(problem, refiner, START, plan_task, InterfaceSettings(), seed=0,
+                            deadline=time.perf_counter() + 10, task_time_limit_s=1)
+    assert result.status == "refined"
+    assert [a.name for a in result.plan] == ["a", "c"]
+    assert result.state_updates == 1 and result.learned_facts == ["(blocked x)"]
+    assert ("blocked", "x") in seen_states[1]
+
+
+def test_loop_resets_after_max_traj_count(tmp_path: Path) -> None:
+    problem = Problem("p", _toy_domain(), {}, frozenset(), ())
+
+    def plan_task(task: Problem, limit: float) -> TaskPlanResult:
+        if ("blocked", "x") in task.init:
+            return TaskPlanResult(TaskStatus.UNSOLVABLE, None, 0.0, 11, str(tmp_path))
+        return TaskPlanResult(TaskStatus.SOLVED, plan_of("a", "b"), 0.0, 0, str(tmp_path))
+
+    refiner = GridRefiner({("b", 0), ("b", 1), ("b", 2)})
+    result = interface_loop(problem, refiner, START, plan_task,
+                            InterfaceSettings(max_traj_count=2, max_resets=1), seed=0,
+                            deadline=time.perf_counter() + 10, task_time_limit_s=1)
+    assert result.status == "motion-failed" and result.resets == 2
+    assert [it["result"] for it in result.trace] == ["reset", "reset"]
+    assert all(len(it["updates"]) == 2 for it in result.trace)
+
+
+def _toy_domain():  # type: ignore[no-untyped-def]
+    from tampbench.taskplan.pddl import ActionSchema, Domain
+
+    return Domain("toy", (), (), tuple(ActionSchema(n, ()) for n in "abc"))
