@@ -7,7 +7,7 @@ from pathlib import Path
 from typing import Any
 
 from tampbench.config.problem import ProblemFile, load_problem
-from tampbench.config.reader import Section, load_yaml, positive
+from tampbench.config.reader import Section, load_yaml, one_of, positive
 from tampbench.errors import ConfigError
 from tampbench.motion.registry import MOTION_PLANNERS
 from tampbench.taskplan.registry import TASK_PLANNERS, check_support, make_task_planner
@@ -27,6 +27,7 @@ class InterfaceConfig:
     max_refine_attempts: int = 60
     max_resets: int | None = None
     samples_per_reference: int = 4
+    candidate_order: str = "fewest-collisions"  # or "random": the order pose generators yield in
 
 
 @dataclass(frozen=True)
@@ -107,7 +108,9 @@ def load_run_config(path: str | Path, output: str | Path | None = None) -> RunCo
         max_resets=interface_s.take("max_resets", int, d.max_resets,
                                     lambda v: None if v >= 0 else f"must be >= 0, got {v}"),
         samples_per_reference=interface_s.take("samples_per_reference", int,
-                                               d.samples_per_reference, at_least_one))
+                                               d.samples_per_reference, at_least_one),
+        candidate_order=interface_s.take("candidate_order", str, d.candidate_order,
+                                         one_of("fewest-collisions", "random")))
     interface_s.finish()
     out = section.take("output", str, "results")
     section.finish()

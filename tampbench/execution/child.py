@@ -38,6 +38,7 @@ def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
     """Run one request; returns the outcome mapping that becomes the run's row."""
     from tampbench.domains.registry import make_domain
     from tampbench.interface.loop import InterfaceSettings, interface_loop
+    from tampbench.interface.memo import MemoizingRefiner
     from tampbench.interface.trajectory import path_length
     from tampbench.motion.ompl_planner import configure_ompl
     from tampbench.motion.registry import MOTION_PLANNERS
@@ -65,10 +66,10 @@ def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
     scene = domain.build_scene(instance)
     try:
         interface = request.interface
-        refiner = domain.make_refiner(scene, motion_planner, interface.samples_per_reference,
+        refiner = domain.make_refiner(scene, motion_planner, interface,
                                       limits.motion_planner_time_s, deadline)
         loop = interface_loop(
-            problem, refiner, refiner.initial_state(), plan_task,
+            problem, MemoizingRefiner(refiner), refiner.initial_state(), plan_task,
             InterfaceSettings(max_traj_count=interface.max_traj_count,
                               max_refine_attempts=interface.max_refine_attempts,
                               max_resets=interface.max_resets),

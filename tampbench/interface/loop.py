@@ -56,14 +56,19 @@ def interface_loop(problem: Problem, refiner: Refiner, start: GeoState, plan_tas
     """Run Alg. 1 until a refinement is found or a limit is reached."""
     result = LoopResult(status="timeout")
     initial_state: State = problem.init
+    answers: dict[State, TaskPlanResult] = {}  # the planners are deterministic: ask once per state
 
     def call_planner(state: State) -> TaskPlanResult | None:
+        if state in answers:
+            return answers[state]
         remaining = deadline - time.perf_counter()
         if remaining <= 0.05:
             return None
         answer = plan_task(problem.with_init(state), min(task_time_limit_s, remaining))
         result.task_planner_calls += 1
         result.task_plan_time_s += answer.time_s
+        if answer.status in (TaskStatus.SOLVED, TaskStatus.UNSOLVABLE):
+            answers[state] = answer
         return answer
 
     first = call_planner(initial_state)

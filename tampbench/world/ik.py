@@ -15,6 +15,9 @@ from tampbench.world.transforms import Pose
 from tampbench.world.world import World
 
 TOOL_LINK = 11  # panda_grasptarget in panda.urdf
+SHOULDER = np.array([0.0, 0.0, 0.333])  # joint 2's axis passes through here (arm base frame)
+FLANGE_TO_TOOL = 0.212  # along the tool's z axis
+MAX_FLANGE_REACH = 0.81  # largest shoulder-to-flange distance over 200k random configurations
 POSITION_TOLERANCE = 1e-3  # metres
 ANGLE_TOLERANCE = 2e-2  # radians
 
@@ -55,6 +58,9 @@ class ArmIK:
         matrix = np.eye(4)
         matrix[:3, :3] = np.array(p.getMatrixFromQuaternion(target[1])).reshape(3, 3)
         matrix[:3, 3] = target[0]
+        flange = matrix[:3, 3] - FLANGE_TO_TOOL * matrix[:3, 2]
+        if np.linalg.norm(flange - SHOULDER) > MAX_FLANGE_REACH:
+            return None  # out of reach: no need to iterate
         answer = self.kinematics.solve(matrix, np.array(seeds, dtype=float))
         if answer is None:
             return None

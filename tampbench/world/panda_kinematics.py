@@ -83,18 +83,21 @@ class PandaKinematics:
             frames, tool = self.forward(q)
             position_error = target_position - tool[:, :3, 3]
             angle_error = _rotation_vector(target_rotation @ tool[:, :3, :3].transpose(0, 2, 1))
-            done = ((np.linalg.norm(position_error, axis=1) < position_tolerance)
-                    & (np.linalg.norm(angle_error, axis=1) < angle_tolerance))
+            done = (((position_error ** 2).sum(axis=1) < position_tolerance ** 2)
+                    & ((angle_error ** 2).sum(axis=1) < angle_tolerance ** 2))
             if done.any():
                 return q[int(np.argmax(done))]
             axes = frames[:, :, :3, 2]
-            centres = frames[:, :, :3, 3]
-            linear = np.cross(axes, tool[:, None, :3, 3] - centres)
-            jacobian = np.concatenate([linear, axes], axis=2).transpose(0, 2, 1)  # (B, 6, 7)
+            lever = tool[:, None, :3, 3] - frames[:, :, :3, 3]
+            jacobian = np.empty((q.shape[0], 6, 7))
+            jacobian[:, 0] = axes[:, :, 1] * lever[:, :, 2] - axes[:, :, 2] * lever[:, :, 1]
+            jacobian[:, 1] = axes[:, :, 2] * lever[:, :, 0] - axes[:, :, 0] * lever[:, :, 2]
+            jacobian[:, 2] = axes[:, :, 0] * lever[:, :, 1] - axes[:, :, 1] * lever[:, :, 0]
+            jacobian[:, 3:] = axes.transpose(0, 2, 1)
             error = np.concatenate([position_error, angle_error], axis=1)
             jjt = jacobian @ jacobian.transpose(0, 2, 1) + eye6
             step = (jacobian.transpose(0, 2, 1) @ np.linalg.solve(jjt, error[:, :, None]))[:, :, 0]
-            norm = np.linalg.norm(step, axis=1, keepdims=True)
+            norm = np.sqrt((step ** 2).sum(axis=1, keepdims=True))
             step *= np.minimum(1.0, 0.4 / np.maximum(norm, 1e-12))
             q = np.clip(q + step, self.lower, self.upper)
         return None
@@ -107,7 +110,7 @@ def _rotation_vector(rotation: np.ndarray) -> np.ndarray:
     skew = 0.5 * np.stack([rotation[:, 2, 1] - rotation[:, 1, 2],
                            rotation[:, 0, 2] - rotation[:, 2, 0],
                            rotation[:, 1, 0] - rotation[:, 0, 1]], axis=1)
-    sine = np.linalg.norm(skew, axis=1)
+    sine = np.sqrt((skew ** 2).sum(axis=1))
     axis = skew / np.maximum(sine, 1e-12)[:, None]
     # near pi the skew part vanishes: take the axis from the diagonal instead
     near_pi = (sine < 1e-6) & (angle > 1.0)

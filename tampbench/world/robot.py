@@ -78,6 +78,7 @@ class Robot:
             for joint in self.finger_joints[arm]:
                 p.resetJointState(self.body, joint, FINGER_OPEN, physicsClientId=self.client)
         self._filter_always_touching_pairs()
+        self._current: RobotConf | None = None
 
     def _limits(self, joint: int) -> tuple[float, float]:
         info = p.getJointInfo(self.body, joint, physicsClientId=self.client)
@@ -102,16 +103,33 @@ class Robot:
 
     # configuration -------------------------------------------------------------------------
     def set_conf(self, conf: RobotConf) -> None:
-        values = [[v] for v in conf.as_list()]
-        p.resetJointStatesMultiDof(self.body, self._all_joints, values, physicsClientId=self.client)
+        """Put the robot in `conf`, resetting only the joints of the parts that changed."""
+        current = self._current
+        if current is None:
+            joints, values = self._all_joints, conf.as_list()
+        else:
+            joints, values = [], []
+            if conf.base != current.base:
+                joints += self.base_joints
+                values += conf.base
+            if conf.left != current.left:
+                joints += self.arm_joints["left"]
+                values += conf.left
+            if conf.right != current.right:
+                joints += self.arm_joints["right"]
+                values += conf.right
+        if joints:
+            p.resetJointStatesMultiDof(self.body, joints, [[v] for v in values],
+                                       physicsClientId=self.client)
+        self._current = conf
 
     def set_arm(self, arm: str, q: ArmConf) -> None:
-        p.resetJointStatesMultiDof(self.body, self.arm_joints[arm], [[v] for v in q],
-                                   physicsClientId=self.client)
+        base = self._current or RobotConf.tucked((0.0, 0.0, 0.0))
+        self.set_conf(base.with_arm(arm, q))
 
     def set_base(self, base: Base) -> None:
-        p.resetJointStatesMultiDof(self.body, self.base_joints, [[v] for v in base],
-                                   physicsClientId=self.client)
+        current = self._current or RobotConf.tucked((0.0, 0.0, 0.0))
+        self.set_conf(current.with_base(base))
 
     def link_pose(self, link: int) -> Pose:
         state = p.getLinkState(self.body, link, computeForwardKinematics=True,

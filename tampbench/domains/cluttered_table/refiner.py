@@ -68,6 +68,10 @@ class RefinerSettings:
     putdown_radius: float = 0.9  # put-down locations lie within this distance of the robot
     putdown_clearance: float = 0.05  # free gap between a put-down location and other objects
     approach_spread: float = 0.8  # radians either side of the arm-to-object direction
+    # "fewest-collisions": draw `pool_factor` x samples_per_reference candidates and yield them in
+    # order of how many movables their key poses touch; "random": yield them as drawn.
+    candidate_order: str = "fewest-collisions"
+    pool_factor: int = 3
 
 
 @dataclass(frozen=True)
@@ -104,6 +108,7 @@ class ClutteredTableRefiner:
         self.settings = settings
         self.deadline = deadline
         self.counters = RefinerCounters()
+        self.last_motion_failure = ""
         self.movables = frozenset(o.name for o in scene.instance.objects)
         t = scene.instance.table
         margin = 1.6
@@ -171,9 +176,13 @@ class ClutteredTableRefiner:
         if obj is not None and (obj not in state.object_poses
                                 or any(h.obj == obj for h in state.held)):
             return  # a base pose for grasping an object that is in a hand means nothing
-        found = 0
+        yield from self._ranked(self._base_samples(state, obj, placing, target_ref, user, rng))
+
+    def _base_samples(self, state: GeoState, obj: str | None, placing: str | None,
+                      target_ref: str, user: GroundAction | None,
+                      rng: np.random.Generator) -> Iterator[tuple[int, Candidate]]:
         for _ in range(self.settings.raw_samples):
-            if found >= self.settings.samples_per_reference or time.perf_counter() > self.deadline:
+            if time.perf_counter() > self.deadline:
                 return
             self._load(state)
             arm = user.args[1] if user is not None else ("left", "right")[int(rng.integers(2))]
@@ -189,16 +198,40 @@ class ClutteredTableRefiner:
                     continue
                 bindings[loc] = focus_xy
                 focus = (focus_xy[0], focus_xy[1], self.scene.instance.table.height + 0.07)
-            base = self._sample_base_near(focus, arm, state, rng)
-            if base is None:
+            sample = self._sample_base_near(focus, arm, state, rng)
+            if sample is None:
                 continue
+            base, touched = sample
             bindings[target_ref] = base
-            found += 1
-            yield Candidate(bindings, base, f"{target_ref}=({base[0]:.2f}, {base[1]:.2f}, "
-                                            f"{base[2]:.2f})")
+            yield touched, Candidate(bindings, base, f"{target_ref}=({base[0]:.2f}, "
+                                                     f"{base[1]:.2f}, {base[2]:.2f})")
+
+    def _ranked(self, samples: Iterator[tuple[int, Candidate]]) -> Iterator[Candidate]:
+        """The pose generator's finite sample, in the configured order."""
+        wanted = self.settings.samples_per_reference
+        if self.settings.candidate_order == "random":
+            for count, (_, candidate) in enumerate(samples, start=1):
+                yield candidate
+                if count >= wanted:
+                    return
+            return
+        pool: list[tuple[int, int, Candidate]] = []
+        for number, (touched, candidate) in enumerate(samples):
+            pool.append((touched, number, candidate))
+            if len(pool) >= wanted * self.settings.pool_factor:
+                break
+        for _, _, candidate in sorted(pool, key=lambda item: item[:2])[:wanted]:
+            yield candidate
+
+    def _touched(self, conf: RobotConf, obj: str | None = None) -> set[str]:
+        """Movables other than `obj` in collision at `conf` (scene as loaded)."""
+        hits = self.scene.checker.colliding(conf, stop_at_first=False)
+        return (hits & self.movables) - {obj}
 
     def _sample_base_near(self, focus: tuple[float, float, float], arm: str, state: GeoState,
-                          rng: np.random.Generator) -> tuple[float, float, float] | None:
+                          rng: np.random.Generator
+                          ) -> tuple[tuple[float, float, float], int] | None:
+        """A base pose facing `focus` and how many movables its nominal grasp touches."""
         lo, hi = self.settings.base_radius
         distance = float(rng.uniform(lo, hi))
         angle = float(rng.uniform(-math.pi, math.pi))
@@ -224,7 +257,7 @@ class ClutteredTableRefiner:
         ignore = self.movables if held is None else self.movables - {held.obj}
         if not self._free(conf.with_arm(arm, q), ignore):
             return None
-        return base
+        return base, len(self._touched(conf.with_arm(arm, q)))
 
     def _sample_location(self, state: GeoState, obj: str,
                          rng: np.random.Generator) -> tuple[float, float] | None:
@@ -260,13 +293,16 @@ class ClutteredTableRefiner:
         obj, arm, _, grasp_ref = action.args
         if state.holding(arm) is not None or obj not in state.object_poses:
             return
+        yield from self._ranked(self._grasp_samples(state, obj, arm, grasp_ref, rng))
+
+    def _grasp_samples(self, state: GeoState, obj: str, arm: str, grasp_ref: str,
+                       rng: np.random.Generator) -> Iterator[tuple[int, Candidate]]:
         robot = self.scene.robot
         arm_base = self._arm_base(state.conf.base, arm)
         object_pose = state.object_poses[obj]
         others = self.movables - {obj}
-        found = 0
         for approach, roll in self._approach_yaws(arm_base, object_pose[0], rng):
-            if found >= self.settings.samples_per_reference or time.perf_counter() > self.deadline:
+            if time.perf_counter() > self.deadline:
                 return
             tool = grasps.side_grasp_tool_pose(object_pose[0], approach, roll)
             q_grasp = self._ik(arm_base, tool, REACH_SEEDS, rng)
@@ -286,10 +322,13 @@ class ClutteredTableRefiner:
             self._load(state, (*state.held, held))
             if not self._free(state.conf.with_arm(arm, q_raise), others):
                 continue
-            found += 1
-            yield Candidate({grasp_ref: (round(approach, 4), roll)},
-                            PickData(arm, q_pre, q_grasp, q_raise, tool_to_object),
-                            f"{grasp_ref}: approach {approach:.2f} rad")
+            touched = self._touched(state.conf.with_arm(arm, q_raise), obj)
+            self._load(state)
+            touched |= self._touched(state.conf.with_arm(arm, q_pre), obj)
+            touched |= self._touched(state.conf.with_arm(arm, q_grasp), obj)
+            yield len(touched), Candidate({grasp_ref: (round(approach, 4), roll)},
+                                          PickData(arm, q_pre, q_grasp, q_raise, tool_to_object),
+                                          f"{grasp_ref}: approach {approach:.2f} rad")
 
     def _putdown_candidates(self, action: GroundAction, state: GeoState,
                             rng: np.random.Generator) -> Iterator[Candidate]:
@@ -298,14 +337,18 @@ class ClutteredTableRefiner:
         location = state.bindings.get(loc)
         if held is None or held.obj != obj or location is None:
             return
+        yield from self._ranked(self._placement_samples(state, obj, arm, held, loc, location, rng))
+
+    def _placement_samples(self, state: GeoState, obj: str, arm: str, held: Attachment, loc: str,
+                           location: tuple[float, float],
+                           rng: np.random.Generator) -> Iterator[tuple[int, Candidate]]:
         robot = self.scene.robot
         instance = self.scene.instance
         arm_base = self._arm_base(state.conf.base, arm)
         center = resting_pose(instance.table, instance.obj(obj), *location)[0]
         others = self.movables - {obj}
-        found = 0
         for approach, _roll in self._approach_yaws(arm_base, center, rng):
-            if found >= self.settings.samples_per_reference or time.perf_counter() > self.deadline:
+            if time.perf_counter() > self.deadline:
                 return
             # rotate the held object about its axis so that the gripper approaches along `approach`
             spin = approach - _approach_of(invert(held.tool_to_object))
@@ -330,10 +373,13 @@ class ClutteredTableRefiner:
             self.scene.world.set_pose(obj, placed)
             if not self._free(state.conf.with_arm(arm, q_retreat), others):
                 continue
-            found += 1
-            yield Candidate({f"gpd_{obj}_{loc}": round(approach, 4)},
-                            PutdownData(arm, q_above, q_place, q_retreat, placed),
-                            f"put {obj} at {loc}: approach {approach:.2f} rad")
+            touched = self._touched(state.conf.with_arm(arm, q_retreat), obj)
+            self._load(state)
+            touched |= self._touched(state.conf.with_arm(arm, q_above), obj)
+            touched |= self._touched(state.conf.with_arm(arm, q_place), obj)
+            yield len(touched), Candidate({f"gpd_{obj}_{loc}": round(approach, 4)},
+                                          PutdownData(arm, q_above, q_place, q_retreat, placed),
+                                          f"put {obj} at {loc}: approach {approach:.2f} rad")
 
     # refinement --------------------------------------------------------------------------
     def refine(self, action: GroundAction, candidate: Candidate, state: GeoState,
@@ -351,15 +397,18 @@ class ClutteredTableRefiner:
             return (start, goal)  # the straight line is free: no planner call needed
         remaining = self.deadline - time.perf_counter()
         if remaining <= 0:
+            self.last_motion_failure = "out of time"
             return None
         query = MotionQuery(kind, lower, upper, start, goal, valid, self.settings.resolution)
         self.counters.motion_planner_calls += 1
         result = self.planner.plan(query, min(self.settings.motion_time_s, remaining))
         self.counters.motion_time_s += result.time_s
         if result.status is not MotionStatus.SOLVED or result.path is None:
+            self.last_motion_failure = result.status.value
             return None
         # re-check at the validation resolution: a path that fails it is no path
         if first_invalid(kind, result.path, valid, check) is not None:
+            self.last_motion_failure = "path failed the fine re-check"
             return None
         return result.path
 
@@ -384,7 +433,8 @@ class ClutteredTableRefiner:
 
         path = self._plan(SpaceKind.SE2, self.base_lower, self.base_upper, conf.base, goal, valid)
         if path is None:
-            return StepFailure(f"no base path to {candidate.description}")
+            return StepFailure(f"no base path to {candidate.description} "
+                               f"({self.last_motion_failure})")
         segment = Segment(index, str(action), "drive", BASE, path)
         end = GeoState(conf=conf.with_base(goal), object_poses=state.object_poses,  # type: ignore[arg-type]
                        held=state.held, bindings={**state.bindings, **candidate.bindings})
@@ -421,11 +471,12 @@ class ClutteredTableRefiner:
         self._load(state)
         reach = self._plan(SpaceKind.JOINTS, lower, upper, tucked, data.q_pre, free_empty)
         if reach is None:
-            return fail("no arm path to the pregrasp pose")
+            return fail(f"no arm path to the pregrasp pose ({self.last_motion_failure})")
         self._load(state, (*state.held, held))
         retract = self._plan(SpaceKind.JOINTS, lower, upper, data.q_raise, tucked, free_held)
         if retract is None:
-            return fail("no arm path back to the tucked pose with the object")
+            return fail(f"no arm path back to the tucked pose with the object "
+                        f"({self.last_motion_failure})")
         label = str(action)
         segments = (Segment(index, label, "reach", arm, reach),
                     Segment(index, label, "approach", arm, (data.q_pre, data.q_grasp), attach=obj),
@@ -469,11 +520,11 @@ class ClutteredTableRefiner:
         self._load(state)
         carry = self._plan(SpaceKind.JOINTS, lower, upper, tucked, data.q_above, free_held)
         if carry is None:
-            return fail("no arm path to above the location")
+            return fail(f"no arm path to above the location ({self.last_motion_failure})")
         self._load(after)
         back = self._plan(SpaceKind.JOINTS, lower, upper, data.q_retreat, tucked, free_empty)
         if back is None:
-            return fail("no arm path back to the tucked pose")
+            return fail(f"no arm path back to the tucked pose ({self.last_motion_failure})")
         label = str(action)
         segments = (Segment(index, label, "carry", arm, carry),
                     Segment(index, label, "descend", arm, (data.q_above, data.q_place), detach=obj),

@@ -1,0 +1,84 @@
+"""A refiner wrapper that remembers pose-generator samples and refinement results within a run.
+
+TryRefine re-creates an action's pose generator from the same seed whenever it backtracks past it,
+and Alg. 1 runs the same search twice (error-free, then partial-trajectory mode) and again after
+every replan. The generator's answer depends only on (plan position, action, seed, state), and a
+refinement's only on (action, candidate, state), so both are computed once and replayed.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterator, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+from tampbench.interface.refinement import Candidate, GeoState, Refiner, StepFailure, StepSuccess
+from tampbench.taskplan.pddl import Atom, GroundAction
+
+
+def state_key(state: GeoState) -> tuple[Any, ...]:
+    return (state.conf, tuple(sorted(state.object_poses.items())), state.held)
+
+
+@dataclass
+class MemoStats:
+    candidate_hits: int = 0
+    refine_hits: int = 0
+
+
+@dataclass
+class MemoizingRefiner:
+    inner: Refiner
+    stats: MemoStats = field(default_factory=MemoStats)
+    _candidates: dict[Any, list[Candidate]] = field(default_factory=dict)
+    _results: dict[Any, StepSuccess | StepFailure] = field(default_factory=dict)
+
+    def candidates(self, plan: Sequence[GroundAction], index: int, state: GeoState,
+                   seed: int) -> Iterator[Candidate]:
+        after = plan[index + 1:]
+        key = (index, plan[index], tuple(after), seed, state_key(state),
+               tuple(sorted((k, repr(v)) for k, v in state.bindings.items())))
+        cached = self._candidates.get(key)
+        if cached is not None:
+            self.stats.candidate_hits += 1
+            yield from cached
+            return
+        drawn: list[Candidate] = []
+        for candidate in self.inner.candidates(plan, index, state, seed):
+            drawn.append(candidate)
+            yield candidate
+        self._candidates[key] = drawn  # only once the generator ran to its end
+
+    def refine(self, action: GroundAction, candidate: Candidate, state: GeoState,
+               index: int) -> StepSuccess | StepFailure:
+        key = (action, candidate.description, repr(sorted(candidate.bindings.items())),
+               state_key(state))
+        cached = self._results.get(key)
+        if cached is not None:
+            self.stats.refine_hits += 1
+            return _reindexed(cached, index)
+        result = self.inner.refine(action, candidate, state, index)
+        if isinstance(result, StepFailure):
+            result = StepFailure(result.message, _once(result.explain), result.segments)
+        self._results[key] = result
+        return result
+
+
+def _once(explain: Callable[[], list[Atom]]) -> Callable[[], list[Atom]]:
+    remembered: list[list[Atom]] = []
+
+    def cached() -> list[Atom]:
+        if not remembered:
+            remembered.append(explain())
+        return list(remembered[0])
+
+    return cached
+
+
+def _reindexed(result: StepSuccess | StepFailure, index: int) -> StepSuccess | StepFailure:
+    """The same refinement at another plan position: segments carry their action's index."""
+    if isinstance(result, StepFailure):
+        return result
+    from dataclasses import replace
+
+    return StepSuccess(tuple(replace(s, action_index=index) for s in result.segments), result.end)
