@@ -47,8 +47,10 @@ def main() -> int:
     from tampbench.results.store import ResultStore
 
     sizes = [int(s) for s in args.sizes.split(",")]
-    print(f"cluttered table: sizes {sizes}, {args.seeds} seeds, {args.time_limit:g} s limit, "
-          f"{args.task_planner} + {args.motion_planner}, target {args.target}, jobs {args.jobs}")
+    print(
+        f"cluttered table: sizes {sizes}, {args.seeds} seeds, {args.time_limit:g} s limit, "
+        f"{args.task_planner} + {args.motion_planner}, target {args.target}, jobs {args.jobs}"
+    )
     rows = []
     for size in sizes:
         name = f"cluttered-table-{size}-{args.task_planner}-{args.motion_planner}-{args.target}"
@@ -59,41 +61,58 @@ def main() -> int:
             f"problem_overrides: {{objects: {{count: {size}}}, target: {args.target}}}\n"
             f"instance_seeds: {list(range(args.seeds))}\n"
             f"task_planner: {args.task_planner}\nmotion_planner: {args.motion_planner}\n"
-            f"limits: {{time_s: {args.time_limit}}}\n", encoding="utf-8")
+            f"limits: {{time_s: {args.time_limit}}}\n",
+            encoding="utf-8",
+        )
         config = load_run_config(config_path, args.output)
         folder = config.output / config.experiment
         prepare_experiment(folder, config)
         store = ResultStore(folder)
 
-        def one(request):  # type: ignore[no-untyped-def]
+        def one(request, store=store, size=size):  # type: ignore[no-untyped-def]
             done = store.finished(request.run_id)
             if done is not None:
                 return done
             record = execute_in_process(request, store.run_folder(request.run_id))
             store.record(record)
-            print(f"  {size:>3} objects seed {request.instance_seed:>2}: {record.outcome:<14} "
-                  f"{record.wall_time_s:6.1f} s  updates {record.state_updates}", flush=True)
+            print(
+                f"  {size:>3} objects seed {request.instance_seed:>2}: {record.outcome:<14} "
+                f"{record.wall_time_s:6.1f} s  updates {record.state_updates}",
+                flush=True,
+            )
             return record
 
         with ThreadPoolExecutor(max_workers=args.jobs) as pool:
             records = list(pool.map(one, requests_for(config)))
         solved = [r for r in records if r.solved]
-        times = [r.wall_time_s if r.solved else max(r.wall_time_s, args.time_limit)
-                 for r in records]
+        times = [r.wall_time_s if r.solved else max(r.wall_time_s, args.time_limit) for r in records]
         q1, median, q3 = quartiles(times)
         outcomes: dict[str, int] = {}
         for r in records:
             outcomes[r.outcome] = outcomes.get(r.outcome, 0) + 1
-        rows.append((size, len(solved), len(records), median, q1, q3,
-                     statistics.median([r.state_updates for r in solved]) if solved else 0.0,
-                     max(r.peak_rss_mb for r in records),
-                     ", ".join(f"{k} {v}" for k, v in sorted(outcomes.items()))))
+        rows.append(
+            (
+                size,
+                len(solved),
+                len(records),
+                median,
+                q1,
+                q3,
+                statistics.median([r.state_updates for r in solved]) if solved else 0.0,
+                max(r.peak_rss_mb for r in records),
+                ", ".join(f"{k} {v}" for k, v in sorted(outcomes.items())),
+            )
+        )
     print()
-    print(f"{'objects':>7} {'solved':>8} {'median s':>9} {'q1 s':>7} {'q3 s':>7} "
-          f"{'updates':>8} {'peak MB':>8}  outcomes")
+    print(
+        f"{'objects':>7} {'solved':>8} {'median s':>9} {'q1 s':>7} {'q3 s':>7} "
+        f"{'updates':>8} {'peak MB':>8}  outcomes"
+    )
     for size, ok, total, median, q1, q3, updates, peak, outcomes_text in rows:
-        print(f"{size:>7} {ok:>3}/{total:<4} {median:>9.2f} {q1:>7.2f} {q3:>7.2f} "
-              f"{updates:>8g} {peak:>8.0f}  {outcomes_text}")
+        print(
+            f"{size:>7} {ok:>3}/{total:<4} {median:>9.2f} {q1:>7.2f} {q3:>7.2f} "
+            f"{updates:>8g} {peak:>8.0f}  {outcomes_text}"
+        )
     return 0
 
 

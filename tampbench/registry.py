@@ -35,9 +35,7 @@ class Registry(Generic[T]):
         self.kind = kind
         self._entries: dict[str, Entry] = {}
 
-    def register(
-        self, name: str, entry_point: str, summary: str = "", **kwargs: Any
-    ) -> None:
+    def register(self, name: str, entry_point: str, summary: str = "", **kwargs: Any) -> None:
         if name in self._entries:
             raise ValueError(f"{self.kind} `{name}` is already registered")
         self._entries[name] = Entry(name, entry_point, dict(kwargs), summary)

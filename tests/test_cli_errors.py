@@ -42,28 +42,43 @@ def test_invalid_yaml(tmp_path: Path) -> None:
 
 
 def test_unknown_key_with_suggestion(tmp_path: Path, problem: Path) -> None:
-    check(tmp_path, f"problem: {problem.name}\ntask_planer: fd-lama-first\n",
-          "config.yaml: task_planer: unknown key (did you mean `task_planner`?)")
+    check(
+        tmp_path,
+        f"problem: {problem.name}\ntask_planer: fd-lama-first\n",
+        "config.yaml: task_planer: unknown key (did you mean `task_planner`?)",
+    )
 
 
 def test_unknown_planner_with_suggestion(tmp_path: Path, problem: Path) -> None:
-    check(tmp_path, f"problem: {problem.name}\ntask_planner: fd-lama-frist\n",
-          "task_planner: unknown task planner `fd-lama-frist` (did you mean `fd-lama-first`?)")
+    check(
+        tmp_path,
+        f"problem: {problem.name}\ntask_planner: fd-lama-frist\n",
+        "task_planner: unknown task planner `fd-lama-frist` (did you mean `fd-lama-first`?)",
+    )
 
 
 def test_unknown_motion_planner(tmp_path: Path, problem: Path) -> None:
-    check(tmp_path, f"problem: {problem.name}\nmotion_planner: rrtconnect\n",
-          "unknown motion planner `rrtconnect` (did you mean `ompl-rrtconnect`")
+    check(
+        tmp_path,
+        f"problem: {problem.name}\nmotion_planner: rrtconnect\n",
+        "unknown motion planner `rrtconnect` (did you mean `ompl-rrtconnect`",
+    )
 
 
 def test_wrong_type(tmp_path: Path, problem: Path) -> None:
-    check(tmp_path, f"problem: {problem.name}\nlimits: {{time_s: soon}}\n",
-          "limits -> time_s: expected a number, got a string ('soon')")
+    check(
+        tmp_path,
+        f"problem: {problem.name}\nlimits: {{time_s: soon}}\n",
+        "limits -> time_s: expected a number, got a string ('soon')",
+    )
 
 
 def test_impossible_value(tmp_path: Path, problem: Path) -> None:
-    check(tmp_path, f"problem: {problem.name}\nlimits: {{time_s: -5}}\n",
-          "limits -> time_s: must be > 0, got -5.0")
+    check(
+        tmp_path,
+        f"problem: {problem.name}\nlimits: {{time_s: -5}}\n",
+        "limits -> time_s: must be > 0, got -5.0",
+    )
 
 
 def test_missing_problem_file(tmp_path: Path) -> None:
@@ -75,29 +90,44 @@ def test_missing_required_key(tmp_path: Path) -> None:
 
 
 def test_unsupported_planner_for_domain(tmp_path: Path, problem: Path) -> None:
-    check(tmp_path, f"problem: {problem.name}\ntask_planner: fd-seq-opt-lmcut\n",
-          "planner `fd-seq-opt-lmcut` does not support: quantified preconditions "
-          "(needed by domain `cluttered-table-v0`)")
-    check(tmp_path, f"problem: {problem.name}\ntask_planner: pyperplan-gbf-hff\n",
-          "planner `pyperplan-gbf-hff` does not support: negative preconditions, quantified "
-          "preconditions, universal effects")
+    check(
+        tmp_path,
+        f"problem: {problem.name}\ntask_planner: fd-seq-opt-lmcut\n",
+        "planner `fd-seq-opt-lmcut` does not support: quantified preconditions "
+        "(needed by domain `cluttered-table-v0`)",
+    )
+    check(
+        tmp_path,
+        f"problem: {problem.name}\ntask_planner: pyperplan-gbf-hff\n",
+        "planner `pyperplan-gbf-hff` does not support: negative preconditions, quantified "
+        "preconditions, universal effects",
+    )
 
 
 def test_unknown_domain(tmp_path: Path) -> None:
     write(tmp_path, "bad.yaml", "domain: cluttered-tabel-v0\n")
-    check(tmp_path, "problem: bad.yaml\n",
-          "bad.yaml: domain: unknown domain `cluttered-tabel-v0` (did you mean "
-          "`cluttered-table-v0`?)")
+    check(
+        tmp_path,
+        "problem: bad.yaml\n",
+        "bad.yaml: domain: unknown domain `cluttered-tabel-v0` (did you mean `cluttered-table-v0`?)",
+    )
 
 
 def test_problem_override_errors_name_both_files(tmp_path: Path, problem: Path) -> None:
-    check(tmp_path, f"problem: {problem.name}\nproblem_overrides: {{objects: {{count: -1}}}}\n",
-          "table.yaml (with overrides from", "objects -> count: must be >= 1")
+    check(
+        tmp_path,
+        f"problem: {problem.name}\nproblem_overrides: {{objects: {{count: -1}}}}\n",
+        "table.yaml (with overrides from",
+        "objects -> count: must be >= 1",
+    )
 
 
 def test_instance_that_cannot_be_generated(tmp_path: Path, problem: Path) -> None:
-    check(tmp_path, f"problem: {problem.name}\nproblem_overrides: {{objects: {{count: 400}}}}\n",
-          "cannot fit")
+    check(
+        tmp_path,
+        f"problem: {problem.name}\nproblem_overrides: {{objects: {{count: 400}}}}\n",
+        "cannot fit",
+    )
 
 
 def test_bad_seeds_option(tmp_path: Path, problem: Path) -> None:

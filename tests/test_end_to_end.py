@@ -48,8 +48,11 @@ def test_blocked_target_is_solved_by_learning_an_obstruction(blocked: Path) -> N
     facts = [f for it in trace["iterations"] for u in it.get("updates", []) for f in u["facts"]]
     assert facts and all(f.startswith("(obstructs ") and f.endswith(" gp_b1 b1)") for f in facts)
     instance = json.loads((run / "request.json").read_text())["instance"]
-    ring = {o["name"] for o in instance["objects"]
-            if o["name"] != "b1" and math.hypot(o["x"] - 1.05, o["y"]) < 0.1}
+    ring = {
+        o["name"]
+        for o in instance["objects"]
+        if o["name"] != "b1" and math.hypot(o["x"] - 1.05, o["y"]) < 0.1
+    }
     named = {f.split()[1] for f in facts}
     assert named <= ring  # the learned blockers are the real neighbours of b1
     plan = parse_plan((run / "plan.txt").read_text())
@@ -65,11 +68,28 @@ def test_blocked_target_is_solved_by_learning_an_obstruction(blocked: Path) -> N
 def test_result_files_carry_metrics_and_provenance(blocked: Path) -> None:
     rows = list(csv.DictReader((blocked / "runs.csv").open()))
     assert len(rows) == 1
-    required = ["run_id", "problem", "instance_seed", "planner_seed", "task_planner",
-                "motion_planner", "n_objects", "outcome", "solved", "wall_time_s",
-                "task_plan_time_s", "motion_plan_time_s", "task_planner_calls", "state_updates",
-                "motion_planner_calls", "ik_calls", "collision_checks", "plan_length",
-                "trajectory_length", "peak_rss_mb"]
+    required = [
+        "run_id",
+        "problem",
+        "instance_seed",
+        "planner_seed",
+        "task_planner",
+        "motion_planner",
+        "n_objects",
+        "outcome",
+        "solved",
+        "wall_time_s",
+        "task_plan_time_s",
+        "motion_plan_time_s",
+        "task_planner_calls",
+        "state_updates",
+        "motion_planner_calls",
+        "ik_calls",
+        "collision_checks",
+        "plan_length",
+        "trajectory_length",
+        "peak_rss_mb",
+    ]
     assert all(column in rows[0] for column in required)
     assert float(rows[0]["peak_rss_mb"]) > 10 and int(rows[0]["collision_checks"]) > 100
     config = json.loads((blocked / "config.json").read_text())
@@ -83,8 +103,7 @@ def test_validation_rejects_a_tampered_solution(blocked: Path) -> None:
     run = only_run(blocked)
     instance = instance_from_dict(json.loads((run / "request.json").read_text())["instance"])
     plan = parse_plan((run / "plan.txt").read_text())
-    segments = [Segment.from_dict(s)
-                for s in json.loads((run / "trajectory.json").read_text())["segments"]]
+    segments = [Segment.from_dict(s) for s in json.loads((run / "trajectory.json").read_text())["segments"]]
     assert validate(instance, plan, segments).valid
     assert "does not reach the goal" in validate(instance, plan[:-1], segments).reason
     # drive the base straight through the table
@@ -99,8 +118,7 @@ def test_validation_rejects_a_tampered_solution(blocked: Path) -> None:
 def test_unblocked_target_is_solved_without_state_update(tmp_path: Path) -> None:
     output = run_config(Path(__file__).parent / "data" / "open_run.yaml", tmp_path)
     assert "solved" in output and "replans   0" in output
-    record = RunRecord.from_dict(json.loads((only_run(tmp_path / "open") / "result.json")
-                                            .read_text()))
+    record = RunRecord.from_dict(json.loads((only_run(tmp_path / "open") / "result.json").read_text()))
     assert record.solved and record.state_updates == 0 and record.plan_length == 2
 
 
@@ -122,10 +140,25 @@ def test_running_again_skips_finished_runs(blocked: Path, tmp_path: Path) -> Non
 
 def test_a_run_that_dies_is_recorded_and_the_others_go_on(tmp_path: Path, data_dir: Path) -> None:
     config = tmp_path / "starved.yaml"
-    config.write_text(f"experiment: starved\nproblem: {data_dir / 'open_table.yaml'}\n"
-                      "limits: {time_s: 30, memory_mb: 256}\n")
+    config.write_text(
+        f"experiment: starved\nproblem: {data_dir / 'open_table.yaml'}\n"
+        "limits: {time_s: 30, memory_mb: 256}\n"
+    )
     output = run_config(config, tmp_path)
-    record = RunRecord.from_dict(json.loads((only_run(tmp_path / "starved") / "result.json")
-                                            .read_text()))
+    record = RunRecord.from_dict(json.loads((only_run(tmp_path / "starved") / "result.json").read_text()))
     assert record.outcome in {"memout", "crash"} and not record.solved
     assert record.outcome in output
+
+
+def test_one_armed_robot_uses_only_that_arm(tmp_path: Path, data_dir: Path) -> None:
+    config = tmp_path / "right.yaml"
+    config.write_text(
+        f"experiment: right\nproblem: {data_dir / 'open_table.yaml'}\n"
+        "problem_overrides: {arms: [right]}\nlimits: {time_s: 60}\n"
+    )
+    run_config(config, tmp_path)
+    run = only_run(tmp_path / "right")
+    assert json.loads((run / "result.json").read_text())["solved"]
+    plan = parse_plan((run / "plan.txt").read_text())
+    assert [a.args[1] for a in plan if a.name == "pick"] == ["right"]
+    assert "left - gripper" not in (run / "task" / "call-001" / "problem.pddl").read_text()

@@ -22,8 +22,9 @@ def wall(state: tuple[float, ...]) -> bool:
 
 def query(kind: SpaceKind = SpaceKind.JOINTS) -> MotionQuery:
     if kind is SpaceKind.SE2:
-        return MotionQuery(kind, (-1, -1, -3.15), (1, 1, 3.15), (-0.5, 0.5, 0.0), (0.5, 0.5, 3.0),
-                           wall, 0.005)
+        return MotionQuery(
+            kind, (-1, -1, -3.15), (1, 1, 3.15), (-0.5, 0.5, 0.0), (0.5, 0.5, 3.0), wall, 0.005
+        )
     return MotionQuery(kind, (-1, -1), (1, 1), (-0.5, 0.5), (0.5, 0.5), wall, 0.005)
 
 
@@ -39,7 +40,11 @@ def test_every_registered_ompl_planner_finds_a_valid_path(planner: str) -> None:
     assert result.status is MotionStatus.SOLVED, planner
     assert result.path is not None and result.path[0] == (-0.5, 0.5) and result.path[-1] == (0.5, 0.5)
     assert first_invalid(SpaceKind.JOINTS, result.path, wall, 0.01) is None or planner in {
-        "BITstar", "AORRTC", "FMT", "BFMT"}  # these check edges their own way; callers re-check
+        "BITstar",
+        "AORRTC",
+        "FMT",
+        "BFMT",
+    }  # these check edges their own way; callers re-check
 
 
 def test_se2_query_and_yaw_wraps() -> None:
@@ -54,7 +59,14 @@ def test_invalid_start_and_unreachable_goal() -> None:
     planner = MOTION_PLANNERS.make("ompl-rrtconnect")
     blocked = MotionQuery(SpaceKind.JOINTS, (-1, -1), (1, 1), (0.0, 0.0), (0.5, 0.5), wall, 0.01)
     assert planner.plan(blocked, 1.0).status is MotionStatus.INVALID_START
-    closed = MotionQuery(SpaceKind.JOINTS, (-1, -1), (1, 1), (-0.5, 0.5), (0.5, 0.5),
-                         lambda s: abs(s[0]) >= 0.1, 0.01)
+    closed = MotionQuery(
+        SpaceKind.JOINTS,
+        (-1, -1),
+        (1, 1),
+        (-0.5, 0.5),
+        (0.5, 0.5),
+        lambda s: abs(s[0]) >= 0.1,
+        0.01,
+    )
     result = planner.plan(closed, 0.3)
     assert result.status is MotionStatus.FAILED and result.path is None

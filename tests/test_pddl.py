@@ -22,9 +22,12 @@ GOLDEN = Path(__file__).parent / "golden"
 
 
 def fixed_instance():  # type: ignore[no-untyped-def]
-    spec = spec_from({"objects": {"fixed": [
-        {"name": "b1", "x": 0.8, "y": 0.0}, {"name": "b2", "x": 0.95, "y": 0.1}]},
-        "target": "b1"})
+    spec = spec_from(
+        {
+            "objects": {"fixed": [{"name": "b1", "x": 0.8, "y": 0.0}, {"name": "b2", "x": 0.95, "y": 0.1}]},
+            "target": "b1",
+        }
+    )
     return generate(spec, 0)
 
 
@@ -38,8 +41,11 @@ def test_problem_pddl_matches_golden_file() -> None:
 
 
 def test_domain_declares_the_features_of_fig_2() -> None:
-    assert {Feature.QUANTIFIED_PRECONDITIONS, Feature.NEGATIVE_PRECONDITIONS,
-            Feature.UNIVERSAL_EFFECTS} <= DOMAIN.features
+    assert {
+        Feature.QUANTIFIED_PRECONDITIONS,
+        Feature.NEGATIVE_PRECONDITIONS,
+        Feature.UNIVERSAL_EFFECTS,
+    } <= DOMAIN.features
     assert Feature.ACTION_COSTS not in DOMAIN.features
 
 
@@ -61,8 +67,10 @@ def test_obstruction_blocks_pick_and_picking_the_blocker_clears_it() -> None:
 def test_reaches_goal_and_plan_parsing() -> None:
     problem = initial_problem(fixed_instance())
     plan = parse_plan("(move base_init bp_b1)\n(pick b1 left bp_b1 gp_b1)\n; cost = 2 (unit cost)\n")
-    assert plan == [GroundAction("move", ("base_init", "bp_b1")),
-                    GroundAction("pick", ("b1", "left", "bp_b1", "gp_b1"))]
+    assert plan == [
+        GroundAction("move", ("base_init", "bp_b1")),
+        GroundAction("pick", ("b1", "left", "bp_b1", "gp_b1")),
+    ]
     assert reaches_goal(problem, plan)
     assert not reaches_goal(problem, plan[:1])
     assert parse_plan("0: (MOVE base_init bp_b1) [1]") == [plan[0]]

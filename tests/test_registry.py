@@ -24,6 +24,11 @@ def test_registering_twice_is_refused() -> None:
 
 
 def test_known_planners() -> None:
-    assert {"fd-lama-first", "fd-ff-ehc", "fd-seq-opt-lmcut", "lapkt-bfws",
-            "pyperplan-gbf-hff"} <= set(TASK_PLANNERS)
+    assert {
+        "fd-lama-first",
+        "fd-ff-ehc",
+        "fd-seq-opt-lmcut",
+        "lapkt-bfws",
+        "pyperplan-gbf-hff",
+    } <= set(TASK_PLANNERS)
     assert "ompl-rrtconnect" in MOTION_PLANNERS and "ompl-bitstar" in MOTION_PLANNERS

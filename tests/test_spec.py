@@ -23,7 +23,7 @@ def test_instances_respect_spacing_and_stay_on_the_table() -> None:
     assert len(instance.objects) == 25
     for i, a in enumerate(instance.objects):
         assert abs(a.x - 1.05) <= 0.4 and abs(a.y) <= 0.6
-        for b in instance.objects[i + 1:]:
+        for b in instance.objects[i + 1 :]:
             assert ((a.x - b.x) ** 2 + (a.y - b.y) ** 2) ** 0.5 >= 0.09
 
 
@@ -33,8 +33,7 @@ def test_instance_round_trips_through_json() -> None:
 
 
 def test_fixed_objects_are_used_as_given() -> None:
-    spec = spec_from({"objects": {"fixed": [{"name": "cup", "x": 0.9, "y": 0.1}]},
-                      "target": "cup"})
+    spec = spec_from({"objects": {"fixed": [{"name": "cup", "x": 0.9, "y": 0.1}]}, "target": "cup"})
     instance = generate(spec, 0)
     assert [o.name for o in instance.objects] == ["cup"] and instance.target == "cup"
 
@@ -46,21 +45,25 @@ def test_too_many_objects_is_a_clear_error() -> None:
 
 
 def test_overlapping_fixed_objects_are_refused() -> None:
-    spec = spec_from({"objects": {"fixed": [{"name": "a", "x": 0.9, "y": 0.0},
-                                            {"name": "b", "x": 0.91, "y": 0.0}]}})
+    spec = spec_from(
+        {"objects": {"fixed": [{"name": "a", "x": 0.9, "y": 0.0}, {"name": "b", "x": 0.91, "y": 0.0}]}}
+    )
     with pytest.raises(ConfigError, match="overlap"):
         ClutteredTable().generate(spec, 0)
 
 
-@pytest.mark.parametrize(("data", "message"), [
-    ({"objects": {"radius": 0.05}}, "thinner than the gripper"),
-    ({"objects": {"count": 0}}, "must be >= 1"),
-    ({"objects": {"count": "many"}}, "expected an integer or a list"),
-    ({"objects": {"colour": "red"}}, "objects -> colour: unknown key"),
-    ({"target": "middle"}, "unknown value `middle`"),
-    ({"table": {"size": [1.0]}}, "expected a list of 2 numbers"),
-    ({"grasps": "top"}, "expected one of: side"),
-])
+@pytest.mark.parametrize(
+    ("data", "message"),
+    [
+        ({"objects": {"radius": 0.05}}, "thinner than the gripper"),
+        ({"objects": {"count": 0}}, "must be >= 1"),
+        ({"objects": {"count": "many"}}, "expected an integer or a list"),
+        ({"objects": {"colour": "red"}}, "objects -> colour: unknown key"),
+        ({"target": "middle"}, "unknown value `middle`"),
+        ({"table": {"size": [1.0]}}, "expected a list of 2 numbers"),
+        ({"grasps": "top"}, "expected one of: side"),
+    ],
+)
 def test_bad_spec_values_name_the_key(data: dict, message: str) -> None:  # type: ignore[type-arg]
     with pytest.raises(ConfigError, match=message):
         spec_from(data)

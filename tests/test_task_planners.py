@@ -17,9 +17,20 @@ from tests.helpers import spec_from
 
 
 def problem_with(blockers: bool, solvable: bool = True) -> Problem:
-    instance = generate(spec_from({"objects": {"fixed": [
-        {"name": "b1", "x": 0.9, "y": 0.0}, {"name": "b2", "x": 1.0, "y": 0.1}]},
-        "target": "b1"}), 0)
+    instance = generate(
+        spec_from(
+            {
+                "objects": {
+                    "fixed": [
+                        {"name": "b1", "x": 0.9, "y": 0.0},
+                        {"name": "b2", "x": 1.0, "y": 0.1},
+                    ]
+                },
+                "target": "b1",
+            }
+        ),
+        0,
+    )
     problem = initial_problem(instance)
     init = set(problem.init)
     if blockers:
@@ -35,7 +46,10 @@ def test_planner_solves_and_its_plan_reaches_the_goal(name: str, tmp_path: Path)
     planner = make_task_planner(name)
     problem = problem_with(blockers=True)
     result = planner.solve(problem, tmp_path, PlannerLimits(time_s=60))
-    assert result.status is TaskStatus.SOLVED, (result.message, (tmp_path / "planner.log").read_text())
+    assert result.status is TaskStatus.SOLVED, (
+        result.message,
+        (tmp_path / "planner.log").read_text(),
+    )
     assert result.plan is not None and reaches_goal(problem, result.plan)
     assert any(a.name == "pick" and a.args[0] == "b2" for a in result.plan)
     assert (tmp_path / "domain.pddl").is_file() and (tmp_path / "problem.pddl").is_file()
@@ -44,8 +58,9 @@ def test_planner_solves_and_its_plan_reaches_the_goal(name: str, tmp_path: Path)
 
 @pytest.mark.parametrize("name", ["fd-lama-first", "lapkt-bfws"])
 def test_planner_reports_unsolvable(name: str, tmp_path: Path) -> None:
-    result = make_task_planner(name).solve(problem_with(True, solvable=False), tmp_path,
-                                           PlannerLimits(time_s=60))
+    result = make_task_planner(name).solve(
+        problem_with(True, solvable=False), tmp_path, PlannerLimits(time_s=60)
+    )
     assert result.status is TaskStatus.UNSOLVABLE, result.message
     assert result.plan is None
 
@@ -55,14 +70,26 @@ def test_lmcut_refuses_axioms_with_exit_code_34(tmp_path: Path) -> None:
     planner = make_task_planner("fd-seq-opt-lmcut")
     assert Feature.QUANTIFIED_PRECONDITIONS not in planner.features
     result = FastDownward(name="lmcut", search="astar(lmcut())").solve(
-        problem_with(blockers=True), tmp_path, PlannerLimits(time_s=60))
+        problem_with(blockers=True), tmp_path, PlannerLimits(time_s=60)
+    )
     assert result.exit_code == 34 and result.status is TaskStatus.UNSUPPORTED
 
 
 def strips_problem() -> Problem:
-    domain = Domain("toy", ("thing",), (("at-a", (("?t", "thing"),)), ("at-b", (("?t", "thing"),))),
-                    (ActionSchema("go", (("?t", "thing"),), pre=(("at-a", "?t"),),
-                                  add=(("at-b", "?t"),), delete=(("at-a", "?t"),)),))
+    domain = Domain(
+        "toy",
+        ("thing",),
+        (("at-a", (("?t", "thing"),)), ("at-b", (("?t", "thing"),))),
+        (
+            ActionSchema(
+                "go",
+                (("?t", "thing"),),
+                pre=(("at-a", "?t"),),
+                add=(("at-b", "?t"),),
+                delete=(("at-a", "?t"),),
+            ),
+        ),
+    )
     return Problem("toy-1", domain, {"x": "thing"}, frozenset({("at-a", "x")}), (("at-b", "x"),))
 
 
@@ -82,8 +109,9 @@ def test_pyperplan_reports_unsolvable(tmp_path: Path) -> None:
 
 
 def test_a_planner_that_exceeds_its_time_limit_is_killed(tmp_path: Path) -> None:
-    result = make_task_planner("fd-lama-first").solve(problem_with(True), tmp_path,
-                                                      PlannerLimits(time_s=0.01))
+    result = make_task_planner("fd-lama-first").solve(
+        problem_with(True), tmp_path, PlannerLimits(time_s=0.01)
+    )
     assert result.status is TaskStatus.TIMEOUT and result.plan is None
 
 

@@ -31,13 +31,15 @@ class GridRefiner:
         self.fact = fact
         self.calls: list[tuple[str, int]] = []
 
-    def candidates(self, plan: Sequence[GroundAction], index: int, state: GeoState,
-                   seed: int) -> Iterator[Candidate]:
+    def candidates(
+        self, plan: Sequence[GroundAction], index: int, state: GeoState, seed: int
+    ) -> Iterator[Candidate]:
         for value in range(3):
             yield Candidate({plan[index].name: value}, value)
 
-    def refine(self, action: GroundAction, candidate: Candidate, state: GeoState,
-               index: int) -> StepSuccess | StepFailure:
+    def refine(
+        self, action: GroundAction, candidate: Candidate, state: GeoState, index: int
+    ) -> StepSuccess | StepFailure:
         self.calls.append((action.name, candidate.data))
         if (action.name, candidate.data) in self.bad:
             return StepFailure(f"{action.name} #{candidate.data} fails", lambda: [self.fact])
@@ -49,8 +51,18 @@ def plan_of(*names: str) -> tuple[GroundAction, ...]:
 
 
 def run(refiner: GridRefiner, plan: tuple[GroundAction, ...], mode: Mode):  # type: ignore[no-untyped-def]
-    return try_refine(refiner, plan, 0, (), START, mode, seed=0, epoch=0,
-                      limits=SearchLimits(time.perf_counter() + 10, 100), stats=SearchStats())
+    return try_refine(
+        refiner,
+        plan,
+        0,
+        (),
+        START,
+        mode,
+        seed=0,
+        epoch=0,
+        limits=SearchLimits(time.perf_counter() + 10, 100),
+        stats=SearchStats(),
+    )
 
 
 def test_error_free_mode_backtracks_to_an_earlier_action() -> None:
@@ -83,9 +95,20 @@ def test_partial_mode_yields_each_failure_and_resumes() -> None:
 def test_error_free_mode_stops_at_its_budget() -> None:
     refiner = GridRefiner({("b", 0), ("b", 1), ("b", 2)})
     stats = SearchStats()
-    result = list(try_refine(refiner, plan_of("a", "b"), 0, (), START, Mode.ERROR_FREE, seed=0,
-                             epoch=0, limits=SearchLimits(time.perf_counter() + 10, 4),
-                             stats=stats))
+    result = list(
+        try_refine(
+            refiner,
+            plan_of("a", "b"),
+            0,
+            (),
+            START,
+            Mode.ERROR_FREE,
+            seed=0,
+            epoch=0,
+            limits=SearchLimits(time.perf_counter() + 10, 4),
+            stats=stats,
+        )
+    )
     assert result == [] and stats.exhausted_budget and stats.attempts == 4
 
 
@@ -100,8 +123,16 @@ def test_loop_updates_the_state_replans_and_keeps_the_refined_prefix(tmp_path: P
         return TaskPlanResult(TaskStatus.SOLVED, plan, 0.0, 0, str(tmp_path))
 
     refiner = GridRefiner({("b", 0), ("b", 1), ("b", 2)})
-    result = interface_loop(problem, refiner, START, plan_task, InterfaceSettings(), seed=0,
-                            deadline=time.perf_counter() + 10, task_time_limit_s=1)
+    result = interface_loop(
+        problem,
+        refiner,
+        START,
+        plan_task,
+        InterfaceSettings(),
+        seed=0,
+        deadline=time.perf_counter() + 10,
+        task_time_limit_s=1,
+    )
     assert result.status == "refined"
     assert [a.name for a in result.plan] == ["a", "c"]
     assert result.state_updates == 1 and result.learned_facts == ["(blocked x)"]
@@ -117,9 +148,16 @@ def test_loop_resets_after_max_traj_count(tmp_path: Path) -> None:
         return TaskPlanResult(TaskStatus.SOLVED, plan_of("a", "b"), 0.0, 0, str(tmp_path))
 
     refiner = GridRefiner({("b", 0), ("b", 1), ("b", 2)})
-    result = interface_loop(problem, refiner, START, plan_task,
-                            InterfaceSettings(max_traj_count=2, max_resets=1), seed=0,
-                            deadline=time.perf_counter() + 10, task_time_limit_s=1)
+    result = interface_loop(
+        problem,
+        refiner,
+        START,
+        plan_task,
+        InterfaceSettings(max_traj_count=2, max_resets=1),
+        seed=0,
+        deadline=time.perf_counter() + 10,
+        task_time_limit_s=1,
+    )
     assert result.status == "motion-failed" and result.resets == 2
     assert [it["result"] for it in result.trace] == ["reset", "reset"]
     assert all(len(it["updates"]) == 2 for it in result.trace)

@@ -9,6 +9,7 @@ import pybullet as p
 import pytest
 
 from tampbench.domains.cluttered_table.grasps import side_grasp_tool_pose
+from tampbench.domains.cluttered_table.refiner import REACH_SEEDS
 from tampbench.world.collision import Attachment, CollisionChecker
 from tampbench.world.ik import TOOL_LINK, ArmIK
 from tampbench.world.panda_kinematics import panda_kinematics
@@ -78,12 +79,12 @@ def test_numpy_kinematics_match_pybullet(world: World) -> None:
         q = rng.uniform(kinematics.lower, kinematics.upper)
         for joint, value in enumerate(q):
             p.resetJointState(ik.body, joint, value, physicsClientId=ik.client)
-        state = p.getLinkState(ik.body, TOOL_LINK, computeForwardKinematics=True,
-                               physicsClientId=ik.client)
+        state = p.getLinkState(ik.body, TOOL_LINK, computeForwardKinematics=True, physicsClientId=ik.client)
         _, tool = kinematics.forward(q[None])
         assert np.allclose(tool[0, :3, 3], state[4], atol=1e-6)
-        assert np.allclose(tool[0, :3, :3],
-                           np.array(p.getMatrixFromQuaternion(state[5])).reshape(3, 3), atol=1e-6)
+        assert np.allclose(
+            tool[0, :3, :3], np.array(p.getMatrixFromQuaternion(state[5])).reshape(3, 3), atol=1e-6
+        )
 
 
 def test_ik_answers_are_verified_and_within_limits(world: World) -> None:
@@ -93,7 +94,7 @@ def test_ik_answers_are_verified_and_within_limits(world: World) -> None:
     robot.set_conf(RobotConf.tucked((0.0, 0.0, 0.0)))
     base = robot.arm_base_pose("left")
     tool = side_grasp_tool_pose((0.6, 0.25, 0.72), 0.2, 0.0)
-    q = ik.solve(multiply(invert(base), tool), ik.random_seeds(rng, 8))
+    q = ik.solve(multiply(invert(base), tool), list(REACH_SEEDS) + ik.random_seeds(rng, 2))
     assert q is not None and robot.within_limits("left", q)
     robot.set_arm("left", q)
     reached = robot.tool_pose("left")

@@ -22,5 +22,4 @@ def check(config: Path) -> None:
     click.echo(f"{config}: ok, {len(requests)} runs")
     for request in requests:
         objects = len(request.instance.get("objects", ()))
-        click.echo(f"  {request.run_id}  objects {objects}  target "
-                   f"{request.instance.get('target')}")
+        click.echo(f"  {request.run_id}  objects {objects}  target {request.instance.get('target')}")

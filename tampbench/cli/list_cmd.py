@@ -19,8 +19,9 @@ def list_names() -> None:
     click.echo("task planners:")
     for name in TASK_PLANNERS:
         planner = make_task_planner(name)
-        click.echo(f"  {name:<24} {TASK_PLANNERS.entry(name).summary}; supports: "
-                   f"{describe(planner.features)}")
+        click.echo(
+            f"  {name:<24} {TASK_PLANNERS.entry(name).summary}; supports: {describe(planner.features)}"
+        )
     click.echo("motion planners:")
     for name in MOTION_PLANNERS:
         click.echo(f"  {name:<24} {MOTION_PLANNERS.entry(name).summary}")

@@ -35,8 +35,12 @@ def reports_errors(command: F) -> F:
 
 
 @click.group(context_settings={"help_option_names": ["-h", "--help"]})
-@click.option("--debug", is_flag=True, envvar="TAMPBENCH_DEBUG",
-              help="Show tracebacks instead of one-line errors.")
+@click.option(
+    "--debug",
+    is_flag=True,
+    envvar="TAMPBENCH_DEBUG",
+    help="Show tracebacks instead of one-line errors.",
+)
 @click.version_option(__version__, prog_name="tampbench")
 def cli(debug: bool) -> None:
     """Benchmark task and motion planners with the Srivastava et al. (2014) interface layer."""

@@ -13,8 +13,13 @@ from tampbench.cli.main import reports_errors
 
 @click.command()
 @click.argument("config", type=click.Path(path_type=Path))
-@click.option("--output", "-o", type=click.Path(path_type=Path), default=None,
-              help="Results root (default: the config's `output`, else ./results).")
+@click.option(
+    "--output",
+    "-o",
+    type=click.Path(path_type=Path),
+    default=None,
+    help="Results root (default: the config's `output`, else ./results).",
+)
 @click.option("--seeds", default=None, help="Comma-separated instance seeds overriding the config.")
 @click.option("--overwrite", is_flag=True, help="Delete earlier results of this experiment first.")
 @reports_errors
@@ -44,8 +49,10 @@ def run(config: Path, output: Path | None, seeds: str | None, overwrite: bool) -
         shutil.rmtree(folder)
     prepare_experiment(folder, run_config)
     store = ResultStore(folder)
-    click.echo(f"{run_config.experiment}: {len(requests)} runs of {run_config.problem.name} with "
-               f"{run_config.task_planner} + {run_config.motion_planner} -> {folder}")
+    click.echo(
+        f"{run_config.experiment}: {len(requests)} runs of {run_config.problem.name} with "
+        f"{run_config.task_planner} + {run_config.motion_planner} -> {folder}"
+    )
     records = []
     for number, request in enumerate(requests, start=1):
         done = store.finished(request.run_id)
@@ -57,8 +64,10 @@ def run(config: Path, output: Path | None, seeds: str | None, overwrite: bool) -
         record = execute_in_process(request, store.run_folder(request.run_id))
         store.record(record)
         records.append(record)
-        click.echo(f"{prefix}  {record.outcome:<20} {record.wall_time_s:7.1f} s  "
-                   f"replans {record.state_updates:>3}  objects {record.n_objects:>3}")
+        click.echo(
+            f"{prefix}  {record.outcome:<20} {record.wall_time_s:7.1f} s  "
+            f"replans {record.state_updates:>3}  objects {record.n_objects:>3}"
+        )
     click.echo(summary_table(records))
     click.echo(f"results: {folder / 'runs.csv'}")
 
@@ -75,8 +84,6 @@ def summary_table(records: list) -> str:  # type: ignore[type-arg]
     lines += [f"{outcome:<20} {count:>4}" for outcome, count in sorted(counts.items())]
     lines.append(f"{'solved rate':<20} {len(solved)}/{len(records)}")
     if solved:
-        lines.append(f"{'median time (solved)':<20} "
-                     f"{statistics.median(r.wall_time_s for r in solved):.2f} s")
-        lines.append(f"{'median state updates':<20} "
-                     f"{statistics.median(r.state_updates for r in solved):g}")
+        lines.append(f"{'median time (solved)':<20} {statistics.median(r.wall_time_s for r in solved):.2f} s")
+        lines.append(f"{'median state updates':<20} {statistics.median(r.state_updates for r in solved):g}")
     return "\n".join(lines)

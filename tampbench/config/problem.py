@@ -31,8 +31,9 @@ def merge(base: dict[str, Any], overrides: dict[str, Any]) -> dict[str, Any]:
     return merged
 
 
-def load_problem(path: Path, overrides: dict[str, Any] | None = None,
-                 override_source: str | None = None) -> ProblemFile:
+def load_problem(
+    path: Path, overrides: dict[str, Any] | None = None, override_source: str | None = None
+) -> ProblemFile:
     data = load_yaml(path)
     source = str(path)
     if not isinstance(data, dict):

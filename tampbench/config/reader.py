@@ -13,8 +13,14 @@ from tampbench.errors import ConfigError
 
 _MISSING: Any = object()
 
-_TYPE_NAMES = {bool: "a boolean", int: "an integer", float: "a number", str: "a string",
-               list: "a list", dict: "a mapping"}
+_TYPE_NAMES = {
+    bool: "a boolean",
+    int: "an integer",
+    float: "a number",
+    str: "a string",
+    list: "a list",
+    dict: "a mapping",
+}
 
 
 def load_yaml(path: str | Path) -> Any:
@@ -36,8 +42,7 @@ class Section:
 
     def __init__(self, data: Any, source: str, path: str = "") -> None:
         if not isinstance(data, dict):
-            raise ConfigError(f"expected a mapping, got {_describe(data)}", source=source,
-                              key=path or None)
+            raise ConfigError(f"expected a mapping, got {_describe(data)}", source=source, key=path or None)
         self.data = data
         self.source = source
         self.path = path
@@ -52,8 +57,13 @@ class Section:
     def has(self, key: str) -> bool:
         return key in self.data
 
-    def take(self, key: str, kind: type | tuple[type, ...], default: Any = _MISSING,
-             check: Callable[[Any], str | None] | None = None) -> Any:
+    def take(
+        self,
+        key: str,
+        kind: type | tuple[type, ...],
+        default: Any = _MISSING,
+        check: Callable[[Any], str | None] | None = None,
+    ) -> Any:
         """The value at `key`, of type `kind`; `check` returns a message when the value is wrong."""
         self._taken.add(key)
         if key not in self.data or self.data[key] is None:
@@ -120,19 +130,26 @@ def number_range(value: Any) -> str | None:
     """A number, or a [low, high] pair with low <= high."""
     if isinstance(value, (int, float)) and not isinstance(value, bool):
         return None
-    if (isinstance(value, list) and len(value) == 2
-            and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value)
-            and value[0] <= value[1]):
+    if (
+        isinstance(value, list)
+        and len(value) == 2
+        and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value)
+        and value[0] <= value[1]
+    ):
         return None
     return f"expected a number or a [low, high] pair with low <= high, got {value!r}"
 
 
 def numbers(length: int) -> Callable[[Any], str | None]:
     def check(value: Any) -> str | None:
-        if (isinstance(value, list) and len(value) == length
-                and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value)):
+        if (
+            isinstance(value, list)
+            and len(value) == length
+            and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value)
+        ):
             return None
         return f"expected a list of {length} numbers, got {value!r}"
+
     return check
 
 
@@ -143,4 +160,5 @@ def one_of(*choices: str) -> Callable[[Any], str | None]:
         close = difflib.get_close_matches(str(value), choices, n=1)
         hint = f" (did you mean `{close[0]}`?)" if close else ""
         return f"unknown value `{value}`{hint}; expected one of: {', '.join(choices)}"
+
     return check

@@ -45,18 +45,31 @@ class RunConfig:
 
     def resolved(self) -> dict[str, Any]:
         """Everything that decides what runs, as plain data (goes into config.json)."""
-        return {"experiment": self.experiment, "source": str(self.source),
-                "problem": {"file": str(self.problem.path), "name": self.problem.name,
-                            "domain": self.problem.domain.name, "spec": self.problem.spec.to_dict()},
-                "instance_seeds": list(self.instance_seeds), "planner_seed": self.planner_seed,
-                "task_planner": self.task_planner, "motion_planner": self.motion_planner,
-                "limits": asdict(self.limits), "interface": asdict(self.interface),
-                "output": str(self.output)}
+        return {
+            "experiment": self.experiment,
+            "source": str(self.source),
+            "problem": {
+                "file": str(self.problem.path),
+                "name": self.problem.name,
+                "domain": self.problem.domain.name,
+                "spec": self.problem.spec.to_dict(),
+            },
+            "instance_seeds": list(self.instance_seeds),
+            "planner_seed": self.planner_seed,
+            "task_planner": self.task_planner,
+            "motion_planner": self.motion_planner,
+            "limits": asdict(self.limits),
+            "interface": asdict(self.interface),
+            "output": str(self.output),
+        }
 
 
 def _seed_list(value: Any) -> str | None:
-    if isinstance(value, list) and value and all(
-            isinstance(v, int) and not isinstance(v, bool) and v >= 0 for v in value):
+    if (
+        isinstance(value, list)
+        and value
+        and all(isinstance(v, int) and not isinstance(v, bool) and v >= 0 for v in value)
+    ):
         return None
     return f"expected a non-empty list of non-negative integers, got {value!r}"
 
@@ -64,14 +77,19 @@ def _seed_list(value: Any) -> str | None:
 def _check_name(registry: Any) -> Any:
     def check(value: str) -> str | None:
         return None if value in registry else registry.unknown_message(value)
+
     return check
 
 
 def load_run_config(path: str | Path, output: str | Path | None = None) -> RunConfig:
     path = Path(path)
     section = Section(load_yaml(path), str(path))
-    experiment = section.take("experiment", str, path.stem,
-                              lambda v: None if v and "/" not in v else "must be a plain name")
+    experiment = section.take(
+        "experiment",
+        str,
+        path.stem,
+        lambda v: None if v and "/" not in v else "must be a plain name",
+    )
     problem_path = section.take("problem", str)
     overrides = section.take("problem_overrides", dict, {})
     resolved_problem = (path.parent / problem_path).resolve()
@@ -79,21 +97,28 @@ def load_run_config(path: str | Path, output: str | Path | None = None) -> RunCo
         raise section.error("problem", f"file not found: {resolved_problem}")
     problem = load_problem(resolved_problem, overrides, override_source=str(path))
     seeds = section.take("instance_seeds", list, list(problem.spec.seeds), _seed_list)
-    planner_seed = section.take("planner_seed", int, 0,
-                                lambda v: None if v >= 0 else f"must be >= 0, got {v}")
+    planner_seed = section.take(
+        "planner_seed", int, 0, lambda v: None if v >= 0 else f"must be >= 0, got {v}"
+    )
     task_planner = section.take("task_planner", str, "fd-lama-first", _check_name(TASK_PLANNERS))
-    motion_planner = section.take("motion_planner", str, "ompl-rrtconnect",
-                                  _check_name(MOTION_PLANNERS))
+    motion_planner = section.take("motion_planner", str, "ompl-rrtconnect", _check_name(MOTION_PLANNERS))
     limits_s = section.section("limits", required=False)
     defaults = Limits()
     limits = Limits(
         time_s=limits_s.take("time_s", float, defaults.time_s, positive),
-        memory_mb=limits_s.take("memory_mb", int, defaults.memory_mb,
-                                lambda v: None if v >= 256 else f"must be >= 256, got {v}"),
-        task_planner_time_s=limits_s.take("task_planner_time_s", float,
-                                          defaults.task_planner_time_s, positive),
-        motion_planner_time_s=limits_s.take("motion_planner_time_s", float,
-                                            defaults.motion_planner_time_s, positive))
+        memory_mb=limits_s.take(
+            "memory_mb",
+            int,
+            defaults.memory_mb,
+            lambda v: None if v >= 256 else f"must be >= 256, got {v}",
+        ),
+        task_planner_time_s=limits_s.take(
+            "task_planner_time_s", float, defaults.task_planner_time_s, positive
+        ),
+        motion_planner_time_s=limits_s.take(
+            "motion_planner_time_s", float, defaults.motion_planner_time_s, positive
+        ),
+    )
     limits_s.finish()
     interface_s = section.section("interface", required=False)
     d = InterfaceConfig()
@@ -103,27 +128,47 @@ def load_run_config(path: str | Path, output: str | Path | None = None) -> RunCo
 
     interface = InterfaceConfig(
         max_traj_count=interface_s.take("max_traj_count", int, d.max_traj_count, at_least_one),
-        max_refine_attempts=interface_s.take("max_refine_attempts", int, d.max_refine_attempts,
-                                             at_least_one),
-        max_resets=interface_s.take("max_resets", int, d.max_resets,
-                                    lambda v: None if v >= 0 else f"must be >= 0, got {v}"),
-        samples_per_reference=interface_s.take("samples_per_reference", int,
-                                               d.samples_per_reference, at_least_one),
-        candidate_order=interface_s.take("candidate_order", str, d.candidate_order,
-                                         one_of("fewest-collisions", "random")))
+        max_refine_attempts=interface_s.take("max_refine_attempts", int, d.max_refine_attempts, at_least_one),
+        max_resets=interface_s.take(
+            "max_resets", int, d.max_resets, lambda v: None if v >= 0 else f"must be >= 0, got {v}"
+        ),
+        samples_per_reference=interface_s.take(
+            "samples_per_reference", int, d.samples_per_reference, at_least_one
+        ),
+        candidate_order=interface_s.take(
+            "candidate_order", str, d.candidate_order, one_of("fewest-collisions", "random")
+        ),
+    )
     interface_s.finish()
     out = section.take("output", str, "results")
     section.finish()
     planner = make_task_planner(task_planner)
-    check_support(task_planner, planner.features, problem.domain.name, problem.domain.features,
-                  source=str(path), key="task_planner")
+    check_support(
+        task_planner,
+        planner.features,
+        problem.domain.name,
+        problem.domain.features,
+        source=str(path),
+        key="task_planner",
+    )
     output_dir = Path(output) if output is not None else Path(out)
     if not output_dir.is_absolute() and output is None:
         output_dir = Path.cwd() / output_dir
     if limits.task_planner_time_s > limits.time_s:
-        raise ConfigError("must not exceed limits -> time_s", source=str(path),
-                          key="limits -> task_planner_time_s")
-    return RunConfig(source=path, experiment=experiment, problem=problem,
-                     instance_seeds=tuple(seeds), planner_seed=planner_seed,
-                     task_planner=task_planner, motion_planner=motion_planner, limits=limits,
-                     interface=interface, output=output_dir.resolve())
+        raise ConfigError(
+            "must not exceed limits -> time_s",
+            source=str(path),
+            key="limits -> task_planner_time_s",
+        )
+    return RunConfig(
+        source=path,
+        experiment=experiment,
+        problem=problem,
+        instance_seeds=tuple(seeds),
+        planner_seed=planner_seed,
+        task_planner=task_planner,
+        motion_planner=motion_planner,
+        limits=limits,
+        interface=interface,
+        output=output_dir.resolve(),
+    )

@@ -7,8 +7,11 @@ from typing import Any
 from tampbench.registry import Registry
 
 DOMAINS: Registry[Any] = Registry("domain")
-DOMAINS.register("cluttered-table-v0", "tampbench.domains.cluttered_table.domain:ClutteredTable",
-                 "pick a target from a table crowded with cylinders (side grasps only)")
+DOMAINS.register(
+    "cluttered-table-v0",
+    "tampbench.domains.cluttered_table.domain:ClutteredTable",
+    "pick a target from a table crowded with cylinders (side grasps only)",
+)
 
 
 def make_domain(name: str, *, source: str | None = None, key: str | None = None) -> Any:

@@ -19,8 +19,10 @@ from tampbench.outcomes import Outcome
 from tampbench.results.store import write_json
 
 LOOP_OUTCOMES = {
-    "unsolvable": Outcome.UNSOLVABLE, "timeout": Outcome.TIMEOUT,
-    "task-planner-failed": Outcome.TASK_PLANNER_FAILED, "unsupported": Outcome.UNSUPPORTED,
+    "unsolvable": Outcome.UNSOLVABLE,
+    "timeout": Outcome.TIMEOUT,
+    "task-planner-failed": Outcome.TASK_PLANNER_FAILED,
+    "unsupported": Outcome.UNSUPPORTED,
     "motion-failed": Outcome.MOTION_FAILED,
 }
 
@@ -57,24 +59,35 @@ def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
     def plan_task(task: Any, time_limit: float) -> Any:
         nonlocal calls
         calls += 1
-        return task_planner.solve(task, folder / "task" / f"call-{calls:03d}",
-                                  PlannerLimits(time_s=time_limit,
-                                                memory_mb=max(256, limits.memory_mb // 2)))
+        return task_planner.solve(
+            task,
+            folder / "task" / f"call-{calls:03d}",
+            PlannerLimits(time_s=time_limit, memory_mb=max(256, limits.memory_mb // 2)),
+        )
 
     start = time.perf_counter()
     deadline = start + limits.time_s
     scene = domain.build_scene(instance)
     try:
         interface = request.interface
-        refiner = domain.make_refiner(scene, motion_planner, interface,
-                                      limits.motion_planner_time_s, deadline)
+        refiner = domain.make_refiner(
+            scene, motion_planner, interface, limits.motion_planner_time_s, deadline
+        )
         loop = interface_loop(
-            problem, MemoizingRefiner(refiner), refiner.initial_state(), plan_task,
-            InterfaceSettings(max_traj_count=interface.max_traj_count,
-                              max_refine_attempts=interface.max_refine_attempts,
-                              max_resets=interface.max_resets),
-            seed=request.planner_seed, deadline=deadline,
-            task_time_limit_s=limits.task_planner_time_s)
+            problem,
+            MemoizingRefiner(refiner),
+            refiner.initial_state(),
+            plan_task,
+            InterfaceSettings(
+                max_traj_count=interface.max_traj_count,
+                max_refine_attempts=interface.max_refine_attempts,
+                max_resets=interface.max_resets,
+            ),
+            seed=request.planner_seed,
+            deadline=deadline,
+            task_time_limit_s=limits.task_planner_time_s,
+            motion_time=lambda: refiner.counters.motion_time_s,
+        )
         wall = time.perf_counter() - start
         counters = refiner.counters
         ik_calls, checks = scene.ik.calls, scene.checker.checks
@@ -82,8 +95,7 @@ def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
         scene.close()
     segments = [s for step in loop.steps for s in step.segments]
     plan = list(loop.plan)
-    write_json(folder / "trace.json", {"iterations": loop.trace,
-                                       "learned_facts": loop.learned_facts})
+    write_json(folder / "trace.json", {"iterations": loop.trace, "learned_facts": loop.learned_facts})
     outcome, reason, states = Outcome.UNEXPLAINED, loop.message, 0
     if loop.status == "refined":
         report = domain.validate(instance, plan, segments)
@@ -96,13 +108,20 @@ def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
         outcome = LOOP_OUTCOMES.get(loop.status, Outcome.UNEXPLAINED)
         reason = loop.message or loop.status
     return {
-        "outcome": outcome.value, "reason": reason, "wall_time_s": wall,
-        "task_plan_time_s": loop.task_plan_time_s, "motion_plan_time_s": counters.motion_time_s,
-        "task_planner_calls": loop.task_planner_calls, "state_updates": loop.state_updates,
-        "resets": loop.resets, "motion_planner_calls": counters.motion_planner_calls,
-        "ik_calls": ik_calls, "collision_checks": checks,
+        "outcome": outcome.value,
+        "reason": reason,
+        "wall_time_s": wall,
+        "task_plan_time_s": loop.task_plan_time_s,
+        "motion_plan_time_s": counters.motion_time_s,
+        "task_planner_calls": loop.task_planner_calls,
+        "state_updates": loop.state_updates,
+        "resets": loop.resets,
+        "motion_planner_calls": counters.motion_planner_calls,
+        "ik_calls": ik_calls,
+        "collision_checks": checks,
         "plan_length": len(plan) if outcome in (Outcome.SOLVED, Outcome.INVALID_PLAN) else 0,
-        "trajectory_length": path_length(segments), "validation_states": states,
+        "trajectory_length": path_length(segments),
+        "validation_states": states,
         "n_objects": domain.n_objects(instance),
     }
 

@@ -28,18 +28,40 @@ class RunRequest:
 
     @staticmethod
     def from_dict(data: dict[str, Any]) -> RunRequest:
-        return RunRequest(**{**data, "limits": Limits(**data["limits"]),
-                             "interface": InterfaceConfig(**data["interface"])})
+        return RunRequest(
+            **{
+                **data,
+                "limits": Limits(**data["limits"]),
+                "interface": InterfaceConfig(**data["interface"]),
+            }
+        )
 
 
-def run_id_for(problem: str, spec: dict[str, Any], instance_seed: int, planner_seed: int,
-               task_planner: str, motion_planner: str, limits: Limits,
-               interface: InterfaceConfig) -> str:
+def run_id_for(
+    problem: str,
+    spec: dict[str, Any],
+    instance_seed: int,
+    planner_seed: int,
+    task_planner: str,
+    motion_planner: str,
+    limits: Limits,
+    interface: InterfaceConfig,
+) -> str:
     """A readable, stable id: the same problem, seeds and planner settings give the same id."""
-    identity = json.dumps({"problem": problem, "spec": spec, "instance_seed": instance_seed,
-                           "planner_seed": planner_seed, "task_planner": task_planner,
-                           "motion_planner": motion_planner, "limits": asdict(limits),
-                           "interface": asdict(interface)}, sort_keys=True, default=str)
+    identity = json.dumps(
+        {
+            "problem": problem,
+            "spec": spec,
+            "instance_seed": instance_seed,
+            "planner_seed": planner_seed,
+            "task_planner": task_planner,
+            "motion_planner": motion_planner,
+            "limits": asdict(limits),
+            "interface": asdict(interface),
+        },
+        sort_keys=True,
+        default=str,
+    )
     digest = hashlib.sha256(identity.encode()).hexdigest()[:10]
     return f"{problem}-s{instance_seed}-p{planner_seed}-{task_planner}-{motion_planner}-{digest}"
 
@@ -51,12 +73,27 @@ def requests_for(config: RunConfig) -> list[RunRequest]:
     requests = []
     for seed in config.instance_seeds:
         instance = problem.domain.generate(problem.spec, seed)
-        requests.append(RunRequest(
-            run_id=run_id_for(problem.name, spec_dict, seed, config.planner_seed,
-                              config.task_planner, config.motion_planner, config.limits,
-                              config.interface),
-            problem=problem.name, domain=problem.domain.name, instance=instance.to_dict(),
-            instance_seed=seed, planner_seed=config.planner_seed,
-            task_planner=config.task_planner, motion_planner=config.motion_planner,
-            limits=config.limits, interface=config.interface))
+        requests.append(
+            RunRequest(
+                run_id=run_id_for(
+                    problem.name,
+                    spec_dict,
+                    seed,
+                    config.planner_seed,
+                    config.task_planner,
+                    config.motion_planner,
+                    config.limits,
+                    config.interface,
+                ),
+                problem=problem.name,
+                domain=problem.domain.name,
+                instance=instance.to_dict(),
+                instance_seed=seed,
+                planner_seed=config.planner_seed,
+                task_planner=config.task_planner,
+                motion_planner=config.motion_planner,
+                limits=config.limits,
+                interface=config.interface,
+            )
+        )
     return requests

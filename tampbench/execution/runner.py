@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import signal
@@ -18,11 +19,22 @@ from tampbench.results.store import write_json
 
 # Validation and process start-up come on top of the run's own time limit.
 GRACE_S = 60.0
-ZERO_METRICS = {"wall_time_s": 0.0, "task_plan_time_s": 0.0, "motion_plan_time_s": 0.0,
-                "task_planner_calls": 0, "state_updates": 0, "resets": 0,
-                "motion_planner_calls": 0, "ik_calls": 0, "collision_checks": 0, "plan_length": 0,
-                "trajectory_length": 0.0, "validation_states": 0, "peak_rss_mb": 0.0,
-                "planner_peak_rss_mb": 0.0}
+ZERO_METRICS = {
+    "wall_time_s": 0.0,
+    "task_plan_time_s": 0.0,
+    "motion_plan_time_s": 0.0,
+    "task_planner_calls": 0,
+    "state_updates": 0,
+    "resets": 0,
+    "motion_planner_calls": 0,
+    "ik_calls": 0,
+    "collision_checks": 0,
+    "plan_length": 0,
+    "trajectory_length": 0.0,
+    "validation_states": 0,
+    "peak_rss_mb": 0.0,
+    "planner_peak_rss_mb": 0.0,
+}
 
 
 def hard_limit_s(request: RunRequest) -> float:
@@ -40,8 +52,12 @@ def execute_in_process(request: RunRequest, folder: Path) -> RunRecord:
     with (folder / "run.log").open("w", encoding="utf-8") as log:
         process = subprocess.Popen(
             [sys.executable, "-m", "tampbench.execution.child", str(folder)],
-            stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
-            start_new_session=True, env={**os.environ, "PYTHONUNBUFFERED": "1"})
+            stdout=log,
+            stderr=subprocess.STDOUT,
+            stdin=subprocess.DEVNULL,
+            start_new_session=True,
+            env={**os.environ, "PYTHONUNBUFFERED": "1"},
+        )
         timed_out = False
         try:
             process.wait(timeout=hard_limit_s(request))
@@ -56,24 +72,25 @@ def execute_in_process(request: RunRequest, folder: Path) -> RunRecord:
         except ValueError:
             data = {}
     if not data:
-        data = {"outcome": _death_outcome(process.returncode, timed_out, folder).value,
-                "reason": _death_reason(process.returncode, timed_out, folder),
-                "wall_time_s": elapsed}
+        data = {
+            "outcome": _death_outcome(process.returncode, timed_out, folder).value,
+            "reason": _death_reason(process.returncode, timed_out, folder),
+            "wall_time_s": elapsed,
+        }
     return _record(request, data)
 
 
 def _kill_group(process: subprocess.Popen[bytes]) -> None:
-    try:
+    with contextlib.suppress(ProcessLookupError):
         os.killpg(process.pid, signal.SIGKILL)
-    except ProcessLookupError:
-        pass
     process.wait()
 
 
 def _log_tail(folder: Path, lines: int = 200) -> str:
     try:
-        return "\n".join((folder / "run.log").read_text(encoding="utf-8",
-                                                        errors="replace").splitlines()[-lines:])
+        return "\n".join(
+            (folder / "run.log").read_text(encoding="utf-8", errors="replace").splitlines()[-lines:]
+        )
     except OSError:
         return ""
 
@@ -102,9 +119,17 @@ def _record(request: RunRequest, data: dict[str, Any]) -> RunRecord:
     if outcome not in {o.value for o in Outcome}:
         outcome = Outcome.UNEXPLAINED.value
     return RunRecord(
-        run_id=request.run_id, problem=request.problem, domain=request.domain,
-        instance_seed=request.instance_seed, planner_seed=request.planner_seed,
-        task_planner=request.task_planner, motion_planner=request.motion_planner,
+        run_id=request.run_id,
+        problem=request.problem,
+        domain=request.domain,
+        instance_seed=request.instance_seed,
+        planner_seed=request.planner_seed,
+        task_planner=request.task_planner,
+        motion_planner=request.motion_planner,
         n_objects=int(data.get("n_objects", len(request.instance.get("objects", ())))),
-        outcome=outcome, solved=outcome == Outcome.SOLVED.value,
-        reason=str(data.get("reason", "")), time_limit_s=request.limits.time_s, **metrics)
+        outcome=outcome,
+        solved=outcome == Outcome.SOLVED.value,
+        reason=str(data.get("reason", "")),
+        time_limit_s=request.limits.time_s,
+        **metrics,
+    )

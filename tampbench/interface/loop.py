@@ -11,7 +11,6 @@ from tampbench.interface.refinement import GeoState, RefinedStep, Refiner
 from tampbench.interface.state_update import state_at, updated_state
 from tampbench.interface.tryrefine import (
     Mode,
-    PartialRefinement,
     RefinementFound,
     SearchLimits,
     SearchStats,
@@ -50,10 +49,22 @@ def _fact(atom: tuple[str, ...]) -> str:
     return f"({' '.join(atom)})"
 
 
-def interface_loop(problem: Problem, refiner: Refiner, start: GeoState, plan_task: TaskPlanFn,
-                   settings: InterfaceSettings, *, seed: int, deadline: float,
-                   task_time_limit_s: float) -> LoopResult:
-    """Run Alg. 1 until a refinement is found or a limit is reached."""
+def interface_loop(
+    problem: Problem,
+    refiner: Refiner,
+    start: GeoState,
+    plan_task: TaskPlanFn,
+    settings: InterfaceSettings,
+    *,
+    seed: int,
+    deadline: float,
+    task_time_limit_s: float,
+    motion_time: Callable[[], float] = lambda: 0.0,
+) -> LoopResult:
+    """Run Alg. 1 until a refinement is found or a limit is reached.
+
+    `motion_time` reports the motion-planning time spent so far (for the per-iteration trace).
+    """
     result = LoopResult(status="timeout")
     initial_state: State = problem.init
     answers: dict[State, TaskPlanResult] = {}  # the planners are deterministic: ask once per state
@@ -71,56 +82,61 @@ def interface_loop(problem: Problem, refiner: Refiner, start: GeoState, plan_tas
             answers[state] = answer
         return answer
 
+    def search(plan: tuple[GroundAction, ...], mode: Mode, stats: SearchStats) -> Any:
+        return try_refine(
+            refiner,
+            plan,
+            step,
+            prefix,
+            start_state,
+            mode,
+            seed=seed,
+            epoch=epoch,
+            limits=SearchLimits(deadline, settings.max_refine_attempts),
+            stats=stats,
+        )
+
     first = call_planner(initial_state)
     if first is None:
         return result
-    if first.status is not TaskStatus.SOLVED:
-        result.status = {TaskStatus.UNSOLVABLE: "unsolvable",
-                         TaskStatus.UNSUPPORTED: "unsupported",
-                         TaskStatus.TIMEOUT: "timeout"}.get(first.status, "task-planner-failed")
+    if first.status is not TaskStatus.SOLVED or first.plan is None:
+        result.status = FIRST_PLAN_FAILURES.get(first.status, "task-planner-failed")
         result.message = f"first task plan: {first.status.value}: {first.message}"
         return result
-    assert first.plan is not None
     plan: tuple[GroundAction, ...] = first.plan
     step, prefix, start_state = 0, (), start
     anchor_step, anchor_state = 0, initial_state
     epoch = 0
-    iteration = 0
     while time.perf_counter() < deadline:
-        iteration += 1
-        record: dict[str, Any] = {"iteration": iteration, "epoch": epoch, "step": step,
-                                  "plan": [str(a) for a in plan]}
+        record: dict[str, Any] = {
+            "iteration": len(result.trace) + 1,
+            "epoch": epoch,
+            "step": step,
+            "plan": [str(a) for a in plan],
+        }
         result.trace.append(record)
-        limits = SearchLimits(deadline=deadline, max_attempts=settings.max_refine_attempts)
+        clock = (time.perf_counter(), result.task_plan_time_s, motion_time())
         stats = SearchStats()
-        found = next(try_refine(refiner, plan, step, prefix, start_state, Mode.ERROR_FREE,
-                                seed=seed, epoch=epoch, limits=limits, stats=stats), None)
+        found = next(search(plan, Mode.ERROR_FREE, stats), None)
         record["error_free_attempts"] = stats.attempts
         if isinstance(found, RefinementFound):
-            record["result"] = "refined"
-            result.status, result.steps, result.plan = "refined", found.steps, plan
-            return result
+            return _finish(result, record, found, plan, clock, motion_time)
         if time.perf_counter() >= deadline:
+            _timings(record, result, clock, motion_time)
             break
         partial_stats = SearchStats()
-        partial = try_refine(refiner, plan, step, prefix, start_state, Mode.PARTIAL, seed=seed,
-                             epoch=epoch, limits=SearchLimits(deadline, settings.max_refine_attempts),
-                             stats=partial_stats)
-        tried = 0
-        new_plan_found = False
         updates: list[dict[str, Any]] = []
         record["updates"] = updates
-        for failure in partial:
+        new_plan_found = False
+        for tried, failure in enumerate(search(plan, Mode.PARTIAL, partial_stats), start=1):
             if isinstance(failure, RefinementFound):  # a refinement the error-free budget missed
-                record["result"] = "refined"
-                result.status, result.steps, result.plan = "refined", failure.steps, plan
-                return result
-            assert isinstance(failure, PartialRefinement)
-            tried += 1
-            update: dict[str, Any] = {"fail_step": failure.fail_step,
-                                      "failed_action": str(plan[failure.fail_step]),
-                                      "cause": failure.message,
-                                      "facts": [_fact(f) for f in failure.facts]}
+                return _finish(result, record, failure, plan, clock, motion_time)
+            update: dict[str, Any] = {
+                "fail_step": failure.fail_step,
+                "failed_action": str(plan[failure.fail_step]),
+                "cause": failure.message,
+                "facts": [_fact(f) for f in failure.facts],
+            }
             updates.append(update)
             if failure.facts:
                 symbolic = state_at(problem, anchor_state, plan, anchor_step, failure.fail_step)
@@ -128,9 +144,8 @@ def interface_loop(problem: Problem, refiner: Refiner, start: GeoState, plan_tas
                 answer = call_planner(new_state)
                 result.state_updates += 1
                 update["replan"] = answer.status.value if answer else "no time"
-                if answer is not None and answer.status is TaskStatus.SOLVED:
-                    assert answer.plan is not None
-                    plan = plan[:failure.fail_step] + answer.plan
+                if answer is not None and answer.status is TaskStatus.SOLVED and answer.plan:
+                    plan = plan[: failure.fail_step] + answer.plan
                     step, prefix, start_state = failure.fail_step, failure.prefix, failure.end
                     anchor_step, anchor_state = failure.fail_step, new_state
                     result.learned_facts += [_fact(f) for f in failure.facts]
@@ -140,6 +155,7 @@ def interface_loop(problem: Problem, refiner: Refiner, start: GeoState, plan_tas
             if tried >= settings.max_traj_count or time.perf_counter() >= deadline:
                 break
         record["partial_attempts"] = partial_stats.attempts
+        _timings(record, result, clock, motion_time)
         if new_plan_found:
             record["result"] = "replanned"
             continue
@@ -154,4 +170,36 @@ def interface_loop(problem: Problem, refiner: Refiner, start: GeoState, plan_tas
         step, prefix, start_state = 0, (), start
         anchor_step, anchor_state = 0, initial_state
     result.status = "timeout"
+    return result
+
+
+FIRST_PLAN_FAILURES = {
+    TaskStatus.UNSOLVABLE: "unsolvable",
+    TaskStatus.UNSUPPORTED: "unsupported",
+    TaskStatus.TIMEOUT: "timeout",
+}
+
+
+def _timings(
+    record: dict[str, Any],
+    result: LoopResult,
+    clock: tuple[float, float, float],
+    motion_time: Callable[[], float],
+) -> None:
+    record["time_s"] = round(time.perf_counter() - clock[0], 4)
+    record["task_plan_time_s"] = round(result.task_plan_time_s - clock[1], 4)
+    record["motion_plan_time_s"] = round(motion_time() - clock[2], 4)
+
+
+def _finish(
+    result: LoopResult,
+    record: dict[str, Any],
+    found: RefinementFound,
+    plan: tuple[GroundAction, ...],
+    clock: tuple[float, float, float],
+    motion_time: Callable[[], float],
+) -> LoopResult:
+    record["result"] = "refined"
+    _timings(record, result, clock, motion_time)
+    result.status, result.steps, result.plan = "refined", found.steps, plan
     return result

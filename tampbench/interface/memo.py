@@ -33,11 +33,18 @@ class MemoizingRefiner:
     _candidates: dict[Any, list[Candidate]] = field(default_factory=dict)
     _results: dict[Any, StepSuccess | StepFailure] = field(default_factory=dict)
 
-    def candidates(self, plan: Sequence[GroundAction], index: int, state: GeoState,
-                   seed: int) -> Iterator[Candidate]:
-        after = plan[index + 1:]
-        key = (index, plan[index], tuple(after), seed, state_key(state),
-               tuple(sorted((k, repr(v)) for k, v in state.bindings.items())))
+    def candidates(
+        self, plan: Sequence[GroundAction], index: int, state: GeoState, seed: int
+    ) -> Iterator[Candidate]:
+        after = plan[index + 1 :]
+        key = (
+            index,
+            plan[index],
+            tuple(after),
+            seed,
+            state_key(state),
+            tuple(sorted((k, repr(v)) for k, v in state.bindings.items())),
+        )
         cached = self._candidates.get(key)
         if cached is not None:
             self.stats.candidate_hits += 1
@@ -49,10 +56,15 @@ class MemoizingRefiner:
             yield candidate
         self._candidates[key] = drawn  # only once the generator ran to its end
 
-    def refine(self, action: GroundAction, candidate: Candidate, state: GeoState,
-               index: int) -> StepSuccess | StepFailure:
-        key = (action, candidate.description, repr(sorted(candidate.bindings.items())),
-               state_key(state))
+    def refine(
+        self, action: GroundAction, candidate: Candidate, state: GeoState, index: int
+    ) -> StepSuccess | StepFailure:
+        key = (
+            action,
+            candidate.description,
+            repr(sorted(candidate.bindings.items())),
+            state_key(state),
+        )
         cached = self._results.get(key)
         if cached is not None:
             self.stats.refine_hits += 1

@@ -73,8 +73,10 @@ class RefinedStep:
 class Refiner(Protocol):
     """A domain's pose generators and motion refinement of its actions."""
 
-    def candidates(self, plan: Sequence[GroundAction], index: int, state: GeoState,
-                   seed: int) -> Iterator[Candidate]: ...
+    def candidates(
+        self, plan: Sequence[GroundAction], index: int, state: GeoState, seed: int
+    ) -> Iterator[Candidate]: ...
 
-    def refine(self, action: GroundAction, candidate: Candidate, state: GeoState,
-               index: int) -> StepSuccess | StepFailure: ...
+    def refine(
+        self, action: GroundAction, candidate: Candidate, state: GeoState, index: int
+    ) -> StepSuccess | StepFailure: ...

@@ -7,8 +7,9 @@ from collections.abc import Iterable, Sequence
 from tampbench.taskplan.pddl import Atom, GroundAction, Problem, State, simulate
 
 
-def state_at(problem: Problem, anchor_state: State, plan: Sequence[GroundAction], anchor_step: int,
-             step: int) -> State:
+def state_at(
+    problem: Problem, anchor_state: State, plan: Sequence[GroundAction], anchor_step: int, step: int
+) -> State:
     """Apply plan[anchor_step:step] to the state for which plan[anchor_step:] was obtained."""
     return simulate(problem, plan[anchor_step:step], anchor_state)
 

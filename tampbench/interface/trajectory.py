@@ -32,16 +32,21 @@ class Segment:
 
     @staticmethod
     def from_dict(data: dict[str, Any]) -> Segment:
-        return Segment(action_index=int(data["action_index"]), action=str(data["action"]),
-                       label=str(data["label"]), part=str(data["part"]),
-                       path=tuple(tuple(float(x) for x in v) for v in data["path"]),
-                       attach=data.get("attach"), detach=data.get("detach"))
+        return Segment(
+            action_index=int(data["action_index"]),
+            action=str(data["action"]),
+            label=str(data["label"]),
+            part=str(data["part"]),
+            path=tuple(tuple(float(x) for x in v) for v in data["path"]),
+            attach=data.get("attach"),
+            detach=data.get("detach"),
+        )
 
 
 def path_length(segments: list[Segment]) -> float:
     """Sum over segments of the path length in its own space (metres+radians for the base)."""
     total = 0.0
     for segment in segments:
-        for a, b in zip(segment.path, segment.path[1:]):
-            total += sum((x - y) ** 2 for x, y in zip(a, b)) ** 0.5
+        for a, b in zip(segment.path, segment.path[1:], strict=False):
+            total += sum((x - y) ** 2 for x, y in zip(a, b, strict=False)) ** 0.5
     return total

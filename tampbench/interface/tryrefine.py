@@ -55,10 +55,19 @@ def generator_seed(base_seed: int, epoch: int, index: int, action: GroundAction)
     return zlib.crc32(f"{base_seed}/{epoch}/{index}/{action}".encode())
 
 
-def try_refine(refiner: Refiner, plan: Sequence[GroundAction], step: int,
-               prefix: Sequence[RefinedStep], start: GeoState, mode: Mode, *, seed: int,
-               epoch: int, limits: SearchLimits,
-               stats: SearchStats) -> Iterator[PartialRefinement | RefinementFound]:
+def try_refine(
+    refiner: Refiner,
+    plan: Sequence[GroundAction],
+    step: int,
+    prefix: Sequence[RefinedStep],
+    start: GeoState,
+    mode: Mode,
+    *,
+    seed: int,
+    epoch: int,
+    limits: SearchLimits,
+    stats: SearchStats,
+) -> Iterator[PartialRefinement | RefinementFound]:
     """Search refinements of plan[step:], keeping `prefix` (the refinement of plan[:step]) fixed."""
     records: list[RefinedStep] = list(prefix)
     generators: dict[int, Iterator[Candidate]] = {}
@@ -68,7 +77,8 @@ def try_refine(refiner: Refiner, plan: Sequence[GroundAction], step: int,
 
     def open_generator(index: int) -> None:
         generators[index] = refiner.candidates(
-            plan, index, state_now(), generator_seed(seed, epoch, index, plan[index]))
+            plan, index, state_now(), generator_seed(seed, epoch, index, plan[index])
+        )
 
     if step >= len(plan):
         yield RefinementFound(tuple(records))

@@ -8,10 +8,32 @@ from dataclasses import dataclass
 
 from tampbench.motion.query import MotionQuery, MotionResult, MotionStatus, SpaceKind, Vector
 
-OMPL_PLANNERS = ("RRTConnect", "RRT", "RRTstar", "InformedRRTstar", "SORRTstar", "BITstar",
-                 "AORRTC", "PRM", "PRMstar", "FMT", "BFMT", "KPIECE1", "BKPIECE1", "LBKPIECE1")
-OPTIMIZING = {"RRTstar", "InformedRRTstar", "SORRTstar", "BITstar", "AORRTC", "PRMstar", "FMT",
-              "BFMT"}
+OMPL_PLANNERS = (
+    "RRTConnect",
+    "RRT",
+    "RRTstar",
+    "InformedRRTstar",
+    "SORRTstar",
+    "BITstar",
+    "AORRTC",
+    "PRM",
+    "PRMstar",
+    "FMT",
+    "BFMT",
+    "KPIECE1",
+    "BKPIECE1",
+    "LBKPIECE1",
+)
+OPTIMIZING = {
+    "RRTstar",
+    "InformedRRTstar",
+    "SORRTstar",
+    "BITstar",
+    "AORRTC",
+    "PRMstar",
+    "FMT",
+    "BFMT",
+}
 
 
 def configure_ompl(seed: int | None) -> None:

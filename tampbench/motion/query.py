@@ -56,7 +56,7 @@ class MotionPlanner(Protocol):
 
 def difference(kind: SpaceKind, a: Vector, b: Vector) -> Vector:
     """b - a, with yaw wrapped for SE(2)."""
-    delta = [y - x for x, y in zip(a, b)]
+    delta = [y - x for x, y in zip(a, b, strict=False)]
     if kind is SpaceKind.SE2:
         delta[2] = (delta[2] + math.pi) % (2 * math.pi) - math.pi
     return tuple(delta)
@@ -66,15 +66,16 @@ def interpolate(kind: SpaceKind, a: Vector, b: Vector, resolution: float) -> lis
     """States from a to b (both included) no further apart than `resolution` in any coordinate."""
     delta = difference(kind, a, b)
     steps = max(1, math.ceil(max((abs(d) for d in delta), default=0.0) / resolution))
-    return [tuple(x + d * i / steps for x, d in zip(a, delta)) for i in range(steps + 1)]
+    return [tuple(x + d * i / steps for x, d in zip(a, delta, strict=False)) for i in range(steps + 1)]
 
 
-def first_invalid(kind: SpaceKind, path: Sequence[Vector], is_valid: Callable[[Vector], bool],
-                  resolution: float) -> int | None:
+def first_invalid(
+    kind: SpaceKind, path: Sequence[Vector], is_valid: Callable[[Vector], bool], resolution: float
+) -> int | None:
     """The index of the first segment of `path` with an invalid state, or None when all are valid."""
     if path and not is_valid(path[0]):
         return 0
-    for index, (a, b) in enumerate(zip(path, path[1:])):
+    for index, (a, b) in enumerate(zip(path, path[1:], strict=False)):
         for state in interpolate(kind, a, b, resolution)[1:]:
             if not is_valid(state):
                 return index

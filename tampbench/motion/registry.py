@@ -8,5 +8,9 @@ from tampbench.registry import Registry
 
 MOTION_PLANNERS: Registry[MotionPlanner] = Registry("motion planner")
 for _planner in OMPL_PLANNERS:
-    MOTION_PLANNERS.register(f"ompl-{_planner.lower()}", "tampbench.motion.ompl_planner:OmplPlanner",
-                             f"OMPL {_planner}", planner=_planner)
+    MOTION_PLANNERS.register(
+        f"ompl-{_planner.lower()}",
+        "tampbench.motion.ompl_planner:OmplPlanner",
+        f"OMPL {_planner}",
+        planner=_planner,
+    )

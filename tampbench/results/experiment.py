@@ -34,9 +34,17 @@ def prepare_experiment(folder: Path, run_config: Any) -> None:
         if comparable != before:
             raise ConfigError(
                 f"{folder} holds results of a different configuration; use --overwrite to "
-                "replace them, or another experiment name / --output")
+                "replace them, or another experiment name / --output"
+            )
         return
     folder.mkdir(parents=True, exist_ok=True)
-    write_json(path, {"config": resolved, "packages": package_versions(),
-                      "planners": planner_versions(run_config.task_planner),
-                      "git_commit": git_commit(), "machine": machine()})
+    write_json(
+        path,
+        {
+            "config": resolved,
+            "packages": package_versions(),
+            "planners": planner_versions(run_config.task_planner),
+            "git_commit": git_commit(),
+            "machine": machine(),
+        },
+    )

@@ -7,6 +7,7 @@ limit, and maps what came back to a `TaskStatus` (after unified-planning's `PDDL
 
 from __future__ import annotations
 
+import contextlib
 import os
 import signal
 import subprocess
@@ -93,8 +94,14 @@ class SubprocessPlanner:
         elapsed = time.perf_counter() - start
         (folder / "planner.log").write_text(output, encoding="utf-8")
         if timed_out:
-            return TaskPlanResult(TaskStatus.TIMEOUT, None, elapsed, None, str(folder),
-                                  f"killed after {limits.time_s:.1f} s")
+            return TaskPlanResult(
+                TaskStatus.TIMEOUT,
+                None,
+                elapsed,
+                None,
+                str(folder),
+                f"killed after {limits.time_s:.1f} s",
+            )
         status, message = self.interpret(exit_code, output, command.plan_file)
         plan = None
         if status is TaskStatus.SOLVED:
@@ -105,16 +112,21 @@ class SubprocessPlanner:
 
 def run_in_process_group(argv: list[str], cwd: Path, time_limit: float) -> tuple[int, str, bool]:
     """Run `argv` in a new session; on timeout kill the whole group. Returns (code, output, timed_out)."""
-    process = subprocess.Popen(argv, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                               stdin=subprocess.DEVNULL, start_new_session=True, text=True,
-                               errors="replace")
+    process = subprocess.Popen(
+        argv,
+        cwd=cwd,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        stdin=subprocess.DEVNULL,
+        start_new_session=True,
+        text=True,
+        errors="replace",
+    )
     try:
         output, _ = process.communicate(timeout=max(time_limit, 0.01))
         return process.returncode, output, False
     except subprocess.TimeoutExpired:
-        try:
+        with contextlib.suppress(ProcessLookupError):
             os.killpg(process.pid, signal.SIGKILL)
-        except ProcessLookupError:
-            pass
         output, _ = process.communicate()
         return -signal.SIGKILL, output or "", True

@@ -36,22 +36,30 @@ EXIT_CODES: dict[int, tuple[TaskStatus, str]] = {
     37: (TaskStatus.UNSUPPORTED, "the driver does not support the configuration"),
 }
 
-ALL_STRIPS_FEATURES = frozenset({
-    Feature.TYPING, Feature.NEGATIVE_PRECONDITIONS, Feature.QUANTIFIED_PRECONDITIONS,
-    Feature.CONDITIONAL_EFFECTS, Feature.UNIVERSAL_EFFECTS, Feature.ACTION_COSTS,
-    Feature.DERIVED_PREDICATES})
+ALL_STRIPS_FEATURES = frozenset(
+    {
+        Feature.TYPING,
+        Feature.NEGATIVE_PRECONDITIONS,
+        Feature.QUANTIFIED_PRECONDITIONS,
+        Feature.CONDITIONAL_EFFECTS,
+        Feature.UNIVERSAL_EFFECTS,
+        Feature.ACTION_COSTS,
+        Feature.DERIVED_PREDICATES,
+    }
+)
 # lmcut (like every admissible heuristic of FD but blind) refuses axioms; FD compiles negated
 # quantified preconditions and derived predicates into axioms.
-NO_AXIOM_FEATURES = ALL_STRIPS_FEATURES - {Feature.QUANTIFIED_PRECONDITIONS,
-                                           Feature.DERIVED_PREDICATES}
+NO_AXIOM_FEATURES = ALL_STRIPS_FEATURES - {
+    Feature.QUANTIFIED_PRECONDITIONS,
+    Feature.DERIVED_PREDICATES,
+}
 
 
 def driver_path() -> Path:
     """The `fast-downward.py` driver inside the installed up-fast-downward wheel (not imported)."""
     spec = importlib.util.find_spec("up_fast_downward")
     if spec is None or not spec.submodule_search_locations:
-        raise PlannerNotAvailableError(
-            "Fast Downward is not installed: `pip install up-fast-downward`")
+        raise PlannerNotAvailableError("Fast Downward is not installed: `pip install up-fast-downward`")
     path = Path(list(spec.submodule_search_locations)[0]) / "downward" / "fast-downward.py"
     if not path.is_file():
         raise PlannerNotAvailableError(f"Fast Downward's driver is missing: {path}")
@@ -68,8 +76,14 @@ class FastDownward(SubprocessPlanner):
 
     def command(self, domain: Path, problem: Path, folder: Path, limits: PlannerLimits) -> Command:
         plan_file = folder / "sas_plan"
-        argv = [sys.executable, str(driver_path()), "--plan-file", str(plan_file),
-                "--search-memory-limit", f"{limits.memory_mb}M"]
+        argv = [
+            sys.executable,
+            str(driver_path()),
+            "--plan-file",
+            str(plan_file),
+            "--search-memory-limit",
+            f"{limits.memory_mb}M",
+        ]
         if self.alias:
             argv += ["--alias", self.alias, str(domain), str(problem)]
         else:
@@ -77,16 +91,21 @@ class FastDownward(SubprocessPlanner):
         return Command(argv, plan_file)
 
     def interpret(self, exit_code: int, output: str, plan_file: Path) -> tuple[TaskStatus, str]:
-        status, message = EXIT_CODES.get(exit_code, (TaskStatus.UNEXPLAINED,
-                                                     f"unknown exit code {exit_code}"))
+        status, message = EXIT_CODES.get(
+            exit_code, (TaskStatus.UNEXPLAINED, f"unknown exit code {exit_code}")
+        )
         if status is TaskStatus.SOLVED and not plan_file.is_file():
             return TaskStatus.UNEXPLAINED, f"exit code {exit_code} but no plan file"
         return status, message
 
     def version(self) -> str:
         try:
-            result = subprocess.run([sys.executable, str(driver_path()), "--version"],
-                                    capture_output=True, text=True, timeout=30)
+            result = subprocess.run(
+                [sys.executable, str(driver_path()), "--version"],
+                capture_output=True,
+                text=True,
+                timeout=30,
+            )
         except (OSError, subprocess.SubprocessError, PlannerNotAvailableError):
             return "unavailable"
         return result.stdout.strip().splitlines()[0] if result.stdout.strip() else "unknown"

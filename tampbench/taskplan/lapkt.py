@@ -13,9 +13,15 @@ from tampbench.features import Feature
 from tampbench.taskplan.base import Command, PlannerLimits, SubprocessPlanner, TaskStatus
 
 # LAPKT ignores action costs, so a domain that needs them is refused.
-LAPKT_FEATURES = frozenset({Feature.TYPING, Feature.NEGATIVE_PRECONDITIONS,
-                            Feature.QUANTIFIED_PRECONDITIONS, Feature.UNIVERSAL_EFFECTS,
-                            Feature.CONDITIONAL_EFFECTS})
+LAPKT_FEATURES = frozenset(
+    {
+        Feature.TYPING,
+        Feature.NEGATIVE_PRECONDITIONS,
+        Feature.QUANTIFIED_PRECONDITIONS,
+        Feature.UNIVERSAL_EFFECTS,
+        Feature.CONDITIONAL_EFFECTS,
+    }
+)
 
 
 def lapkt_command() -> str:
@@ -35,8 +41,17 @@ class Lapkt(SubprocessPlanner):
 
     def command(self, domain: Path, problem: Path, folder: Path, limits: PlannerLimits) -> Command:
         plan_file = folder / "plan.ipc"
-        argv = [sys.executable, lapkt_command(), self.planner, "-d", str(domain), "-p",
-                str(problem), "--plan_file", str(plan_file)]
+        argv = [
+            sys.executable,
+            lapkt_command(),
+            self.planner,
+            "-d",
+            str(domain),
+            "-p",
+            str(problem),
+            "--plan_file",
+            str(plan_file),
+        ]
         if self.search_type:
             argv += ["--search_type", self.search_type]
         return Command(argv, plan_file)

@@ -111,10 +111,12 @@ def render_domain(domain: Domain) -> str:
         requirements.append(":conditional-effects")
     if Feature.ACTION_COSTS in features:
         requirements.append(":action-costs")
-    lines = [f"(define (domain {domain.name})",
-             f"  (:requirements {' '.join(requirements)})",
-             f"  (:types {' '.join(domain.types)})",
-             "  (:predicates"]
+    lines = [
+        f"(define (domain {domain.name})",
+        f"  (:requirements {' '.join(requirements)})",
+        f"  (:types {' '.join(domain.types)})",
+        "  (:predicates",
+    ]
     for name, args in domain.predicates:
         lines.append(f"    ({' '.join([name, _vars(args)]).strip()})")
     lines.append("  )")
@@ -127,11 +129,17 @@ def render_domain(domain: Domain) -> str:
         eff += [f"(forall ({_vars(q.variables)}) (not {_atom(q.atom)}))" for q in a.delete_forall]
         if a.cost is not None:
             eff.append(f"(increase (total-cost) {a.cost})")
-        lines += [f"  (:action {a.name}",
-                  f"    :parameters ({_vars(a.parameters)})",
-                  "    :precondition (and", *[f"      {x}" for x in pre], "    )",
-                  "    :effect (and", *[f"      {x}" for x in eff], "    )",
-                  "  )"]
+        lines += [
+            f"  (:action {a.name}",
+            f"    :parameters ({_vars(a.parameters)})",
+            "    :precondition (and",
+            *[f"      {x}" for x in pre],
+            "    )",
+            "    :effect (and",
+            *[f"      {x}" for x in eff],
+            "    )",
+            "  )",
+        ]
     lines.append(")")
     return "\n".join(lines) + "\n"
 
@@ -141,8 +149,11 @@ def render_problem(problem: Problem) -> str:
     for obj, kind in problem.objects.items():
         by_type.setdefault(kind, []).append(obj)
     costs = Feature.ACTION_COSTS in problem.domain.features
-    lines = [f"(define (problem {problem.name})", f"  (:domain {problem.domain.name})",
-             "  (:objects"]
+    lines = [
+        f"(define (problem {problem.name})",
+        f"  (:domain {problem.domain.name})",
+        "  (:objects",
+    ]
     lines += [f"    {' '.join(objs)} - {kind}" for kind, objs in by_type.items()]
     lines += ["  )", "  (:init"]
     lines += [f"    {_atom(a)}" for a in sorted(problem.init)]
@@ -160,20 +171,20 @@ def _bind(atom: Atom, binding: Mapping[str, str]) -> Atom:
     return tuple(binding.get(term, term) for term in atom)
 
 
-def _groundings(q: Quantified, problem: Problem,
-                binding: Mapping[str, str]) -> Iterable[Atom]:
+def _groundings(q: Quantified, problem: Problem, binding: Mapping[str, str]) -> Iterable[Atom]:
     pools = [problem.objects_of(kind) for _, kind in q.variables]
     for values in itertools.product(*pools):
         inner = dict(binding)
-        inner.update({v: value for (v, _), value in zip(q.variables, values)})
+        inner.update({v: value for (v, _), value in zip(q.variables, values, strict=False)})
         yield _bind(q.atom, inner)
 
 
 def binding_of(schema: ActionSchema, action: GroundAction) -> dict[str, str]:
     if len(schema.parameters) != len(action.args):
-        raise ValueError(f"{action} has {len(action.args)} arguments, "
-                         f"{schema.name} takes {len(schema.parameters)}")
-    return {v: a for (v, _), a in zip(schema.parameters, action.args)}
+        raise ValueError(
+            f"{action} has {len(action.args)} arguments, {schema.name} takes {len(schema.parameters)}"
+        )
+    return {v: a for (v, _), a in zip(schema.parameters, action.args, strict=False)}
 
 
 def unmet_preconditions(problem: Problem, state: State, action: GroundAction) -> list[str]:
@@ -181,13 +192,13 @@ def unmet_preconditions(problem: Problem, state: State, action: GroundAction) ->
     schema = problem.domain.action(action.name)
     binding = binding_of(schema, action)
     problems = []
-    for (_, kind), arg in zip(schema.parameters, action.args):
+    for (_, kind), arg in zip(schema.parameters, action.args, strict=False):
         if problem.objects.get(arg) != kind:
             problems.append(f"{arg} is not a {kind}")
-    problems += [f"needs {_atom(_bind(a, binding))}" for a in schema.pre
-                 if _bind(a, binding) not in state]
-    problems += [f"needs not {_atom(_bind(a, binding))}" for a in schema.pre_not
-                 if _bind(a, binding) in state]
+    problems += [f"needs {_atom(_bind(a, binding))}" for a in schema.pre if _bind(a, binding) not in state]
+    problems += [
+        f"needs not {_atom(_bind(a, binding))}" for a in schema.pre_not if _bind(a, binding) in state
+    ]
     for q in schema.pre_forall_not:
         problems += [f"needs not {_atom(g)}" for g in _groundings(q, problem, binding) if g in state]
     return problems

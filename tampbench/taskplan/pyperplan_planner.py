@@ -21,7 +21,8 @@ class Pyperplan(SubprocessPlanner):
 
     def command(self, domain: Path, problem: Path, folder: Path, limits: PlannerLimits) -> Command:
         program = shutil.which("pyperplan", path=str(Path(sys.executable).parent)) or shutil.which(
-            "pyperplan")
+            "pyperplan"
+        )
         if program is None:
             raise PlannerNotAvailableError("pyperplan is not installed: `pip install pyperplan`")
         argv = [program, "-s", self.search, "-H", self.heuristic, str(domain), str(problem)]

@@ -13,14 +13,26 @@ _NO_AXIOMS = "tampbench.taskplan.fast_downward:NO_AXIOM_FEATURES"
 
 TASK_PLANNERS.register("fd-lama-first", _FD, "Fast Downward LAMA, first plan", alias="lama-first")
 TASK_PLANNERS.register(
-    "fd-ff-ehc", _FD, "Fast Downward enforced hill climbing with FF (FF-style search)",
-    search="let(h, ff(), ehc(h, preferred=[h]))")
-TASK_PLANNERS.register("fd-seq-opt-lmcut", _FD, "Fast Downward A* + LM-cut (cost-optimal)",
-                       search="astar(lmcut())", features_from=_NO_AXIOMS)
-TASK_PLANNERS.register("lapkt-bfws", "tampbench.taskplan.lapkt:Lapkt", "LAPKT dual BFWS",
-                       planner="BFWS")
-TASK_PLANNERS.register("pyperplan-gbf-hff", "tampbench.taskplan.pyperplan_planner:Pyperplan",
-                       "pyperplan greedy best-first with hFF", search="gbf", heuristic="hff")
+    "fd-ff-ehc",
+    _FD,
+    "Fast Downward enforced hill climbing with FF (FF-style search)",
+    search="let(h, ff(), ehc(h, preferred=[h]))",
+)
+TASK_PLANNERS.register(
+    "fd-seq-opt-lmcut",
+    _FD,
+    "Fast Downward A* + LM-cut (cost-optimal)",
+    search="astar(lmcut())",
+    features_from=_NO_AXIOMS,
+)
+TASK_PLANNERS.register("lapkt-bfws", "tampbench.taskplan.lapkt:Lapkt", "LAPKT dual BFWS", planner="BFWS")
+TASK_PLANNERS.register(
+    "pyperplan-gbf-hff",
+    "tampbench.taskplan.pyperplan_planner:Pyperplan",
+    "pyperplan greedy best-first with hFF",
+    search="gbf",
+    heuristic="hff",
+)
 
 
 def make_task_planner(name: str) -> TaskPlanner:
@@ -35,12 +47,21 @@ def make_task_planner(name: str) -> TaskPlanner:
     return entry.load()(name=name, **kwargs)  # type: ignore[no-any-return]
 
 
-def check_support(planner_name: str, planner_features: frozenset[Feature],
-                  domain_name: str, needed: frozenset[Feature], *, source: str | None = None,
-                  key: str | None = None) -> None:
+def check_support(
+    planner_name: str,
+    planner_features: frozenset[Feature],
+    domain_name: str,
+    needed: frozenset[Feature],
+    *,
+    source: str | None = None,
+    key: str | None = None,
+) -> None:
     """Refuse a (domain, planner) pair whose features do not fit, naming what is missing."""
     missing = needed - planner_features
     if missing:
         raise UnsupportedError(
             f"planner `{planner_name}` does not support: {describe(missing)} "
-            f"(needed by domain `{domain_name}`)", source=source, key=key)
+            f"(needed by domain `{domain_name}`)",
+            source=source,
+            key=key,
+        )

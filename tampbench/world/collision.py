@@ -38,14 +38,18 @@ class CollisionChecker:
         self.checks = 0
         self._held: dict[str, Attachment] = {}
         self._names = {info.body_id: name for name, info in world.bodies.items()}
-        for name, info in world.bodies.items():
+        for _name, info in world.bodies.items():
             if info.body_id != robot.body:
                 self._set_group(info.body_id, SCENE_GROUP, ROBOT_GROUP | HELD_GROUP)
         robot_links = range(-1, p.getNumJoints(robot.body, physicsClientId=world.client))
         for link in robot_links:
-            p.setCollisionFilterGroupMask(robot.body, link, ROBOT_GROUP,
-                                          SCENE_GROUP | ROBOT_GROUP | HELD_GROUP,
-                                          physicsClientId=world.client)
+            p.setCollisionFilterGroupMask(
+                robot.body,
+                link,
+                ROBOT_GROUP,
+                SCENE_GROUP | ROBOT_GROUP | HELD_GROUP,
+                physicsClientId=world.client,
+            )
 
     def _set_group(self, body: int, group: int, mask: int) -> None:
         p.setCollisionFilterGroupMask(body, -1, group, mask, physicsClientId=self.world.client)
@@ -56,13 +60,15 @@ class CollisionChecker:
         wanted = {a.obj: a for a in attachments}
         for name in list(self._held):
             if name not in wanted:
-                self._set_group(self.world.bodies[name].body_id, SCENE_GROUP,
-                                ROBOT_GROUP | HELD_GROUP)
+                self._set_group(self.world.bodies[name].body_id, SCENE_GROUP, ROBOT_GROUP | HELD_GROUP)
                 del self._held[name]
         for name, attachment in wanted.items():
             if name not in self._held:
-                self._set_group(self.world.bodies[name].body_id, HELD_GROUP,
-                                SCENE_GROUP | ROBOT_GROUP | HELD_GROUP)
+                self._set_group(
+                    self.world.bodies[name].body_id,
+                    HELD_GROUP,
+                    SCENE_GROUP | ROBOT_GROUP | HELD_GROUP,
+                )
             self._held[name] = attachment
 
     def place_held_objects(self) -> None:
@@ -76,8 +82,9 @@ class CollisionChecker:
             if name not in self._held:
                 self.world.set_pose(name, object_pose)
 
-    def colliding(self, conf: RobotConf, ignore: frozenset[str] = frozenset(),
-                  stop_at_first: bool = True) -> set[str]:
+    def colliding(
+        self, conf: RobotConf, ignore: frozenset[str] = frozenset(), stop_at_first: bool = True
+    ) -> set[str]:
         """Names of the bodies in collision at `conf` ("robot" for self collision)."""
         client = self.world.client
         self.checks += 1

@@ -68,20 +68,24 @@ class ArmIK:
         return q if self._verified(q, target) else None
 
     def _verified(self, q: tuple[float, ...], target: Pose) -> bool:
-        if any(v < lo - 1e-6 or v > hi + 1e-6 for v, lo, hi in zip(q, self.lower, self.upper)):
+        if any(v < lo - 1e-6 or v > hi + 1e-6 for v, lo, hi in zip(q, self.lower, self.upper, strict=False)):
             return False
-        for joint, value in zip(self.joints, q):
+        for joint, value in zip(self.joints, q, strict=False):
             p.resetJointState(self.body, joint, value, physicsClientId=self.client)
-        state = p.getLinkState(self.body, TOOL_LINK, computeForwardKinematics=True,
-                               physicsClientId=self.client)
+        state = p.getLinkState(
+            self.body, TOOL_LINK, computeForwardKinematics=True, physicsClientId=self.client
+        )
         position_error = math.dist(state[4], target[0])
         dot = abs(float(np.dot(state[5], target[1])))
         angle_error = 2.0 * math.acos(min(1.0, dot))
         return position_error <= POSITION_TOLERANCE and angle_error <= ANGLE_TOLERANCE
 
-    def random_seeds(self, rng: np.random.Generator, count: int,
-                     first: tuple[float, ...] | None = None) -> list[tuple[float, ...]]:
+    def random_seeds(
+        self, rng: np.random.Generator, count: int, first: tuple[float, ...] | None = None
+    ) -> list[tuple[float, ...]]:
         seeds = [first] if first is not None else []
         for _ in range(count):
-            seeds.append(tuple(float(rng.uniform(lo, hi)) for lo, hi in zip(self.lower, self.upper)))
+            seeds.append(
+                tuple(float(rng.uniform(lo, hi)) for lo, hi in zip(self.lower, self.upper, strict=False))
+            )
         return seeds

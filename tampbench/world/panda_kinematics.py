@@ -21,12 +21,20 @@ TOOL_CHAIN = ["panda_joint8", "panda_hand_joint", "panda_grasptarget_hand"]
 
 def _origin_matrix(xyz: list[float], rpy: list[float]) -> np.ndarray:
     roll, pitch, yaw = rpy
-    cr, sr, cp, sp, cy, sy = (math.cos(roll), math.sin(roll), math.cos(pitch), math.sin(pitch),
-                              math.cos(yaw), math.sin(yaw))
+    cr, sr, cp, sp, cy, sy = (
+        math.cos(roll),
+        math.sin(roll),
+        math.cos(pitch),
+        math.sin(pitch),
+        math.cos(yaw),
+        math.sin(yaw),
+    )
     matrix = np.eye(4)
-    matrix[:3, :3] = [[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
-                      [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
-                      [-sp, cp * sr, cp * cr]]
+    matrix[:3, :3] = [
+        [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+        [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+        [-sp, cp * sr, cp * cr],
+    ]
     matrix[:3, 3] = xyz
     return matrix
 
@@ -71,20 +79,27 @@ class PandaKinematics:
             frames[:, i] = current
         return frames, current @ self.tool_offset
 
-    def solve(self, target: np.ndarray, seeds: np.ndarray, iterations: int = 120,
-              position_tolerance: float = 2e-4, angle_tolerance: float = 5e-3,
-              damping: float = 0.05) -> np.ndarray | None:
+    def solve(
+        self,
+        target: np.ndarray,
+        seeds: np.ndarray,
+        iterations: int = 60,
+        position_tolerance: float = 2e-4,
+        angle_tolerance: float = 5e-3,
+        damping: float = 0.05,
+    ) -> np.ndarray | None:
         """The first seed's answer (in seed order) that reaches the 4x4 `target` within limits."""
         q = np.clip(np.array(seeds, dtype=float), self.lower, self.upper)
         target_rotation = target[:3, :3]
         target_position = target[:3, 3]
-        eye6 = np.eye(6) * damping ** 2
+        eye6 = np.eye(6) * damping**2
         for _ in range(iterations):
             frames, tool = self.forward(q)
             position_error = target_position - tool[:, :3, 3]
             angle_error = _rotation_vector(target_rotation @ tool[:, :3, :3].transpose(0, 2, 1))
-            done = (((position_error ** 2).sum(axis=1) < position_tolerance ** 2)
-                    & ((angle_error ** 2).sum(axis=1) < angle_tolerance ** 2))
+            done = ((position_error**2).sum(axis=1) < position_tolerance**2) & (
+                (angle_error**2).sum(axis=1) < angle_tolerance**2
+            )
             if done.any():
                 return q[int(np.argmax(done))]
             axes = frames[:, :, :3, 2]
@@ -97,7 +112,7 @@ class PandaKinematics:
             error = np.concatenate([position_error, angle_error], axis=1)
             jjt = jacobian @ jacobian.transpose(0, 2, 1) + eye6
             step = (jacobian.transpose(0, 2, 1) @ np.linalg.solve(jjt, error[:, :, None]))[:, :, 0]
-            norm = np.sqrt((step ** 2).sum(axis=1, keepdims=True))
+            norm = np.sqrt((step**2).sum(axis=1, keepdims=True))
             step *= np.minimum(1.0, 0.4 / np.maximum(norm, 1e-12))
             q = np.clip(q + step, self.lower, self.upper)
         return None
@@ -107,10 +122,15 @@ def _rotation_vector(rotation: np.ndarray) -> np.ndarray:
     """Axis * angle of each rotation matrix in (B, 3, 3), valid up to and including pi."""
     trace = np.trace(rotation, axis1=1, axis2=2)
     angle = np.arccos(np.clip((trace - 1.0) / 2.0, -1.0, 1.0))
-    skew = 0.5 * np.stack([rotation[:, 2, 1] - rotation[:, 1, 2],
-                           rotation[:, 0, 2] - rotation[:, 2, 0],
-                           rotation[:, 1, 0] - rotation[:, 0, 1]], axis=1)
-    sine = np.sqrt((skew ** 2).sum(axis=1))
+    skew = 0.5 * np.stack(
+        [
+            rotation[:, 2, 1] - rotation[:, 1, 2],
+            rotation[:, 0, 2] - rotation[:, 2, 0],
+            rotation[:, 1, 0] - rotation[:, 0, 1],
+        ],
+        axis=1,
+    )
+    sine = np.sqrt((skew**2).sum(axis=1))
     axis = skew / np.maximum(sine, 1e-12)[:, None]
     # near pi the skew part vanishes: take the axis from the diagonal instead
     near_pi = (sine < 1e-6) & (angle > 1.0)

@@ -48,10 +48,9 @@ class RobotConf:
 class Robot:
     """Handles of the robot body: which pybullet joints are the base, which each arm."""
 
-    def __init__(self, world: World, geometry: BaseGeometry = BaseGeometry(),
-                 name: str = "robot") -> None:
+    def __init__(self, world: World, geometry: BaseGeometry | None = None, name: str = "robot") -> None:
         self.world = world
-        self.geometry = geometry
+        self.geometry = geometry = geometry or BaseGeometry()
         urdf = world.write_file("robot.urdf", robot_urdf(geometry))
         flags = p.URDF_USE_SELF_COLLISION | p.URDF_USE_SELF_COLLISION_EXCLUDE_PARENT
         self.body = world.load_urdf(name, urdf, flags=flags)
@@ -63,15 +62,25 @@ class Robot:
             joints[info[1].decode()] = index
             links[info[12].decode()] = index
         self.links = links
-        self.base_joints = [joints["base_x_joint"], joints["base_y_joint"], joints["base_yaw_joint"]]
-        self.arm_joints = {arm: [joints[f"{arm}_panda_joint{i}"] for i in range(1, 8)]
-                           for arm in ARMS}
-        self.finger_joints = {arm: [joints[f"{arm}_panda_finger_joint1"],
-                                    joints[f"{arm}_panda_finger_joint2"]] for arm in ARMS}
+        self.base_joints = [
+            joints["base_x_joint"],
+            joints["base_y_joint"],
+            joints["base_yaw_joint"],
+        ]
+        self.arm_joints = {arm: [joints[f"{arm}_panda_joint{i}"] for i in range(1, 8)] for arm in ARMS}
+        self.finger_joints = {
+            arm: [joints[f"{arm}_panda_finger_joint1"], joints[f"{arm}_panda_finger_joint2"]] for arm in ARMS
+        }
         self.tool_link = {arm: links[f"{arm}_panda_grasptarget"] for arm in ARMS}
         self.arm_links = {arm: {links[n] for n in links if n.startswith(f"{arm}_")} for arm in ARMS}
-        self.hand_links = {arm: {links[f"{arm}_panda_hand"], links[f"{arm}_panda_leftfinger"],
-                                 links[f"{arm}_panda_rightfinger"]} for arm in ARMS}
+        self.hand_links = {
+            arm: {
+                links[f"{arm}_panda_hand"],
+                links[f"{arm}_panda_leftfinger"],
+                links[f"{arm}_panda_rightfinger"],
+            }
+            for arm in ARMS
+        }
         self.arm_limits = {arm: [self._limits(j) for j in self.arm_joints[arm]] for arm in ARMS}
         self._all_joints = self.base_joints + self.arm_joints["left"] + self.arm_joints["right"]
         for arm in ARMS:
@@ -87,19 +96,41 @@ class Robot:
     def _filter_always_touching_pairs(self) -> None:
         """Panda links that touch in every configuration (link7-hand, the two fingers) never count."""
         for arm in ARMS:
-            names = [f"{arm}_panda_link7", f"{arm}_panda_hand", f"{arm}_panda_leftfinger",
-                     f"{arm}_panda_rightfinger", f"{arm}_panda_link6"]
+            names = [
+                f"{arm}_panda_link7",
+                f"{arm}_panda_hand",
+                f"{arm}_panda_leftfinger",
+                f"{arm}_panda_rightfinger",
+                f"{arm}_panda_link6",
+            ]
             hand_group = [self.links[n] for n in names]
             for a, b in itertools.combinations(hand_group, 2):
-                p.setCollisionFilterPair(self.body, self.body, a, b, 0,
-                                         physicsClientId=self.client)
+                p.setCollisionFilterPair(self.body, self.body, a, b, 0, physicsClientId=self.client)
             # the arm's first link sits on the torso
-            p.setCollisionFilterPair(self.body, self.body, self.links[f"{arm}_panda_link0"],
-                                     self.links["torso"], 0, physicsClientId=self.client)
-            p.setCollisionFilterPair(self.body, self.body, self.links[f"{arm}_panda_link1"],
-                                     self.links["torso"], 0, physicsClientId=self.client)
-        p.setCollisionFilterPair(self.body, self.body, self.links["base"], self.links["torso"], 0,
-                                 physicsClientId=self.client)
+            p.setCollisionFilterPair(
+                self.body,
+                self.body,
+                self.links[f"{arm}_panda_link0"],
+                self.links["torso"],
+                0,
+                physicsClientId=self.client,
+            )
+            p.setCollisionFilterPair(
+                self.body,
+                self.body,
+                self.links[f"{arm}_panda_link1"],
+                self.links["torso"],
+                0,
+                physicsClientId=self.client,
+            )
+        p.setCollisionFilterPair(
+            self.body,
+            self.body,
+            self.links["base"],
+            self.links["torso"],
+            0,
+            physicsClientId=self.client,
+        )
 
     # configuration -------------------------------------------------------------------------
     def set_conf(self, conf: RobotConf) -> None:
@@ -119,8 +150,7 @@ class Robot:
                 joints += self.arm_joints["right"]
                 values += conf.right
         if joints:
-            p.resetJointStatesMultiDof(self.body, joints, [[v] for v in values],
-                                       physicsClientId=self.client)
+            p.resetJointStatesMultiDof(self.body, joints, [[v] for v in values], physicsClientId=self.client)
         self._current = conf
 
     def set_arm(self, arm: str, q: ArmConf) -> None:
@@ -132,8 +162,7 @@ class Robot:
         self.set_conf(current.with_base(base))
 
     def link_pose(self, link: int) -> Pose:
-        state = p.getLinkState(self.body, link, computeForwardKinematics=True,
-                               physicsClientId=self.client)
+        state = p.getLinkState(self.body, link, computeForwardKinematics=True, physicsClientId=self.client)
         return (tuple(state[4]), tuple(state[5]))  # type: ignore[return-value]
 
     def tool_pose(self, arm: str) -> Pose:
@@ -143,5 +172,7 @@ class Robot:
         return self.link_pose(self.links[f"{arm}_panda_link0"])
 
     def within_limits(self, arm: str, q: ArmConf, tolerance: float = 1e-6) -> bool:
-        return all(lo - tolerance <= v <= hi + tolerance
-                   for v, (lo, hi) in zip(q, self.arm_limits[arm]))
+        return all(
+            lo - tolerance <= v <= hi + tolerance
+            for v, (lo, hi) in zip(q, self.arm_limits[arm], strict=False)
+        )

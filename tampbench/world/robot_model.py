@@ -30,8 +30,9 @@ class BaseGeometry:
     arm_forward_offset: float = -0.05
 
 
-def _box_link(name: str, size: tuple[float, float, float], xyz: tuple[float, float, float],
-              rgba: str) -> ET.Element:
+def _box_link(
+    name: str, size: tuple[float, float, float], xyz: tuple[float, float, float], rgba: str
+) -> ET.Element:
     link = ET.Element("link", name=name)
     inertial = ET.SubElement(link, "inertial")
     ET.SubElement(inertial, "mass", value="10.0")
@@ -55,8 +56,16 @@ def _empty_link(name: str) -> ET.Element:
     return link
 
 
-def _joint(name: str, kind: str, parent: str, child: str, *, xyz: str = "0 0 0",
-           axis: str | None = None, limits: tuple[float, float] | None = None) -> ET.Element:
+def _joint(
+    name: str,
+    kind: str,
+    parent: str,
+    child: str,
+    *,
+    xyz: str = "0 0 0",
+    axis: str | None = None,
+    limits: tuple[float, float] | None = None,
+) -> ET.Element:
     joint = ET.Element("joint", name=name, type=kind)
     ET.SubElement(joint, "parent", link=parent)
     ET.SubElement(joint, "child", link=child)
@@ -64,8 +73,7 @@ def _joint(name: str, kind: str, parent: str, child: str, *, xyz: str = "0 0 0",
     if axis:
         ET.SubElement(joint, "axis", xyz=axis)
     if limits:
-        ET.SubElement(joint, "limit", lower=str(limits[0]), upper=str(limits[1]),
-                      effort="1000", velocity="1")
+        ET.SubElement(joint, "limit", lower=str(limits[0]), upper=str(limits[1]), effort="1000", velocity="1")
     return joint
 
 
@@ -87,8 +95,9 @@ def _prefixed_panda(prefix: str, panda_dir: str) -> list[ET.Element]:
     return elements
 
 
-def robot_urdf(geometry: BaseGeometry = BaseGeometry()) -> str:
+def robot_urdf(geometry: BaseGeometry | None = None) -> str:
     """The URDF text of the two-armed mobile robot."""
+    geometry = geometry or BaseGeometry()
     panda_dir = os.path.join(pybullet_data.getDataPath(), "franka_panda")
     robot = ET.Element("robot", name="tampbench_mobile_bimanual")
     robot.append(_empty_link("world"))
@@ -98,22 +107,23 @@ def robot_urdf(geometry: BaseGeometry = BaseGeometry()) -> str:
     base = _box_link("base", (g.length, g.width, g.height), (0.0, 0.0, g.height / 2), "0.3 0.3 0.35 1")
     torso_z = g.height + (g.torso_height - g.height) / 2
     torso_x = -g.length / 2 + g.torso_depth / 2
-    torso = _box_link("torso", (g.torso_depth, g.width, g.torso_height - g.height),
-                      (0.0, 0.0, 0.0), "0.5 0.5 0.55 1")
+    torso = _box_link(
+        "torso",
+        (g.torso_depth, g.width, g.torso_height - g.height),
+        (0.0, 0.0, 0.0),
+        "0.5 0.5 0.55 1",
+    )
     robot.append(base)
     robot.append(torso)
-    robot.append(_joint("base_x_joint", "prismatic", "world", "base_x", axis="1 0 0",
-                        limits=(-50.0, 50.0)))
-    robot.append(_joint("base_y_joint", "prismatic", "base_x", "base_y", axis="0 1 0",
-                        limits=(-50.0, 50.0)))
+    robot.append(_joint("base_x_joint", "prismatic", "world", "base_x", axis="1 0 0", limits=(-50.0, 50.0)))
+    robot.append(_joint("base_y_joint", "prismatic", "base_x", "base_y", axis="0 1 0", limits=(-50.0, 50.0)))
     robot.append(_joint("base_yaw_joint", "continuous", "base_y", "base", axis="0 0 1"))
     robot.append(_joint("torso_joint", "fixed", "base", "torso", xyz=f"{torso_x} 0 {torso_z}"))
-    for arm, side in zip(ARMS, (1.0, -1.0)):
+    for arm, side in zip(ARMS, (1.0, -1.0), strict=False):
         prefix = f"{arm}_"
         for element in _prefixed_panda(prefix, panda_dir):
             robot.append(element)
         mount = f"{g.arm_forward_offset} {side * g.arm_lateral_offset} {g.torso_height}"
-        robot.append(_joint(f"{arm}_mount_joint", "fixed", "base", f"{prefix}panda_link0",
-                            xyz=mount))
+        robot.append(_joint(f"{arm}_mount_joint", "fixed", "base", f"{prefix}panda_link0", xyz=mount))
     ET.indent(robot)
     return ET.tostring(robot, encoding="unicode")

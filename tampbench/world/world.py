@@ -38,8 +38,12 @@ class World:
     def __enter__(self) -> World:
         return self
 
-    def __exit__(self, exc_type: type[BaseException] | None, exc: BaseException | None,
-                 tb: TracebackType | None) -> None:
+    def __exit__(
+        self,
+        exc_type: type[BaseException] | None,
+        exc: BaseException | None,
+        tb: TracebackType | None,
+    ) -> None:
         self.close()
 
     def on_close(self, closer: Callable[[], None]) -> None:
@@ -62,37 +66,68 @@ class World:
             handle.write(text)
         return path
 
-    def add_box(self, name: str, half_extents: Vec3, pose: Pose, *, movable: bool,
-                rgba: tuple[float, float, float, float] = (0.7, 0.55, 0.4, 1.0)) -> int:
-        collision = p.createCollisionShape(p.GEOM_BOX, halfExtents=half_extents,
-                                           physicsClientId=self.client)
-        visual = p.createVisualShape(p.GEOM_BOX, halfExtents=half_extents, rgbaColor=rgba,
-                                     physicsClientId=self.client)
+    def add_box(
+        self,
+        name: str,
+        half_extents: Vec3,
+        pose: Pose,
+        *,
+        movable: bool,
+        rgba: tuple[float, float, float, float] = (0.7, 0.55, 0.4, 1.0),
+    ) -> int:
+        collision = p.createCollisionShape(p.GEOM_BOX, halfExtents=half_extents, physicsClientId=self.client)
+        visual = p.createVisualShape(
+            p.GEOM_BOX, halfExtents=half_extents, rgbaColor=rgba, physicsClientId=self.client
+        )
         return self._add(name, collision, visual, pose, movable)
 
-    def add_cylinder(self, name: str, radius: float, height: float, pose: Pose, *, movable: bool,
-                     rgba: tuple[float, float, float, float] = (0.2, 0.4, 0.8, 1.0)) -> int:
-        collision = p.createCollisionShape(p.GEOM_CYLINDER, radius=radius, height=height,
-                                           physicsClientId=self.client)
-        visual = p.createVisualShape(p.GEOM_CYLINDER, radius=radius, length=height, rgbaColor=rgba,
-                                     physicsClientId=self.client)
+    def add_cylinder(
+        self,
+        name: str,
+        radius: float,
+        height: float,
+        pose: Pose,
+        *,
+        movable: bool,
+        rgba: tuple[float, float, float, float] = (0.2, 0.4, 0.8, 1.0),
+    ) -> int:
+        collision = p.createCollisionShape(
+            p.GEOM_CYLINDER, radius=radius, height=height, physicsClientId=self.client
+        )
+        visual = p.createVisualShape(
+            p.GEOM_CYLINDER,
+            radius=radius,
+            length=height,
+            rgbaColor=rgba,
+            physicsClientId=self.client,
+        )
         return self._add(name, collision, visual, pose, movable)
 
-    def add_visual_box(self, half_extents: Vec3, pose: Pose,
-                       rgba: tuple[float, float, float, float]) -> int:
+    def add_visual_box(self, half_extents: Vec3, pose: Pose, rgba: tuple[float, float, float, float]) -> int:
         """A body with no collision shape (table legs, markers): seen in pictures, never checked."""
-        visual = p.createVisualShape(p.GEOM_BOX, halfExtents=half_extents, rgbaColor=rgba,
-                                     physicsClientId=self.client)
-        return p.createMultiBody(baseMass=0, baseCollisionShapeIndex=-1,
-                                 baseVisualShapeIndex=visual, basePosition=pose[0],
-                                 baseOrientation=pose[1], physicsClientId=self.client)
+        visual = p.createVisualShape(
+            p.GEOM_BOX, halfExtents=half_extents, rgbaColor=rgba, physicsClientId=self.client
+        )
+        return p.createMultiBody(
+            baseMass=0,
+            baseCollisionShapeIndex=-1,
+            baseVisualShapeIndex=visual,
+            basePosition=pose[0],
+            baseOrientation=pose[1],
+            physicsClientId=self.client,
+        )
 
     def _add(self, name: str, collision: int, visual: int, pose: Pose, movable: bool) -> int:
         if name in self.bodies:
             raise ValueError(f"body `{name}` already exists")
-        body_id = p.createMultiBody(baseMass=0, baseCollisionShapeIndex=collision,
-                                    baseVisualShapeIndex=visual, basePosition=pose[0],
-                                    baseOrientation=pose[1], physicsClientId=self.client)
+        body_id = p.createMultiBody(
+            baseMass=0,
+            baseCollisionShapeIndex=collision,
+            baseVisualShapeIndex=visual,
+            basePosition=pose[0],
+            baseOrientation=pose[1],
+            physicsClientId=self.client,
+        )
         self.bodies[name] = BodyInfo(name, body_id, movable)
         return body_id
 
@@ -102,12 +137,14 @@ class World:
         return body_id
 
     def set_pose(self, name: str, pose: Pose) -> None:
-        p.resetBasePositionAndOrientation(self.bodies[name].body_id, pose[0], pose[1],
-                                          physicsClientId=self.client)
+        p.resetBasePositionAndOrientation(
+            self.bodies[name].body_id, pose[0], pose[1], physicsClientId=self.client
+        )
 
     def get_pose(self, name: str) -> Pose:
-        position, orientation = p.getBasePositionAndOrientation(self.bodies[name].body_id,
-                                                                physicsClientId=self.client)
+        position, orientation = p.getBasePositionAndOrientation(
+            self.bodies[name].body_id, physicsClientId=self.client
+        )
         return (tuple(position), tuple(orientation))  # type: ignore[return-value]
 
     def movable_names(self) -> list[str]:

@@ -43,13 +43,16 @@ class ClutteredTable:
 
         return build_scene(instance)
 
-    def make_refiner(self, scene: Any, motion_planner: Any, interface: Any,
-                     motion_time_s: float, deadline: float) -> Any:
+    def make_refiner(
+        self, scene: Any, motion_planner: Any, interface: Any, motion_time_s: float, deadline: float
+    ) -> Any:
         from tampbench.domains.cluttered_table.refiner import ClutteredTableRefiner, RefinerSettings
 
-        settings = RefinerSettings(samples_per_reference=interface.samples_per_reference,
-                                   candidate_order=interface.candidate_order,
-                                   motion_time_s=motion_time_s)
+        settings = RefinerSettings(
+            samples_per_reference=interface.samples_per_reference,
+            candidate_order=interface.candidate_order,
+            motion_time_s=motion_time_s,
+        )
         return ClutteredTableRefiner(scene, motion_planner, settings, deadline)
 
     def validate(self, instance: spec.ClutteredTableInstance, plan: Any, segments: Any) -> Any:

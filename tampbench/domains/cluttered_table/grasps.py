@@ -13,8 +13,10 @@ ROLLS = (0.0, math.pi)  # the gripper is symmetric about its approach axis
 
 def side_grasp_tool_pose(center: Vec3, approach_yaw: float, roll: float) -> Pose:
     """The tool pose that holds an upright cylinder at `center`, approaching horizontally."""
-    horizontal = multiply(((0.0, 0.0, 0.0), yaw_quat(approach_yaw)),
-                          ((0.0, 0.0, 0.0), quat_from_euler(0.0, math.pi / 2, 0.0)))
+    horizontal = multiply(
+        ((0.0, 0.0, 0.0), yaw_quat(approach_yaw)),
+        ((0.0, 0.0, 0.0), quat_from_euler(0.0, math.pi / 2, 0.0)),
+    )
     rolled = multiply(horizontal, ((0.0, 0.0, 0.0), quat_from_euler(0.0, 0.0, roll)))
     return (tuple(center), rolled[1])  # type: ignore[return-value]
 

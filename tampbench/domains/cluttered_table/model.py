@@ -12,7 +12,6 @@ from __future__ import annotations
 from tampbench.domains.cluttered_table.spec import ClutteredTableInstance
 from tampbench.taskplan.pddl import ActionSchema, Domain, Problem, Quantified
 
-GRIPPERS = ("left", "right")
 INIT_BASE = "base_init"
 GRASP_BASE_PREFIX = "bp_"
 PUTDOWN_BASE_PREFIX = "bpd_"
@@ -61,8 +60,13 @@ DOMAIN = Domain(
         ActionSchema(
             name="pick",
             parameters=(("?o", "obj"), ("?g", "gripper"), ("?p", "bpose"), ("?q", "gpose")),
-            pre=(("empty", "?g"), ("robot-at", "?p"), ("on-table", "?o"),
-                 ("is-bpfg", "?p", "?o"), ("is-gpfg", "?q", "?o")),
+            pre=(
+                ("empty", "?g"),
+                ("robot-at", "?p"),
+                ("on-table", "?o"),
+                ("is-bpfg", "?p", "?o"),
+                ("is-gpfg", "?q", "?o"),
+            ),
             pre_forall_not=(Quantified((("?b", "obj"),), ("obstructs", "?b", "?q", "?o")),),
             add=(("in", "?o", "?g"), ("holding", "?o")),
             delete=(("empty", "?g"), ("on-table", "?o")),
@@ -74,8 +78,12 @@ DOMAIN = Domain(
         ActionSchema(
             name="putdown",
             parameters=(("?o", "obj"), ("?g", "gripper"), ("?p", "bpose"), ("?l", "loc")),
-            pre=(("in", "?o", "?g"), ("robot-at", "?p"), ("is-bpfpd", "?p", "?o"),
-                 ("is-pdp", "?l", "?o")),
+            pre=(
+                ("in", "?o", "?g"),
+                ("robot-at", "?p"),
+                ("is-bpfpd", "?p", "?o"),
+                ("is-pdp", "?l", "?o"),
+            ),
             pre_forall_not=(Quantified((("?b", "obj"),), ("pdobstructs", "?b", "?o", "?l")),),
             add=(("empty", "?g"), ("on-table", "?o")),
             delete=(("in", "?o", "?g"), ("holding", "?o")),
@@ -89,19 +97,26 @@ def initial_problem(instance: ClutteredTableInstance) -> Problem:
     objects: dict[str, str] = {}
     init: set[tuple[str, ...]] = {("robot-at", INIT_BASE)}
     objects[INIT_BASE] = "bpose"
-    for g in GRIPPERS:
+    for g in instance.arms:
         objects[g] = "gripper"
         init.add(("empty", g))
     for name in instance.object_names:
         objects[name] = "obj"
         objects[grasp_base_ref(name)] = "bpose"
         objects[grasp_ref(name)] = "gpose"
-        init |= {("on-table", name), ("is-bpfg", grasp_base_ref(name), name),
-                 ("is-gpfg", grasp_ref(name), name)}
+        init |= {
+            ("on-table", name),
+            ("is-bpfg", grasp_base_ref(name), name),
+            ("is-gpfg", grasp_ref(name), name),
+        }
     for name in instance.object_names:
         objects[putdown_ref(name)] = "loc"
         objects[putdown_base_ref(name)] = "bpose"
-        init |= {("is-pdp", putdown_ref(name), name),
-                 ("is-bpfpd", putdown_base_ref(name), name)}
-    return Problem(name=f"{instance.problem}-seed{instance.seed}", domain=DOMAIN, objects=objects,
-                   init=frozenset(init), goal=(("holding", instance.target),))
+        init |= {("is-pdp", putdown_ref(name), name), ("is-bpfpd", putdown_base_ref(name), name)}
+    return Problem(
+        name=f"{instance.problem}-seed{instance.seed}",
+        domain=DOMAIN,
+        objects=objects,
+        init=frozenset(init),
+        goal=(("holding", instance.target),),
+    )

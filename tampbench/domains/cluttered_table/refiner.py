@@ -36,8 +36,8 @@ from tampbench.interface.refinement import (
 )
 from tampbench.interface.trajectory import BASE, Segment
 from tampbench.motion.query import (
-    MotionPlanner,
     CHECK_RESOLUTION,
+    MotionPlanner,
     MotionQuery,
     MotionStatus,
     SpaceKind,
@@ -52,9 +52,12 @@ from tampbench.world.transforms import Pose, invert, multiply, planar_pose, yaw_
 
 # IK seeds that reach forward at table height (the arm's own frame); random seeds follow them.
 REACH_SEEDS: tuple[ArmConf, ...] = (
-    (0.0, 0.4, 0.0, -1.9, 0.0, 2.3, 0.785), (0.0, -0.2, 0.0, -2.4, 0.0, 2.2, 0.785),
-    (0.5, 0.4, 0.0, -1.9, 0.0, 2.3, 0.785), (-0.5, 0.4, 0.0, -1.9, 0.0, 2.3, 0.785),
-    (0.0, 0.6, 0.0, -1.2, 0.0, 1.8, 0.785))
+    (0.0, 0.4, 0.0, -1.9, 0.0, 2.3, 0.785),
+    (0.0, -0.2, 0.0, -2.4, 0.0, 2.2, 0.785),
+    (0.5, 0.4, 0.0, -1.9, 0.0, 2.3, 0.785),
+    (-0.5, 0.4, 0.0, -1.9, 0.0, 2.3, 0.785),
+    (0.0, 0.6, 0.0, -1.2, 0.0, 1.8, 0.785),
+)
 
 
 @dataclass(frozen=True)
@@ -101,8 +104,13 @@ class RefinerCounters:
 class ClutteredTableRefiner:
     """The domain's `Refiner`: pose generators and motion refinement over one `Scene`."""
 
-    def __init__(self, scene: Scene, motion_planner: MotionPlanner, settings: RefinerSettings,
-                 deadline: float) -> None:
+    def __init__(
+        self,
+        scene: Scene,
+        motion_planner: MotionPlanner,
+        settings: RefinerSettings,
+        deadline: float,
+    ) -> None:
         self.scene = scene
         self.planner = motion_planner
         self.settings = settings
@@ -112,17 +120,25 @@ class ClutteredTableRefiner:
         self.movables = frozenset(o.name for o in scene.instance.objects)
         t = scene.instance.table
         margin = 1.6
-        self.base_lower = (t.center[0] - t.size[0] / 2 - margin, t.center[1] - t.size[1] / 2 - margin,
-                           -math.pi)
-        self.base_upper = (t.center[0] + t.size[0] / 2 + margin, t.center[1] + t.size[1] / 2 + margin,
-                           math.pi)
+        self.base_lower = (
+            t.center[0] - t.size[0] / 2 - margin,
+            t.center[1] - t.size[1] / 2 - margin,
+            -math.pi,
+        )
+        self.base_upper = (
+            t.center[0] + t.size[0] / 2 + margin,
+            t.center[1] + t.size[1] / 2 + margin,
+            math.pi,
+        )
 
     # state of the pybullet scene -----------------------------------------------------------
     def initial_state(self) -> GeoState:
         start = tuple(self.scene.instance.robot_start)
-        return GeoState(conf=RobotConf.tucked(start),  # type: ignore[arg-type]
-                        object_poses=self.scene.initial_object_poses(),
-                        bindings={INIT_BASE: start})
+        return GeoState(
+            conf=RobotConf.tucked(start),  # type: ignore[arg-type]
+            object_poses=self.scene.initial_object_poses(),
+            bindings={INIT_BASE: start},
+        )
 
     def _load(self, state: GeoState, held: Sequence[Attachment] | None = None) -> None:
         checker = self.scene.checker
@@ -135,19 +151,28 @@ class ClutteredTableRefiner:
     def _arm_base(self, base: tuple[float, float, float], arm: str) -> Pose:
         g = self.scene.robot.geometry
         side = 1.0 if arm == "left" else -1.0
-        mount = ((g.arm_forward_offset, side * g.arm_lateral_offset, g.torso_height),
-                 (0.0, 0.0, 0.0, 1.0))
+        mount = (
+            (g.arm_forward_offset, side * g.arm_lateral_offset, g.torso_height),
+            (0.0, 0.0, 0.0, 1.0),
+        )
         return multiply(planar_pose(*base), mount)
 
-    def _ik(self, arm_base: Pose, tool: Pose, seeds: Sequence[ArmConf],
-            rng: np.random.Generator, random_seeds: int = 2) -> ArmConf | None:
+    def _ik(
+        self,
+        arm_base: Pose,
+        tool: Pose,
+        seeds: Sequence[ArmConf],
+        rng: np.random.Generator,
+        random_seeds: int = 2,
+    ) -> ArmConf | None:
         target = multiply(invert(arm_base), tool)
         ik = self.scene.ik
         return ik.solve(target, list(seeds) + ik.random_seeds(rng, random_seeds))
 
     # pose generators ---------------------------------------------------------------------
-    def candidates(self, plan: Sequence[GroundAction], index: int, state: GeoState,
-                   seed: int) -> Iterator[Candidate]:
+    def candidates(
+        self, plan: Sequence[GroundAction], index: int, state: GeoState, seed: int
+    ) -> Iterator[Candidate]:
         action = plan[index]
         rng = np.random.default_rng(seed)
         self._load(state)
@@ -159,13 +184,16 @@ class ClutteredTableRefiner:
             return self._putdown_candidates(action, state, rng)
         raise ValueError(f"no pose generator for action `{action.name}`")
 
-    def _move_candidates(self, plan: Sequence[GroundAction], index: int, state: GeoState,
-                         rng: np.random.Generator) -> Iterator[Candidate]:
+    def _move_candidates(
+        self, plan: Sequence[GroundAction], index: int, state: GeoState, rng: np.random.Generator
+    ) -> Iterator[Candidate]:
         """Base poses for the move's target reference, sampled by what the reference means."""
         target_ref = plan[index].args[1]
         obj, placing = reference_subject(target_ref)
-        user = next((a for a in plan[index + 1:] if a.name in ("pick", "putdown")
-                     and a.args[2] == target_ref), None)
+        user = next(
+            (a for a in plan[index + 1 :] if a.name in ("pick", "putdown") and a.args[2] == target_ref),
+            None,
+        )
         bound = state.bindings.get(target_ref)
         fresh = obj is None or state.bindings.get(f"_for_{target_ref}") == state.object_poses.get(obj)
         if bound is not None and fresh:
@@ -173,19 +201,25 @@ class ClutteredTableRefiner:
             return
         if obj is None and placing is None:
             return  # base_init is always bound
-        if obj is not None and (obj not in state.object_poses
-                                or any(h.obj == obj for h in state.held)):
+        if obj is not None and (obj not in state.object_poses or any(h.obj == obj for h in state.held)):
             return  # a base pose for grasping an object that is in a hand means nothing
         yield from self._ranked(self._base_samples(state, obj, placing, target_ref, user, rng))
 
-    def _base_samples(self, state: GeoState, obj: str | None, placing: str | None,
-                      target_ref: str, user: GroundAction | None,
-                      rng: np.random.Generator) -> Iterator[tuple[int, Candidate]]:
+    def _base_samples(
+        self,
+        state: GeoState,
+        obj: str | None,
+        placing: str | None,
+        target_ref: str,
+        user: GroundAction | None,
+        rng: np.random.Generator,
+    ) -> Iterator[tuple[int, Candidate]]:
         for _ in range(self.settings.raw_samples):
             if time.perf_counter() > self.deadline:
                 return
             self._load(state)
-            arm = user.args[1] if user is not None else ("left", "right")[int(rng.integers(2))]
+            arms = self.scene.instance.arms
+            arm = user.args[1] if user is not None else arms[int(rng.integers(len(arms)))]
             bindings: dict[str, object] = {}
             if obj is not None:
                 focus = state.object_poses[obj][0]
@@ -203,8 +237,10 @@ class ClutteredTableRefiner:
                 continue
             base, touched = sample
             bindings[target_ref] = base
-            yield touched, Candidate(bindings, base, f"{target_ref}=({base[0]:.2f}, "
-                                                     f"{base[1]:.2f}, {base[2]:.2f})")
+            yield (
+                touched,
+                Candidate(bindings, base, f"{target_ref}=({base[0]:.2f}, {base[1]:.2f}, {base[2]:.2f})"),
+            )
 
     def _ranked(self, samples: Iterator[tuple[int, Candidate]]) -> Iterator[Candidate]:
         """The pose generator's finite sample, in the configured order."""
@@ -228,9 +264,9 @@ class ClutteredTableRefiner:
         hits = self.scene.checker.colliding(conf, stop_at_first=False)
         return (hits & self.movables) - {obj}
 
-    def _sample_base_near(self, focus: tuple[float, float, float], arm: str, state: GeoState,
-                          rng: np.random.Generator
-                          ) -> tuple[tuple[float, float, float], int] | None:
+    def _sample_base_near(
+        self, focus: tuple[float, float, float], arm: str, state: GeoState, rng: np.random.Generator
+    ) -> tuple[tuple[float, float, float], int] | None:
         """A base pose facing `focus` and how many movables its nominal grasp touches."""
         lo, hi = self.settings.base_radius
         distance = float(rng.uniform(lo, hi))
@@ -240,9 +276,14 @@ class ClutteredTableRefiner:
         g = self.scene.robot.geometry
         side = 1.0 if arm == "left" else -1.0
         ox, oy = g.arm_forward_offset, side * g.arm_lateral_offset
-        base = (arm_xy[0] - (ox * math.cos(yaw) - oy * math.sin(yaw)),
-                arm_xy[1] - (ox * math.sin(yaw) + oy * math.cos(yaw)), yaw)
-        if not all(lo_ <= v <= hi_ for v, lo_, hi_ in zip(base, self.base_lower, self.base_upper)):
+        base = (
+            arm_xy[0] - (ox * math.cos(yaw) - oy * math.sin(yaw)),
+            arm_xy[1] - (ox * math.sin(yaw) + oy * math.cos(yaw)),
+            yaw,
+        )
+        if not all(
+            lo_ <= v <= hi_ for v, lo_, hi_ in zip(base, self.base_lower, self.base_upper, strict=False)
+        ):
             return None
         conf = state.conf.with_base(base)
         if not self._free(conf):
@@ -259,8 +300,9 @@ class ClutteredTableRefiner:
             return None
         return base, len(self._touched(conf.with_arm(arm, q)))
 
-    def _sample_location(self, state: GeoState, obj: str,
-                         rng: np.random.Generator) -> tuple[float, float] | None:
+    def _sample_location(
+        self, state: GeoState, obj: str, rng: np.random.Generator
+    ) -> tuple[float, float] | None:
         """A put-down location for `obj` on the table, clear of the objects resting there now."""
         instance = self.scene.instance
         t = instance.table
@@ -275,28 +317,34 @@ class ClutteredTableRefiner:
                 math.hypot(x - pose[0][0], y - pose[0][1])
                 >= me.radius + instance.obj(other).radius + self.settings.putdown_clearance
                 for other, pose in state.object_poses.items()
-                if other != obj and not any(h.obj == other for h in state.held))
+                if other != obj and not any(h.obj == other for h in state.held)
+            )
             if clear:
                 return (round(x, 4), round(y, 4))
         return None
 
-    def _approach_yaws(self, arm_base: Pose, focus: tuple[float, float, float],
-                       rng: np.random.Generator) -> Iterator[tuple[float, float]]:
+    def _approach_yaws(
+        self, arm_base: Pose, focus: tuple[float, float, float], rng: np.random.Generator
+    ) -> Iterator[tuple[float, float]]:
         direction = math.atan2(focus[1] - arm_base[0][1], focus[0] - arm_base[0][0])
         spread = self.settings.approach_spread
         for _ in range(self.settings.raw_samples):
-            yield (direction + float(rng.uniform(-spread, spread)),
-                   float(grasps.ROLLS[int(rng.integers(len(grasps.ROLLS)))]))
+            yield (
+                direction + float(rng.uniform(-spread, spread)),
+                float(grasps.ROLLS[int(rng.integers(len(grasps.ROLLS)))]),
+            )
 
-    def _pick_candidates(self, action: GroundAction, state: GeoState,
-                         rng: np.random.Generator) -> Iterator[Candidate]:
+    def _pick_candidates(
+        self, action: GroundAction, state: GeoState, rng: np.random.Generator
+    ) -> Iterator[Candidate]:
         obj, arm, _, grasp_ref = action.args
         if state.holding(arm) is not None or obj not in state.object_poses:
             return
         yield from self._ranked(self._grasp_samples(state, obj, arm, grasp_ref, rng))
 
-    def _grasp_samples(self, state: GeoState, obj: str, arm: str, grasp_ref: str,
-                       rng: np.random.Generator) -> Iterator[tuple[int, Candidate]]:
+    def _grasp_samples(
+        self, state: GeoState, obj: str, arm: str, grasp_ref: str, rng: np.random.Generator
+    ) -> Iterator[tuple[int, Candidate]]:
         robot = self.scene.robot
         arm_base = self._arm_base(state.conf.base, arm)
         object_pose = state.object_poses[obj]
@@ -313,8 +361,10 @@ class ClutteredTableRefiner:
             if q_pre is None or q_raise is None:
                 continue
             self._load(state)
-            if not (self._free(state.conf.with_arm(arm, q_pre), others)
-                    and self._free(state.conf.with_arm(arm, q_grasp), others)):
+            if not (
+                self._free(state.conf.with_arm(arm, q_pre), others)
+                and self._free(state.conf.with_arm(arm, q_grasp), others)
+            ):
                 continue
             robot.set_conf(state.conf.with_arm(arm, q_grasp))
             tool_to_object = multiply(invert(robot.tool_pose(arm)), object_pose)
@@ -326,12 +376,18 @@ class ClutteredTableRefiner:
             self._load(state)
             touched |= self._touched(state.conf.with_arm(arm, q_pre), obj)
             touched |= self._touched(state.conf.with_arm(arm, q_grasp), obj)
-            yield len(touched), Candidate({grasp_ref: (round(approach, 4), roll)},
-                                          PickData(arm, q_pre, q_grasp, q_raise, tool_to_object),
-                                          f"{grasp_ref}: approach {approach:.2f} rad")
+            yield (
+                len(touched),
+                Candidate(
+                    {grasp_ref: (round(approach, 4), roll)},
+                    PickData(arm, q_pre, q_grasp, q_raise, tool_to_object),
+                    f"{grasp_ref}: approach {approach:.2f} rad",
+                ),
+            )
 
-    def _putdown_candidates(self, action: GroundAction, state: GeoState,
-                            rng: np.random.Generator) -> Iterator[Candidate]:
+    def _putdown_candidates(
+        self, action: GroundAction, state: GeoState, rng: np.random.Generator
+    ) -> Iterator[Candidate]:
         obj, arm, _, loc = action.args
         held = state.holding(arm)
         location = state.bindings.get(loc)
@@ -339,9 +395,16 @@ class ClutteredTableRefiner:
             return
         yield from self._ranked(self._placement_samples(state, obj, arm, held, loc, location, rng))
 
-    def _placement_samples(self, state: GeoState, obj: str, arm: str, held: Attachment, loc: str,
-                           location: tuple[float, float],
-                           rng: np.random.Generator) -> Iterator[tuple[int, Candidate]]:
+    def _placement_samples(
+        self,
+        state: GeoState,
+        obj: str,
+        arm: str,
+        held: Attachment,
+        loc: str,
+        location: tuple[float, float],
+        rng: np.random.Generator,
+    ) -> Iterator[tuple[int, Candidate]]:
         robot = self.scene.robot
         instance = self.scene.instance
         arm_base = self._arm_base(state.conf.base, arm)
@@ -363,8 +426,10 @@ class ClutteredTableRefiner:
             if q_above is None or q_retreat is None:
                 continue
             self._load(state)
-            if not (self._free(state.conf.with_arm(arm, q_above), others)
-                    and self._free(state.conf.with_arm(arm, q_place), others)):
+            if not (
+                self._free(state.conf.with_arm(arm, q_above), others)
+                and self._free(state.conf.with_arm(arm, q_place), others)
+            ):
                 continue
             robot.set_conf(state.conf.with_arm(arm, q_place))
             placed = multiply(robot.tool_pose(arm), held.tool_to_object)
@@ -377,21 +442,34 @@ class ClutteredTableRefiner:
             self._load(state)
             touched |= self._touched(state.conf.with_arm(arm, q_above), obj)
             touched |= self._touched(state.conf.with_arm(arm, q_place), obj)
-            yield len(touched), Candidate({f"gpd_{obj}_{loc}": round(approach, 4)},
-                                          PutdownData(arm, q_above, q_place, q_retreat, placed),
-                                          f"put {obj} at {loc}: approach {approach:.2f} rad")
+            yield (
+                len(touched),
+                Candidate(
+                    {f"gpd_{obj}_{loc}": round(approach, 4)},
+                    PutdownData(arm, q_above, q_place, q_retreat, placed),
+                    f"put {obj} at {loc}: approach {approach:.2f} rad",
+                ),
+            )
 
     # refinement --------------------------------------------------------------------------
-    def refine(self, action: GroundAction, candidate: Candidate, state: GeoState,
-               index: int) -> StepSuccess | StepFailure:
+    def refine(
+        self, action: GroundAction, candidate: Candidate, state: GeoState, index: int
+    ) -> StepSuccess | StepFailure:
         if action.name == "move":
             return self._refine_move(action, candidate, state, index)
         if action.name == "pick":
             return self._refine_pick(action, candidate, state, index)
         return self._refine_putdown(action, candidate, state, index)
 
-    def _plan(self, kind: SpaceKind, lower: Vector, upper: Vector, start: Vector, goal: Vector,
-              valid: Callable[[Vector], bool]) -> tuple[Vector, ...] | None:
+    def _plan(
+        self,
+        kind: SpaceKind,
+        lower: Vector,
+        upper: Vector,
+        start: Vector,
+        goal: Vector,
+        valid: Callable[[Vector], bool],
+    ) -> tuple[Vector, ...] | None:
         check = self.settings.check_resolution
         if kind is SpaceKind.JOINTS and first_invalid(kind, (start, goal), valid, check) is None:
             return (start, goal)  # the straight line is free: no planner call needed
@@ -412,8 +490,9 @@ class ClutteredTableRefiner:
             return None
         return result.path
 
-    def _arm_valid(self, conf: RobotConf, arm: str,
-                   ignore: frozenset[str] = frozenset()) -> Callable[[Vector], bool]:
+    def _arm_valid(
+        self, conf: RobotConf, arm: str, ignore: frozenset[str] = frozenset()
+    ) -> Callable[[Vector], bool]:
         checker = self.scene.checker
         return lambda q: checker.is_free(conf.with_arm(arm, q), ignore)
 
@@ -421,8 +500,9 @@ class ClutteredTableRefiner:
         limits = self.scene.robot.arm_limits[arm]
         return tuple(lo for lo, _ in limits), tuple(hi for _, hi in limits)
 
-    def _refine_move(self, action: GroundAction, candidate: Candidate, state: GeoState,
-                     index: int) -> StepSuccess | StepFailure:
+    def _refine_move(
+        self, action: GroundAction, candidate: Candidate, state: GeoState, index: int
+    ) -> StepSuccess | StepFailure:
         self._load(state)
         goal = tuple(candidate.data)
         checker = self.scene.checker
@@ -433,15 +513,19 @@ class ClutteredTableRefiner:
 
         path = self._plan(SpaceKind.SE2, self.base_lower, self.base_upper, conf.base, goal, valid)
         if path is None:
-            return StepFailure(f"no base path to {candidate.description} "
-                               f"({self.last_motion_failure})")
+            return StepFailure(f"no base path to {candidate.description} ({self.last_motion_failure})")
         segment = Segment(index, str(action), "drive", BASE, path)
-        end = GeoState(conf=conf.with_base(goal), object_poses=state.object_poses,  # type: ignore[arg-type]
-                       held=state.held, bindings={**state.bindings, **candidate.bindings})
+        end = GeoState(
+            conf=conf.with_base(goal),
+            object_poses=state.object_poses,  # type: ignore[arg-type]
+            held=state.held,
+            bindings={**state.bindings, **candidate.bindings},
+        )
         return StepSuccess((segment,), end)
 
-    def _refine_pick(self, action: GroundAction, candidate: Candidate, state: GeoState,
-                     index: int) -> StepSuccess | StepFailure:
+    def _refine_pick(
+        self, action: GroundAction, candidate: Candidate, state: GeoState, index: int
+    ) -> StepSuccess | StepFailure:
         obj, arm, _, grasp_ref = action.args
         data: PickData = candidate.data
         lower, upper = self._arm_bounds(arm)
@@ -475,19 +559,25 @@ class ClutteredTableRefiner:
         self._load(state, (*state.held, held))
         retract = self._plan(SpaceKind.JOINTS, lower, upper, data.q_raise, tucked, free_held)
         if retract is None:
-            return fail(f"no arm path back to the tucked pose with the object "
-                        f"({self.last_motion_failure})")
+            return fail(f"no arm path back to the tucked pose with the object ({self.last_motion_failure})")
         label = str(action)
-        segments = (Segment(index, label, "reach", arm, reach),
-                    Segment(index, label, "approach", arm, (data.q_pre, data.q_grasp), attach=obj),
-                    Segment(index, label, "lift", arm, (data.q_grasp, data.q_raise)),
-                    Segment(index, label, "retract", arm, retract))
-        end = GeoState(conf=conf, object_poses=state.object_poses, held=(*state.held, held),
-                       bindings={**state.bindings, **candidate.bindings})
+        segments = (
+            Segment(index, label, "reach", arm, reach),
+            Segment(index, label, "approach", arm, (data.q_pre, data.q_grasp), attach=obj),
+            Segment(index, label, "lift", arm, (data.q_grasp, data.q_raise)),
+            Segment(index, label, "retract", arm, retract),
+        )
+        end = GeoState(
+            conf=conf,
+            object_poses=state.object_poses,
+            held=(*state.held, held),
+            bindings={**state.bindings, **candidate.bindings},
+        )
         return StepSuccess(segments, end)
 
-    def _refine_putdown(self, action: GroundAction, candidate: Candidate, state: GeoState,
-                        index: int) -> StepSuccess | StepFailure:
+    def _refine_putdown(
+        self, action: GroundAction, candidate: Candidate, state: GeoState, index: int
+    ) -> StepSuccess | StepFailure:
         obj, arm, _, loc = action.args
         data: PutdownData = candidate.data
         lower, upper = self._arm_bounds(arm)
@@ -495,8 +585,12 @@ class ClutteredTableRefiner:
         res = self.settings.check_resolution
         tucked = conf.arm(arm)
         rest = tuple(h for h in state.held if h.arm != arm)
-        after = GeoState(conf=conf, object_poses={**state.object_poses, obj: data.object_pose},
-                         held=rest, bindings={**state.bindings, **candidate.bindings})
+        after = GeoState(
+            conf=conf,
+            object_poses={**state.object_poses, obj: data.object_pose},
+            held=rest,
+            bindings={**state.bindings, **candidate.bindings},
+        )
 
         def explain() -> list[Atom]:
             blockers = self._putdown_blockers(state, after, data, tucked)
@@ -514,8 +608,7 @@ class ClutteredTableRefiner:
             return fail("descent blocked")
         self._load(after)
         free_empty = self._arm_valid(conf, arm)
-        if first_invalid(SpaceKind.JOINTS, (data.q_place, data.q_retreat), free_empty,
-                         res) is not None:
+        if first_invalid(SpaceKind.JOINTS, (data.q_place, data.q_retreat), free_empty, res) is not None:
             return fail("retreat blocked")
         self._load(state)
         carry = self._plan(SpaceKind.JOINTS, lower, upper, tucked, data.q_above, free_held)
@@ -526,15 +619,25 @@ class ClutteredTableRefiner:
         if back is None:
             return fail(f"no arm path back to the tucked pose ({self.last_motion_failure})")
         label = str(action)
-        segments = (Segment(index, label, "carry", arm, carry),
-                    Segment(index, label, "descend", arm, (data.q_above, data.q_place), detach=obj),
-                    Segment(index, label, "retreat", arm, (data.q_place, data.q_retreat)),
-                    Segment(index, label, "tuck", arm, back))
+        segments = (
+            Segment(index, label, "carry", arm, carry),
+            Segment(index, label, "descend", arm, (data.q_above, data.q_place), detach=obj),
+            Segment(index, label, "retreat", arm, (data.q_place, data.q_retreat)),
+            Segment(index, label, "tuck", arm, back),
+        )
         return StepSuccess(segments, after)
 
     # failure explanation (GetMPErrors) ---------------------------------------------------
-    def _blockers_along(self, state: GeoState, held: Sequence[Attachment], conf: RobotConf,
-                        arm: str, start: ArmConf, goal: ArmConf, plan_around: bool) -> set[str]:
+    def _blockers_along(
+        self,
+        state: GeoState,
+        held: Sequence[Attachment],
+        conf: RobotConf,
+        arm: str,
+        start: ArmConf,
+        goal: ArmConf,
+        plan_around: bool,
+    ) -> set[str]:
         """Movables that a motion collides with when it is planned with every movable ignored."""
         self._load(state, held)
         carried = {h.obj for h in held}
@@ -542,37 +645,32 @@ class ClutteredTableRefiner:
         path: tuple[Vector, ...] | None = (start, goal)
         if plan_around:
             lower, upper = self._arm_bounds(arm)
-            path = self._plan(SpaceKind.JOINTS, lower, upper, start, goal,
-                              self._arm_valid(conf, arm, ignore))
+            path = self._plan(SpaceKind.JOINTS, lower, upper, start, goal, self._arm_valid(conf, arm, ignore))
         if path is None:
             return set()
         checker = self.scene.checker
         blockers: set[str] = set()
-        for a, b in zip(path, path[1:]):
+        for a, b in zip(path, path[1:], strict=False):
             for q in interpolate(SpaceKind.JOINTS, a, b, self.settings.resolution):
                 blockers |= checker.colliding(conf.with_arm(arm, q), stop_at_first=False)
         return (blockers & self.movables) - carried
 
-    def _pick_blockers(self, state: GeoState, data: PickData, held: Attachment,
-                       tucked: ArmConf) -> set[str]:
+    def _pick_blockers(self, state: GeoState, data: PickData, held: Attachment, tucked: ArmConf) -> set[str]:
         conf, arm = state.conf, data.arm
         with_object = (*state.held, held)
         blockers = self._blockers_along(state, state.held, conf, arm, tucked, data.q_pre, True)
-        blockers |= self._blockers_along(state, state.held, conf, arm, data.q_pre, data.q_grasp,
-                                         False)
-        blockers |= self._blockers_along(state, with_object, conf, arm, data.q_grasp,
-                                         data.q_raise, False)
+        blockers |= self._blockers_along(state, state.held, conf, arm, data.q_pre, data.q_grasp, False)
+        blockers |= self._blockers_along(state, with_object, conf, arm, data.q_grasp, data.q_raise, False)
         blockers |= self._blockers_along(state, with_object, conf, arm, data.q_raise, tucked, True)
         return blockers
 
-    def _putdown_blockers(self, state: GeoState, after: GeoState, data: PutdownData,
-                          tucked: ArmConf) -> set[str]:
+    def _putdown_blockers(
+        self, state: GeoState, after: GeoState, data: PutdownData, tucked: ArmConf
+    ) -> set[str]:
         conf, arm = state.conf, data.arm
         blockers = self._blockers_along(state, state.held, conf, arm, tucked, data.q_above, True)
-        blockers |= self._blockers_along(state, state.held, conf, arm, data.q_above, data.q_place,
-                                         False)
-        blockers |= self._blockers_along(after, after.held, conf, arm, data.q_place,
-                                         data.q_retreat, False)
+        blockers |= self._blockers_along(state, state.held, conf, arm, data.q_above, data.q_place, False)
+        blockers |= self._blockers_along(after, after.held, conf, arm, data.q_place, data.q_retreat, False)
         blockers |= self._blockers_along(after, after.held, conf, arm, data.q_retreat, tucked, True)
         return blockers
 
@@ -580,9 +678,9 @@ class ClutteredTableRefiner:
 def reference_subject(base_ref: str) -> tuple[str | None, str | None]:
     """What a base-pose reference is about: (o, None) for bp_<o>, (None, o) for bpd_<o>."""
     if base_ref.startswith(GRASP_BASE_PREFIX):
-        return base_ref[len(GRASP_BASE_PREFIX):], None
+        return base_ref[len(GRASP_BASE_PREFIX) :], None
     if base_ref.startswith(PUTDOWN_BASE_PREFIX):
-        return None, base_ref[len(PUTDOWN_BASE_PREFIX):]
+        return None, base_ref[len(PUTDOWN_BASE_PREFIX) :]
     return None, None
 
 
@@ -592,4 +690,3 @@ def _approach_of(tool: Pose) -> float:
     zx = 2 * (x * z + w * y)
     zy = 2 * (y * z - w * x)
     return math.atan2(zy, zx)
-

@@ -27,8 +27,14 @@ def add_table(world: World, table: TableSpec) -> None:
     leg_height = table.height - table.thickness
     for sx in (-1, 1):
         for sy in (-1, 1):
-            leg = ((table.center[0] + sx * (half[0] - 0.04), table.center[1] + sy * (half[1] - 0.04),
-                    leg_height / 2), IDENTITY_QUAT)
+            leg = (
+                (
+                    table.center[0] + sx * (half[0] - 0.04),
+                    table.center[1] + sy * (half[1] - 0.04),
+                    leg_height / 2,
+                ),
+                IDENTITY_QUAT,
+            )
             world.add_visual_box((0.025, 0.025, leg_height / 2), leg, (0.5, 0.4, 0.3, 1.0))
 
 
@@ -46,8 +52,7 @@ class Scene:
         self.world.close()
 
     def initial_object_poses(self) -> dict[str, Pose]:
-        return {o.name: resting_pose(self.instance.table, o, o.x, o.y)
-                for o in self.instance.objects}
+        return {o.name: resting_pose(self.instance.table, o, o.x, o.y) for o in self.instance.objects}
 
 
 def build_scene(instance: ClutteredTableInstance, margin: float = 0.004) -> Scene:
@@ -56,9 +61,14 @@ def build_scene(instance: ClutteredTableInstance, margin: float = 0.004) -> Scen
         add_table(world, instance.table)
         for obj in instance.objects:
             rgba = TARGET_RGBA if obj.name == instance.target else OBJECT_RGBA
-            world.add_cylinder(obj.name, obj.radius, obj.height,
-                               resting_pose(instance.table, obj, obj.x, obj.y), movable=True,
-                               rgba=rgba)
+            world.add_cylinder(
+                obj.name,
+                obj.radius,
+                obj.height,
+                resting_pose(instance.table, obj, obj.x, obj.y),
+                movable=True,
+                rgba=rgba,
+            )
         robot = Robot(world)
         ik = ArmIK(world)
         checker = CollisionChecker(world, robot, margin=margin)

@@ -49,6 +49,7 @@ class ClutteredTableSpec:
     seeds: tuple[int, ...]
     fixed_objects: tuple[Cylinder, ...] = ()
     grasps: str = "side"
+    arms: tuple[str, ...] = ("left", "right")
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)
@@ -64,6 +65,7 @@ class ClutteredTableInstance:
     objects: tuple[Cylinder, ...]
     target: str
     robot_start: tuple[float, float, float]
+    arms: tuple[str, ...] = ("left", "right")
     domain: str = "cluttered-table-v0"
     extra: dict[str, Any] = field(default_factory=dict)
 
@@ -106,9 +108,12 @@ def read_spec(section: Section, name: str) -> ClutteredTableSpec:
     if radius[0] <= 0:
         raise obj_s.error("radius", f"must be > 0, got {radius[0]}")
     if 2 * radius[1] >= GRIPPER_OPENING - 0.01:
-        raise obj_s.error("radius", f"objects must be thinner than the gripper's opening "
-                                    f"({GRIPPER_OPENING * 100:.0f} cm) less 1 cm: radius "
-                                    f"{radius[1]} is too large (at most 0.034)")
+        raise obj_s.error(
+            "radius",
+            f"objects must be thinner than the gripper's opening "
+            f"({GRIPPER_OPENING * 100:.0f} cm) less 1 cm: radius "
+            f"{radius[1]} is too large (at most 0.034)",
+        )
     spacing = obj_s.take("min_spacing", float, 0.09, positive)
     edge = obj_s.take("edge_margin", float, 0.05, non_negative)
     fixed = tuple(_read_fixed(obj_s))
@@ -122,22 +127,43 @@ def read_spec(section: Section, name: str) -> ClutteredTableSpec:
         raise section.error("target", one_of(*TARGET_RULES)(target) or "")
     grasps = section.take("grasps", str, "side", one_of("side"))
     start = tuple(section.take("robot_start", list, [0.15, 0.0, 0.0], numbers(3)))
+    arms = tuple(section.take("arms", list, ["left", "right"], _arms_check))
     seeds = section.take("seeds", list, [0, 1, 2], _seeds_check)
     section.finish()
-    return ClutteredTableSpec(name=name, table=table, count=count_pair, radius=radius,
-                              height=height, min_spacing=spacing, edge_margin=edge,
-                              target=target, robot_start=start,  # type: ignore[arg-type]
-                              seeds=tuple(seeds),
-                              fixed_objects=fixed, grasps=grasps)
+    return ClutteredTableSpec(
+        name=name,
+        table=table,
+        count=count_pair,
+        radius=radius,
+        height=height,
+        min_spacing=spacing,
+        edge_margin=edge,
+        target=target,
+        robot_start=start,  # type: ignore[arg-type]
+        seeds=tuple(seeds),
+        fixed_objects=fixed,
+        grasps=grasps,
+        arms=arms,
+    )
 
 
 def _count_check(value: Any) -> str | None:
     if isinstance(value, int):
         return None if value >= 1 else f"must be >= 1, got {value}"
-    if (isinstance(value, list) and len(value) == 2 and all(isinstance(v, int) for v in value)
-            and 1 <= value[0] <= value[1]):
+    if (
+        isinstance(value, list)
+        and len(value) == 2
+        and all(isinstance(v, int) for v in value)
+        and 1 <= value[0] <= value[1]
+    ):
         return None
     return f"expected a number of objects or a [min, max] pair, got {value!r}"
+
+
+def _arms_check(value: Any) -> str | None:
+    if value and all(a in ("left", "right") for a in value) and len(set(value)) == len(value):
+        return None
+    return f"expected a non-empty list of distinct arms from [left, right], got {value!r}"
 
 
 def _seeds_check(value: Any) -> str | None:
@@ -151,11 +177,15 @@ def _read_fixed(obj_s: Section) -> list[Cylinder]:
     result: list[Cylinder] = []
     for index, entry in enumerate(entries):
         item = Section(entry, obj_s.source, obj_s.key_path(f"fixed[{index}]"))
-        result.append(Cylinder(
-            name=item.take("name", str, f"b{index + 1}"),
-            x=item.take("x", float), y=item.take("y", float),
-            radius=item.take("radius", float, 0.024, positive),
-            height=item.take("height", float, 0.14, positive)))
+        result.append(
+            Cylinder(
+                name=item.take("name", str, f"b{index + 1}"),
+                x=item.take("x", float),
+                y=item.take("y", float),
+                radius=item.take("radius", float, 0.024, positive),
+                height=item.take("height", float, 0.14, positive),
+            )
+        )
         item.finish()
     names = [c.name for c in result]
     if len(set(names)) != len(names):
@@ -172,9 +202,15 @@ def generate(spec: ClutteredTableSpec, seed: int) -> ClutteredTableInstance:
         count = int(rng.integers(spec.count[0], spec.count[1] + 1))
         objects = _place(spec, count, rng)
     target = _choose_target(spec, objects, rng)
-    return ClutteredTableInstance(problem=spec.name, seed=seed, table=spec.table,
-                                  objects=tuple(objects), target=target,
-                                  robot_start=spec.robot_start)
+    return ClutteredTableInstance(
+        problem=spec.name,
+        seed=seed,
+        table=spec.table,
+        objects=tuple(objects),
+        target=target,
+        robot_start=spec.robot_start,
+        arms=spec.arms,
+    )
 
 
 def _place(spec: ClutteredTableSpec, count: int, rng: np.random.Generator) -> list[Cylinder]:
@@ -188,7 +224,8 @@ def _place(spec: ClutteredTableSpec, count: int, rng: np.random.Generator) -> li
         raise InstanceGenerationError(
             f"{spec.name}: {count} objects with min_spacing {spec.min_spacing} m cannot fit on a "
             f"{t.size[0]} x {t.size[1]} m table (at most about {int(capacity)}); "
-            "lower objects.count or objects.min_spacing")
+            "lower objects.count or objects.min_spacing"
+        )
     placed: list[Cylinder] = []
     attempts = 0
     while len(placed) < count:
@@ -197,28 +234,36 @@ def _place(spec: ClutteredTableSpec, count: int, rng: np.random.Generator) -> li
             raise InstanceGenerationError(
                 f"{spec.name}: could place only {len(placed)} of {count} objects with min_spacing "
                 f"{spec.min_spacing} m after {PLACEMENT_ATTEMPTS} attempts; lower objects.count or "
-                "objects.min_spacing")
+                "objects.min_spacing"
+            )
         x = t.center[0] + float(rng.uniform(-half_x, half_x))
         y = t.center[1] + float(rng.uniform(-half_y, half_y))
         if any(math.hypot(x - o.x, y - o.y) < spec.min_spacing for o in placed):
             continue
-        placed.append(Cylinder(name=f"b{len(placed) + 1}", x=round(x, 4), y=round(y, 4),
-                               radius=round(float(rng.uniform(*spec.radius)), 4),
-                               height=round(float(rng.uniform(*spec.height)), 4)))
+        placed.append(
+            Cylinder(
+                name=f"b{len(placed) + 1}",
+                x=round(x, 4),
+                y=round(y, 4),
+                radius=round(float(rng.uniform(*spec.radius)), 4),
+                height=round(float(rng.uniform(*spec.height)), 4),
+            )
+        )
     return placed
 
 
-def _choose_target(spec: ClutteredTableSpec, objects: list[Cylinder],
-                   rng: np.random.Generator) -> str:
+def _choose_target(spec: ClutteredTableSpec, objects: list[Cylinder], rng: np.random.Generator) -> str:
     if spec.target == "random":
         return objects[int(rng.integers(len(objects)))].name
     if spec.target in ("center", "farthest"):
         sx, sy = spec.robot_start[0], spec.robot_start[1]
         cx, cy = spec.table.center
+
         def key(o: Cylinder) -> float:
             if spec.target == "center":
                 return math.hypot(o.x - cx, o.y - cy)
             return -math.hypot(o.x - sx, o.y - sy)
+
         return min(objects, key=key).name
     return spec.target
 
@@ -227,11 +272,13 @@ def check_instance(instance: ClutteredTableInstance) -> None:
     """Refuse fixed instances whose objects overlap or stand off the table."""
     t = instance.table
     for o in instance.objects:
-        if (abs(o.x - t.center[0]) > t.size[0] / 2 - o.radius
-                or abs(o.y - t.center[1]) > t.size[1] / 2 - o.radius):
+        if (
+            abs(o.x - t.center[0]) > t.size[0] / 2 - o.radius
+            or abs(o.y - t.center[1]) > t.size[1] / 2 - o.radius
+        ):
             raise ConfigError(f"object `{o.name}` at ({o.x}, {o.y}) is not on the table")
     for i, a in enumerate(instance.objects):
-        for b in instance.objects[i + 1:]:
+        for b in instance.objects[i + 1 :]:
             if math.hypot(a.x - b.x, a.y - b.y) < a.radius + b.radius + 0.005:
                 raise ConfigError(f"objects `{a.name}` and `{b.name}` overlap")
 
@@ -240,9 +287,18 @@ def instance_from_dict(data: Any) -> ClutteredTableInstance:
     """The inverse of `ClutteredTableInstance.to_dict` (instances travel to run processes as JSON)."""
     table = data["table"]
     return ClutteredTableInstance(
-        problem=data["problem"], seed=int(data["seed"]),
-        table=TableSpec(center=tuple(table["center"]), size=tuple(table["size"]),  # type: ignore[arg-type]
-                        height=float(table["height"]), thickness=float(table["thickness"])),
-        objects=tuple(Cylinder(**o) for o in data["objects"]), target=data["target"],
+        problem=data["problem"],
+        seed=int(data["seed"]),
+        table=TableSpec(
+            center=tuple(table["center"]),
+            size=tuple(table["size"]),  # type: ignore[arg-type]
+            height=float(table["height"]),
+            thickness=float(table["thickness"]),
+        ),
+        objects=tuple(Cylinder(**o) for o in data["objects"]),
+        target=data["target"],
         robot_start=tuple(data["robot_start"]),  # type: ignore[arg-type]
-        domain=data.get("domain", "cluttered-table-v0"), extra=dict(data.get("extra", {})))
+        arms=tuple(data.get("arms", ("left", "right"))),
+        domain=data.get("domain", "cluttered-table-v0"),
+        extra=dict(data.get("extra", {})),
+    )

@@ -35,8 +35,12 @@ class ValidationReport:
     states_checked: int
 
 
-def validate(instance: ClutteredTableInstance, plan: Sequence[GroundAction],
-             segments: Sequence[Segment], resolution: float = CHECK_RESOLUTION) -> ValidationReport:
+def validate(
+    instance: ClutteredTableInstance,
+    plan: Sequence[GroundAction],
+    segments: Sequence[Segment],
+    resolution: float = CHECK_RESOLUTION,
+) -> ValidationReport:
     if not reaches_goal(initial_problem(instance), plan):
         return ValidationReport(False, "the symbolic plan does not reach the goal", 0)
     scene = build_scene(instance, margin=0.0)
@@ -46,9 +50,13 @@ def validate(instance: ClutteredTableInstance, plan: Sequence[GroundAction],
         scene.close()
 
 
-def _replay(scene, instance: ClutteredTableInstance, segments: Sequence[Segment],  # type: ignore[no-untyped-def]
-            resolution: float) -> ValidationReport:
-    checker, robot = scene.checker, scene.robot
+def _replay(
+    scene,
+    instance: ClutteredTableInstance,
+    segments: Sequence[Segment],  # type: ignore[no-untyped-def]
+    resolution: float,
+) -> ValidationReport:
+    checker, _robot = scene.checker, scene.robot
     conf = RobotConf.tucked(tuple(instance.robot_start))  # type: ignore[arg-type]
     poses = scene.initial_object_poses()
     held: dict[str, Attachment] = {}
@@ -66,13 +74,20 @@ def _replay(scene, instance: ClutteredTableInstance, segments: Sequence[Segment]
         where = f"segment {number} ({segment.label} of {segment.action})"
         kind = SpaceKind.SE2 if segment.part == BASE else SpaceKind.JOINTS
         current = conf.base if segment.part == BASE else conf.arm(segment.part)
-        if not segment.path or max(abs(a - b) for a, b in zip(segment.path[0], current)) > \
-                CONTINUITY_TOLERANCE:
+        if (
+            not segment.path
+            or max(abs(a - b) for a, b in zip(segment.path[0], current, strict=False)) > CONTINUITY_TOLERANCE
+        ):
             return ValidationReport(False, f"{where} does not start where the robot is", checked)
-        for a, b in zip(segment.path, segment.path[1:]):
+        for a, b in zip(segment.path, segment.path[1:], strict=False):
             for state in interpolate(kind, a, b, resolution)[1:]:
-                moved = conf.with_base(state) if segment.part == BASE else conf.with_arm(  # type: ignore[arg-type]
-                    segment.part, state)
+                moved = (
+                    conf.with_base(state)
+                    if segment.part == BASE
+                    else conf.with_arm(  # type: ignore[arg-type]
+                        segment.part, state
+                    )
+                )
                 checked += 1
                 hits = checker.colliding(moved, stop_at_first=False)
                 if hits:
@@ -90,8 +105,7 @@ def _replay(scene, instance: ClutteredTableInstance, segments: Sequence[Segment]
                 return ValidationReport(False, f"{where}: {problem}", checked)
             load()
     if instance.target not in held:
-        return ValidationReport(False, f"the target `{instance.target}` is not held at the end",
-                                checked)
+        return ValidationReport(False, f"the target `{instance.target}` is not held at the end", checked)
     return ValidationReport(True, "every state collision-free and the goal reached", checked)
 
 
@@ -110,8 +124,15 @@ def _attach(scene, conf: RobotConf, arm: str, obj: str, poses, held) -> str | No
     return None
 
 
-def _detach(scene, instance: ClutteredTableInstance, conf: RobotConf, arm: str, obj: str,  # type: ignore[no-untyped-def]
-            poses, held) -> str | None:
+def _detach(
+    scene,
+    instance: ClutteredTableInstance,
+    conf: RobotConf,
+    arm: str,
+    obj: str,  # type: ignore[no-untyped-def]
+    poses,
+    held,
+) -> str | None:
     attachment = held.get(obj)
     if attachment is None or attachment.arm != arm:
         return f"the {arm} gripper does not hold `{obj}`"
@@ -126,8 +147,10 @@ def _detach(scene, instance: ClutteredTableInstance, conf: RobotConf, arm: str, 
     tilt = math.acos(max(-1.0, min(1.0, 1 - 2 * (x * x + y * y))))
     if tilt > 0.05:
         return f"`{obj}` let go tilted by {tilt:.2f} rad"
-    if (abs(placed[0][0] - table.center[0]) > table.size[0] / 2 - cylinder.radius
-            or abs(placed[0][1] - table.center[1]) > table.size[1] / 2 - cylinder.radius):
+    if (
+        abs(placed[0][0] - table.center[0]) > table.size[0] / 2 - cylinder.radius
+        or abs(placed[0][1] - table.center[1]) > table.size[1] / 2 - cylinder.radius
+    ):
         return f"`{obj}` let go off the table"
     del held[obj]
     poses[obj] = placed
