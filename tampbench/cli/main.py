@@ -47,9 +47,10 @@ def cli(debug: bool) -> None:
 
 
 def _register() -> None:
-    from tampbench.cli import check_cmd, list_cmd, run_cmd
+    from tampbench.cli import check_cmd, list_cmd, run_cmd, sweep_cmd
 
     cli.add_command(run_cmd.run)
+    cli.add_command(sweep_cmd.sweep)
     cli.add_command(check_cmd.check)
     cli.add_command(list_cmd.list_names)
 

@@ -7,8 +7,7 @@ from pathlib import Path
 from typing import Any
 
 from tampbench.config.problem import ProblemFile, load_problem
-from tampbench.config.reader import Section, load_yaml, one_of, positive
-from tampbench.errors import ConfigError
+from tampbench.config.reader import Section, load_yaml, non_negative, one_of, positive
 from tampbench.motion.registry import MOTION_PLANNERS
 from tampbench.taskplan.registry import TASK_PLANNERS, check_support, make_task_planner
 
@@ -19,6 +18,7 @@ class Limits:
     memory_mb: int = 4096  # address-space limit of the run's process
     task_planner_time_s: float = 10.0  # one task-planner call
     motion_planner_time_s: float = 1.0  # one motion-planner call
+    grace_s: float = 60.0  # a run's process is killed after 1.5 x time_s + grace_s (validation, start-up)
 
 
 @dataclass(frozen=True)
@@ -64,7 +64,7 @@ class RunConfig:
         }
 
 
-def _seed_list(value: Any) -> str | None:
+def seed_list(value: Any) -> str | None:
     if (
         isinstance(value, list)
         and value
@@ -74,52 +74,34 @@ def _seed_list(value: Any) -> str | None:
     return f"expected a non-empty list of non-negative integers, got {value!r}"
 
 
-def _check_name(registry: Any) -> Any:
+def check_name(registry: Any) -> Any:
     def check(value: str) -> str | None:
         return None if value in registry else registry.unknown_message(value)
 
     return check
 
 
-def load_run_config(path: str | Path, output: str | Path | None = None) -> RunConfig:
-    path = Path(path)
-    section = Section(load_yaml(path), str(path))
-    experiment = section.take(
-        "experiment",
-        str,
-        path.stem,
-        lambda v: None if v and "/" not in v else "must be a plain name",
-    )
-    problem_path = section.take("problem", str)
-    overrides = section.take("problem_overrides", dict, {})
-    resolved_problem = (path.parent / problem_path).resolve()
-    if not resolved_problem.is_file():
-        raise section.error("problem", f"file not found: {resolved_problem}")
-    problem = load_problem(resolved_problem, overrides, override_source=str(path))
-    seeds = section.take("instance_seeds", list, list(problem.spec.seeds), _seed_list)
-    planner_seed = section.take(
-        "planner_seed", int, 0, lambda v: None if v >= 0 else f"must be >= 0, got {v}"
-    )
-    task_planner = section.take("task_planner", str, "fd-lama-first", _check_name(TASK_PLANNERS))
-    motion_planner = section.take("motion_planner", str, "ompl-rrtconnect", _check_name(MOTION_PLANNERS))
+def read_limits(section: Section) -> Limits:
     limits_s = section.section("limits", required=False)
-    defaults = Limits()
+    d = Limits()
     limits = Limits(
-        time_s=limits_s.take("time_s", float, defaults.time_s, positive),
+        time_s=limits_s.take("time_s", float, d.time_s, positive),
         memory_mb=limits_s.take(
-            "memory_mb",
-            int,
-            defaults.memory_mb,
-            lambda v: None if v >= 256 else f"must be >= 256, got {v}",
+            "memory_mb", int, d.memory_mb, lambda v: None if v >= 256 else f"must be >= 256, got {v}"
         ),
-        task_planner_time_s=limits_s.take(
-            "task_planner_time_s", float, defaults.task_planner_time_s, positive
-        ),
+        task_planner_time_s=limits_s.take("task_planner_time_s", float, d.task_planner_time_s, positive),
         motion_planner_time_s=limits_s.take(
-            "motion_planner_time_s", float, defaults.motion_planner_time_s, positive
+            "motion_planner_time_s", float, d.motion_planner_time_s, positive
         ),
+        grace_s=limits_s.take("grace_s", float, d.grace_s, non_negative),
     )
     limits_s.finish()
+    if limits.task_planner_time_s > limits.time_s:
+        raise limits_s.error("task_planner_time_s", "must not exceed limits -> time_s")
+    return limits
+
+
+def read_interface(section: Section) -> InterfaceConfig:
     interface_s = section.section("interface", required=False)
     d = InterfaceConfig()
 
@@ -140,26 +122,40 @@ def load_run_config(path: str | Path, output: str | Path | None = None) -> RunCo
         ),
     )
     interface_s.finish()
-    out = section.take("output", str, "results")
-    section.finish()
+    return interface
+
+
+def check_planner_fits(task_planner: str, problem: ProblemFile, source: str, key: str) -> None:
     planner = make_task_planner(task_planner)
     check_support(
-        task_planner,
-        planner.features,
-        problem.domain.name,
-        problem.domain.features,
-        source=str(path),
-        key="task_planner",
+        task_planner, planner.features, problem.domain.name, problem.domain.features, source=source, key=key
     )
+
+
+def plain_name(value: str) -> str | None:
+    return None if value and "/" not in value else "must be a plain name"
+
+
+def load_run_config(path: str | Path, output: str | Path | None = None) -> RunConfig:
+    path = Path(path)
+    section = Section(load_yaml(path), str(path))
+    experiment = section.take("experiment", str, path.stem, plain_name)
+    problem_path = section.take("problem", str)
+    overrides = section.take("problem_overrides", dict, {})
+    resolved_problem = (path.parent / problem_path).resolve()
+    if not resolved_problem.is_file():
+        raise section.error("problem", f"file not found: {resolved_problem}")
+    problem = load_problem(resolved_problem, overrides, override_source=str(path))
+    seeds = section.take("instance_seeds", list, list(problem.spec.seeds), seed_list)
+    planner_seed = section.take("planner_seed", int, 0, non_negative)
+    task_planner = section.take("task_planner", str, "fd-lama-first", check_name(TASK_PLANNERS))
+    motion_planner = section.take("motion_planner", str, "ompl-rrtconnect", check_name(MOTION_PLANNERS))
+    limits = read_limits(section)
+    interface = read_interface(section)
+    out = section.take("output", str, "results")
+    section.finish()
+    check_planner_fits(task_planner, problem, str(path), "task_planner")
     output_dir = Path(output) if output is not None else Path(out)
-    if not output_dir.is_absolute() and output is None:
-        output_dir = Path.cwd() / output_dir
-    if limits.task_planner_time_s > limits.time_s:
-        raise ConfigError(
-            "must not exceed limits -> time_s",
-            source=str(path),
-            key="limits -> task_planner_time_s",
-        )
     return RunConfig(
         source=path,
         experiment=experiment,

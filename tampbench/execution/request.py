@@ -3,10 +3,13 @@
 from __future__ import annotations
 
 import hashlib
+import itertools
 import json
+from collections.abc import Sequence
 from dataclasses import asdict, dataclass
 from typing import Any
 
+from tampbench.config.problem import ProblemFile
 from tampbench.config.run_config import InterfaceConfig, Limits, RunConfig
 
 
@@ -22,6 +25,7 @@ class RunRequest:
     motion_planner: str
     limits: Limits
     interface: InterfaceConfig
+    variant: str = ""
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)
@@ -68,32 +72,58 @@ def run_id_for(
 
 def requests_for(config: RunConfig) -> list[RunRequest]:
     """One request per instance seed; instances are generated here (a pure function of the seed)."""
-    problem = config.problem
+    return build_requests(
+        config.problem,
+        "",
+        config.instance_seeds,
+        [config.planner_seed],
+        [config.task_planner],
+        [config.motion_planner],
+        config.limits,
+        config.interface,
+    )
+
+
+def build_requests(
+    problem: ProblemFile,
+    variant: str,
+    instance_seeds: Sequence[int],
+    planner_seeds: Sequence[int],
+    task_planners: Sequence[str],
+    motion_planners: Sequence[str],
+    limits: Limits,
+    interface: InterfaceConfig,
+) -> list[RunRequest]:
+    """The grid of runs of one problem (variant); each instance is generated once per seed."""
     spec_dict = problem.spec.to_dict()
     requests = []
-    for seed in config.instance_seeds:
-        instance = problem.domain.generate(problem.spec, seed)
-        requests.append(
-            RunRequest(
-                run_id=run_id_for(
-                    problem.name,
-                    spec_dict,
-                    seed,
-                    config.planner_seed,
-                    config.task_planner,
-                    config.motion_planner,
-                    config.limits,
-                    config.interface,
-                ),
-                problem=problem.name,
-                domain=problem.domain.name,
-                instance=instance.to_dict(),
-                instance_seed=seed,
-                planner_seed=config.planner_seed,
-                task_planner=config.task_planner,
-                motion_planner=config.motion_planner,
-                limits=config.limits,
-                interface=config.interface,
+    for seed in instance_seeds:
+        instance = problem.domain.generate(problem.spec, seed).to_dict()
+        for planner_seed, task_planner, motion_planner in itertools.product(
+            planner_seeds, task_planners, motion_planners
+        ):
+            requests.append(
+                RunRequest(
+                    run_id=run_id_for(
+                        problem.name,
+                        spec_dict,
+                        seed,
+                        planner_seed,
+                        task_planner,
+                        motion_planner,
+                        limits,
+                        interface,
+                    ),
+                    problem=problem.name,
+                    domain=problem.domain.name,
+                    instance=instance,
+                    instance_seed=seed,
+                    planner_seed=planner_seed,
+                    task_planner=task_planner,
+                    motion_planner=motion_planner,
+                    limits=limits,
+                    interface=interface,
+                    variant=variant,
+                )
             )
-        )
     return requests

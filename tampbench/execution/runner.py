@@ -17,8 +17,6 @@ from tampbench.outcomes import Outcome
 from tampbench.results.record import RunRecord
 from tampbench.results.store import write_json
 
-# Validation and process start-up come on top of the run's own time limit.
-GRACE_S = 60.0
 ZERO_METRICS = {
     "wall_time_s": 0.0,
     "task_plan_time_s": 0.0,
@@ -38,7 +36,8 @@ ZERO_METRICS = {
 
 
 def hard_limit_s(request: RunRequest) -> float:
-    return request.limits.time_s * 1.5 + GRACE_S
+    """When the run's process is killed: validation and start-up come on top of its time limit."""
+    return request.limits.time_s * 1.5 + request.limits.grace_s
 
 
 def execute_in_process(request: RunRequest, folder: Path) -> RunRecord:
@@ -131,5 +130,6 @@ def _record(request: RunRequest, data: dict[str, Any]) -> RunRecord:
         solved=outcome == Outcome.SOLVED.value,
         reason=str(data.get("reason", "")),
         time_limit_s=request.limits.time_s,
+        variant=request.variant,
         **metrics,
     )

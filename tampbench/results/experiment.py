@@ -48,3 +48,45 @@ def prepare_experiment(folder: Path, run_config: Any) -> None:
             "machine": machine(),
         },
     )
+
+
+def prepare_sweep(folder: Path, sweep: Any) -> None:
+    """config.json of a sweep: the sweep file as read, its grid, and provenance."""
+    path = folder / "config.json"
+    resolved = json.loads(
+        json.dumps(
+            {
+                "sweep": sweep.name,
+                "source": str(sweep.source),
+                "file": sweep.raw,
+                "variants": [
+                    {
+                        "problem": v.problem.name,
+                        "variant": v.variant,
+                        "spec": v.problem.spec.to_dict(),
+                        "instance_seeds": list(v.instance_seeds),
+                    }
+                    for v in sweep.variants
+                ],
+                "task_planners": list(sweep.task_planners),
+                "motion_planners": list(sweep.motion_planners),
+                "planner_seeds": list(sweep.planner_seeds),
+                "limits": sweep.limits.__dict__,
+                "interface": sweep.interface.__dict__,
+            },
+            default=str,
+        )
+    )
+    if path.is_file():
+        return  # a resumed or grown sweep: run ids already tell apart what differs
+    folder.mkdir(parents=True, exist_ok=True)
+    write_json(
+        path,
+        {
+            "config": resolved,
+            "packages": package_versions(),
+            "planners": {name: planner_versions(name)["task_planner"] for name in sweep.task_planners},
+            "git_commit": git_commit(),
+            "machine": machine(),
+        },
+    )

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass, fields
+from dataclasses import MISSING, asdict, dataclass, fields
 from typing import Any
 
 from tampbench.outcomes import Outcome
@@ -37,6 +37,7 @@ class RunRecord:
     peak_rss_mb: float
     planner_peak_rss_mb: float
     time_limit_s: float
+    variant: str = ""  # the sweep's problem parameters, e.g. "objects.count=10"
 
     def __post_init__(self) -> None:
         valid_outcomes = {o.value for o in Outcome}
@@ -62,6 +63,8 @@ class RunRecord:
     def from_dict(data: dict[str, Any]) -> RunRecord:
         kwargs = {}
         for f in fields(RunRecord):
+            if f.name not in data and f.default is not MISSING:
+                continue
             value = data[f.name]
             kind = f.type if isinstance(f.type, str) else f.type.__name__
             if kind == "int":

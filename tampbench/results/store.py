@@ -67,6 +67,37 @@ class ResultStore:
         writer.writerow(record.to_dict())
         _append_line(csv_path, buffer.getvalue())
 
+    def finished_records(self) -> list[RunRecord]:
+        """Every run with a result.json (the source of truth), in the order they finished."""
+        if not self.runs_folder.is_dir():
+            return []
+        paths = sorted(self.runs_folder.glob("*/result.json"), key=lambda p: (p.stat().st_mtime, p))
+        records = []
+        for path in paths:
+            try:
+                records.append(RunRecord.from_dict(json.loads(path.read_text(encoding="utf-8"))))
+            except (ValueError, KeyError, TypeError):
+                continue
+        return records
+
+    def reconcile(self) -> int:
+        """Rewrite runs.jsonl and runs.csv from the result.json files (after an interruption).
+
+        A run killed between its result.json and its rows, or a row cut short, is set right here;
+        returns the number of runs found.
+        """
+        records = self.finished_records()
+        if not records and not (self.folder / "runs.jsonl").exists():
+            return 0
+        write_atomic(self.folder / "runs.jsonl", "".join(json.dumps(r.to_dict()) + "\n" for r in records))
+        buffer = io.StringIO()
+        writer = csv.DictWriter(buffer, fieldnames=RunRecord.columns())
+        writer.writeheader()
+        for record in records:
+            writer.writerow(record.to_dict())
+        write_atomic(self.folder / "runs.csv", buffer.getvalue())
+        return len(records)
+
     def records(self) -> list[RunRecord]:
         path = self.folder / "runs.jsonl"
         if not path.is_file():

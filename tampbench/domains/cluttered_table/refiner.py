@@ -65,7 +65,7 @@ class RefinerSettings:
     samples_per_reference: int = 4  # candidates a pose generator yields before it is exhausted
     raw_samples: int = 40  # raw samples it may draw to find them
     motion_time_s: float = 1.0  # time limit of one motion-planner call
-    resolution: float = 0.02  # step (rad or m) between states the motion planner checks
+    resolution: float = 0.01  # step (rad or m) between states the motion planner checks
     check_resolution: float = CHECK_RESOLUTION  # step at which every accepted path is re-checked
     base_radius: tuple[float, float] = (0.30, 0.70)  # arm-base distance from the object
     putdown_radius: float = 0.9  # put-down locations lie within this distance of the robot

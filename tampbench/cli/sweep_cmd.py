@@ -1,0 +1,125 @@
+"""`tampbench sweep SWEEP.yaml`: a grid of runs, isolated, resumable, in parallel or on Dask."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import click
+
+from tampbench.cli.main import reports_errors
+
+
+@click.command()
+@click.argument("sweep_file", type=click.Path(path_type=Path))
+@click.option(
+    "--workers",
+    "-j",
+    type=int,
+    default=None,
+    envvar="TAMPBENCH_WORKERS",
+    help="Runs at once (default: the number of cores).",
+)
+@click.option(
+    "--executor",
+    type=click.Choice(["local", "dask", "dask-local"]),
+    default="local",
+    show_default=True,
+    help="Local processes, an existing Dask cluster, or a Dask LocalCluster.",
+)
+@click.option(
+    "--scheduler",
+    envvar="TAMPBENCH_DASK_SCHEDULER",
+    default=None,
+    help="Address of the Dask scheduler for --executor dask, e.g. tcp://HOST:8786.",
+)
+@click.option(
+    "--output",
+    "-o",
+    type=click.Path(path_type=Path),
+    default=None,
+    help="Results root (default: the sweep's `output`, else ./results).",
+)
+@click.option("--progress/--no-progress", default=True, help="Show a progress bar.")
+@reports_errors
+def sweep(
+    sweep_file: Path,
+    workers: int | None,
+    executor: str,
+    scheduler: str | None,
+    output: Path | None,
+    progress: bool,
+) -> None:
+    """Run every combination in SWEEP_FILE; finished runs are skipped, so running again resumes."""
+    from tampbench.config.sweep_config import load_sweep
+    from tampbench.errors import ConfigError
+    from tampbench.execution.executors import run_locally, run_on_dask
+    from tampbench.execution.request import build_requests
+    from tampbench.results.experiment import prepare_sweep
+    from tampbench.results.store import ResultStore
+
+    config = load_sweep(sweep_file, output)
+    if executor == "dask" and not scheduler:
+        raise ConfigError("--executor dask needs --scheduler tcp://HOST:PORT (or TAMPBENCH_DASK_SCHEDULER)")
+    workers = workers or os.cpu_count() or 1
+    if workers < 1:
+        raise ConfigError(f"--workers must be >= 1, got {workers}")
+    requests = []
+    for variant in config.variants:
+        requests += build_requests(
+            variant.problem,
+            variant.variant,
+            variant.instance_seeds,
+            config.planner_seeds,
+            config.task_planners,
+            config.motion_planners,
+            config.limits,
+            config.interface,
+        )
+    ids = [r.run_id for r in requests]
+    if len(set(ids)) != len(ids):
+        raise ConfigError(
+            "the sweep names the same run twice (duplicate problems or seeds)", source=str(sweep_file)
+        )
+    folder = config.folder
+    prepare_sweep(folder, config)
+    store = ResultStore(folder)
+    store.reconcile()
+    todo = [r for r in requests if store.finished(r.run_id) is None]
+    click.echo(
+        f"{config.name}: {len(requests)} runs, {len(requests) - len(todo)} already done, "
+        f"{len(todo)} to run on {workers} {'worker' if workers == 1 else 'workers'} "
+        f"({executor}) -> {folder}"
+    )
+    folders = [store.run_folder(r.run_id) for r in todo]
+    if executor == "local":
+        finished = run_locally(todo, folders, workers)
+    else:
+        finished = run_on_dask(
+            todo, folders, scheduler=scheduler if executor == "dask" else None, workers=workers
+        )
+    solved = failed = 0
+    bar = _progress(len(todo), progress)
+    try:
+        for record in finished:
+            store.record(record)
+            solved += record.solved
+            failed += not record.solved
+            if bar is not None:
+                bar.set_postfix(solved=solved, failed=failed, refresh=False)
+                bar.update(1)
+            else:
+                click.echo(f"  {record.run_id}: {record.outcome} {record.wall_time_s:.1f} s")
+    finally:
+        if bar is not None:
+            bar.close()
+    records = store.finished_records()
+    click.echo(f"done: {sum(r.solved for r in records)}/{len(records)} solved; tampbench report {folder}")
+
+
+def _progress(total: int, enabled: bool):  # type: ignore[no-untyped-def]
+    if not enabled or total == 0:
+        return None
+    from tqdm import tqdm
+
+    return tqdm(total=total, unit="run", dynamic_ncols=True, desc="runs")

@@ -1,0 +1,139 @@
+"""Sweep files: a grid of problems (and problem parameters) x task planners x motion planners x seeds.
+
+sweep: sweep-small                 # also the results folder's name (resumes in place)
+output: results                    # results root, relative to the working directory
+problems:
+  - file: ../problems/cluttered_table.yaml
+    overrides: {target: center}    # applied to every variant
+    parameters:                    # a grid of dotted keys into the problem file
+      objects.count: [5, 10]
+task_planners: [fd-lama-first, lapkt-bfws]
+motion_planners: [ompl-rrtconnect]
+instance_seeds: [0, 1, 2]
+planner_seeds: [0]
+limits: {time_s: 30}
+interface: {max_traj_count: 5}
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from tampbench.config.problem import ProblemFile, load_problem, merge
+from tampbench.config.reader import Section, load_yaml
+from tampbench.config.run_config import (
+    InterfaceConfig,
+    Limits,
+    check_name,
+    check_planner_fits,
+    plain_name,
+    read_interface,
+    read_limits,
+    seed_list,
+)
+from tampbench.motion.registry import MOTION_PLANNERS
+from tampbench.taskplan.registry import TASK_PLANNERS
+
+
+@dataclass(frozen=True)
+class ProblemVariant:
+    problem: ProblemFile
+    variant: str  # "objects.count=10" ('' for the problem as written)
+    instance_seeds: tuple[int, ...]
+
+
+@dataclass(frozen=True)
+class SweepConfig:
+    source: Path
+    name: str
+    variants: tuple[ProblemVariant, ...]
+    task_planners: tuple[str, ...]
+    motion_planners: tuple[str, ...]
+    planner_seeds: tuple[int, ...]
+    limits: Limits
+    interface: InterfaceConfig
+    output: Path
+    raw: dict[str, Any]
+
+    @property
+    def folder(self) -> Path:
+        return self.output / self.name
+
+
+def _names(registry: Any) -> Any:
+    single = check_name(registry)
+
+    def check(value: list[Any]) -> str | None:
+        if not value or not all(isinstance(v, str) for v in value):
+            return "expected a non-empty list of names"
+        for name in value:
+            problem = single(name)
+            if problem:
+                return problem
+        return None
+
+    return check
+
+
+def _nested(dotted: str, value: Any) -> dict[str, Any]:
+    result: Any = value
+    for part in reversed(dotted.split(".")):
+        result = {part: result}
+    return result  # type: ignore[no-any-return]
+
+
+def load_sweep(path: str | Path, output: str | Path | None = None) -> SweepConfig:
+    path = Path(path)
+    data = load_yaml(path)
+    section = Section(data, str(path))
+    name = section.take("sweep", str, path.stem, plain_name)
+    out = section.take("output", str, "results")
+    seeds = section.take("instance_seeds", list, None, seed_list)
+    planner_seeds = section.take("planner_seeds", list, [0], seed_list)
+    task_planners = section.take("task_planners", list, ["fd-lama-first"], _names(TASK_PLANNERS))
+    motion_planners = section.take("motion_planners", list, ["ompl-rrtconnect"], _names(MOTION_PLANNERS))
+    limits = read_limits(section)
+    interface = read_interface(section)
+    entries = section.take(
+        "problems", list, check=lambda v: None if v else "expected a non-empty list of problems"
+    )
+    section.finish()
+    variants: list[ProblemVariant] = []
+    for index, entry in enumerate(entries):
+        item = Section(entry, str(path), f"problems[{index}]")
+        file = (path.parent / item.take("file", str)).resolve()
+        if not file.is_file():
+            raise item.error("file", f"file not found: {file}")
+        overrides = item.take("overrides", dict, {})
+        grid = item.take("parameters", dict, {})
+        for key, values in grid.items():
+            if not isinstance(values, list) or not values:
+                raise item.error(f"parameters -> {key}", "expected a non-empty list of values")
+        item.finish()
+        keys = list(grid)
+        for combination in itertools.product(*(grid[k] for k in keys)):
+            variant_overrides = dict(overrides)
+            for key, value in zip(keys, combination, strict=True):
+                variant_overrides = merge(variant_overrides, _nested(key, value))
+            label = ",".join(f"{k}={v}" for k, v in zip(keys, combination, strict=True))
+            problem = load_problem(file, variant_overrides, override_source=f"{path} problems[{index}]")
+            for planner in task_planners:
+                check_planner_fits(planner, problem, str(path), "task_planners")
+            variants.append(
+                ProblemVariant(problem, label, tuple(seeds) if seeds else tuple(problem.spec.seeds))
+            )
+    return SweepConfig(
+        source=path,
+        name=name,
+        variants=tuple(variants),
+        task_planners=tuple(task_planners),
+        motion_planners=tuple(motion_planners),
+        planner_seeds=tuple(planner_seeds),
+        limits=limits,
+        interface=interface,
+        output=(Path(output) if output is not None else Path(out)).resolve(),
+        raw=data,
+    )
