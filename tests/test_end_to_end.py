@@ -162,3 +162,19 @@ def test_one_armed_robot_uses_only_that_arm(tmp_path: Path, data_dir: Path) -> N
     plan = parse_plan((run / "plan.txt").read_text())
     assert [a.args[1] for a in plan if a.name == "pick"] == ["right"]
     assert "left - gripper" not in (run / "task" / "call-001" / "problem.pddl").read_text()
+
+
+def test_render_an_instance_and_a_solution(blocked: Path, tmp_path: Path, data_dir: Path) -> None:
+    from PIL import Image
+
+    result = CliRunner().invoke(cli, ["render", str(data_dir / "blocked_table.yaml"), "--out", str(tmp_path)])
+    assert result.exit_code == 0, result.output
+    with Image.open(tmp_path / "blocked-table-seed0.png") as image:
+        assert image.size == (640, 480) and len(set(image.getdata())) > 50  # not a blank picture
+    result = CliRunner().invoke(cli, ["render", str(only_run(blocked)), "--out", str(tmp_path / "run")])
+    assert result.exit_code == 0, result.output
+    frames = sorted((tmp_path / "run").glob("frame-*.png"))
+    plan_length = len((only_run(blocked) / "plan.txt").read_text().splitlines())
+    assert len(frames) == plan_length + 1  # the start, then the end of every action
+    with Image.open(tmp_path / "run" / "solution.gif") as gif:
+        assert gif.n_frames > 10

@@ -68,7 +68,7 @@ class Section:
         self._taken.add(key)
         if key not in self.data or self.data[key] is None:
             if default is _MISSING:
-                raise self.error(key, f"missing (expected {_expected(kind)})")
+                raise self.error(key, f"missing (expected {_expected(kind)}){self._misspelt(key)}")
             return default
         value = self.data[key]
         kinds = kind if isinstance(kind, tuple) else (kind,)
@@ -81,6 +81,10 @@ class Section:
             if problem:
                 raise self.error(key, problem)
         return value
+
+    def _misspelt(self, key: str) -> str:
+        close = difflib.get_close_matches(key, [str(k) for k in self.data], n=1, cutoff=0.7)
+        return f"; found `{close[0]}`: did you mean `{key}`?" if close else ""
 
     def section(self, key: str, required: bool = True) -> Section:
         self._taken.add(key)

@@ -110,7 +110,7 @@ class OmplPlanner:
         if not solved or not setup.haveExactSolutionPath():
             return MotionResult(MotionStatus.FAILED, None, time.perf_counter() - start_time)
         if self.simplify:
-            setup.simplifySolution(max(0.0, min(0.5, time_limit_s / 4)))
+            setup.simplifySolution()  # no time budget: the same steps whatever the load
         path = setup.getSolutionPath()
         states = tuple(to_vector(path.getState(i)) for i in range(path.getStateCount()))
         # the path's ends are exactly the query's (simplification keeps them)

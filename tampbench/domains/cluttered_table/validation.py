@@ -11,7 +11,7 @@ goal from the initial state.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 
 from tampbench.domains.cluttered_table.model import initial_problem
@@ -22,7 +22,7 @@ from tampbench.motion.query import CHECK_RESOLUTION, SpaceKind, interpolate
 from tampbench.taskplan.pddl import GroundAction, reaches_goal
 from tampbench.world.collision import Attachment
 from tampbench.world.robot import RobotConf
-from tampbench.world.transforms import invert, multiply
+from tampbench.world.transforms import Pose, invert, multiply
 
 GRASP_TOLERANCE = 0.015  # metres between the tool point and the object's axis
 CONTINUITY_TOLERANCE = 1e-6
@@ -50,26 +50,42 @@ def validate(
         scene.close()
 
 
-def _replay(
+class ReplayError(Exception):
+    """The trajectory cannot be replayed: a jump, a bad grasp or a bad release."""
+
+
+@dataclass
+class ReplayState:
+    """Where everything is at one state of the replay (the scene is loaded accordingly)."""
+
+    segment: int
+    conf: RobotConf
+    poses: dict[str, Pose]
+    held: dict[str, Attachment]
+
+
+def replay(
     scene,
     instance: ClutteredTableInstance,
     segments: Sequence[Segment],  # type: ignore[no-untyped-def]
     resolution: float,
-) -> ValidationReport:
-    checker, _robot = scene.checker, scene.robot
+) -> Iterator[ReplayState]:
+    """Every state of the trajectory at `resolution`, with objects taken and let go as they are.
+
+    Held objects follow the gripper by the transform measured when they were taken; the scene is
+    loaded (robot, attachments, resting objects) before each state is yielded.
+    """
+    checker = scene.checker
     conf = RobotConf.tucked(tuple(instance.robot_start))  # type: ignore[arg-type]
     poses = scene.initial_object_poses()
     held: dict[str, Attachment] = {}
-    checked = 0
 
     def load() -> None:
         checker.set_attachments(held.values())
         checker.set_scene(poses)
 
     load()
-    hits = checker.colliding(conf, stop_at_first=False)
-    if hits:
-        return ValidationReport(False, f"the start is in collision with {sorted(hits)}", 1)
+    yield ReplayState(-1, conf, poses, held)
     for number, segment in enumerate(segments):
         where = f"segment {number} ({segment.label} of {segment.action})"
         kind = SpaceKind.SE2 if segment.part == BASE else SpaceKind.JOINTS
@@ -78,32 +94,54 @@ def _replay(
             not segment.path
             or max(abs(a - b) for a, b in zip(segment.path[0], current, strict=False)) > CONTINUITY_TOLERANCE
         ):
-            return ValidationReport(False, f"{where} does not start where the robot is", checked)
+            raise ReplayError(f"{where} does not start where the robot is")
         for a, b in zip(segment.path, segment.path[1:], strict=False):
             for state in interpolate(kind, a, b, resolution)[1:]:
                 moved = (
                     conf.with_base(state)
-                    if segment.part == BASE
-                    else conf.with_arm(  # type: ignore[arg-type]
-                        segment.part, state
-                    )
+                    if segment.part == BASE  # type: ignore[arg-type]
+                    else conf.with_arm(segment.part, state)
                 )
-                checked += 1
-                hits = checker.colliding(moved, stop_at_first=False)
-                if hits:
-                    return ValidationReport(False, f"{where} collides with {sorted(hits)}", checked)
+                yield ReplayState(number, moved, poses, held)
         end = segment.path[-1]
         conf = conf.with_base(end) if segment.part == BASE else conf.with_arm(segment.part, end)  # type: ignore[arg-type]
-        if segment.attach:
-            problem = _attach(scene, conf, segment.part, segment.attach, poses, held)
+        for obj, change in ((segment.attach, _attach), (segment.detach, None)):
+            if not obj:
+                continue
+            if change is not None:
+                problem = _attach(scene, conf, segment.part, obj, poses, held)
+            else:
+                problem = _detach(scene, instance, conf, segment.part, obj, poses, held)
             if problem:
-                return ValidationReport(False, f"{where}: {problem}", checked)
+                raise ReplayError(f"{where}: {problem}")
             load()
-        if segment.detach:
-            problem = _detach(scene, instance, conf, segment.part, segment.detach, poses, held)
-            if problem:
-                return ValidationReport(False, f"{where}: {problem}", checked)
-            load()
+
+
+def _replay(
+    scene,
+    instance: ClutteredTableInstance,
+    segments: Sequence[Segment],  # type: ignore[no-untyped-def]
+    resolution: float,
+) -> ValidationReport:
+    checked = 0
+    held: dict[str, Attachment] = {}
+    try:
+        for state in replay(scene, instance, segments, resolution):
+            checked += 1
+            held = state.held
+            hits = scene.checker.colliding(state.conf, stop_at_first=False)
+            if hits:
+                where = (
+                    "the start"
+                    if state.segment < 0
+                    else (
+                        f"segment {state.segment} ({segments[state.segment].label} of "
+                        f"{segments[state.segment].action})"
+                    )
+                )
+                return ValidationReport(False, f"{where} collides with {sorted(hits)}", checked)
+    except ReplayError as error:
+        return ValidationReport(False, str(error), checked)
     if instance.target not in held:
         return ValidationReport(False, f"the target `{instance.target}` is not held at the end", checked)
     return ValidationReport(True, "every state collision-free and the goal reached", checked)

@@ -1,0 +1,1 @@
+"""Reports over collected results: tables, plots and pictures (never reruns anything)."""

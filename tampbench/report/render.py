@@ -1,0 +1,105 @@
+"""Pictures with pybullet's headless renderer: an instance, a solution's key frames, a GIF."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pybullet as p
+
+from tampbench.errors import TampbenchError
+
+
+def snapshot(
+    scene: Any,
+    width: int = 640,
+    height: int = 480,
+    yaw: float = 50.0,
+    pitch: float = -45.0,
+    distance: float = 2.4,
+) -> np.ndarray:
+    """An RGB image (H, W, 3) of the scene as it is now, looking at the table."""
+    table = scene.instance.table
+    target = (table.center[0] - 0.25, table.center[1], table.height * 0.6)
+    view = p.computeViewMatrixFromYawPitchRoll(
+        target, distance, yaw, pitch, 0.0, 2, physicsClientId=scene.world.client
+    )
+    projection = p.computeProjectionMatrixFOV(
+        50.0, width / height, 0.05, 20.0, physicsClientId=scene.world.client
+    )
+    _, _, rgba, _, _ = p.getCameraImage(
+        width, height, view, projection, renderer=p.ER_TINY_RENDERER, physicsClientId=scene.world.client
+    )
+    return np.reshape(np.asarray(rgba, dtype=np.uint8), (height, width, 4))[:, :, :3]
+
+
+def save_png(image: np.ndarray, path: Path) -> Path:
+    from PIL import Image
+
+    path.parent.mkdir(parents=True, exist_ok=True)
+    Image.fromarray(image).save(path)
+    return path
+
+
+def render_instance(domain: Any, instance: Any, path: Path, **view: Any) -> Path:
+    scene = domain.build_scene(instance)
+    try:
+        scene.robot.set_conf(_start_conf(instance))
+        return save_png(snapshot(scene, **view), path)
+    finally:
+        scene.close()
+
+
+def render_run(run_folder: Path, out: Path, gif: bool = True, frame_step: float = 0.05,
+               max_frames: int = 90) -> list[Path]:
+    """Key frames (the start, then the end of every action) of a run, and a GIF of the whole of it."""
+    from tampbench.domains.cluttered_table.validation import ReplayError, replay
+    from tampbench.domains.registry import make_domain
+    from tampbench.interface.trajectory import Segment
+
+    request_file, trajectory_file = run_folder / "request.json", run_folder / "trajectory.json"
+    if not request_file.is_file():
+        raise TampbenchError(f"{run_folder}: not a run folder (no request.json)")
+    if not trajectory_file.is_file():
+        raise TampbenchError(f"{run_folder}: the run has no trajectory (it was not refined)")
+    request = json.loads(request_file.read_text(encoding="utf-8"))
+    domain = make_domain(request["domain"])
+    instance = domain.instance_from_dict(request["instance"])
+    segments = [Segment.from_dict(s) for s in json.loads(trajectory_file.read_text())["segments"]]
+    scene = domain.build_scene(instance)
+    written: list[Path] = []
+    frames: list[Any] = []
+    try:
+        total = sum(1 for _ in replay(scene, instance, segments, frame_step))
+        every = max(1, math.ceil(total / max_frames))
+        last_action, last_state = -1, None
+        for number, state in enumerate(replay(scene, instance, segments, frame_step)):
+            action = segments[state.segment].action_index if state.segment >= 0 else -1
+            if action != last_action and last_state is not None:
+                written.append(save_png(snapshot(scene, 480, 360), out / f"frame-{len(written):02d}.png"))
+            last_action, last_state = action, state
+            scene.checker.colliding(state.conf)  # places the robot and the held objects
+            if gif and number % every == 0:
+                frames.append(snapshot(scene, 320, 240))
+        written.append(save_png(snapshot(scene, 480, 360), out / f"frame-{len(written):02d}.png"))
+    except ReplayError as error:
+        raise TampbenchError(f"{run_folder}: cannot replay the trajectory: {error}") from None
+    finally:
+        scene.close()
+    if gif and frames:
+        from PIL import Image
+
+        images = [Image.fromarray(f) for f in frames]
+        path = out / "solution.gif"
+        images[0].save(path, save_all=True, append_images=images[1:], duration=100, loop=0)
+        written.append(path)
+    return written
+
+
+def _start_conf(instance: Any) -> Any:
+    from tampbench.world.robot import RobotConf
+
+    return RobotConf.tucked(tuple(instance.robot_start))
