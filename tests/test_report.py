@@ -100,7 +100,7 @@ def test_report_tables_match_pandas(results: Path, tmp_path: Path) -> None:
     assert markdown.index("## Unexplained outcomes") < markdown.index("## Outcomes")
     assert "r-fd-lama-first-10-1" in markdown
     assert "| 5 | fd-lama-first | ompl-rrtconnect | 3 | 3 | 100%" in markdown
-XX
+    assert "3.00 / 5.00 / 7.00" in markdown  # lama on the seeds both planners solved (0 and 2)
     assert (out / "report.html").read_text().startswith("<!doctype html>")
     for name in ("coverage", "time_vs_objects", "time_breakdown", "updates_vs_objects"):
         with Image.open(out / f"{name}.png") as image:
