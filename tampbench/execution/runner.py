@@ -76,7 +76,7 @@ def execute_in_process(request: RunRequest, folder: Path) -> RunRecord:
             "reason": _death_reason(process.returncode, timed_out, folder),
             "wall_time_s": elapsed,
         }
-    return _record(request, data)
+    return _record(request, data, elapsed)
 
 
 def _kill_group(process: subprocess.Popen[bytes]) -> None:
@@ -112,7 +112,7 @@ def _death_reason(code: int | None, timed_out: bool, folder: Path) -> str:
     return f"the run's process exited with code {code}" + (f": {last[-1][:200]}" if last else "")
 
 
-def _record(request: RunRequest, data: dict[str, Any]) -> RunRecord:
+def _record(request: RunRequest, data: dict[str, Any], elapsed: float) -> RunRecord:
     metrics = {**ZERO_METRICS, **{k: v for k, v in data.items() if k in ZERO_METRICS}}
     outcome = data.get("outcome", Outcome.UNEXPLAINED.value)
     if outcome not in {o.value for o in Outcome}:
@@ -131,5 +131,6 @@ def _record(request: RunRequest, data: dict[str, Any]) -> RunRecord:
         reason=str(data.get("reason", "")),
         time_limit_s=request.limits.time_s,
         variant=request.variant,
+        process_wall_s=elapsed,
         **metrics,
     )

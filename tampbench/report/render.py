@@ -53,8 +53,9 @@ def render_instance(domain: Any, instance: Any, path: Path, **view: Any) -> Path
         scene.close()
 
 
-def render_run(run_folder: Path, out: Path, gif: bool = True, frame_step: float = 0.05,
-               max_frames: int = 90) -> list[Path]:
+def render_run(
+    run_folder: Path, out: Path, gif: bool = True, frame_step: float = 0.05, max_frames: int = 90
+) -> list[Path]:
     """Key frames (the start, then the end of every action) of a run, and a GIF of the whole of it."""
     from tampbench.domains.cluttered_table.validation import ReplayError, replay
     from tampbench.domains.registry import make_domain

@@ -38,6 +38,7 @@ class RunRecord:
     planner_peak_rss_mb: float
     time_limit_s: float
     variant: str = ""  # the sweep's problem parameters, e.g. "objects.count=10"
+    process_wall_s: float = 0.0  # the run's whole process: start-up, run, validation, files
 
     def __post_init__(self) -> None:
         valid_outcomes = {o.value for o in Outcome}
