@@ -31,9 +31,15 @@ def peak_rss_mb(who: int) -> float:
     return resource.getrusage(who).ru_maxrss / 1024.0  # kilobytes on Linux
 
 
-def set_memory_limit(memory_mb: int) -> None:
-    limit = memory_mb * 1024 * 1024
-    resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+def set_process_limits(request: RunRequest) -> None:
+    """Address space (`memory_mb`) and CPU time (the hard wall-clock limit, so a spinning process
+    dies even if nobody is left to kill it); planner subprocesses inherit both."""
+    from tampbench.execution.runner import hard_limit_s
+
+    memory = request.limits.memory_mb * 1024 * 1024
+    resource.setrlimit(resource.RLIMIT_AS, (memory, memory))
+    cpu = int(hard_limit_s(request)) + 1
+    resource.setrlimit(resource.RLIMIT_CPU, (cpu, cpu + 5))
 
 
 def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
@@ -129,7 +135,7 @@ def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
 def main(argv: list[str]) -> int:
     folder = Path(argv[1])
     request = RunRequest.from_dict(json.loads((folder / "request.json").read_text("utf-8")))
-    set_memory_limit(request.limits.memory_mb)
+    set_process_limits(request)
     try:
         result = execute(request, folder)
     except MemoryError:

@@ -95,7 +95,7 @@ def _log_tail(folder: Path, lines: int = 200) -> str:
 
 
 def _death_outcome(code: int | None, timed_out: bool, folder: Path) -> Outcome:
-    if timed_out:
+    if timed_out or code == -signal.SIGXCPU:
         return Outcome.TIMEOUT
     tail = _log_tail(folder)
     if "MemoryError" in tail or "std::bad_alloc" in tail or code == -signal.SIGKILL:
@@ -106,6 +106,8 @@ def _death_outcome(code: int | None, timed_out: bool, folder: Path) -> Outcome:
 def _death_reason(code: int | None, timed_out: bool, folder: Path) -> str:
     if timed_out:
         return "killed at the hard wall-clock limit"
+    if code == -signal.SIGXCPU:
+        return "stopped at its CPU-time limit"
     if code is not None and code < 0:
         return f"the run's process died of signal {signal.Signals(-code).name}"
     last = [line for line in _log_tail(folder, 20).splitlines() if line.strip()]
