@@ -26,9 +26,11 @@ START = GeoState(conf=RobotConf.tucked((0.0, 0.0, 0.0)), object_poses={})
 class GridRefiner:
     """Action i has candidates 0..2; (action, candidate) pairs in `bad` fail with a fact."""
 
-    def __init__(self, bad: set[tuple[str, int]], fact: tuple[str, ...] = ("blocked", "x")) -> None:
+    def __init__(self, bad: set[tuple[str, int]], fact: tuple[str, ...] = ("blocked", "x"),
+                 distinct: bool = False) -> None:
         self.bad = bad
         self.fact = fact
+        self.distinct = distinct  # a different fact for every failing candidate
         self.calls: list[tuple[str, int]] = []
 
     def candidates(
@@ -42,7 +44,8 @@ class GridRefiner:
     ) -> StepSuccess | StepFailure:
         self.calls.append((action.name, candidate.data))
         if (action.name, candidate.data) in self.bad:
-            return StepFailure(f"{action.name} #{candidate.data} fails", lambda: [self.fact])
+            fact = (*self.fact, str(candidate.data)) if self.distinct else self.fact
+            return StepFailure(f"{action.name} #{candidate.data} fails", lambda: [fact])
         return StepSuccess((), state.bind(candidate.bindings))
 
 
@@ -143,11 +146,11 @@ def test_loop_resets_after_max_traj_count(tmp_path: Path) -> None:
     problem = Problem("p", _toy_domain(), {}, frozenset(), ())
 
     def plan_task(task: Problem, limit: float) -> TaskPlanResult:
-        if ("blocked", "x") in task.init:
+        if any(atom[0] == "blocked" for atom in task.init):
             return TaskPlanResult(TaskStatus.UNSOLVABLE, None, 0.0, 11, str(tmp_path))
         return TaskPlanResult(TaskStatus.SOLVED, plan_of("a", "b"), 0.0, 0, str(tmp_path))
 
-    refiner = GridRefiner({("b", 0), ("b", 1), ("b", 2)})
+    refiner = GridRefiner({("b", 0), ("b", 1), ("b", 2)}, distinct=True)
     result = interface_loop(
         problem,
         refiner,
@@ -167,3 +170,23 @@ def _toy_domain():  # type: ignore[no-untyped-def]
     from tampbench.taskplan.pddl import ActionSchema, Domain
 
     return Domain("toy", (), (), tuple(ActionSchema(n, ()) for n in "abc"))
+
+
+def test_repeated_facts_do_not_count_towards_max_traj_count(tmp_path: Path) -> None:
+    """Partial trajectories that teach nothing new are not tries: the search goes on past them."""
+    problem = Problem("p", _toy_domain(), {}, frozenset(), ())
+    calls: list[frozenset] = []  # type: ignore[type-arg]
+
+    def plan_task(task: Problem, limit: float) -> TaskPlanResult:
+        calls.append(task.init)
+        if any(atom[0] == "blocked" for atom in task.init):
+            return TaskPlanResult(TaskStatus.UNSOLVABLE, None, 0.0, 11, str(tmp_path))
+        return TaskPlanResult(TaskStatus.SOLVED, plan_of("a", "b"), 0.0, 0, str(tmp_path))
+
+    refiner = GridRefiner({("b", 0), ("b", 1), ("b", 2)})  # the same fact every time
+    result = interface_loop(problem, refiner, START, plan_task,
+                            InterfaceSettings(max_traj_count=2, max_resets=0), seed=0,
+                            deadline=time.perf_counter() + 10, task_time_limit_s=1)
+    assert result.status == "motion-failed"
+    assert len(result.trace[0]["updates"]) == 9  # every partial trajectory was looked at
+    assert len(calls) == 2  # the planner was asked once about the one new state

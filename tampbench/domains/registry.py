@@ -8,6 +8,11 @@ from tampbench.registry import Registry
 
 DOMAINS: Registry[Any] = Registry("domain")
 DOMAINS.register(
+    "drawer-v0",
+    "tampbench.domains.drawer.domain:Drawer",
+    "get an object out of a drawer that another object may block",
+)
+DOMAINS.register(
     "cluttered-table-v0",
     "tampbench.domains.cluttered_table.domain:ClutteredTable",
     "pick a target from a table crowded with cylinders (side grasps only)",

@@ -128,7 +128,8 @@ def interface_loop(
         updates: list[dict[str, Any]] = []
         record["updates"] = updates
         new_plan_found = False
-        for tried, failure in enumerate(search(plan, Mode.PARTIAL, partial_stats), start=1):
+        tried: set[State] = set()  # MaxTrajCount counts partial trajectories that say something new
+        for failure in search(plan, Mode.PARTIAL, partial_stats):
             if isinstance(failure, RefinementFound):  # a refinement the error-free budget missed
                 return _finish(result, record, failure, plan, clock, motion_time)
             update: dict[str, Any] = {
@@ -141,6 +142,7 @@ def interface_loop(
             if failure.facts:
                 symbolic = state_at(problem, anchor_state, plan, anchor_step, failure.fail_step)
                 new_state = updated_state(symbolic, failure.facts)
+                tried.add(new_state)
                 answer = call_planner(new_state)
                 result.state_updates += 1
                 update["replan"] = answer.status.value if answer else "no time"
@@ -152,7 +154,7 @@ def interface_loop(
                     update["new_plan"] = [str(a) for a in answer.plan]
                     new_plan_found = True
                     break
-            if tried >= settings.max_traj_count or time.perf_counter() >= deadline:
+            if len(tried) >= settings.max_traj_count or time.perf_counter() >= deadline:
                 break
         record["partial_attempts"] = partial_stats.attempts
         _timings(record, result, clock, motion_time)

@@ -16,7 +16,7 @@ from tampbench.world.robot import Robot, RobotConf
 from tampbench.world.transforms import Pose, multiply
 from tampbench.world.world import World
 
-SCENE_GROUP, ROBOT_GROUP, HELD_GROUP = 1, 2, 4
+SCENE_GROUP, ROBOT_GROUP, HELD_GROUP, ARTICULATED_GROUP = 1, 2, 4, 8
 
 
 @dataclass(frozen=True)
@@ -31,16 +31,25 @@ class Attachment:
 class CollisionChecker:
     """Answers "is this configuration collision-free?" and "which bodies does it touch?"."""
 
-    def __init__(self, world: World, robot: Robot, margin: float = 0.004) -> None:
+    def __init__(self, world: World, robot: Robot, margin: float = 0.004,
+                 articulated: frozenset[str] = frozenset()) -> None:
+        """`articulated`: static bodies with moving parts (a drawer) that can also hit the scene."""
         self.world = world
         self.robot = robot
         self.margin = margin
         self.checks = 0
+        self.articulated = articulated
+        self.allowed: set[tuple[str, str]] = set()  # (arm, body): the arm's hand may touch the body
         self._held: dict[str, Attachment] = {}
         self._names = {info.body_id: name for name, info in world.bodies.items()}
-        for _name, info in world.bodies.items():
-            if info.body_id != robot.body:
-                self._set_group(info.body_id, SCENE_GROUP, ROBOT_GROUP | HELD_GROUP)
+        everything = SCENE_GROUP | ROBOT_GROUP | HELD_GROUP | ARTICULATED_GROUP
+        for name, info in world.bodies.items():
+            if info.body_id == robot.body:
+                continue
+            if name in articulated:
+                self._set_group(info.body_id, ARTICULATED_GROUP, everything)
+            else:
+                self._set_group(info.body_id, SCENE_GROUP, ROBOT_GROUP | HELD_GROUP | ARTICULATED_GROUP)
         robot_links = range(-1, p.getNumJoints(robot.body, physicsClientId=world.client))
         for link in robot_links:
             p.setCollisionFilterGroupMask(
@@ -52,7 +61,9 @@ class CollisionChecker:
             )
 
     def _set_group(self, body: int, group: int, mask: int) -> None:
-        p.setCollisionFilterGroupMask(body, -1, group, mask, physicsClientId=self.world.client)
+        client = self.world.client
+        for link in range(-1, p.getNumJoints(body, physicsClientId=client)):
+            p.setCollisionFilterGroupMask(body, link, group, mask, physicsClientId=client)
 
     # attachments -------------------------------------------------------------------------
     def set_attachments(self, attachments: Iterable[Attachment]) -> None:
@@ -60,14 +71,16 @@ class CollisionChecker:
         wanted = {a.obj: a for a in attachments}
         for name in list(self._held):
             if name not in wanted:
-                self._set_group(self.world.bodies[name].body_id, SCENE_GROUP, ROBOT_GROUP | HELD_GROUP)
+                self._set_group(
+                    self.world.bodies[name].body_id, SCENE_GROUP, ROBOT_GROUP | HELD_GROUP | ARTICULATED_GROUP
+                )
                 del self._held[name]
         for name, attachment in wanted.items():
             if name not in self._held:
                 self._set_group(
                     self.world.bodies[name].body_id,
                     HELD_GROUP,
-                    SCENE_GROUP | ROBOT_GROUP | HELD_GROUP,
+                    SCENE_GROUP | ROBOT_GROUP | HELD_GROUP | ARTICULATED_GROUP,
                 )
             self._held[name] = attachment
 
@@ -107,11 +120,23 @@ class CollisionChecker:
             if held is not None:
                 if contact[3] in self.robot.hand_links[held.arm] or distance >= 0.0:
                     continue
-            elif distance >= self.margin:
+            elif distance >= self.margin or self.allowed and any(
+                (arm, name) in self.allowed and contact[3] in self.robot.hand_links[arm]
+                for arm in ("left", "right")
+            ):
                 continue
             hits.add(name)
             if stop_at_first:
                 return hits
+        for name in self.articulated:  # a moving part pushing into the scene
+            body = self.world.bodies[name].body_id
+            for contact in p.getContactPoints(bodyA=body, physicsClientId=client):
+                other_name = self._names.get(contact[2], "?")
+                if contact[2] == robot_body or other_name in ignore or contact[8] >= 0.0:
+                    continue
+                hits.add(other_name)
+                if stop_at_first:
+                    return hits
         for name in self._held:
             body = self.world.bodies[name].body_id
             for contact in p.getContactPoints(bodyA=body, physicsClientId=client):

@@ -131,6 +131,13 @@ class World:
         self.bodies[name] = BodyInfo(name, body_id, movable)
         return body_id
 
+    def register(self, name: str, body_id: int, *, movable: bool = False) -> int:
+        """Name a body that was created directly with pybullet on this world's client."""
+        if name in self.bodies:
+            raise ValueError(f"body `{name}` already exists")
+        self.bodies[name] = BodyInfo(name, body_id, movable)
+        return body_id
+
     def load_urdf(self, name: str, path: str, *, flags: int = 0) -> int:
         body_id = p.loadURDF(path, useFixedBase=True, flags=flags, physicsClientId=self.client)
         self.bodies[name] = BodyInfo(name, body_id, movable=False)

@@ -64,6 +64,7 @@ REACH_SEEDS: tuple[ArmConf, ...] = (
 class RefinerSettings:
     samples_per_reference: int = 4  # candidates a pose generator yields before it is exhausted
     raw_samples: int = 40  # raw samples it may draw to find them
+    base_samples: int = 150  # raw base poses a base-pose generator may draw (most collide: cheap)
     motion_time_s: float = 1.0  # time limit of one motion-planner call
     resolution: float = 0.01  # step (rad or m) between states the motion planner checks
     check_resolution: float = CHECK_RESOLUTION  # step at which every accepted path is re-checked
@@ -148,6 +149,19 @@ class ClutteredTableRefiner:
     def _free(self, conf: RobotConf, ignore: frozenset[str] = frozenset()) -> bool:
         return self.scene.checker.is_free(conf, ignore)
 
+    # hooks for domains that build on this one ----------------------------------------------
+    def _grasp_point(self, state: GeoState, obj: str) -> tuple[float, float, float]:
+        """Where the fingers close on `obj`: its centre (a drawer's objects are taken higher)."""
+        return state.object_poses[obj][0]  # type: ignore[return-value]
+
+    def _generator_ignore(self, obj: str) -> frozenset[str]:
+        """What a grasp's pose generator may ignore: every movable but the object itself."""
+        return self.movables - {obj}
+
+    def _reach_ignore(self, obj: str | None) -> frozenset[str]:
+        """What a base-pose generator's reachability check may ignore (about `obj`, if any)."""
+        return self.movables
+
     def _arm_base(self, base: tuple[float, float, float], arm: str) -> Pose:
         g = self.scene.robot.geometry
         side = 1.0 if arm == "left" else -1.0
@@ -214,7 +228,7 @@ class ClutteredTableRefiner:
         user: GroundAction | None,
         rng: np.random.Generator,
     ) -> Iterator[tuple[int, Candidate]]:
-        for _ in range(self.settings.raw_samples):
+        for _ in range(self.settings.base_samples):
             if time.perf_counter() > self.deadline:
                 return
             self._load(state)
@@ -222,7 +236,7 @@ class ClutteredTableRefiner:
             arm = user.args[1] if user is not None else arms[int(rng.integers(len(arms)))]
             bindings: dict[str, object] = {}
             if obj is not None:
-                focus = state.object_poses[obj][0]
+                focus = self._grasp_point(state, obj)
                 bindings[f"_for_{target_ref}"] = state.object_poses[obj]
             else:
                 assert placing is not None
@@ -231,8 +245,9 @@ class ClutteredTableRefiner:
                 if focus_xy is None:
                     continue
                 bindings[loc] = focus_xy
-                focus = (focus_xy[0], focus_xy[1], self.scene.instance.table.height + 0.07)
-            sample = self._sample_base_near(focus, arm, state, rng)
+                instance = self.scene.instance
+                focus = resting_pose(instance.table, instance.obj(placing), *focus_xy)[0]
+            sample = self._sample_base_near(focus, arm, state, rng, self._reach_ignore(obj or placing))
             if sample is None:
                 continue
             base, touched = sample
@@ -265,7 +280,12 @@ class ClutteredTableRefiner:
         return (hits & self.movables) - {obj}
 
     def _sample_base_near(
-        self, focus: tuple[float, float, float], arm: str, state: GeoState, rng: np.random.Generator
+        self,
+        focus: tuple[float, float, float],
+        arm: str,
+        state: GeoState,
+        rng: np.random.Generator,
+        reach_ignore: frozenset[str] | None = None,
     ) -> tuple[tuple[float, float, float], int] | None:
         """A base pose facing `focus` and how many movables its nominal grasp touches."""
         lo, hi = self.settings.base_radius
@@ -295,7 +315,9 @@ class ClutteredTableRefiner:
         if q is None:
             return None
         held = state.holding(arm)
-        ignore = self.movables if held is None else self.movables - {held.obj}
+        ignore = self.movables if reach_ignore is None else reach_ignore
+        if held is not None:
+            ignore = ignore - {held.obj}
         if not self._free(conf.with_arm(arm, q), ignore):
             return None
         return base, len(self._touched(conf.with_arm(arm, q)))
@@ -317,7 +339,7 @@ class ClutteredTableRefiner:
                 math.hypot(x - pose[0][0], y - pose[0][1])
                 >= me.radius + instance.obj(other).radius + self.settings.putdown_clearance
                 for other, pose in state.object_poses.items()
-                if other != obj and not any(h.obj == other for h in state.held)
+                if other != obj and other in self.movables and not any(h.obj == other for h in state.held)
             )
             if clear:
                 return (round(x, 4), round(y, 4))
@@ -337,7 +359,7 @@ class ClutteredTableRefiner:
     def _pick_candidates(
         self, action: GroundAction, state: GeoState, rng: np.random.Generator
     ) -> Iterator[Candidate]:
-        obj, arm, _, grasp_ref = action.args
+        obj, arm, _, grasp_ref = action.args[:4]
         if state.holding(arm) is not None or obj not in state.object_poses:
             return
         yield from self._ranked(self._grasp_samples(state, obj, arm, grasp_ref, rng))
@@ -348,11 +370,12 @@ class ClutteredTableRefiner:
         robot = self.scene.robot
         arm_base = self._arm_base(state.conf.base, arm)
         object_pose = state.object_poses[obj]
-        others = self.movables - {obj}
-        for approach, roll in self._approach_yaws(arm_base, object_pose[0], rng):
+        point = self._grasp_point(state, obj)
+        others = self._generator_ignore(obj)
+        for approach, roll in self._approach_yaws(arm_base, point, rng):
             if time.perf_counter() > self.deadline:
                 return
-            tool = grasps.side_grasp_tool_pose(object_pose[0], approach, roll)
+            tool = grasps.side_grasp_tool_pose(point, approach, roll)
             q_grasp = self._ik(arm_base, tool, REACH_SEEDS, rng)
             if q_grasp is None:
                 continue
@@ -526,7 +549,7 @@ class ClutteredTableRefiner:
     def _refine_pick(
         self, action: GroundAction, candidate: Candidate, state: GeoState, index: int
     ) -> StepSuccess | StepFailure:
-        obj, arm, _, grasp_ref = action.args
+        obj, arm, _, grasp_ref = action.args[:4]
         data: PickData = candidate.data
         lower, upper = self._arm_bounds(arm)
         conf = state.conf
@@ -536,7 +559,7 @@ class ClutteredTableRefiner:
 
         def explain() -> list[Atom]:
             blockers = self._pick_blockers(state, data, held, tucked)
-            return [("obstructs", b, grasp_ref, obj) for b in sorted(blockers - {obj})]
+            return self._pick_facts(action, blockers - {obj}, state, data)
 
         def fail(message: str) -> StepFailure:
             return StepFailure(f"pick {obj}: {message}", explain)
@@ -654,6 +677,11 @@ class ClutteredTableRefiner:
             for q in interpolate(SpaceKind.JOINTS, a, b, self.settings.resolution):
                 blockers |= checker.colliding(conf.with_arm(arm, q), stop_at_first=False)
         return (blockers & self.movables) - carried
+
+    def _pick_facts(self, action: GroundAction, blockers: set[str], state: GeoState,
+                    data: PickData) -> list[Atom]:
+        obj, _, _, grasp_ref = action.args[:4]
+        return [("obstructs", b, grasp_ref, obj) for b in sorted(blockers)]
 
     def _pick_blockers(self, state: GeoState, data: PickData, held: Attachment, tucked: ArmConf) -> set[str]:
         conf, arm = state.conf, data.arm

@@ -11,15 +11,16 @@ goal from the initial state.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
+from typing import Any, Protocol
 
 from tampbench.domains.cluttered_table.model import initial_problem
 from tampbench.domains.cluttered_table.scene import REST_GAP, build_scene
 from tampbench.domains.cluttered_table.spec import ClutteredTableInstance
 from tampbench.interface.trajectory import BASE, Segment
 from tampbench.motion.query import CHECK_RESOLUTION, SpaceKind, interpolate
-from tampbench.taskplan.pddl import GroundAction, reaches_goal
+from tampbench.taskplan.pddl import GroundAction, Problem, reaches_goal
 from tampbench.world.collision import Attachment
 from tampbench.world.robot import RobotConf
 from tampbench.world.transforms import Pose, invert, multiply
@@ -40,12 +41,18 @@ def validate(
     plan: Sequence[GroundAction],
     segments: Sequence[Segment],
     resolution: float = CHECK_RESOLUTION,
+    *,
+    problem_of: Callable[[Any], Problem] = initial_problem,
+    scene_of: Callable[..., Any] = build_scene,
+    articulation_of: Callable[[Any], Articulation] | None = None,
 ) -> ValidationReport:
-    if not reaches_goal(initial_problem(instance), plan):
+    """Validate a solution; other domains pass their own problem, scene and moving parts."""
+    if not reaches_goal(problem_of(instance), plan):
         return ValidationReport(False, "the symbolic plan does not reach the goal", 0)
-    scene = build_scene(instance, margin=0.0)
+    scene = scene_of(instance, margin=0.0)
     try:
-        return _replay(scene, instance, segments, resolution)
+        articulation = articulation_of(scene) if articulation_of else None
+        return _replay(scene, instance, segments, resolution, articulation)
     finally:
         scene.close()
 
@@ -64,16 +71,28 @@ class ReplayState:
     held: dict[str, Attachment]
 
 
-def replay(
+class Articulation(Protocol):
+    """Moving parts a gripper can take hold of (a drawer's handle): taken and let go by name."""
+
+    names: frozenset[str]
+
+    def grip(self, name: str, arm: str, conf: RobotConf, taking: bool) -> str | None: ...
+
+    def follow(self, conf: RobotConf, poses: dict[str, Pose]) -> None: ...
+
+
+def replay(  # type: ignore[no-untyped-def]
     scene,
     instance: ClutteredTableInstance,
-    segments: Sequence[Segment],  # type: ignore[no-untyped-def]
+    segments: Sequence[Segment],
     resolution: float,
+    articulation: Articulation | None = None,
 ) -> Iterator[ReplayState]:
     """Every state of the trajectory at `resolution`, with objects taken and let go as they are.
 
     Held objects follow the gripper by the transform measured when they were taken; the scene is
-    loaded (robot, attachments, resting objects) before each state is yielded.
+    loaded (robot, attachments, resting objects) before each state is yielded. Names in
+    `articulation.names` are gripped through it instead, and it moves them with each state.
     """
     checker = scene.checker
     conf = RobotConf.tucked(tuple(instance.robot_start))  # type: ignore[arg-type]
@@ -84,7 +103,13 @@ def replay(
         checker.set_attachments(held.values())
         checker.set_scene(poses)
 
+    def moved(state: RobotConf) -> None:
+        if articulation is not None:
+            articulation.follow(state, poses)
+            checker.set_scene(poses)
+
     load()
+    moved(conf)
     yield ReplayState(-1, conf, poses, held)
     for number, segment in enumerate(segments):
         where = f"segment {number} ({segment.label} of {segment.action})"
@@ -97,18 +122,21 @@ def replay(
             raise ReplayError(f"{where} does not start where the robot is")
         for a, b in zip(segment.path, segment.path[1:], strict=False):
             for state in interpolate(kind, a, b, resolution)[1:]:
-                moved = (
+                now = (
                     conf.with_base(state)
                     if segment.part == BASE  # type: ignore[arg-type]
                     else conf.with_arm(segment.part, state)
                 )
-                yield ReplayState(number, moved, poses, held)
+                moved(now)
+                yield ReplayState(number, now, poses, held)
         end = segment.path[-1]
         conf = conf.with_base(end) if segment.part == BASE else conf.with_arm(segment.part, end)  # type: ignore[arg-type]
         for obj, change in ((segment.attach, _attach), (segment.detach, None)):
             if not obj:
                 continue
-            if change is not None:
+            if articulation is not None and obj in articulation.names:
+                problem = articulation.grip(obj, segment.part, conf, change is not None)
+            elif change is not None:
                 problem = _attach(scene, conf, segment.part, obj, poses, held)
             else:
                 problem = _detach(scene, instance, conf, segment.part, obj, poses, held)
@@ -117,16 +145,17 @@ def replay(
             load()
 
 
-def _replay(
+def _replay(  # type: ignore[no-untyped-def]
     scene,
     instance: ClutteredTableInstance,
-    segments: Sequence[Segment],  # type: ignore[no-untyped-def]
+    segments: Sequence[Segment],
     resolution: float,
+    articulation: Articulation | None = None,
 ) -> ValidationReport:
     checked = 0
     held: dict[str, Attachment] = {}
     try:
-        for state in replay(scene, instance, segments, resolution):
+        for state in replay(scene, instance, segments, resolution, articulation):
             checked += 1
             held = state.held
             hits = scene.checker.colliding(state.conf, stop_at_first=False)

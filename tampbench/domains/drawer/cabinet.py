@@ -2,7 +2,8 @@
 
 The carcass (top, bottom, sides, back) is one static body open towards -x; the drawer is the single
 link of a second body, on a prismatic joint along -x, with a bottom, a front panel, low side and
-back walls and a handle bar in front of the panel. The joint value is how far the drawer is pulled.
+back walls and an upright handle bar in front of the panel (taken with a side grasp). The joint value
+is how far the drawer is pulled.
 """
 
 from __future__ import annotations
@@ -24,7 +25,7 @@ class CabinetSpec:
     depth: float = 0.40  # outer size along x
     height: float = 0.22  # outer size along z
     wall: float = 0.02
-    drawer_wall_height: float = 0.05  # the drawer's side and back walls
+    drawer_wall_height: float = 0.035  # the drawer's side and back walls
     travel: float = 0.36  # the drawer's full opening
 
     @property
@@ -35,7 +36,7 @@ class CabinetSpec:
     @property
     def handle_position(self) -> Vec3:
         """The handle bar's centre with the drawer closed."""
-        return (self.front_x - self.wall - 0.035, self.center_y, self.drawer_floor_z + 0.06)
+        return (self.front_x - 0.035, self.center_y, self.drawer_floor_z + 0.065)
 
 
 def _boxes(world: World, boxes: list[tuple[Vec3, Vec3]], rgba: tuple[float, ...]) -> tuple[int, int]:
@@ -80,15 +81,17 @@ class Cabinet:
         dx, dy = hx - w - 0.005, hy - w - 0.005
         floor = -hz + w + 0.005 + w / 2
         walls = s.drawer_wall_height
+        bx, by, bz = (s.handle_position[i] - origin[i] for i in range(3))  # the bar, in the link frame
+        top = floor + w / 2  # the drawer's floor, where the walls stand
         parts = [
             ((dx, dy, w / 2), (0.0, 0, floor)),  # bottom
-            ((w / 2, hy - 0.005, hz - 0.01), (-hx + w / 2, 0, 0)),  # front panel
-            ((dx, w / 2, walls / 2), (0, dy - w / 2, floor + walls / 2)),
-            ((dx, w / 2, walls / 2), (0, -dy + w / 2, floor + walls / 2)),
-            ((w / 2, dy, walls / 2), (dx - w / 2, 0, floor + walls / 2)),
-            ((0.012, 0.07, 0.012), (-hx - 0.035, 0, floor + 0.06 - w / 2)),  # handle bar
-            ((0.025, 0.008, 0.008), (-hx - 0.0125, 0.06, floor + 0.06 - w / 2)),
-            ((0.025, 0.008, 0.008), (-hx - 0.0125, -0.06, floor + 0.06 - w / 2)),
+            ((w / 2, hy - w - 0.005, hz - w - 0.005), (-hx + w / 2, 0, 0)),  # front panel
+            ((dx, w / 2, walls / 2), (0, dy - w / 2, top + walls / 2)),
+            ((dx, w / 2, walls / 2), (0, -dy + w / 2, top + walls / 2)),
+            ((w / 2, dy, walls / 2), (dx - w / 2, 0, top + walls / 2)),
+            ((0.012, 0.012, 0.05), (bx, by, bz)),  # an upright handle bar
+            ((0.0115, 0.008, 0.008), (bx + 0.0235, by, bz + 0.038)),  # its two posts
+            ((0.0115, 0.008, 0.008), (bx + 0.0235, by, bz - 0.038)),
         ]
         link_collision, link_visual = _boxes(world, parts, (0.8, 0.6, 0.35, 1.0))
         self.drawer = p.createMultiBody(

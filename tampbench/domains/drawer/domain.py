@@ -1,0 +1,57 @@
+"""The drawer domain as the harness sees it."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from tampbench.config.reader import Section
+from tampbench.domains.drawer import model, spec
+from tampbench.features import Feature
+from tampbench.taskplan.pddl import Problem
+
+
+@dataclass(frozen=True)
+class Drawer:
+    name: str = "drawer-v0"
+
+    @property
+    def features(self) -> frozenset[Feature]:
+        return model.DOMAIN.features
+
+    def read_spec(self, section: Section, name: str) -> spec.DrawerSpec:
+        return spec.read_spec(section, name)
+
+    def generate(self, problem_spec: spec.DrawerSpec, seed: int) -> spec.DrawerInstance:
+        instance = spec.generate(problem_spec, seed)
+        spec.check_instance(instance)
+        return instance
+
+    def instance_from_dict(self, data: Mapping[str, Any]) -> spec.DrawerInstance:
+        return spec.instance_from_dict(data)
+
+    def initial_problem(self, instance: spec.DrawerInstance) -> Problem:
+        return model.initial_problem(instance)
+
+    def n_objects(self, instance: spec.DrawerInstance) -> int:
+        return len(instance.objects)
+
+    def build_scene(self, instance: spec.DrawerInstance) -> Any:
+        from tampbench.domains.drawer.scene import build_scene
+
+        return build_scene(instance)
+
+    def make_refiner(self, scene: Any, motion_planner: Any, interface: Any, motion_time_s: float,
+                     deadline: float) -> Any:
+        from tampbench.domains.cluttered_table.refiner import RefinerSettings
+        from tampbench.domains.drawer.refiner import DrawerRefiner
+
+        settings = RefinerSettings(samples_per_reference=interface.samples_per_reference,
+                                   candidate_order=interface.candidate_order, motion_time_s=motion_time_s)
+        return DrawerRefiner(scene, motion_planner, settings, deadline)
+
+    def validate(self, instance: spec.DrawerInstance, plan: Any, segments: Any) -> Any:
+        from tampbench.domains.drawer.validation import validate
+
+        return validate(instance, plan, segments)

@@ -1,0 +1,93 @@
+"""The symbolic model of the drawer domain: the cluttered table's pick and put-down on the counter,
+plus open-drawer and pick-from-drawer over a pull-distance reference.
+
+`pull_closed` is the closed drawer; `pull_open` is a reference to how far the drawer is pulled, a
+value the open-drawer pose generator samples. Learned facts: `(drawer-blocked b pull_open)` (b is in
+the way of the drawer opened that far), `(unreachable-at o pull_open)` (o cannot be grasped in the
+drawer opened that far), `(base-blocked p d)` (base pose p collides with the drawer at d).
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from tampbench.domains.cluttered_table import model as table_model
+from tampbench.domains.cluttered_table.model import grasp_base_ref, grasp_ref, putdown_base_ref, putdown_ref
+from tampbench.domains.drawer.spec import INNER, DrawerInstance
+from tampbench.taskplan.pddl import ActionSchema, Domain, Problem, Quantified
+
+PULL_CLOSED, PULL_OPEN = "pull_closed", "pull_open"
+OPEN_BASE = "bp_drawer"
+
+_table_pick = table_model.DOMAIN.action("pick")
+_table_putdown = table_model.DOMAIN.action("putdown")
+_clear_drawer_blocked = Quantified((("?d", "pull"),), ("drawer-blocked", "?o", "?d"))
+
+DOMAIN = Domain(
+    name="drawer",
+    types=(*table_model.DOMAIN.types, "pull"),
+    predicates=(
+        *table_model.DOMAIN.predicates,
+        ("drawer-at", (("?d", "pull"),)),
+        ("is-open-pull", (("?d", "pull"),)),
+        ("is-closed-pull", (("?c", "pull"),)),
+        ("is-bpfo", (("?p", "bpose"),)),
+        ("in-drawer", (("?o", "obj"),)),
+        ("drawer-blocked", (("?b", "obj"), ("?d", "pull"))),
+        ("unreachable-at", (("?o", "obj"), ("?d", "pull"))),
+        ("base-blocked", (("?p", "bpose"), ("?d", "pull"))),
+    ),
+    actions=(
+        ActionSchema(
+            name="move",
+            parameters=(("?from", "bpose"), ("?to", "bpose"), ("?d", "pull")),
+            pre=(("robot-at", "?from"), ("drawer-at", "?d")),
+            pre_not=(("base-blocked", "?to", "?d"),),
+            add=(("robot-at", "?to"),),
+            delete=(("robot-at", "?from"),),
+        ),
+        replace(_table_pick, delete_forall=(*_table_pick.delete_forall, _clear_drawer_blocked)),
+        _table_putdown,
+        ActionSchema(
+            name="open-drawer",
+            parameters=(("?g", "gripper"), ("?p", "bpose"), ("?c", "pull"), ("?d", "pull")),
+            pre=(("empty", "?g"), ("robot-at", "?p"), ("is-bpfo", "?p"), ("drawer-at", "?c"),
+                 ("is-closed-pull", "?c"), ("is-open-pull", "?d")),
+            pre_forall_not=(Quantified((("?b", "obj"),), ("drawer-blocked", "?b", "?d")),),
+            add=(("drawer-at", "?d"),),
+            delete=(("drawer-at", "?c"),),
+        ),
+        ActionSchema(
+            name="pick-from-drawer",
+            parameters=(("?o", "obj"), ("?g", "gripper"), ("?p", "bpose"), ("?q", "gpose"), ("?d", "pull")),
+            pre=(("empty", "?g"), ("robot-at", "?p"), ("in-drawer", "?o"), ("is-bpfg", "?p", "?o"),
+                 ("is-gpfg", "?q", "?o"), ("drawer-at", "?d"), ("is-open-pull", "?d")),
+            pre_not=(("unreachable-at", "?o", "?d"),),
+            pre_forall_not=(Quantified((("?b", "obj"),), ("obstructs", "?b", "?q", "?o")),),
+            add=(("in", "?o", "?g"), ("holding", "?o")),
+            delete=(("empty", "?g"), ("in-drawer", "?o")),
+        ),
+    ),
+)
+
+
+def initial_problem(instance: DrawerInstance) -> Problem:
+    objects: dict[str, str] = {table_model.INIT_BASE: "bpose", OPEN_BASE: "bpose", PULL_CLOSED: "pull",
+                               PULL_OPEN: "pull"}
+    init: set[tuple[str, ...]] = {("robot-at", table_model.INIT_BASE), ("is-bpfo", OPEN_BASE),
+                                  ("drawer-at", PULL_CLOSED), ("is-closed-pull", PULL_CLOSED),
+                                  ("is-open-pull", PULL_OPEN)}
+    for g in instance.arms:
+        objects[g] = "gripper"
+        init.add(("empty", g))
+    for name in instance.object_names:
+        objects[name] = "obj"
+        objects[grasp_base_ref(name)] = "bpose"
+        objects[grasp_ref(name)] = "gpose"
+        objects[putdown_ref(name)] = "loc"
+        objects[putdown_base_ref(name)] = "bpose"
+        init |= {("is-bpfg", grasp_base_ref(name), name), ("is-gpfg", grasp_ref(name), name),
+                 ("is-pdp", putdown_ref(name), name), ("is-bpfpd", putdown_base_ref(name), name)}
+        init.add(("in-drawer", name) if name == INNER else ("on-table", name))
+    return Problem(name=f"{instance.problem}-seed{instance.seed}", domain=DOMAIN, objects=objects,
+                   init=frozenset(init), goal=(("holding", instance.target),))

@@ -1,0 +1,316 @@
+"""Pose generators and refinement of the drawer actions, on top of the cluttered table's.
+
+open-drawer: tucked -> in front of the handle (OMPL), -> around the handle (straight), the drawer
+follows the hand along a straight Cartesian pull of `pull_open` metres checked at every centimetre,
+let go, back off (straight), tucked (OMPL). Its pose generator samples pull distances in the
+cabinet's range and yields them shortest first, so a partial opening is tried before a full one.
+Failures become `(drawer-blocked b pull_open)` when the opening drawer (or the pulling arm) runs into
+b, `(unreachable-at inner pull_open)` when picking from the drawer collides with the cabinet, and
+`(base-blocked p d)` when a base pose collides with the drawer at d.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Iterator, Sequence
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from tampbench.domains.cluttered_table import grasps
+from tampbench.domains.cluttered_table.refiner import REACH_SEEDS, ClutteredTableRefiner, PickData
+from tampbench.domains.drawer.model import OPEN_BASE, PULL_CLOSED
+from tampbench.domains.drawer.scene import CARCASS, DRAWER, DrawerScene
+from tampbench.domains.drawer.spec import INNER
+from tampbench.interface.refinement import Candidate, GeoState, StepFailure, StepSuccess
+from tampbench.interface.trajectory import Segment
+from tampbench.motion.query import SpaceKind, first_invalid, interpolate
+from tampbench.taskplan.pddl import Atom, GroundAction
+from tampbench.world.collision import Attachment
+from tampbench.world.robot import ArmConf
+from tampbench.world.transforms import IDENTITY_QUAT, Pose
+
+PULL_STEP = 0.01  # metres between checked states of the pull
+HANDLE_APPROACH = 0.08  # the hand comes to the handle from this far in front
+RELEASE_BACKOFF = 0.06  # and backs off this far after letting go
+MIN_PULL = 0.04
+
+
+@dataclass(frozen=True)
+class OpenData:
+    arm: str
+    pull: float
+    q_pre: ArmConf
+    q_handle: ArmConf
+    pull_path: tuple[ArmConf, ...]  # one configuration per PULL_STEP, the last at `pull`
+    q_release: ArmConf
+
+
+def drawer_pose(pull: float) -> Pose:
+    """How a drawer's opening is kept among the object poses of a `GeoState`."""
+    return ((pull, 0.0, 0.0), IDENTITY_QUAT)
+
+
+class DrawerRefiner(ClutteredTableRefiner):
+    scene: DrawerScene
+
+    def __init__(self, *args, **kwargs) -> None:  # type: ignore[no-untyped-def]
+        super().__init__(*args, **kwargs)
+        # the counter is small and the cabinet large: most random base poses collide (cheaply)
+        self.settings = replace(self.settings, base_samples=max(self.settings.base_samples, 400),
+                                base_radius=(0.30, 0.75))
+
+    @property
+    def cabinet(self):  # type: ignore[no-untyped-def]
+        return self.scene.cabinet
+
+    def initial_state(self) -> GeoState:
+        state = super().initial_state()
+        return GeoState(conf=state.conf, object_poses={**state.object_poses, DRAWER: drawer_pose(0.0)},
+                        held=state.held, bindings={**state.bindings, PULL_CLOSED: 0.0})
+
+    @staticmethod
+    def pull_of(state: GeoState) -> float:
+        return float(state.object_poses[DRAWER][0][0])
+
+    def _load(self, state: GeoState, held: Sequence[Attachment] | None = None) -> None:
+        self.cabinet.set_pull(self.pull_of(state))
+        checker = self.scene.checker
+        checker.set_attachments(state.held if held is None else held)
+        checker.set_scene({k: v for k, v in state.object_poses.items() if k != DRAWER})
+
+    def _in_drawer(self, state: GeoState, obj: str) -> bool:
+        return obj == INNER and not any(h.obj == obj for h in state.held) and \
+            state.object_poses[obj][0][2] < self.scene.instance.cabinet.drawer_floor_z + 0.2
+
+    def _grasp_point(self, state: GeoState, obj: str) -> tuple[float, float, float]:
+        x, y, z = state.object_poses[obj][0]
+        if self._in_drawer(state, obj):
+            top = z + self.scene.instance.obj(obj).height / 2
+            return (x, y, top - 0.02)  # above the drawer's low walls
+        return (x, y, z)
+
+    def _reach_ignore(self, obj: str | None) -> frozenset[str]:
+        ignore = super()._reach_ignore(obj)
+        return ignore | {DRAWER} if obj == INNER else ignore  # the carcass never moves: no ignoring it
+
+    def _generator_ignore(self, obj: str) -> frozenset[str]:
+        ignore = super()._generator_ignore(obj)
+        return ignore | {DRAWER} if obj == INNER else ignore
+
+    # pose generators ---------------------------------------------------------------------
+    def candidates(self, plan: Sequence[GroundAction], index: int, state: GeoState,
+                   seed: int) -> Iterator[Candidate]:
+        action = plan[index]
+        rng = np.random.default_rng(seed)
+        self._load(state)
+        if action.name == "move" and action.args[1] == OPEN_BASE:
+            return self._open_base_candidates(action, state, rng)
+        if action.name == "open-drawer":
+            return self._open_candidates(action, state, rng)
+        if action.name == "pick-from-drawer":
+            return self._pick_candidates(action, state, rng)
+        return super().candidates(plan, index, state, seed)
+
+    def _open_base_candidates(self, action: GroundAction, state: GeoState,
+                              rng: np.random.Generator) -> Iterator[Candidate]:
+        bound = state.bindings.get(OPEN_BASE)
+        if bound is not None:
+            yield Candidate({OPEN_BASE: bound}, tuple(bound), f"{OPEN_BASE} (bound)")
+            return
+        hx, hy, hz = self.cabinet.spec.handle_position
+        middle = (hx - self.cabinet.spec.travel / 2, hy, hz)
+
+        def samples() -> Iterator[tuple[int, Candidate]]:
+            arms = self.scene.instance.arms
+            for _ in range(self.settings.base_samples):
+                if time.perf_counter() > self.deadline:
+                    return
+                arm = arms[int(rng.integers(len(arms)))]
+                sample = self._sample_base_near(middle, arm, state, rng)
+                if sample is None or not self._can_pull_from(sample[0], arm, rng):
+                    continue
+                if sample is not None:
+                    base, touched = sample
+                    yield touched, Candidate({OPEN_BASE: base}, base, f"{OPEN_BASE}=({base[0]:.2f}, "
+                                                                      f"{base[1]:.2f}, {base[2]:.2f})")
+
+        yield from self._ranked(samples())
+
+    def _can_pull_from(self, base: tuple[float, float, float], arm: str, rng: np.random.Generator) -> bool:
+        """Whether the arm reaches the handle both closed and fully pulled out from `base`."""
+        arm_base = self._arm_base(base, arm)
+        travel = self.cabinet.spec.travel
+        return any(
+            self._ik(arm_base, self._handle_tool(0.0, roll), REACH_SEEDS, rng, 1) is not None
+            and self._ik(arm_base, self._handle_tool(travel, roll), REACH_SEEDS, rng, 1) is not None
+            for roll in grasps.ROLLS
+        )
+
+    def _handle_tool(self, pull: float, roll: float) -> Pose:
+        hx, hy, hz = self.cabinet.spec.handle_position
+        return grasps.side_grasp_tool_pose((hx - pull, hy, hz), 0.0, roll)
+
+    def _open_candidates(self, action: GroundAction, state: GeoState,
+                         rng: np.random.Generator) -> Iterator[Candidate]:
+        arm, _, _, pull_ref = action.args
+        if state.holding(arm) is not None or self.pull_of(state) > 0.0:
+            return
+        travel = self.cabinet.spec.travel
+        wanted = self.settings.samples_per_reference + 2
+        width = (travel - MIN_PULL) / wanted  # one value per stratum of the range, shortest first
+        pulls = [MIN_PULL + width * (i + float(rng.uniform(0.0, 1.0))) for i in range(wanted)]
+        arm_base = self._arm_base(state.conf.base, arm)
+        found = 0
+        for pull in pulls:  # shortest first: open only as far as needed
+            if found >= wanted or time.perf_counter() > self.deadline:
+                return
+            data = self._open_motion(state, arm, arm_base, round(pull, 3), rng)
+            if data is not None:
+                found += 1
+                yield Candidate({pull_ref: data.pull}, data, f"pull {data.pull:.2f} m")
+
+    def _open_motion(self, state: GeoState, arm: str, arm_base: Pose, pull: float,
+                     rng: np.random.Generator) -> OpenData | None:
+        """IK for the whole opening; plan-independent checks only (movables ignored)."""
+        ignore = self.movables
+        for roll in grasps.ROLLS:
+            handle = self._handle_tool(0.0, roll)
+            q_handle = self._ik(arm_base, handle, REACH_SEEDS, rng)
+            if q_handle is None:
+                continue
+            q_pre = self._ik(arm_base, grasps.backed_off(handle, 0.0, HANDLE_APPROACH), [q_handle], rng, 0)
+            if q_pre is None:
+                continue
+            path, last = [], q_handle
+            steps = max(1, math.ceil(pull / PULL_STEP))
+            for step in range(1, steps + 1):
+                q = self._ik(arm_base, self._handle_tool(pull * step / steps, roll), [last], rng, 0)
+                if q is None or max(abs(a - b) for a, b in zip(q, last, strict=True)) > 0.3:
+                    break
+                path.append(q)
+                last = q
+            if len(path) < steps:
+                continue
+            release = grasps.backed_off(self._handle_tool(pull, roll), 0.0, RELEASE_BACKOFF)
+            q_release = self._ik(arm_base, release, [last], rng, 0)
+            if q_release is None:
+                continue
+            if not (self._free(state.conf.with_arm(arm, q_pre), ignore)
+                    and self._free(state.conf.with_arm(arm, q_handle), ignore)):
+                continue
+            return OpenData(arm, pull, q_pre, q_handle, tuple(path), q_release)
+        return None
+
+    # refinement --------------------------------------------------------------------------
+    def refine(self, action: GroundAction, candidate: Candidate, state: GeoState,
+               index: int) -> StepSuccess | StepFailure:
+        if action.name == "open-drawer":
+            return self._refine_open(action, candidate, state, index)
+        if action.name == "pick-from-drawer":
+            return self._refine_pick(action, candidate, state, index)
+        if action.name == "move":
+            return self._refine_base_move(action, candidate, state, index)
+        return super().refine(action, candidate, state, index)
+
+    def _opened(self, state: GeoState, pull: float) -> dict[str, Pose]:
+        poses = {**state.object_poses, DRAWER: drawer_pose(pull)}
+        if self._in_drawer(state, INNER):
+            poses[INNER] = self.scene.inner_pose(pull)
+        return poses
+
+    def _pull_hits(self, state: GeoState, data: OpenData, ignore: frozenset[str]) -> tuple[set[str], bool]:
+        """What the drawer and the pulling arm run into: (names, stopped at the first)."""
+        conf, hits = state.conf, set()
+        steps = len(data.pull_path)
+        for number, q in enumerate(data.pull_path, start=1):
+            pull = data.pull * number / steps
+            poses = self._opened(state, pull)
+            self.cabinet.set_pull(pull)
+            self.scene.checker.set_scene({k: v for k, v in poses.items() if k != DRAWER})
+            hits |= self.scene.checker.colliding(conf.with_arm(data.arm, q), ignore, stop_at_first=False)
+        return hits, bool(hits)
+
+    def _refine_open(self, action: GroundAction, candidate: Candidate, state: GeoState,
+                     index: int) -> StepSuccess | StepFailure:
+        arm, _, _, pull_ref = action.args
+        data: OpenData = candidate.data
+        conf = state.conf
+        lower, upper = self._arm_bounds(arm)
+        tucked = conf.arm(arm)
+        after = GeoState(conf=conf, object_poses=self._opened(state, data.pull), held=state.held,
+                         bindings={**state.bindings, **candidate.bindings})
+
+        def explain() -> list[Atom]:
+            hits, _ = self._pull_hits(state, data, frozenset())
+            self._load(state)
+            blockers = set(hits) & self.movables
+            blockers |= self._blockers_along(state, state.held, conf, arm, tucked, data.q_pre, True)
+            return [("drawer-blocked", b, pull_ref) for b in sorted(blockers - {INNER})]
+
+        def fail(message: str) -> StepFailure:
+            return StepFailure(f"open the drawer {data.pull:.2f} m: {message}", explain)
+
+        self._load(state)
+        free = self._arm_valid(conf, arm)
+        res = self.settings.check_resolution
+        if not (free(data.q_pre) and free(data.q_handle)):
+            return fail("the handle is blocked")
+        if first_invalid(SpaceKind.JOINTS, (data.q_pre, data.q_handle), free, res) is not None:
+            hits = set()
+            for q in interpolate(SpaceKind.JOINTS, data.q_pre, data.q_handle, res):
+                hits |= self.scene.checker.colliding(conf.with_arm(arm, q), stop_at_first=False)
+            return fail(f"the approach to the handle runs into {sorted(hits)}")
+        hits, _ = self._pull_hits(state, data, frozenset())
+        if hits:
+            return fail(f"the pull runs into {sorted(hits)}")
+        self._load(after)
+        free_after = self._arm_valid(conf, arm)
+        path = (data.pull_path[-1], data.q_release)
+        if first_invalid(SpaceKind.JOINTS, path, free_after, res) is not None:
+            return fail("letting go of the handle is blocked")
+        back = self._plan(SpaceKind.JOINTS, lower, upper, data.q_release, tucked, free_after)
+        if back is None:
+            return fail(f"no arm path back to the tucked pose ({self.last_motion_failure})")
+        self._load(state)
+        reach = self._plan(SpaceKind.JOINTS, lower, upper, tucked, data.q_pre, free)
+        if reach is None:
+            return fail(f"no arm path to the handle ({self.last_motion_failure})")
+        label = str(action)
+        segments = (Segment(index, label, "reach", arm, reach),
+                    Segment(index, label, "approach", arm, (data.q_pre, data.q_handle), attach=DRAWER),
+                    Segment(index, label, "pull", arm, (data.q_handle, *data.pull_path), detach=DRAWER),
+                    Segment(index, label, "release", arm, path),
+                    Segment(index, label, "tuck", arm, back))
+        return StepSuccess(segments, after)
+
+    def _refine_base_move(self, action: GroundAction, candidate: Candidate, state: GeoState,
+                          index: int) -> StepSuccess | StepFailure:
+        result = super()._refine_move(action, candidate, state, index)
+        if isinstance(result, StepSuccess):
+            return result
+        target, drawer_state = action.args[1], action.args[2]
+        goal = tuple(candidate.data)
+        self._load(state)
+        hits = self.scene.checker.colliding(state.conf.with_base(goal), stop_at_first=False)  # type: ignore[arg-type]
+        facts: list[Atom] = [("base-blocked", target, drawer_state)] if DRAWER in hits else []
+        return StepFailure(result.message, lambda: facts)
+
+    def _pick_facts(self, action: GroundAction, blockers: set[str], state: GeoState,
+                    data: PickData) -> list[Atom]:
+        facts = super()._pick_facts(action, blockers, state, data)
+        if action.name != "pick-from-drawer":
+            return facts
+        obj, arm, _, _, pull_ref = action.args
+        self._load(state)
+        held = Attachment(arm, obj, data.tool_to_object)
+        static: set[str] = set()
+        for q, carried in ((data.q_pre, state.held), (data.q_grasp, state.held),
+                           (data.q_raise, (*state.held, held))):
+            self._load(state, carried)
+            static |= self.scene.checker.colliding(state.conf.with_arm(arm, q), self.movables,
+                                                   stop_at_first=False)
+        if static & {DRAWER, CARCASS}:
+            facts.append(("unreachable-at", obj, pull_ref))
+        return facts
