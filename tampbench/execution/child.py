@@ -129,6 +129,7 @@ def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
         "trajectory_length": path_length(segments),
         "validation_states": states,
         "n_objects": domain.n_objects(instance),
+        **(domain.solution_metrics(instance, loop.steps) if outcome is Outcome.SOLVED else {}),
     }
 
 

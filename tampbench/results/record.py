@@ -39,6 +39,9 @@ class RunRecord:
     time_limit_s: float
     variant: str = ""  # the sweep's problem parameters, e.g. "objects.count=10"
     process_wall_s: float = 0.0  # the run's whole process: start-up, run, validation, files
+    # domain columns: empty (None) where the domain has no such notion or the run found no plan
+    pull_distance_m: float | None = None  # drawer: how far the solution pulls the drawer
+    outer_moved: bool | None = None  # drawer: whether the solution moves the outer object
 
     def __post_init__(self) -> None:
         valid_outcomes = {o.value for o in Outcome}
@@ -68,6 +71,11 @@ class RunRecord:
                 continue
             value = data[f.name]
             kind = f.type if isinstance(f.type, str) else f.type.__name__
+            if kind.endswith(" | None"):
+                if value is None or value == "":
+                    kwargs[f.name] = None
+                    continue
+                kind = kind.removesuffix(" | None")
             if kind == "int":
                 value = int(value)
             elif kind == "float":

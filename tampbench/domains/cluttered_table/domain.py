@@ -59,3 +59,6 @@ class ClutteredTable:
         from tampbench.domains.cluttered_table.validation import validate
 
         return validate(instance, plan, segments)
+
+    def solution_metrics(self, instance: spec.ClutteredTableInstance, steps: Any) -> dict[str, Any]:
+        return {}

@@ -1,4 +1,5 @@
-"""Side grasps of upright cylinders: gripper poses around the object, pregrasp and raise waypoints."""
+"""Grasps of upright cylinders: side grasps around the object (and top grasps from above, for
+domains that allow them), pregrasp and raise waypoints."""
 
 from __future__ import annotations
 
@@ -19,6 +20,12 @@ def side_grasp_tool_pose(center: Vec3, approach_yaw: float, roll: float) -> Pose
     )
     rolled = multiply(horizontal, ((0.0, 0.0, 0.0), quat_from_euler(0.0, 0.0, roll)))
     return (tuple(center), rolled[1])  # type: ignore[return-value]
+
+
+def top_grasp_tool_pose(center: Vec3, yaw: float) -> Pose:
+    """The tool pose that holds an upright cylinder at `center` from above, fingers closing across `yaw`."""
+    down = multiply(((0.0, 0.0, 0.0), yaw_quat(yaw)), ((0.0, 0.0, 0.0), quat_from_euler(math.pi, 0.0, 0.0)))
+    return (tuple(center), down[1])  # type: ignore[return-value]
 
 
 def approach_vector(approach_yaw: float) -> Vec3:

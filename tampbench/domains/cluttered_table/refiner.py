@@ -247,7 +247,7 @@ class ClutteredTableRefiner:
                 bindings[loc] = focus_xy
                 instance = self.scene.instance
                 focus = resting_pose(instance.table, instance.obj(placing), *focus_xy)[0]
-            sample = self._sample_base_near(focus, arm, state, rng, self._reach_ignore(obj or placing))
+            sample = self._sample_base_near(focus, arm, state, rng, self._reach_ignore(obj or placing), obj)
             if sample is None:
                 continue
             base, touched = sample
@@ -286,8 +286,9 @@ class ClutteredTableRefiner:
         state: GeoState,
         rng: np.random.Generator,
         reach_ignore: frozenset[str] | None = None,
+        obj: str | None = None,
     ) -> tuple[tuple[float, float, float], int] | None:
-        """A base pose facing `focus` and how many movables its nominal grasp touches."""
+        """A base pose facing `focus` and how many movables its nominal grasp (of `obj`) touches."""
         lo, hi = self.settings.base_radius
         distance = float(rng.uniform(lo, hi))
         angle = float(rng.uniform(-math.pi, math.pi))
@@ -310,7 +311,7 @@ class ClutteredTableRefiner:
             return None
         # reachable: a side grasp facing the arm has a collision-free IK answer (movables ignored)
         approach = math.atan2(focus[1] - arm_xy[1], focus[0] - arm_xy[0])
-        tool = grasps.side_grasp_tool_pose(focus, approach, 0.0)
+        tool = self._reach_tool(focus, approach, obj, state)
         q = self._ik(self._arm_base(base, arm), tool, REACH_SEEDS, rng, random_seeds=1)
         if q is None:
             return None
@@ -321,6 +322,12 @@ class ClutteredTableRefiner:
         if not self._free(conf.with_arm(arm, q), ignore):
             return None
         return base, len(self._touched(conf.with_arm(arm, q)))
+
+    def _reach_tool(
+        self, focus: tuple[float, float, float], approach: float, obj: str | None, state: GeoState
+    ) -> Pose:
+        """The nominal grasp a base-pose generator checks for reachability: a side grasp facing the arm."""
+        return grasps.side_grasp_tool_pose(focus, approach, 0.0)
 
     def _sample_location(
         self, state: GeoState, obj: str, rng: np.random.Generator
@@ -496,22 +503,24 @@ class ClutteredTableRefiner:
         check = self.settings.check_resolution
         if kind is SpaceKind.JOINTS and first_invalid(kind, (start, goal), valid, check) is None:
             return (start, goal)  # the straight line is free: no planner call needed
-        remaining = self.deadline - time.perf_counter()
-        if remaining <= 0:
-            self.last_motion_failure = "out of time"
-            return None
-        query = MotionQuery(kind, lower, upper, start, goal, valid, self.settings.resolution)
-        self.counters.motion_planner_calls += 1
-        result = self.planner.plan(query, min(self.settings.motion_time_s, remaining))
-        self.counters.motion_time_s += result.time_s
-        if result.status is not MotionStatus.SOLVED or result.path is None:
-            self.last_motion_failure = result.status.value
-            return None
-        # re-check at the validation resolution: a path that fails it is no path
-        if first_invalid(kind, result.path, valid, check) is not None:
+        # a path that fails the re-check at the validation resolution is no path: plan once more,
+        # checking edges as finely as the re-check does
+        for resolution in (self.settings.resolution, check / 2):
+            remaining = self.deadline - time.perf_counter()
+            if remaining <= 0:
+                self.last_motion_failure = "out of time"
+                return None
+            query = MotionQuery(kind, lower, upper, start, goal, valid, resolution)
+            self.counters.motion_planner_calls += 1
+            result = self.planner.plan(query, min(self.settings.motion_time_s, remaining))
+            self.counters.motion_time_s += result.time_s
+            if result.status is not MotionStatus.SOLVED or result.path is None:
+                self.last_motion_failure = result.status.value
+                return None
+            if first_invalid(kind, result.path, valid, check) is None:
+                return result.path
             self.last_motion_failure = "path failed the fine re-check"
-            return None
-        return result.path
+        return None
 
     def _arm_valid(
         self, conf: RobotConf, arm: str, ignore: frozenset[str] = frozenset()

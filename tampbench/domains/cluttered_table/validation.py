@@ -26,6 +26,7 @@ from tampbench.world.robot import RobotConf
 from tampbench.world.transforms import Pose, invert, multiply
 
 GRASP_TOLERANCE = 0.015  # metres between the tool point and the object's axis
+FINGER_HALF_HEIGHT = 0.01  # the finger pads reach this far above and below the tool point
 CONTINUITY_TOLERANCE = 1e-6
 
 
@@ -137,7 +138,7 @@ def replay(  # type: ignore[no-untyped-def]
             if articulation is not None and obj in articulation.names:
                 problem = articulation.grip(obj, segment.part, conf, change is not None)
             elif change is not None:
-                problem = _attach(scene, conf, segment.part, obj, poses, held)
+                problem = _attach(scene, instance, conf, segment.part, obj, poses, held)
             else:
                 problem = _detach(scene, instance, conf, segment.part, obj, poses, held)
             if problem:
@@ -176,17 +177,21 @@ def _replay(  # type: ignore[no-untyped-def]
     return ValidationReport(True, "every state collision-free and the goal reached", checked)
 
 
-def _attach(scene, conf: RobotConf, arm: str, obj: str, poses, held) -> str | None:  # type: ignore[no-untyped-def]
+def _attach(scene, instance, conf: RobotConf, arm: str, obj: str, poses, held) -> str | None:  # type: ignore[no-untyped-def]
     if arm not in ("left", "right"):
         return f"the base cannot take `{obj}`"
     if obj in held or any(a.arm == arm for a in held.values()):
         return f"cannot take `{obj}`: it or the {arm} gripper is already busy"
     scene.robot.set_conf(conf)
     tool = scene.robot.tool_pose(arm)
-    centre = poses[obj][0]
-    offset = math.dist(tool[0], centre)
-    if offset > GRASP_TOLERANCE:
-        return f"`{obj}` is {offset * 100:.1f} cm from the {arm} gripper's fingers"
+    (x, y, z), _ = poses[obj]
+    off_axis = math.hypot(tool[0][0] - x, tool[0][1] - y)
+    if off_axis > GRASP_TOLERANCE:
+        return f"`{obj}` is {off_axis * 100:.1f} cm from the {arm} gripper's fingers"
+    reach = instance.obj(obj).height / 2 - FINGER_HALF_HEIGHT
+    if abs(tool[0][2] - z) > reach:
+        return f"the {arm} gripper's fingers are {abs(tool[0][2] - z) * 100:.1f} cm from `{obj}`'s middle " \
+               f"(at most {reach * 100:.1f} cm keeps them on it)"
     held[obj] = Attachment(arm, obj, multiply(invert(tool), poses[obj]))
     return None
 

@@ -55,3 +55,10 @@ class Drawer:
         from tampbench.domains.drawer.validation import validate
 
         return validate(instance, plan, segments)
+
+    def solution_metrics(self, instance: spec.DrawerInstance, steps: Any) -> dict[str, Any]:
+        """How far the solution pulls the drawer, and whether it moves the outer object first."""
+        opened = [s for s in steps if s.action.name == "open-drawer"]
+        pulls = [float(s.candidate.bindings[s.action.args[3]]) for s in opened]
+        moved = any(s.action.name == "pick" and s.action.args[0] == spec.OUTER for s in steps)
+        return {"pull_distance_m": pulls[-1] if pulls else None, "outer_moved": moved}

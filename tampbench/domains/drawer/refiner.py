@@ -2,8 +2,9 @@
 
 open-drawer: tucked -> in front of the handle (OMPL), -> around the handle (straight), the drawer
 follows the hand along a straight Cartesian pull of `pull_open` metres checked at every centimetre,
-let go, back off (straight), tucked (OMPL). Its pose generator samples pull distances in the
-cabinet's range and yields them shortest first, so a partial opening is tried before a full one.
+let go, back off (straight), tucked (OMPL). Its pose generator samples pull distances, one per
+stratum of the range from the shortest useful pull (the contents just out past the cabinet's front)
+to the full travel, and yields them shortest first: a partial opening is tried before a full one.
 Failures become `(drawer-blocked b pull_open)` when the opening drawer (or the pulling arm) runs into
 b, `(unreachable-at inner pull_open)` when picking from the drawer collides with the cabinet, and
 `(base-blocked p d)` when a base pose collides with the drawer at d.
@@ -28,13 +29,18 @@ from tampbench.interface.trajectory import Segment
 from tampbench.motion.query import SpaceKind, first_invalid, interpolate
 from tampbench.taskplan.pddl import Atom, GroundAction
 from tampbench.world.collision import Attachment
-from tampbench.world.robot import ArmConf
-from tampbench.world.transforms import IDENTITY_QUAT, Pose
+from tampbench.world.robot import ArmConf, RobotConf
+from tampbench.world.transforms import IDENTITY_QUAT, Pose, invert, multiply
 
 PULL_STEP = 0.01  # metres between checked states of the pull
 HANDLE_APPROACH = 0.08  # the hand comes to the handle from this far in front
 RELEASE_BACKOFF = 0.06  # and backs off this far after letting go
+RELEASE_LIFT = 0.075  # or lifts its fingers this far, over the handle bar
 MIN_PULL = 0.04
+# IK seeds for grasps from above (the arm's own frame): Panda's "ready" pose and a longer reach
+TOP_SEEDS: tuple[ArmConf, ...] = ((0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785),
+                                  (0.0, 0.3, 0.0, -1.8, 0.0, 2.1, 0.785))
+FINGER_CLEARANCE = 0.08  # room for the hand and wrist, coming down in front of the cabinet top
 
 
 @dataclass(frozen=True)
@@ -91,13 +97,11 @@ class DrawerRefiner(ClutteredTableRefiner):
             return (x, y, top - 0.02)  # above the drawer's low walls
         return (x, y, z)
 
-    def _reach_ignore(self, obj: str | None) -> frozenset[str]:
-        ignore = super()._reach_ignore(obj)
-        return ignore | {DRAWER} if obj == INNER else ignore  # the carcass never moves: no ignoring it
-
-    def _generator_ignore(self, obj: str) -> frozenset[str]:
-        ignore = super()._generator_ignore(obj)
-        return ignore | {DRAWER} if obj == INNER else ignore
+    def _reach_tool(self, focus: tuple[float, float, float], approach: float, obj: str | None,
+                    state: GeoState) -> Pose:
+        if obj is not None and self._in_drawer(state, obj):
+            return grasps.top_grasp_tool_pose(focus, approach)  # the hand's thin side to the drawer front
+        return super()._reach_tool(focus, approach, obj, state)
 
     # pose generators ---------------------------------------------------------------------
     def candidates(self, plan: Sequence[GroundAction], index: int, state: GeoState,
@@ -110,8 +114,57 @@ class DrawerRefiner(ClutteredTableRefiner):
         if action.name == "open-drawer":
             return self._open_candidates(action, state, rng)
         if action.name == "pick-from-drawer":
-            return self._pick_candidates(action, state, rng)
+            return self._drawer_pick_candidates(action, state, rng)
         return super().candidates(plan, index, state, seed)
+
+    def _drawer_pick_candidates(self, action: GroundAction, state: GeoState,
+                                rng: np.random.Generator) -> Iterator[Candidate]:
+        obj, arm, _, grasp_ref, _ = action.args
+        if state.holding(arm) is not None or not self._in_drawer(state, obj):
+            return
+        yield from self._ranked(self._top_grasp_samples(state, obj, arm, grasp_ref, rng))
+
+    def _top_grasp_samples(self, state: GeoState, obj: str, arm: str, grasp_ref: str,
+                           rng: np.random.Generator) -> Iterator[tuple[int, Candidate]]:
+        """Grasps from above (the drawer's front panel stands higher than its contents, so no side
+        grasp gets past it): fingers closing across the arm's direction, give or take
+        `approach_spread`; pregrasp above, lift straight up."""
+        robot = self.scene.robot
+        arm_base = self._arm_base(state.conf.base, arm)
+        object_pose = state.object_poses[obj]
+        point = self._grasp_point(state, obj)
+        others = self._generator_ignore(obj)
+        (ax, ay, _), _ = arm_base
+        facing = math.atan2(point[1] - ay, point[0] - ax)  # fingers across it: the hand's thin side out
+        for _ in range(self.settings.raw_samples):
+            if time.perf_counter() > self.deadline:
+                return
+            spread = self.settings.approach_spread
+            yaw = facing + float(rng.uniform(-spread, spread))
+            tool = grasps.top_grasp_tool_pose(point, yaw)
+            q_grasp = self._ik(arm_base, tool, TOP_SEEDS, rng)
+            if q_grasp is None:
+                continue
+            q_pre = self._ik(arm_base, grasps.raised(tool, grasps.APPROACH_DISTANCE), [q_grasp], rng)
+            q_raise = self._ik(arm_base, grasps.raised(tool), [q_grasp], rng)
+            if q_pre is None or q_raise is None:
+                continue
+            self._load(state)
+            if not (self._free(state.conf.with_arm(arm, q_pre), others)
+                    and self._free(state.conf.with_arm(arm, q_grasp), others)):
+                continue
+            robot.set_conf(state.conf.with_arm(arm, q_grasp))
+            tool_to_object = multiply(invert(robot.tool_pose(arm)), object_pose)
+            self._load(state, (*state.held, Attachment(arm, obj, tool_to_object)))
+            if not self._free(state.conf.with_arm(arm, q_raise), others):
+                continue
+            touched = self._touched(state.conf.with_arm(arm, q_raise), obj)
+            self._load(state)
+            touched |= self._touched(state.conf.with_arm(arm, q_pre), obj)
+            touched |= self._touched(state.conf.with_arm(arm, q_grasp), obj)
+            yield len(touched), Candidate({grasp_ref: ("top", round(yaw, 4))},
+                                          PickData(arm, q_pre, q_grasp, q_raise, tool_to_object),
+                                          f"{grasp_ref}: from above, yaw {yaw:.2f} rad")
 
     def _open_base_candidates(self, action: GroundAction, state: GeoState,
                               rng: np.random.Generator) -> Iterator[Candidate]:
@@ -128,12 +181,12 @@ class DrawerRefiner(ClutteredTableRefiner):
                 if time.perf_counter() > self.deadline:
                     return
                 arm = arms[int(rng.integers(len(arms)))]
+                self._load(state)  # generators are lazy: refinement may have loaded another state
                 sample = self._sample_base_near(middle, arm, state, rng)
                 if sample is None or not self._can_pull_from(sample[0], arm, rng):
                     continue
-                if sample is not None:
-                    base, touched = sample
-                    yield touched, Candidate({OPEN_BASE: base}, base, f"{OPEN_BASE}=({base[0]:.2f}, "
+                base, touched = sample
+                yield touched, Candidate({OPEN_BASE: base}, base, f"{OPEN_BASE}=({base[0]:.2f}, "
                                                                       f"{base[1]:.2f}, {base[2]:.2f})")
 
         yield from self._ranked(samples())
@@ -158,24 +211,36 @@ class DrawerRefiner(ClutteredTableRefiner):
         if state.holding(arm) is not None or self.pull_of(state) > 0.0:
             return
         travel = self.cabinet.spec.travel
+        shortest = min(self._shortest_useful_pull(state), travel)
         wanted = self.settings.samples_per_reference + 2
-        width = (travel - MIN_PULL) / wanted  # one value per stratum of the range, shortest first
-        pulls = [MIN_PULL + width * (i + float(rng.uniform(0.0, 1.0))) for i in range(wanted)]
+        width = (travel - shortest) / wanted  # one value per stratum of the range, shortest first
+        pulls = [shortest + width * (i + float(rng.uniform(0.0, 1.0))) for i in range(wanted)]
         arm_base = self._arm_base(state.conf.base, arm)
         found = 0
         for pull in pulls:  # shortest first: open only as far as needed
             if found >= wanted or time.perf_counter() > self.deadline:
                 return
+            self._load(state)
             data = self._open_motion(state, arm, arm_base, round(pull, 3), rng)
             if data is not None:
                 found += 1
                 yield Candidate({pull_ref: data.pull}, data, f"pull {data.pull:.2f} m")
+
+    def _shortest_useful_pull(self, state: GeoState) -> float:
+        """The generator's lower bound: the drawer's contents must come out past the cabinet's front
+        (by their radius and room for the hand) to be taken from above."""
+        if not self._in_drawer(state, INNER):
+            return MIN_PULL
+        x = state.object_poses[INNER][0][0]
+        clear_at = self.cabinet.spec.front_x - self.scene.instance.obj(INNER).radius - FINGER_CLEARANCE
+        return max(MIN_PULL, x - clear_at)
 
     def _open_motion(self, state: GeoState, arm: str, arm_base: Pose, pull: float,
                      rng: np.random.Generator) -> OpenData | None:
         """IK for the whole opening; plan-independent checks only (movables ignored)."""
         ignore = self.movables
         for roll in grasps.ROLLS:
+            self._load(state)
             handle = self._handle_tool(0.0, roll)
             q_handle = self._ik(arm_base, handle, REACH_SEEDS, rng)
             if q_handle is None:
@@ -193,14 +258,28 @@ class DrawerRefiner(ClutteredTableRefiner):
                 last = q
             if len(path) < steps:
                 continue
-            release = grasps.backed_off(self._handle_tool(pull, roll), 0.0, RELEASE_BACKOFF)
-            q_release = self._ik(arm_base, release, [last], rng, 0)
-            if q_release is None:
-                continue
             if not (self._free(state.conf.with_arm(arm, q_pre), ignore)
                     and self._free(state.conf.with_arm(arm, q_handle), ignore)):
                 continue
-            return OpenData(arm, pull, q_pre, q_handle, tuple(path), q_release)
+            provisional = OpenData(arm, pull, q_pre, q_handle, tuple(path), q_handle)
+            if self._pull_hits(state, provisional, ignore):
+                continue  # the arm runs into itself, the robot or the cabinet as it pulls
+            handle_out = self._handle_tool(pull, roll)
+            q_release = self._release(state.conf, arm, arm_base, handle_out, last, ignore, rng)
+            if q_release is None:
+                continue
+            data = replace(provisional, q_release=q_release)
+            return data
+        return None
+
+    def _release(self, conf: RobotConf, arm: str, arm_base: Pose, handle: Pose, q_held: ArmConf,
+                 ignore: frozenset[str], rng: np.random.Generator) -> ArmConf | None:
+        """Let go of the handle: back off towards the robot or, when the arm is folded, lift the
+        fingers over the bar (scene loaded with the drawer opened)."""
+        for away in (grasps.backed_off(handle, 0.0, RELEASE_BACKOFF), grasps.raised(handle, RELEASE_LIFT)):
+            q = self._ik(arm_base, away, [q_held], rng, 0)
+            if q is not None and not self._path_hits(conf, arm, (q_held, q), ignore):
+                return q
         return None
 
     # refinement --------------------------------------------------------------------------
@@ -220,8 +299,17 @@ class DrawerRefiner(ClutteredTableRefiner):
             poses[INNER] = self.scene.inner_pose(pull)
         return poses
 
-    def _pull_hits(self, state: GeoState, data: OpenData, ignore: frozenset[str]) -> tuple[set[str], bool]:
-        """What the drawer and the pulling arm run into: (names, stopped at the first)."""
+    def _path_hits(self, conf: RobotConf, arm: str, path: Sequence[ArmConf],
+                   ignore: frozenset[str] = frozenset()) -> set[str]:
+        """Everything a straight arm motion runs into (scene as loaded)."""
+        hits: set[str] = set()
+        for a, b in zip(path, path[1:], strict=False):
+            for q in interpolate(SpaceKind.JOINTS, a, b, self.settings.check_resolution):
+                hits |= self.scene.checker.colliding(conf.with_arm(arm, q), ignore, stop_at_first=False)
+        return hits
+
+    def _pull_hits(self, state: GeoState, data: OpenData, ignore: frozenset[str]) -> set[str]:
+        """What the drawer and the pulling arm run into as the drawer slides out (scene left opened)."""
         conf, hits = state.conf, set()
         steps = len(data.pull_path)
         for number, q in enumerate(data.pull_path, start=1):
@@ -230,7 +318,7 @@ class DrawerRefiner(ClutteredTableRefiner):
             self.cabinet.set_pull(pull)
             self.scene.checker.set_scene({k: v for k, v in poses.items() if k != DRAWER})
             hits |= self.scene.checker.colliding(conf.with_arm(data.arm, q), ignore, stop_at_first=False)
-        return hits, bool(hits)
+        return hits
 
     def _refine_open(self, action: GroundAction, candidate: Candidate, state: GeoState,
                      index: int) -> StepSuccess | StepFailure:
@@ -243,7 +331,7 @@ class DrawerRefiner(ClutteredTableRefiner):
                          bindings={**state.bindings, **candidate.bindings})
 
         def explain() -> list[Atom]:
-            hits, _ = self._pull_hits(state, data, frozenset())
+            hits = self._pull_hits(state, data, frozenset())
             self._load(state)
             blockers = set(hits) & self.movables
             blockers |= self._blockers_along(state, state.held, conf, arm, tucked, data.q_pre, True)
@@ -258,18 +346,16 @@ class DrawerRefiner(ClutteredTableRefiner):
         if not (free(data.q_pre) and free(data.q_handle)):
             return fail("the handle is blocked")
         if first_invalid(SpaceKind.JOINTS, (data.q_pre, data.q_handle), free, res) is not None:
-            hits = set()
-            for q in interpolate(SpaceKind.JOINTS, data.q_pre, data.q_handle, res):
-                hits |= self.scene.checker.colliding(conf.with_arm(arm, q), stop_at_first=False)
+            hits = self._path_hits(conf, arm, (data.q_pre, data.q_handle))
             return fail(f"the approach to the handle runs into {sorted(hits)}")
-        hits, _ = self._pull_hits(state, data, frozenset())
+        hits = self._pull_hits(state, data, frozenset())
         if hits:
             return fail(f"the pull runs into {sorted(hits)}")
         self._load(after)
         free_after = self._arm_valid(conf, arm)
         path = (data.pull_path[-1], data.q_release)
         if first_invalid(SpaceKind.JOINTS, path, free_after, res) is not None:
-            return fail("letting go of the handle is blocked")
+            return fail(f"letting go of the handle runs into {sorted(self._path_hits(conf, arm, path))}")
         back = self._plan(SpaceKind.JOINTS, lower, upper, data.q_release, tucked, free_after)
         if back is None:
             return fail(f"no arm path back to the tucked pose ({self.last_motion_failure})")

@@ -1,0 +1,17 @@
+# The object in a drawer (Srivastava et al. 2014, V.A): a handful of random seeds.
+#   tampbench run configs/drawer.yaml
+experiment: drawer
+problem: ../problems/drawer.yaml
+instance_seeds: [0, 1, 2, 3, 4]
+planner_seed: 0
+task_planner: fd-lama-first
+motion_planner: ompl-rrtconnect
+limits:
+  time_s: 60
+  memory_mb: 4096
+  task_planner_time_s: 10
+  motion_planner_time_s: 1.0
+interface:
+  max_traj_count: 5
+  max_refine_attempts: 60
+  samples_per_reference: 4
