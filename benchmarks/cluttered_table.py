@@ -15,17 +15,9 @@ from __future__ import annotations
 import argparse
 import statistics
 import sys
-from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
-
-
-def quartiles(values: list[float]) -> tuple[float, float, float]:
-    if len(values) == 1:
-        return values[0], values[0], values[0]
-    q1, q2, q3 = statistics.quantiles(values, n=4, method="inclusive")
-    return q1, q2, q3
+from common import ROOT, quartiles, run_experiment
 
 
 def main() -> int:
@@ -40,12 +32,6 @@ def main() -> int:
     parser.add_argument("--output", type=Path, default=ROOT / "benchmarks" / "results")
     args = parser.parse_args()
 
-    from tampbench.config.run_config import load_run_config
-    from tampbench.execution.request import requests_for
-    from tampbench.execution.runner import execute_in_process
-    from tampbench.results.experiment import prepare_experiment
-    from tampbench.results.store import ResultStore
-
     sizes = [int(s) for s in args.sizes.split(",")]
     print(
         f"cluttered table: sizes {sizes}, {args.seeds} seeds, {args.time_limit:g} s limit, "
@@ -54,36 +40,22 @@ def main() -> int:
     rows = []
     for size in sizes:
         name = f"cluttered-table-{size}-{args.task_planner}-{args.motion_planner}-{args.target}"
-        config_path = args.output / f"{name}.yaml"
-        config_path.parent.mkdir(parents=True, exist_ok=True)
-        config_path.write_text(
+        config_text = (
             f"experiment: {name}\nproblem: {ROOT / 'problems' / 'cluttered_table.yaml'}\n"
             f"problem_overrides: {{objects: {{count: {size}}}, target: {args.target}}}\n"
             f"instance_seeds: {list(range(args.seeds))}\n"
             f"task_planner: {args.task_planner}\nmotion_planner: {args.motion_planner}\n"
-            f"limits: {{time_s: {args.time_limit}}}\n",
-            encoding="utf-8",
+            f"limits: {{time_s: {args.time_limit}}}\n"
         )
-        config = load_run_config(config_path, args.output)
-        folder = config.output / config.experiment
-        prepare_experiment(folder, config)
-        store = ResultStore(folder)
 
-        def one(request, store=store, size=size):  # type: ignore[no-untyped-def]
-            done = store.finished(request.run_id)
-            if done is not None:
-                return done
-            record = execute_in_process(request, store.run_folder(request.run_id))
-            store.record(record)
+        def show(record, size=size):  # type: ignore[no-untyped-def]
             print(
-                f"  {size:>3} objects seed {request.instance_seed:>2}: {record.outcome:<14} "
+                f"  {size:>3} objects seed {record.instance_seed:>2}: {record.outcome:<14} "
                 f"{record.wall_time_s:6.1f} s  updates {record.state_updates}",
                 flush=True,
             )
-            return record
 
-        with ThreadPoolExecutor(max_workers=args.jobs) as pool:
-            records = list(pool.map(one, requests_for(config)))
+        records = run_experiment(config_text, args.output / f"{name}.yaml", args.jobs, show)
         solved = [r for r in records if r.solved]
         times = [r.wall_time_s if r.solved else max(r.wall_time_s, args.time_limit) for r in records]
         q1, median, q3 = quartiles(times)

@@ -211,7 +211,7 @@ class DrawerRefiner(ClutteredTableRefiner):
         if state.holding(arm) is not None or self.pull_of(state) > 0.0:
             return
         travel = self.cabinet.spec.travel
-        shortest = min(self._shortest_useful_pull(state), travel)
+        shortest = min(self.shortest_useful_pull(state), travel)
         wanted = self.settings.samples_per_reference + 2
         width = (travel - shortest) / wanted  # one value per stratum of the range, shortest first
         pulls = [shortest + width * (i + float(rng.uniform(0.0, 1.0))) for i in range(wanted)]
@@ -226,7 +226,7 @@ class DrawerRefiner(ClutteredTableRefiner):
                 found += 1
                 yield Candidate({pull_ref: data.pull}, data, f"pull {data.pull:.2f} m")
 
-    def _shortest_useful_pull(self, state: GeoState) -> float:
+    def shortest_useful_pull(self, state: GeoState) -> float:
         """The generator's lower bound: the drawer's contents must come out past the cabinet's front
         (by their radius and room for the hand) to be taken from above."""
         if not self._in_drawer(state, INNER):

@@ -1,0 +1,47 @@
+"""What the benchmark scripts share: resumable experiments run one process per run, and quartiles."""
+
+from __future__ import annotations
+
+import statistics
+from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+from typing import Any
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def quartiles(values: list[float]) -> tuple[float, float, float]:
+    if len(values) == 1:
+        return values[0], values[0], values[0]
+    q1, q2, q3 = statistics.quantiles(values, n=4, method="inclusive")
+    return q1, q2, q3
+
+
+def run_experiment(config_text: str, config_path: Path, jobs: int,
+                   on_record: Callable[[Any], None]) -> list[Any]:
+    """Write the run config, run its requests (runs already stored are reused), return the records."""
+    from tampbench.config.run_config import load_run_config
+    from tampbench.execution.request import requests_for
+    from tampbench.execution.runner import execute_in_process
+    from tampbench.results.experiment import prepare_experiment
+    from tampbench.results.store import ResultStore
+
+    config_path.parent.mkdir(parents=True, exist_ok=True)
+    config_path.write_text(config_text, encoding="utf-8")
+    config = load_run_config(config_path, config_path.parent)
+    folder = config.output / config.experiment
+    prepare_experiment(folder, config)
+    store = ResultStore(folder)
+
+    def one(request):  # type: ignore[no-untyped-def]
+        done = store.finished(request.run_id)
+        if done is not None:
+            return done
+        record = execute_in_process(request, store.run_folder(request.run_id))
+        store.record(record)
+        on_record(record)
+        return record
+
+    with ThreadPoolExecutor(max_workers=jobs) as pool:
+        return list(pool.map(one, requests_for(config)))
