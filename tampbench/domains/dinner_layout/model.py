@@ -1,0 +1,152 @@
+"""The symbolic model of laying out a table for dinner (Srivastava et al. 2014, section V.C).
+
+Cups and bowls start on the kitchen table and go to their place settings on the dining table, in
+another room. Moving between the rooms costs `MOVE_COST`, so a cost-optimal plan carries one or two
+objects in its hands and more of them on the tray, which takes both hands. The tray holds
+`tray_slots` stacks (a count, not named slots, whose symmetry multiplied the states: 3 pairs took
+lmcut over 60 s with slots, 18-20 s with the count); an object may go onto another one on the tray
+unless the interface layer's stackability module has learned `(unstackable a b)`. Hand choice has conditional costs, modelled as
+in the paper with the relative-position facts `(near o g)` (o is on g's side of the robot: cheap) and
+`(far o g)` (it is not: `FAR_COST`), and `(setting-near o g)` / `(setting-far o g)` for o's place
+setting; `handoff` passes an object from one hand to the other.
+
+No axioms and no quantified preconditions, so that `fd-seq-opt-lmcut` accepts it: "nothing is on
+o" is the positive `(clear o)`, and the free hands and tray slots are facts maintained by effects;
+no constants either (the dining room and the pair of hands are static facts).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+
+from tampbench.taskplan.pddl import ActionSchema, Domain, Problem
+
+KITCHEN, DINING = "kitchen", "dining"
+ARMS = ("left", "right")
+MOVE_COST = 20  # between the rooms
+NEAR_COST, FAR_COST = 1, 3  # taking or placing with the hand on the object's side, or across
+HANDOFF_COST = 1
+TRAY_COST = 1  # each tray action and each object onto or off the tray
+
+_o, _o2, _g, _g2, _r = ("?o", "obj"), ("?b", "obj"), ("?g", "gripper"), ("?h", "gripper"), ("?r", "room")
+
+
+def _reach_variants(name: str, near: str, base: ActionSchema) -> tuple[ActionSchema, ...]:
+    """The action twice: with the hand on the object's side (cheap) and reaching across."""
+    return tuple(
+        ActionSchema(name=f"{name}-{kind}", parameters=base.parameters, pre=(*base.pre, (fact, "?o", "?g")),
+                     pre_not=base.pre_not, add=base.add, delete=base.delete, cost=cost)
+        for kind, fact, cost in (("near", near, NEAR_COST), ("far", near.replace("near", "far"), FAR_COST))
+    )
+
+
+_PICK = ActionSchema(
+    name="pick", parameters=(_o, _g, _r),
+    pre=(("robot-in", "?r"), ("on-table", "?o", "?r"), ("clear", "?o"), ("empty", "?g")),
+    add=(("holding", "?o", "?g"),), delete=(("on-table", "?o", "?r"), ("empty", "?g")),
+)
+_PLACE = ActionSchema(
+    name="place", parameters=(_o, _g, _r),
+    pre=(("robot-in", "?r"), ("dining-room", "?r"), ("holding", "?o", "?g")),
+    add=(("placed", "?o"), ("empty", "?g")), delete=(("holding", "?o", "?g"),),
+)
+
+DOMAIN = Domain(
+    name="dinner-layout",
+    types=("obj", "gripper", "room", "count"),
+    predicates=(
+        ("robot-in", (_r,)),
+        ("on-table", (_o, _r)),
+        ("holding", (_o, _g)),
+        ("empty", (_g,)),
+        ("clear", (_o,)),
+        ("placed", (_o,)),
+        ("near", (_o, _g)),
+        ("far", (_o, _g)),
+        ("setting-near", (_o, _g)),
+        ("setting-far", (_o, _g)),
+        ("dining-room", (_r,)),
+        ("other-hand", (_g, _g2)),
+        ("tray-in", (_r,)),
+        ("tray-down", ()),
+        ("tray-held", ()),
+        ("on-tray", (_o,)),
+        ("on-tray-base", (_o,)),
+        ("tray-stacks", (("?n", "count"),)),
+        ("next", (("?n", "count"), ("?m", "count"))),
+        ("on", (_o, _o2)),
+        ("unstackable", (_o, _o2)),
+    ),
+    actions=(
+        ActionSchema(name="move", parameters=(("?from", "room"), ("?to", "room")),
+                     pre=(("robot-in", "?from"),), add=(("robot-in", "?to"),),
+                     delete=(("robot-in", "?from"),), cost=MOVE_COST),
+        ActionSchema(name="move-with-tray", parameters=(("?from", "room"), ("?to", "room")),
+                     pre=(("robot-in", "?from"), ("tray-held",), ("tray-in", "?from")),
+                     add=(("robot-in", "?to"), ("tray-in", "?to")),
+                     delete=(("robot-in", "?from"), ("tray-in", "?from")), cost=MOVE_COST),
+        *_reach_variants("pick", "near", _PICK),
+        *_reach_variants("place", "setting-near", _PLACE),
+        ActionSchema(name="handoff", parameters=(_o, _g, _g2),
+                     pre=(("holding", "?o", "?g"), ("empty", "?h")),
+                     add=(("holding", "?o", "?h"), ("empty", "?g")),
+                     delete=(("holding", "?o", "?g"), ("empty", "?h")), cost=HANDOFF_COST),
+        ActionSchema(name="put-on-tray", parameters=(_o, _g, _r, ("?n", "count"), ("?m", "count")),
+                     pre=(("holding", "?o", "?g"), ("robot-in", "?r"), ("tray-in", "?r"), ("tray-down",),
+                          ("tray-stacks", "?n"), ("next", "?n", "?m")),
+                     add=(("on-tray", "?o"), ("on-tray-base", "?o"), ("empty", "?g"), ("tray-stacks", "?m")),
+                     delete=(("holding", "?o", "?g"), ("tray-stacks", "?n")), cost=TRAY_COST),
+        ActionSchema(name="stack-on-tray", parameters=(_o, _o2, _g, _r),
+                     pre=(("holding", "?o", "?g"), ("robot-in", "?r"), ("tray-in", "?r"), ("tray-down",),
+                          ("on-tray", "?b"), ("clear", "?b")),
+                     pre_not=(("unstackable", "?o", "?b"),),
+                     add=(("on-tray", "?o"), ("on", "?o", "?b"), ("empty", "?g")),
+                     delete=(("holding", "?o", "?g"), ("clear", "?b")), cost=TRAY_COST),
+        ActionSchema(name="take-from-tray", parameters=(_o, _g, _r, ("?n", "count"), ("?m", "count")),
+                     pre=(("on-tray-base", "?o"), ("clear", "?o"), ("empty", "?g"), ("robot-in", "?r"),
+                          ("tray-in", "?r"), ("tray-down",), ("tray-stacks", "?m"), ("next", "?n", "?m")),
+                     add=(("holding", "?o", "?g"), ("tray-stacks", "?n")),
+                     delete=(("on-tray-base", "?o"), ("on-tray", "?o"), ("empty", "?g"),
+                             ("tray-stacks", "?m")),
+                     cost=TRAY_COST),
+        ActionSchema(name="unstack-from-tray", parameters=(_o, _o2, _g, _r),
+                     pre=(("on", "?o", "?b"), ("clear", "?o"), ("empty", "?g"), ("robot-in", "?r"),
+                          ("tray-in", "?r"), ("tray-down",)),
+                     add=(("holding", "?o", "?g"), ("clear", "?b")),
+                     delete=(("on", "?o", "?b"), ("on-tray", "?o"), ("empty", "?g")), cost=TRAY_COST),
+        ActionSchema(name="lift-tray", parameters=(_r, _g, _g2),
+                     pre=(("robot-in", "?r"), ("tray-in", "?r"), ("tray-down",), ("other-hand", "?g", "?h"),
+                          ("empty", "?g"), ("empty", "?h")),
+                     add=(("tray-held",),), delete=(("tray-down",), ("empty", "?g"), ("empty", "?h")),
+                     cost=TRAY_COST),
+        ActionSchema(name="set-tray-down", parameters=(_r, _g, _g2),
+                     pre=(("robot-in", "?r"), ("tray-in", "?r"), ("tray-held",), ("other-hand", "?g", "?h")),
+                     add=(("tray-down",), ("empty", "?g"), ("empty", "?h")), delete=(("tray-held",),),
+                     cost=TRAY_COST),
+    ),
+)
+
+
+def initial_problem(name: str, objects: Sequence[str], object_side: Mapping[str, str],
+                    setting_side: Mapping[str, str], tray_slots: int) -> Problem:
+    """Every object on the kitchen table, the robot and the tray in the kitchen; the goal: every
+    object placed at its setting. `object_side[o]` / `setting_side[o]`: "left" or "right" of the
+    robot as it stands at the table (the paper's OnLeft / OnRight)."""
+    names: dict[str, str] = {KITCHEN: "room", DINING: "room", **{g: "gripper" for g in ARMS}}
+    init: set[tuple[str, ...]] = {("robot-in", KITCHEN), ("tray-in", KITCHEN), ("tray-down",),
+                                  ("dining-room", DINING), ("other-hand", "left", "right"),
+                                  ("other-hand", "right", "left")}
+    init |= {("empty", g) for g in ARMS}
+    for n in range(tray_slots + 1):  # how many stacks stand on the tray: n0 .. n<slots>
+        names[f"n{n}"] = "count"
+        if n:
+            init.add(("next", f"n{n - 1}", f"n{n}"))
+    init.add(("tray-stacks", "n0"))
+    for o in objects:
+        names[o] = "obj"
+        init |= {("on-table", o, KITCHEN), ("clear", o)}
+        for g in ARMS:
+            init.add(("near" if object_side[o] == g else "far", o, g))
+            init.add(("setting-near" if setting_side[o] == g else "setting-far", o, g))
+    return Problem(name=name, domain=DOMAIN, objects=names, init=frozenset(init),
+                   goal=tuple(("placed", o) for o in objects))

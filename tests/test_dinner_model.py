@@ -1,0 +1,75 @@
+"""The dinner-layout PDDL model (groundwork for the domain), planned for real by fd-seq-opt-lmcut:
+cost-optimal plans carry one pair by hand and more on the tray, avoid learned unstackable pairs,
+and prefer the hand on an object's side."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from tampbench.domains.dinner_layout.model import DINING, DOMAIN, initial_problem
+from tampbench.features import Feature
+from tampbench.taskplan.base import PlannerLimits, TaskStatus
+from tampbench.taskplan.pddl import GroundAction, Problem, plan_cost, reaches_goal
+from tampbench.taskplan.registry import make_task_planner
+
+pytestmark = pytest.mark.slow
+
+
+def solve(problem: Problem, folder: Path) -> list[GroundAction]:
+    result = make_task_planner("fd-seq-opt-lmcut").solve(problem, folder, PlannerLimits(time_s=60))
+    assert result.status is TaskStatus.SOLVED, result.message
+    assert result.plan is not None and reaches_goal(problem, result.plan)
+    return list(result.plan)
+
+
+def layout(n: int, side: str = "left", slots: int = 4) -> Problem:
+    objects = [f"o{i}" for i in range(n)]
+    return initial_problem("t", objects, {o: side for o in objects}, {o: side for o in objects}, slots)
+
+
+def test_the_model_needs_no_axioms_and_no_quantifiers() -> None:
+    assert Feature.QUANTIFIED_PRECONDITIONS not in DOMAIN.features
+    assert Feature.ACTION_COSTS in DOMAIN.features
+
+
+def test_one_pair_is_carried_by_hand(tmp_path: Path) -> None:
+    plan = solve(layout(2), tmp_path)
+    assert not any("tray" in a.name for a in plan)
+    assert [a.name for a in plan].count("move") == 1
+
+
+def test_three_objects_go_on_the_tray(tmp_path: Path) -> None:
+    problem = layout(3)
+    plan = solve(problem, tmp_path)
+    names = [a.name for a in plan]
+    assert "lift-tray" in names and "move-with-tray" in names and "move" not in names
+    assert plan_cost(problem, plan) < 3 * 20  # cheaper than two trips by hand
+
+
+def test_a_learned_unstackable_pair_is_avoided(tmp_path: Path) -> None:
+    # two tray slots for three objects: one must be stacked on another
+    problem = layout(3, slots=2)
+    first = solve(problem, tmp_path / "first")
+    stacked = next(a for a in first if a.name == "stack-on-tray")
+    top, bottom = stacked.args[:2]
+    learned = problem.with_init(problem.init | {("unstackable", top, bottom)})
+    second = solve(learned, tmp_path / "second")
+    assert all(a.args[:2] != (top, bottom) for a in second if a.name == "stack-on-tray")
+
+
+def test_an_object_on_the_right_is_taken_with_the_right_hand(tmp_path: Path) -> None:
+    problem = initial_problem("t", ["cup"], {"cup": "right"}, {"cup": "right"}, 4)
+    plan = solve(problem, tmp_path)
+    picks = [a for a in plan if a.name.startswith("pick")]
+    assert [(a.name, a.args[1]) for a in picks] == [("pick-near", "right")]
+    places = [a for a in plan if a.name.startswith("place")]
+    assert places[0].name == "place-near" and places[0].args[2] == DINING
+
+
+def test_a_handoff_when_the_object_and_its_setting_are_on_different_sides(tmp_path: Path) -> None:
+    problem = initial_problem("t", ["cup"], {"cup": "right"}, {"cup": "left"}, 4)
+    plan = solve(problem, tmp_path)
+    names = [a.name for a in plan]
+    assert "handoff" in names and "pick-near" in names and "place-near" in names
