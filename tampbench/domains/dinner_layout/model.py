@@ -5,10 +5,10 @@ another room. Moving between the rooms costs `MOVE_COST`, so a cost-optimal plan
 objects in its hands and more of them on the tray, which takes both hands. The tray holds
 `tray_slots` stacks (a count, not named slots, whose symmetry multiplied the states: 3 pairs took
 lmcut over 60 s with slots, 18-20 s with the count); an object may go onto another one on the tray
-unless the interface layer's stackability module has learned `(unstackable a b)`. Hand choice has conditional costs, modelled as
-in the paper with the relative-position facts `(near o g)` (o is on g's side of the robot: cheap) and
-`(far o g)` (it is not: `FAR_COST`), and `(setting-near o g)` / `(setting-far o g)` for o's place
-setting; `handoff` passes an object from one hand to the other.
+unless the interface layer's stackability module has learned `(unstackable a b)`. Hand choice has
+conditional costs, modelled as in the paper with the relative-position facts `(near o g)` (o is on
+g's side of the robot: cheap) and `(far o g)` (it is not: `FAR_COST`), and `(setting-near o g)` /
+`(setting-far o g)` for o's place setting; `handoff` passes an object from one hand to the other.
 
 No axioms and no quantified preconditions, so that `fd-seq-opt-lmcut` accepts it: "nothing is on
 o" is the positive `(clear o)`, and the free hands and tray slots are facts maintained by effects;
