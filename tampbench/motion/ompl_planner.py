@@ -109,13 +109,27 @@ class OmplPlanner:
         solved = setup.solve(time_limit_s)
         if not solved or not setup.haveExactSolutionPath():
             return MotionResult(MotionStatus.FAILED, None, time.perf_counter() - start_time)
-        if self.simplify:
-            setup.simplifySolution()  # no time budget: the same steps whatever the load
         path = setup.getSolutionPath()
+        if self.simplify:
+            _shorten(info, path)
         states = tuple(to_vector(path.getState(i)) for i in range(path.getStateCount()))
         # the path's ends are exactly the query's (simplification keeps them)
         states = (tuple(query.start), *states[1:-1], tuple(query.goal))
         return MotionResult(MotionStatus.SOLVED, states, time.perf_counter() - start_time)
+
+
+def _shorten(info: object, path: object) -> None:
+    """A bounded, load-independent simplification: random shortcuts between the path's vertices,
+    close vertices merged, shortcuts again (each pass tries as many shortcuts as the path has
+    states). OMPL's `simplifySolution` without a time budget loops until nothing improves, which
+    cost about 0.65 s per base path with 20 objects; with a budget it depends on the machine's load.
+    """
+    from ompl import geometric as og
+
+    simplifier = og.PathSimplifier(info)
+    simplifier.reduceVertices(path)
+    simplifier.collapseCloseVertices(path)
+    simplifier.reduceVertices(path)
 
 
 def _reader(kind: SpaceKind, dimension: int):  # type: ignore[no-untyped-def]
