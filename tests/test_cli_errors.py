@@ -139,3 +139,17 @@ def test_bad_seeds_option(tmp_path: Path, problem: Path) -> None:
 def test_debug_shows_the_traceback(tmp_path: Path) -> None:
     result = CliRunner().invoke(cli, ["--debug", "check", str(tmp_path / "nope.yaml")])
     assert result.exit_code != 0 and result.exception is not None
+
+
+@pytest.mark.parametrize(
+    ("drawer", "expected"),
+    [
+        ("cabinet: {travel: 0.5}", "cabinet -> travel: must be less than the depth"),
+        ("inner: {depth: [0.05, 0.9]}", "inner -> depth: must lie within"),
+        ("outer: {distance: 2.0}", "outer -> distance: must lie within"),
+        ("inner: {colour: red}", "inner -> colour"),
+    ],
+)
+def test_drawer_spec_errors_are_located(tmp_path: Path, drawer: str, expected: str) -> None:
+    write(tmp_path, "drawer.yaml", f"domain: drawer-v0\n{drawer}\n")
+    check(tmp_path, "experiment: x\nproblem: drawer.yaml\n", "drawer.yaml", expected)
