@@ -337,29 +337,20 @@ class ClutteredTableRefiner:
         t = instance.table
         me = instance.obj(obj)
         base = state.conf.base
-        resting = [
-            (pose[0][0], pose[0][1], instance.obj(other).radius)
-            for other, pose in state.object_poses.items()
-            if other != obj and other in self.movables and not any(h.obj == other for h in state.held)
-        ]
-        # "random" order keeps the first clear sample, as the paper's generator would; otherwise the
-        # roomiest of a few clear samples, which leaves fewer obstructions for later actions
-        wanted = 1 if self.settings.candidate_order == "random" else 5
-        clear: list[tuple[float, float, float]] = []
         for _ in range(20):
             x = t.center[0] + float(rng.uniform(-1, 1)) * (t.size[0] / 2 - me.radius - 0.02)
             y = t.center[1] + float(rng.uniform(-1, 1)) * (t.size[1] / 2 - me.radius - 0.02)
             if math.hypot(x - base[0], y - base[1]) > self.settings.putdown_radius + 0.6:
                 continue
-            gap = min((math.hypot(x - ox, y - oy) - me.radius - r for ox, oy, r in resting), default=math.inf)
-            if gap >= self.settings.putdown_clearance:
-                clear.append((gap, x, y))
-                if len(clear) >= wanted:
-                    break
-        if not clear:
-            return None
-        _, x, y = max(clear)
-        return (round(x, 4), round(y, 4))
+            clear = all(
+                math.hypot(x - pose[0][0], y - pose[0][1])
+                >= me.radius + instance.obj(other).radius + self.settings.putdown_clearance
+                for other, pose in state.object_poses.items()
+                if other != obj and other in self.movables and not any(h.obj == other for h in state.held)
+            )
+            if clear:
+                return (round(x, 4), round(y, 4))
+        return None
 
     def _approach_yaws(
         self, arm_base: Pose, focus: tuple[float, float, float], rng: np.random.Generator
