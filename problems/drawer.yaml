@@ -21,4 +21,5 @@ outer:                     # the object that may stand in the way
   lateral: [-0.5, 0.5]     # the drawer spans +-0.25: sometimes in its way, sometimes not
 robot_start: [0.1, -0.6, 0.0]
 arms: [right]              # one arm: the outer object must be put down, not just held
+goal: held                 # or {region: {center: [x, y], size: [w, h]}}: put it down there
 seeds: [0, 1, 2, 3, 4]

@@ -148,6 +148,8 @@ def test_debug_shows_the_traceback(tmp_path: Path) -> None:
         ("inner: {depth: [0.05, 0.9]}", "inner -> depth: must lie within"),
         ("outer: {distance: 2.0}", "outer -> distance: must lie within"),
         ("inner: {colour: red}", "inner -> colour"),
+        ("goal: nowhere", "goal: expected `held` or a mapping"),
+        ("goal: {region: {center: [5.0, 5.0], size: [0.2, 0.2]}}", "goal -> region: must be a box"),
     ],
 )
 def test_drawer_spec_errors_are_located(tmp_path: Path, drawer: str, expected: str) -> None:

@@ -59,3 +59,21 @@ def test_blocking_outer_object_but_inner_object_near_the_front_a_partial_opening
                                 outer_lateral=0.2)
     assert not record["outer_moved"] and all("outer" not in a.args for a in plan)
     assert 0.15 <= record["pull_distance_m"] < 0.27
+
+
+def test_goal_region_the_inner_object_is_put_down_inside_it(tmp_path: Path) -> None:
+    region = "{region: {center: [0.8, -0.45], size: [0.2, 0.2]}}"
+    config = tmp_path / "goal.yaml"
+    config.write_text(
+        f"experiment: goal\nproblem: {PROBLEM}\n"
+        f"problem_overrides:\n  goal: {region}\n  inner: {{depth: 0.1, lateral: 0.0}}\n"
+        "  outer: {distance: 0.3, lateral: 0.55}\n"
+        "instance_seeds: [0]\nlimits: {time_s: 60}\n"
+    )
+    result = CliRunner().invoke(cli, ["run", str(config), "--output", str(tmp_path)])
+    assert result.exit_code == 0, result.output
+    (run,) = sorted((tmp_path / "goal" / "runs").iterdir())
+    record = json.loads((run / "result.json").read_text())
+    assert record["solved"], record["reason"]
+    plan = parse_plan((run / "plan.txt").read_text())
+    assert plan[-1].name == "putdown" and plan[-1].args[0] == "inner"

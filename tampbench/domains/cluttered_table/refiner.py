@@ -329,17 +329,24 @@ class ClutteredTableRefiner:
         """The nominal grasp a base-pose generator checks for reachability: a side grasp facing the arm."""
         return grasps.side_grasp_tool_pose(focus, approach, 0.0)
 
+    def _location_box(self, obj: str) -> tuple[float, float, float, float]:
+        """Where `obj`'s axis may be put down: (x_min, x_max, y_min, y_max), the whole table top."""
+        t = self.scene.instance.table
+        margin = self.scene.instance.obj(obj).radius + 0.02
+        return (t.center[0] - t.size[0] / 2 + margin, t.center[0] + t.size[0] / 2 - margin,
+                t.center[1] - t.size[1] / 2 + margin, t.center[1] + t.size[1] / 2 - margin)
+
     def _sample_location(
         self, state: GeoState, obj: str, rng: np.random.Generator
     ) -> tuple[float, float] | None:
         """A put-down location for `obj` on the table, clear of the objects resting there now."""
         instance = self.scene.instance
-        t = instance.table
         me = instance.obj(obj)
         base = state.conf.base
+        x_min, x_max, y_min, y_max = self._location_box(obj)
         for _ in range(20):
-            x = t.center[0] + float(rng.uniform(-1, 1)) * (t.size[0] / 2 - me.radius - 0.02)
-            y = t.center[1] + float(rng.uniform(-1, 1)) * (t.size[1] / 2 - me.radius - 0.02)
+            x = float(rng.uniform(x_min, x_max))
+            y = float(rng.uniform(y_min, y_max))
             if math.hypot(x - base[0], y - base[1]) > self.settings.putdown_radius + 0.6:
                 continue
             clear = all(

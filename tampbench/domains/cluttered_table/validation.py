@@ -46,14 +46,17 @@ def validate(
     problem_of: Callable[[Any], Problem] = initial_problem,
     scene_of: Callable[..., Any] = build_scene,
     articulation_of: Callable[[Any], Articulation] | None = None,
+    goal_check: Callable[[dict[str, Pose], dict[str, Attachment]], str | None] | None = None,
 ) -> ValidationReport:
-    """Validate a solution; other domains pass their own problem, scene and moving parts."""
+    """Validate a solution; other domains pass their own problem, scene, moving parts and a final
+    geometric goal check (poses and held objects at the end -> what is wrong, or None; by default
+    the target must be held)."""
     if not reaches_goal(problem_of(instance), plan):
         return ValidationReport(False, "the symbolic plan does not reach the goal", 0)
     scene = scene_of(instance, margin=0.0)
     try:
         articulation = articulation_of(scene) if articulation_of else None
-        return _replay(scene, instance, segments, resolution, articulation)
+        return _replay(scene, instance, segments, resolution, articulation, goal_check)
     finally:
         scene.close()
 
@@ -152,13 +155,15 @@ def _replay(  # type: ignore[no-untyped-def]
     segments: Sequence[Segment],
     resolution: float,
     articulation: Articulation | None = None,
+    goal_check: Callable[[dict[str, Pose], dict[str, Attachment]], str | None] | None = None,
 ) -> ValidationReport:
     checked = 0
     held: dict[str, Attachment] = {}
+    poses: dict[str, Pose] = {}
     try:
         for state in replay(scene, instance, segments, resolution, articulation):
             checked += 1
-            held = state.held
+            held, poses = state.held, state.poses
             hits = scene.checker.colliding(state.conf, stop_at_first=False)
             if hits:
                 where = (
@@ -172,7 +177,11 @@ def _replay(  # type: ignore[no-untyped-def]
                 return ValidationReport(False, f"{where} collides with {sorted(hits)}", checked)
     except ReplayError as error:
         return ValidationReport(False, str(error), checked)
-    if instance.target not in held:
+    if goal_check is not None:
+        problem = goal_check(poses, held)
+        if problem:
+            return ValidationReport(False, problem, checked)
+    elif instance.target not in held:
         return ValidationReport(False, f"the target `{instance.target}` is not held at the end", checked)
     return ValidationReport(True, "every state collision-free and the goal reached", checked)
 

@@ -89,5 +89,7 @@ def initial_problem(instance: DrawerInstance) -> Problem:
         init |= {("is-bpfg", grasp_base_ref(name), name), ("is-gpfg", grasp_ref(name), name),
                  ("is-pdp", putdown_ref(name), name), ("is-bpfpd", putdown_base_ref(name), name)}
         init.add(("in-drawer", name) if name == INNER else ("on-table", name))
+    # with a goal region, the target's put-down location reference `pdp_inner` is drawn from it
+    goal = ("holding", instance.target) if instance.goal_region is None else ("on-table", instance.target)
     return Problem(name=f"{instance.problem}-seed{instance.seed}", domain=DOMAIN, objects=objects,
-                   init=frozenset(init), goal=(("holding", instance.target),))
+                   init=frozenset(init), goal=(goal,))

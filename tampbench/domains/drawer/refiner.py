@@ -87,8 +87,11 @@ class DrawerRefiner(ClutteredTableRefiner):
         checker.set_scene({k: v for k, v in state.object_poses.items() if k != DRAWER})
 
     def _in_drawer(self, state: GeoState, obj: str) -> bool:
-        return obj == INNER and not any(h.obj == obj for h in state.held) and \
-            state.object_poses[obj][0][2] < self.scene.instance.cabinet.drawer_floor_z + 0.2
+        """Whether `obj` stands on the drawer's floor (not held, not on the counter)."""
+        if obj != INNER or any(h.obj == obj for h in state.held):
+            return False
+        bottom = state.object_poses[obj][0][2] - self.scene.instance.obj(obj).height / 2
+        return abs(bottom - self.scene.instance.cabinet.drawer_floor_z) < 0.01
 
     def _grasp_point(self, state: GeoState, obj: str) -> tuple[float, float, float]:
         x, y, z = state.object_poses[obj][0]
@@ -102,6 +105,15 @@ class DrawerRefiner(ClutteredTableRefiner):
         if obj is not None and self._in_drawer(state, obj):
             return grasps.top_grasp_tool_pose(focus, approach)  # the hand's thin side to the drawer front
         return super()._reach_tool(focus, approach, obj, state)
+
+    def _location_box(self, obj: str) -> tuple[float, float, float, float]:
+        region = self.scene.instance.goal_region
+        if obj != INNER or region is None:
+            return super()._location_box(obj)
+        margin = self.scene.instance.obj(obj).radius
+        x_min, x_max, y_min, y_max = region
+        return (x_min + margin, max(x_min + margin, x_max - margin),
+                y_min + margin, max(y_min + margin, y_max - margin))
 
     # pose generators ---------------------------------------------------------------------
     def candidates(self, plan: Sequence[GroundAction], index: int, state: GeoState,

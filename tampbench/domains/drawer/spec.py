@@ -36,6 +36,7 @@ class DrawerSpec:
     robot_start: tuple[float, float, float]
     arms: tuple[str, ...]
     seeds: tuple[int, ...]
+    goal_region: tuple[float, float, float, float] | None = None  # (x_min, x_max, y_min, y_max)
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)
@@ -54,6 +55,8 @@ class DrawerInstance:
     target: str = INNER
     domain: str = "drawer-v0"
     extra: dict[str, Any] = field(default_factory=dict)
+    # None: the goal is the inner object held; else it must rest inside (x_min, x_max, y_min, y_max)
+    goal_region: tuple[float, float, float, float] | None = None
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)
@@ -112,6 +115,7 @@ def read_spec(section: Section, name: str) -> DrawerSpec:
     if outer_distance[0] < outer_radius or outer_distance[1] > room - outer_radius:
         raise section.error("outer -> distance", f"must lie within [{outer_radius:.3f}, "
                                                  f"{room - outer_radius:.3f}] (on the counter in front)")
+    goal_region = _read_goal(section, table, cabinet)
     start = tuple(section.take("robot_start", list, [0.1, -0.6, 0.0], numbers(3)))
     arms = tuple(section.take("arms", list, ["right"], _arms_check))
     seeds = tuple(section.take("seeds", list, list(range(5)), _seeds_check))
@@ -120,7 +124,31 @@ def read_spec(section: Section, name: str) -> DrawerSpec:
                       inner_height=inner_height, inner_depth=inner_depth, inner_lateral=inner_lateral,
                       outer_radius=outer_radius, outer_height=outer_height, outer_distance=outer_distance,
                       outer_lateral=outer_lateral, robot_start=start, arms=arms,  # type: ignore[arg-type]
-                      seeds=seeds)
+                      seeds=seeds, goal_region=goal_region)
+
+
+def _read_goal(section: Section, table: TableSpec, cabinet: CabinetSpec) -> tuple[float, ...] | None:
+    """`goal: held` (the default) or `goal: {region: {center: [x, y], size: [w, h]}}` on the counter,
+    in front of the cabinet."""
+    value = section.take("goal", (str, dict), "held")
+    if isinstance(value, str):
+        if value != "held":
+            raise section.error("goal", f"expected `held` or a mapping with `region`, got `{value}`")
+        return None
+    goal = section.section("goal")
+    region = goal.section("region")
+    cx, cy = region.take("center", list, check=numbers(2))
+    w, h = region.take("size", list, check=numbers(2))
+    region.finish()
+    goal.finish()
+    box = (cx - w / 2, cx + w / 2, cy - h / 2, cy + h / 2)
+    tx, ty = table.center
+    tw, th = table.size
+    if w <= 0 or h <= 0 or box[0] < tx - tw / 2 or box[2] < ty - th / 2 or box[3] > ty + th / 2 \
+            or box[1] > cabinet.front_x:
+        raise section.error("goal -> region", "must be a box of positive size on the counter, in front "
+                                              f"of the cabinet (x below {cabinet.front_x})")
+    return box
 
 
 def generate(spec: DrawerSpec, seed: int) -> DrawerInstance:
@@ -137,7 +165,7 @@ def generate(spec: DrawerSpec, seed: int) -> DrawerInstance:
                      spec.outer_height)
     return DrawerInstance(problem=spec.name, seed=seed, table=spec.table, cabinet=cabinet,
                           objects=(outer, inner), inner_depth=depth, robot_start=spec.robot_start,
-                          arms=spec.arms)
+                          arms=spec.arms, goal_region=spec.goal_region)
 
 
 def instance_from_dict(data: Any) -> DrawerInstance:
@@ -149,7 +177,8 @@ def instance_from_dict(data: Any) -> DrawerInstance:
         cabinet=CabinetSpec(**cabinet), objects=tuple(Cylinder(**o) for o in data["objects"]),
         inner_depth=float(data["inner_depth"]), robot_start=tuple(data["robot_start"]),  # type: ignore[arg-type]
         arms=tuple(data["arms"]), target=data.get("target", INNER), domain=data.get("domain", "drawer-v0"),
-        extra=dict(data.get("extra", {})))
+        extra=dict(data.get("extra", {})),
+        goal_region=tuple(data["goal_region"]) if data.get("goal_region") else None)  # type: ignore[arg-type]
 
 
 def check_instance(instance: DrawerInstance) -> None:

@@ -60,6 +60,21 @@ def validate(
     instance: DrawerInstance, plan: Sequence[GroundAction], segments: Sequence[Segment]
 ) -> ValidationReport:
     return replay_validate(instance, plan, segments, problem_of=initial_problem,  # type: ignore[arg-type]
-                           scene_of=build_scene, articulation_of=DrawerArticulation)
+                           scene_of=build_scene, articulation_of=DrawerArticulation,
+                           goal_check=lambda poses, held: goal_problem(instance, poses, held))
+
+
+def goal_problem(instance: DrawerInstance, poses: dict[str, Pose], held: dict[str, object]) -> str | None:
+    """What is wrong with the end state: the target not held, or not resting in the goal region."""
+    target = instance.target
+    if instance.goal_region is None:
+        return None if target in held else f"the target `{target}` is not held at the end"
+    if target in held:
+        return f"the target `{target}` is still held at the end, not put down in the goal region"
+    (x, y, _), _ = poses[target]
+    x_min, x_max, y_min, y_max = instance.goal_region
+    if not (x_min <= x <= x_max and y_min <= y <= y_max):
+        return f"the target `{target}` rests at ({x:.3f}, {y:.3f}), outside the goal region"
+    return None
 
 
