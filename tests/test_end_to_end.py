@@ -170,7 +170,7 @@ def test_render_an_instance_and_a_solution(blocked: Path, tmp_path: Path, data_d
     result = CliRunner().invoke(cli, ["render", str(data_dir / "blocked_table.yaml"), "--out", str(tmp_path)])
     assert result.exit_code == 0, result.output
     with Image.open(tmp_path / "blocked-table-seed0.png") as image:
-        assert image.size == (640, 480) and len(set(image.getdata())) > 50  # not a blank picture
+        assert image.size == (640, 480) and len(image.getcolors(1 << 24) or ()) > 50  # not a blank picture
     result = CliRunner().invoke(cli, ["render", str(only_run(blocked)), "--out", str(tmp_path / "run")])
     assert result.exit_code == 0, result.output
     frames = sorted((tmp_path / "run").glob("frame-*.png"))
