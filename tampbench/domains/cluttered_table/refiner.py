@@ -381,46 +381,63 @@ class ClutteredTableRefiner:
     def _grasp_samples(
         self, state: GeoState, obj: str, arm: str, grasp_ref: str, rng: np.random.Generator
     ) -> Iterator[tuple[int, Candidate]]:
-        robot = self.scene.robot
         arm_base = self._arm_base(state.conf.base, arm)
-        object_pose = state.object_poses[obj]
         point = self._grasp_point(state, obj)
-        others = self._generator_ignore(obj)
         for approach, roll in self._approach_yaws(arm_base, point, rng):
             if time.perf_counter() > self.deadline:
                 return
             tool = grasps.side_grasp_tool_pose(point, approach, roll)
-            q_grasp = self._ik(arm_base, tool, REACH_SEEDS, rng)
-            if q_grasp is None:
+            checked = self._checked_grasp(
+                state, obj, arm, tool, grasps.backed_off(tool, approach), REACH_SEEDS, rng
+            )
+            if checked is None:
                 continue
-            q_pre = self._ik(arm_base, grasps.backed_off(tool, approach), [q_grasp], rng)
-            q_raise = self._ik(arm_base, grasps.raised(tool), [q_grasp], rng)
-            if q_pre is None or q_raise is None:
-                continue
-            self._load(state)
-            if not (
-                self._free(state.conf.with_arm(arm, q_pre), others)
-                and self._free(state.conf.with_arm(arm, q_grasp), others)
-            ):
-                continue
-            robot.set_conf(state.conf.with_arm(arm, q_grasp))
-            tool_to_object = multiply(invert(robot.tool_pose(arm)), object_pose)
-            held = Attachment(arm, obj, tool_to_object)
-            self._load(state, (*state.held, held))
-            if not self._free(state.conf.with_arm(arm, q_raise), others):
-                continue
-            touched = self._touched(state.conf.with_arm(arm, q_raise), obj)
-            self._load(state)
-            touched |= self._touched(state.conf.with_arm(arm, q_pre), obj)
-            touched |= self._touched(state.conf.with_arm(arm, q_grasp), obj)
+            touched, data = checked
             yield (
-                len(touched),
+                touched,
                 Candidate(
-                    {grasp_ref: (round(approach, 4), roll)},
-                    PickData(arm, q_pre, q_grasp, q_raise, tool_to_object),
-                    f"{grasp_ref}: approach {approach:.2f} rad",
+                    {grasp_ref: (round(approach, 4), roll)}, data, f"{grasp_ref}: approach {approach:.2f} rad"
                 ),
             )
+
+    def _checked_grasp(
+        self,
+        state: GeoState,
+        obj: str,
+        arm: str,
+        tool: Pose,
+        pregrasp: Pose,
+        seeds: Sequence[ArmConf],
+        rng: np.random.Generator,
+    ) -> tuple[int, PickData] | None:
+        """IK for a grasp at `tool`, its pregrasp and its raise, checked against everything but the
+        other movables; with how many movables its poses touch. None when any check fails."""
+        robot = self.scene.robot
+        arm_base = self._arm_base(state.conf.base, arm)
+        others = self._generator_ignore(obj)
+        q_grasp = self._ik(arm_base, tool, seeds, rng)
+        if q_grasp is None:
+            return None
+        q_pre = self._ik(arm_base, pregrasp, [q_grasp], rng)
+        q_raise = self._ik(arm_base, grasps.raised(tool), [q_grasp], rng)
+        if q_pre is None or q_raise is None:
+            return None
+        self._load(state)
+        if not (
+            self._free(state.conf.with_arm(arm, q_pre), others)
+            and self._free(state.conf.with_arm(arm, q_grasp), others)
+        ):
+            return None
+        robot.set_conf(state.conf.with_arm(arm, q_grasp))
+        tool_to_object = multiply(invert(robot.tool_pose(arm)), state.object_poses[obj])
+        self._load(state, (*state.held, Attachment(arm, obj, tool_to_object)))
+        if not self._free(state.conf.with_arm(arm, q_raise), others):
+            return None
+        touched = self._touched(state.conf.with_arm(arm, q_raise), obj)
+        self._load(state)
+        touched |= self._touched(state.conf.with_arm(arm, q_pre), obj)
+        touched |= self._touched(state.conf.with_arm(arm, q_grasp), obj)
+        return len(touched), PickData(arm, q_pre, q_grasp, q_raise, tool_to_object)
 
     def _putdown_candidates(
         self, action: GroundAction, state: GeoState, rng: np.random.Generator
@@ -687,12 +704,25 @@ class ClutteredTableRefiner:
             path = self._plan(SpaceKind.JOINTS, lower, upper, start, goal, self._arm_valid(conf, arm, ignore))
         if path is None:
             return set()
-        checker = self.scene.checker
-        blockers: set[str] = set()
-        for a, b in zip(path, path[1:], strict=False):
-            for q in interpolate(SpaceKind.JOINTS, a, b, self.settings.resolution):
-                blockers |= checker.colliding(conf.with_arm(arm, q), stop_at_first=False)
+        blockers = self._path_hits(conf, arm, path, resolution=self.settings.resolution)
         return (blockers & self.movables) - carried
+
+    def _path_hits(
+        self,
+        conf: RobotConf,
+        arm: str,
+        path: Sequence[Vector],
+        ignore: frozenset[str] = frozenset(),
+        resolution: float | None = None,
+    ) -> set[str]:
+        """Everything an arm path runs into (scene as loaded), checked at `resolution`
+        (default: the re-check resolution)."""
+        step = self.settings.check_resolution if resolution is None else resolution
+        hits: set[str] = set()
+        for a, b in zip(path, path[1:], strict=False):
+            for q in interpolate(SpaceKind.JOINTS, a, b, step):
+                hits |= self.scene.checker.colliding(conf.with_arm(arm, q), ignore, stop_at_first=False)
+        return hits
 
     def _pick_facts(self, action: GroundAction, blockers: set[str], state: GeoState,
                     data: PickData) -> list[Atom]:

@@ -26,11 +26,11 @@ from tampbench.domains.drawer.scene import CARCASS, DRAWER, DrawerScene
 from tampbench.domains.drawer.spec import INNER
 from tampbench.interface.refinement import Candidate, GeoState, StepFailure, StepSuccess
 from tampbench.interface.trajectory import Segment
-from tampbench.motion.query import SpaceKind, first_invalid, interpolate
+from tampbench.motion.query import SpaceKind, first_invalid
 from tampbench.taskplan.pddl import Atom, GroundAction
 from tampbench.world.collision import Attachment
 from tampbench.world.robot import ArmConf, RobotConf
-from tampbench.world.transforms import IDENTITY_QUAT, Pose, invert, multiply
+from tampbench.world.transforms import IDENTITY_QUAT, Pose
 
 PULL_STEP = 0.01  # metres between checked states of the pull
 HANDLE_APPROACH = 0.08  # the hand comes to the handle from this far in front
@@ -141,11 +141,8 @@ class DrawerRefiner(ClutteredTableRefiner):
         """Grasps from above (the drawer's front panel stands higher than its contents, so no side
         grasp gets past it): fingers closing across the arm's direction, give or take
         `approach_spread`; pregrasp above, lift straight up."""
-        robot = self.scene.robot
         arm_base = self._arm_base(state.conf.base, arm)
-        object_pose = state.object_poses[obj]
         point = self._grasp_point(state, obj)
-        others = self._generator_ignore(obj)
         (ax, ay, _), _ = arm_base
         facing = math.atan2(point[1] - ay, point[0] - ax)  # fingers across it: the hand's thin side out
         for _ in range(self.settings.raw_samples):
@@ -154,29 +151,13 @@ class DrawerRefiner(ClutteredTableRefiner):
             spread = self.settings.approach_spread
             yaw = facing + float(rng.uniform(-spread, spread))
             tool = grasps.top_grasp_tool_pose(point, yaw)
-            q_grasp = self._ik(arm_base, tool, TOP_SEEDS, rng)
-            if q_grasp is None:
+            pregrasp = grasps.raised(tool, grasps.APPROACH_DISTANCE)
+            checked = self._checked_grasp(state, obj, arm, tool, pregrasp, TOP_SEEDS, rng)
+            if checked is None:
                 continue
-            q_pre = self._ik(arm_base, grasps.raised(tool, grasps.APPROACH_DISTANCE), [q_grasp], rng)
-            q_raise = self._ik(arm_base, grasps.raised(tool), [q_grasp], rng)
-            if q_pre is None or q_raise is None:
-                continue
-            self._load(state)
-            if not (self._free(state.conf.with_arm(arm, q_pre), others)
-                    and self._free(state.conf.with_arm(arm, q_grasp), others)):
-                continue
-            robot.set_conf(state.conf.with_arm(arm, q_grasp))
-            tool_to_object = multiply(invert(robot.tool_pose(arm)), object_pose)
-            self._load(state, (*state.held, Attachment(arm, obj, tool_to_object)))
-            if not self._free(state.conf.with_arm(arm, q_raise), others):
-                continue
-            touched = self._touched(state.conf.with_arm(arm, q_raise), obj)
-            self._load(state)
-            touched |= self._touched(state.conf.with_arm(arm, q_pre), obj)
-            touched |= self._touched(state.conf.with_arm(arm, q_grasp), obj)
-            yield len(touched), Candidate({grasp_ref: ("top", round(yaw, 4))},
-                                          PickData(arm, q_pre, q_grasp, q_raise, tool_to_object),
-                                          f"{grasp_ref}: from above, yaw {yaw:.2f} rad")
+            touched, data = checked
+            yield touched, Candidate({grasp_ref: ("top", round(yaw, 4))}, data,
+                                     f"{grasp_ref}: from above, yaw {yaw:.2f} rad")
 
     def _open_base_candidates(self, action: GroundAction, state: GeoState,
                               rng: np.random.Generator) -> Iterator[Candidate]:
@@ -310,15 +291,6 @@ class DrawerRefiner(ClutteredTableRefiner):
         if self._in_drawer(state, INNER):
             poses[INNER] = self.scene.inner_pose(pull)
         return poses
-
-    def _path_hits(self, conf: RobotConf, arm: str, path: Sequence[ArmConf],
-                   ignore: frozenset[str] = frozenset()) -> set[str]:
-        """Everything a straight arm motion runs into (scene as loaded)."""
-        hits: set[str] = set()
-        for a, b in zip(path, path[1:], strict=False):
-            for q in interpolate(SpaceKind.JOINTS, a, b, self.settings.check_resolution):
-                hits |= self.scene.checker.colliding(conf.with_arm(arm, q), ignore, stop_at_first=False)
-        return hits
 
     def _pull_hits(self, state: GeoState, data: OpenData, ignore: frozenset[str]) -> set[str]:
         """What the drawer and the pulling arm run into as the drawer slides out (scene left opened)."""
