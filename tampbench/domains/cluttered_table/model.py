@@ -92,27 +92,32 @@ DOMAIN = Domain(
 )
 
 
-def initial_problem(instance: ClutteredTableInstance) -> Problem:
-    """The task-planning problem of an instance, with no obstruction learned yet."""
-    objects: dict[str, str] = {}
+def robot_and_object_references(
+    arms: tuple[str, ...] | list[str], names: list[str]
+) -> tuple[dict[str, str], set[tuple[str, ...]]]:
+    """The PDDL objects and static facts every pick-and-place problem shares: the robot at
+    `base_init`, its empty grippers, and per object its grasp, base and put-down references."""
+    objects: dict[str, str] = {INIT_BASE: "bpose"}
     init: set[tuple[str, ...]] = {("robot-at", INIT_BASE)}
-    objects[INIT_BASE] = "bpose"
-    for g in instance.arms:
+    for g in arms:
         objects[g] = "gripper"
         init.add(("empty", g))
-    for name in instance.object_names:
+    for name in names:
         objects[name] = "obj"
         objects[grasp_base_ref(name)] = "bpose"
         objects[grasp_ref(name)] = "gpose"
-        init |= {
-            ("on-table", name),
-            ("is-bpfg", grasp_base_ref(name), name),
-            ("is-gpfg", grasp_ref(name), name),
-        }
-    for name in instance.object_names:
+        init |= {("is-bpfg", grasp_base_ref(name), name), ("is-gpfg", grasp_ref(name), name)}
+    for name in names:
         objects[putdown_ref(name)] = "loc"
         objects[putdown_base_ref(name)] = "bpose"
         init |= {("is-pdp", putdown_ref(name), name), ("is-bpfpd", putdown_base_ref(name), name)}
+    return objects, init
+
+
+def initial_problem(instance: ClutteredTableInstance) -> Problem:
+    """The task-planning problem of an instance, with no obstruction learned yet."""
+    objects, init = robot_and_object_references(instance.arms, instance.object_names)
+    init |= {("on-table", name) for name in instance.object_names}
     return Problem(
         name=f"{instance.problem}-seed{instance.seed}",
         domain=DOMAIN,

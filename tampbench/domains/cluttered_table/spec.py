@@ -55,8 +55,24 @@ class ClutteredTableSpec:
         return asdict(self)
 
 
+class CylinderObjects:
+    """Lookups for an instance whose `objects` are `Cylinder`s (shared by the domains' instances)."""
+
+    objects: tuple[Cylinder, ...]
+
+    @property
+    def object_names(self) -> list[str]:
+        return [o.name for o in self.objects]
+
+    def obj(self, name: str) -> Cylinder:
+        for o in self.objects:
+            if o.name == name:
+                return o
+        raise KeyError(name)
+
+
 @dataclass(frozen=True)
-class ClutteredTableInstance:
+class ClutteredTableInstance(CylinderObjects):
     """One generated problem: the table, the objects with their poses, the target, the robot start."""
 
     problem: str
@@ -71,16 +87,6 @@ class ClutteredTableInstance:
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)
-
-    @property
-    def object_names(self) -> list[str]:
-        return [o.name for o in self.objects]
-
-    def obj(self, name: str) -> Cylinder:
-        for o in self.objects:
-            if o.name == name:
-                return o
-        raise KeyError(name)
 
 
 def _pair(value: Any) -> tuple[float, float]:

@@ -12,7 +12,6 @@ from __future__ import annotations
 from dataclasses import replace
 
 from tampbench.domains.cluttered_table import model as table_model
-from tampbench.domains.cluttered_table.model import grasp_base_ref, grasp_ref, putdown_base_ref, putdown_ref
 from tampbench.domains.drawer.spec import INNER, DrawerInstance
 from tampbench.taskplan.pddl import ActionSchema, Domain, Problem, Quantified
 
@@ -72,23 +71,11 @@ DOMAIN = Domain(
 
 
 def initial_problem(instance: DrawerInstance) -> Problem:
-    objects: dict[str, str] = {table_model.INIT_BASE: "bpose", OPEN_BASE: "bpose", PULL_CLOSED: "pull",
-                               PULL_OPEN: "pull"}
-    init: set[tuple[str, ...]] = {("robot-at", table_model.INIT_BASE), ("is-bpfo", OPEN_BASE),
-                                  ("drawer-at", PULL_CLOSED), ("is-closed-pull", PULL_CLOSED),
-                                  ("is-open-pull", PULL_OPEN)}
-    for g in instance.arms:
-        objects[g] = "gripper"
-        init.add(("empty", g))
-    for name in instance.object_names:
-        objects[name] = "obj"
-        objects[grasp_base_ref(name)] = "bpose"
-        objects[grasp_ref(name)] = "gpose"
-        objects[putdown_ref(name)] = "loc"
-        objects[putdown_base_ref(name)] = "bpose"
-        init |= {("is-bpfg", grasp_base_ref(name), name), ("is-gpfg", grasp_ref(name), name),
-                 ("is-pdp", putdown_ref(name), name), ("is-bpfpd", putdown_base_ref(name), name)}
-        init.add(("in-drawer", name) if name == INNER else ("on-table", name))
+    objects, init = table_model.robot_and_object_references(instance.arms, instance.object_names)
+    objects |= {OPEN_BASE: "bpose", PULL_CLOSED: "pull", PULL_OPEN: "pull"}
+    init |= {("is-bpfo", OPEN_BASE), ("drawer-at", PULL_CLOSED), ("is-closed-pull", PULL_CLOSED),
+             ("is-open-pull", PULL_OPEN)}
+    init |= {("in-drawer", name) if name == INNER else ("on-table", name) for name in instance.object_names}
     # with a goal region, the target's put-down location reference `pdp_inner` is drawn from it
     goal = ("holding", instance.target) if instance.goal_region is None else ("on-table", instance.target)
     return Problem(name=f"{instance.problem}-seed{instance.seed}", domain=DOMAIN, objects=objects,

@@ -13,7 +13,14 @@ from typing import Any
 import numpy as np
 
 from tampbench.config.reader import Section, number_range, numbers, positive
-from tampbench.domains.cluttered_table.spec import Cylinder, TableSpec, _arms_check, _pair, _seeds_check
+from tampbench.domains.cluttered_table.spec import (
+    Cylinder,
+    CylinderObjects,
+    TableSpec,
+    _arms_check,
+    _pair,
+    _seeds_check,
+)
 from tampbench.domains.drawer.cabinet import CabinetSpec
 from tampbench.errors import ConfigError
 
@@ -43,7 +50,7 @@ class DrawerSpec:
 
 
 @dataclass(frozen=True)
-class DrawerInstance:
+class DrawerInstance(CylinderObjects):
     problem: str
     seed: int
     table: TableSpec
@@ -60,16 +67,6 @@ class DrawerInstance:
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)
-
-    @property
-    def object_names(self) -> list[str]:
-        return [o.name for o in self.objects]
-
-    def obj(self, name: str) -> Cylinder:
-        for o in self.objects:
-            if o.name == name:
-                return o
-        raise KeyError(name)
 
 
 def read_spec(section: Section, name: str) -> DrawerSpec:
