@@ -17,6 +17,7 @@ from tampbench.world.transforms import Pose, multiply
 from tampbench.world.world import World
 
 SCENE_GROUP, ROBOT_GROUP, HELD_GROUP, ARTICULATED_GROUP = 1, 2, 4, 8
+SCENE_MASK = ROBOT_GROUP | HELD_GROUP | ARTICULATED_GROUP  # resting bodies never test each other
 
 
 @dataclass(frozen=True)
@@ -39,7 +40,6 @@ class CollisionChecker:
         self.margin = margin
         self.checks = 0
         self.articulated = articulated
-        self.allowed: set[tuple[str, str]] = set()  # (arm, body): the arm's hand may touch the body
         self._held: dict[str, Attachment] = {}
         self._names = {info.body_id: name for name, info in world.bodies.items()}
         everything = SCENE_GROUP | ROBOT_GROUP | HELD_GROUP | ARTICULATED_GROUP
@@ -49,7 +49,7 @@ class CollisionChecker:
             if name in articulated:
                 self._set_group(info.body_id, ARTICULATED_GROUP, everything)
             else:
-                self._set_group(info.body_id, SCENE_GROUP, ROBOT_GROUP | HELD_GROUP | ARTICULATED_GROUP)
+                self._set_group(info.body_id, SCENE_GROUP, SCENE_MASK)
         robot_links = range(-1, p.getNumJoints(robot.body, physicsClientId=world.client))
         for link in robot_links:
             p.setCollisionFilterGroupMask(
@@ -71,9 +71,7 @@ class CollisionChecker:
         wanted = {a.obj: a for a in attachments}
         for name in list(self._held):
             if name not in wanted:
-                self._set_group(
-                    self.world.bodies[name].body_id, SCENE_GROUP, ROBOT_GROUP | HELD_GROUP | ARTICULATED_GROUP
-                )
+                self._set_group(self.world.bodies[name].body_id, SCENE_GROUP, SCENE_MASK)
                 del self._held[name]
         for name, attachment in wanted.items():
             if name not in self._held:
@@ -120,29 +118,17 @@ class CollisionChecker:
             if held is not None:
                 if contact[3] in self.robot.hand_links[held.arm] or distance >= 0.0:
                     continue
-            elif distance >= self.margin or self.allowed and any(
-                (arm, name) in self.allowed and contact[3] in self.robot.hand_links[arm]
-                for arm in ("left", "right")
-            ):
+            elif distance >= self.margin:
                 continue
             hits.add(name)
             if stop_at_first:
                 return hits
-        for name in self.articulated:  # a moving part pushing into the scene
+        # a moving part pushing into the scene, or a held object touching anything but the robot
+        for name in (*self.articulated, *self._held):
             body = self.world.bodies[name].body_id
             for contact in p.getContactPoints(bodyA=body, physicsClientId=client):
                 other_name = self._names.get(contact[2], "?")
                 if contact[2] == robot_body or other_name in ignore or contact[8] >= 0.0:
-                    continue
-                hits.add(other_name)
-                if stop_at_first:
-                    return hits
-        for name in self._held:
-            body = self.world.bodies[name].body_id
-            for contact in p.getContactPoints(bodyA=body, physicsClientId=client):
-                other, distance = contact[2], contact[8]
-                other_name = self._names.get(other, "?")
-                if other == robot_body or other_name in ignore or distance >= 0.0:
                     continue
                 hits.add(other_name)
                 if stop_at_first:
