@@ -34,8 +34,6 @@ ZERO_METRICS = {
     "planner_peak_rss_mb": 0.0,
 }
 
-DOMAIN_COLUMNS = ("pull_distance_m", "outer_moved")  # filled by some domains' `solution_metrics`
-
 
 def hard_limit_s(request: RunRequest) -> float:
     """When the run's process is killed: validation and start-up come on top of its time limit."""
@@ -137,5 +135,5 @@ def _record(request: RunRequest, data: dict[str, Any], elapsed: float) -> RunRec
         variant=request.variant,
         process_wall_s=elapsed,
         **metrics,
-        **{name: data.get(name) for name in DOMAIN_COLUMNS},
+        **{name: data.get(name) for name in RunRecord.domain_columns()},  # a domain's `solution_metrics`
     )

@@ -64,6 +64,11 @@ class RunRecord:
         return [f.name for f in fields(RunRecord)]
 
     @staticmethod
+    def domain_columns() -> list[str]:
+        """The optional columns only some domains fill (empty elsewhere)."""
+        return [f.name for f in fields(RunRecord) if f.default is None]
+
+    @staticmethod
     def from_dict(data: dict[str, Any]) -> RunRecord:
         kwargs = {}
         for f in fields(RunRecord):
