@@ -213,7 +213,6 @@ class DrawerRefiner(ClutteredTableRefiner):
         for pull in pulls:  # shortest first: open only as far as needed
             if found >= wanted or time.perf_counter() > self.deadline:
                 return
-            self._load(state)
             data = self._open_motion(state, arm, arm_base, round(pull, 3), rng)
             if data is not None:
                 found += 1
