@@ -83,9 +83,11 @@ limits: {{time_s: 30}}
         .replace("sweep: mixed", "sweep: mixed")
         .replace("time_s: 30}", "time_s: 30, memory_mb: 256}")
     )
-    hanging = tmp_path / "hanging.yaml"  # killed at 1.5 x 0.4 s: long before it can finish
+    # killed at 1.5 x 0.05 s, before its interpreter has even imported the planners (with 0.4 s, a
+    # fast machine reached the run's own deadline first and recorded a plain timeout)
+    hanging = tmp_path / "hanging.yaml"
     hanging.write_text(
-        file.read_text().replace("time_s: 30}", "time_s: 0.4, task_planner_time_s: 0.2, grace_s: 0}")
+        file.read_text().replace("time_s: 30}", "time_s: 0.05, task_planner_time_s: 0.02, grace_s: 0}")
     )
     for config in (starved, hanging, file):
         sweep(str(config), "--output", str(tmp_path), "--workers", "2")
