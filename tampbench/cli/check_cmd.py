@@ -20,6 +20,10 @@ def check(config: Path) -> None:
     run_config = load_run_config(config)
     requests = requests_for(run_config)
     click.echo(f"{config}: ok, {len(requests)} runs")
+    from tampbench.domains.registry import make_domain
+
     for request in requests:
-        objects = len(request.instance.get("objects", ()))
-        click.echo(f"  {request.run_id}  objects {objects}  target {request.instance.get('target')}")
+        domain = make_domain(request.domain)
+        objects = domain.n_objects(domain.instance_from_dict(request.instance))
+        target = request.instance.get("target")
+        click.echo(f"  {request.run_id}  objects {objects}" + (f"  target {target}" if target else ""))

@@ -13,6 +13,11 @@ DOMAINS.register(
     "get an object out of a drawer that another object may block",
 )
 DOMAINS.register(
+    "dinner-layout-v0",
+    "tampbench.domains.dinner_layout.domain:DinnerLayout",
+    "lay cups and bowls out on a table in another room (tray, stacking, hand costs, handoff)",
+)
+DOMAINS.register(
     "cluttered-table-v0",
     "tampbench.domains.cluttered_table.domain:ClutteredTable",
     "pick a target from a table crowded with cylinders (side grasps only)",

@@ -8,11 +8,12 @@ from typing import Any
 Vector = tuple[float, ...]
 
 BASE = "base"
+BOTH = "both"  # both arms at once (carrying the tray): 14 joint values, left then right
 
 
 @dataclass(frozen=True)
 class Segment:
-    """One motion: `part` is "base", "left" or "right"; the path starts where the last one ended.
+    """One motion: `part` is "base", "left", "right" or "both"; the path starts where the last one ended.
 
     `attach` names an object the gripper of `part` takes at the segment's end; `detach` one it lets go.
     """

@@ -89,7 +89,7 @@ def aggregate(records: Sequence[RunRecord]) -> list[Row]:
             compared = [r for r in solved if instance_key(r) in common]
             low, high = wilson_interval(len(solved), len(runs))
             q1, q2, q3 = quartiles([r.wall_time_s for r in compared])
-            costs = [getattr(r, "plan_cost", math.nan) for r in solved]
+            costs = [float(r.plan_cost) for r in solved if r.plan_cost is not None]
             rows.append(
                 Row(
                     domain=domain,
@@ -112,7 +112,7 @@ def aggregate(records: Sequence[RunRecord]) -> list[Row]:
                     motion_planner_calls_median=median(r.motion_planner_calls for r in solved),
                     plan_length_median=median(r.plan_length for r in solved),
                     trajectory_length_median=median(r.trajectory_length for r in solved),
-                    plan_cost_median=median(c for c in costs if not math.isnan(c)),
+                    plan_cost_median=median(costs),
                 )
             )
     return rows

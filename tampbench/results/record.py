@@ -42,6 +42,9 @@ class RunRecord:
     # domain columns: empty (None) where the domain has no such notion or the run found no plan
     pull_distance_m: float | None = None  # drawer: how far the solution pulls the drawer
     outer_moved: bool | None = None  # drawer: whether the solution moves the outer object
+    plan_cost: int | None = None  # dinner layout: the task plan's cost (action costs of the model)
+    used_tray: bool | None = None  # dinner layout: whether the plan carries pieces on the tray
+    handoffs: int | None = None  # dinner layout: how many times a piece passes from hand to hand
 
     def __post_init__(self) -> None:
         valid_outcomes = {o.value for o in Outcome}

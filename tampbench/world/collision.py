@@ -27,6 +27,9 @@ class Attachment:
     arm: str
     obj: str
     tool_to_object: Pose
+    # the arms whose hands may touch it: None for the holding arm's; a tray carried in both hands has
+    # both, the pieces standing on it none
+    hands: tuple[str, ...] | None = None
 
 
 class CollisionChecker:
@@ -116,7 +119,8 @@ class CollisionChecker:
                 continue
             held = self._held.get(name)
             if held is not None:
-                if contact[3] in self.robot.hand_links[held.arm] or distance >= 0.0:
+                hands = (held.arm,) if held.hands is None else held.hands
+                if distance >= 0.0 or any(contact[3] in self.robot.hand_links[arm] for arm in hands):
                     continue
             elif distance >= self.margin:
                 continue

@@ -37,6 +37,21 @@ class RobotConf:
     def with_base(self, base: Base) -> RobotConf:
         return replace(self, base=tuple(base))  # type: ignore[arg-type]
 
+    def part(self, part: str) -> tuple[float, ...]:
+        """The coordinates of one moving part: "base", "left", "right" or "both" (left then right)."""
+        if part == "base":
+            return self.base
+        if part == "both":
+            return (*self.left, *self.right)
+        return self.arm(part)
+
+    def with_part(self, part: str, values: tuple[float, ...]) -> RobotConf:
+        if part == "base":
+            return self.with_base(values)  # type: ignore[arg-type]
+        if part == "both":
+            return replace(self, left=tuple(values[:ARM_DOF]), right=tuple(values[ARM_DOF:]))
+        return self.with_arm(part, values)
+
     def as_list(self) -> list[float]:
         return [*self.base, *self.left, *self.right]
 

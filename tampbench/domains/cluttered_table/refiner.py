@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -582,17 +582,28 @@ class ClutteredTableRefiner:
     def _refine_pick(
         self, action: GroundAction, candidate: Candidate, state: GeoState, index: int
     ) -> StepSuccess | StepFailure:
-        obj, arm, _, grasp_ref = action.args[:4]
+        obj = action.args[0]
         data: PickData = candidate.data
+        held = Attachment(data.arm, obj, data.tool_to_object)
+        tucked = state.conf.arm(data.arm)
+
+        def explain() -> list[Atom]:
+            blockers = self._pick_blockers(state, data, held, tucked)
+            return self._pick_facts(action, blockers - {obj}, state, data)
+
+        return self._pick_motion(str(action), index, obj, data, state, candidate.bindings, explain)
+
+    def _pick_motion(
+        self, label: str, index: int, obj: str, data: PickData, state: GeoState,
+        bindings: Mapping[str, object], explain: Callable[[], list[Atom]],
+    ) -> StepSuccess | StepFailure:
+        """tucked -> pregrasp (planned), -> grasp (straight), take `obj`, -> raise (straight), -> tucked."""
+        arm = data.arm
         lower, upper = self._arm_bounds(arm)
         conf = state.conf
         held = Attachment(arm, obj, data.tool_to_object)
         res = self.settings.check_resolution
         tucked = conf.arm(arm)
-
-        def explain() -> list[Atom]:
-            blockers = self._pick_blockers(state, data, held, tucked)
-            return self._pick_facts(action, blockers - {obj}, state, data)
 
         def fail(message: str) -> StepFailure:
             return StepFailure(f"pick {obj}: {message}", explain)
@@ -616,7 +627,6 @@ class ClutteredTableRefiner:
         retract = self._plan(SpaceKind.JOINTS, lower, upper, data.q_raise, tucked, free_held)
         if retract is None:
             return fail(f"no arm path back to the tucked pose with the object ({self.last_motion_failure})")
-        label = str(action)
         segments = (
             Segment(index, label, "reach", arm, reach),
             Segment(index, label, "approach", arm, (data.q_pre, data.q_grasp), attach=obj),
@@ -627,7 +637,7 @@ class ClutteredTableRefiner:
             conf=conf,
             object_poses=state.object_poses,
             held=(*state.held, held),
-            bindings={**state.bindings, **candidate.bindings},
+            bindings={**state.bindings, **bindings},
         )
         return StepSuccess(segments, end)
 
@@ -636,24 +646,38 @@ class ClutteredTableRefiner:
     ) -> StepSuccess | StepFailure:
         obj, arm, _, loc = action.args
         data: PutdownData = candidate.data
-        lower, upper = self._arm_bounds(arm)
-        conf = state.conf
-        res = self.settings.check_resolution
-        tucked = conf.arm(arm)
-        rest = tuple(h for h in state.held if h.arm != arm)
-        after = GeoState(
-            conf=conf,
-            object_poses={**state.object_poses, obj: data.object_pose},
-            held=rest,
-            bindings={**state.bindings, **candidate.bindings},
-        )
+        after = self._after_putdown(state, obj, data, candidate.bindings)
+        tucked = state.conf.arm(arm)
 
         def explain() -> list[Atom]:
             blockers = self._putdown_blockers(state, after, data, tucked)
             return [("pdobstructs", b, obj, loc) for b in sorted(blockers - {obj})]
 
+        what = f"putdown {obj} at {loc}"
+        return self._putdown_motion(str(action), index, what, obj, data, state, after, explain)
+
+    @staticmethod
+    def _after_putdown(
+        state: GeoState, obj: str, data: PutdownData, bindings: Mapping[str, object]
+    ) -> GeoState:
+        return GeoState(
+            conf=state.conf,
+            object_poses={**state.object_poses, obj: data.object_pose},
+            held=tuple(h for h in state.held if h.arm != data.arm),
+            bindings={**state.bindings, **bindings},
+        )
+
+    def _putdown_motion(self, label: str, index: int, what: str, obj: str, data: PutdownData, state: GeoState,
+                        after: GeoState, explain: Callable[[], list[Atom]]) -> StepSuccess | StepFailure:
+        """tucked -> above (planned), -> place (straight), let go, -> retreat (straight), -> tucked."""
+        arm = data.arm
+        lower, upper = self._arm_bounds(arm)
+        conf = state.conf
+        res = self.settings.check_resolution
+        tucked = conf.arm(arm)
+
         def fail(message: str) -> StepFailure:
-            return StepFailure(f"putdown {obj} at {loc}: {message}", explain)
+            return StepFailure(f"{what}: {message}", explain)
 
         self._load(state)
         free_held = self._arm_valid(conf, arm)
@@ -674,7 +698,6 @@ class ClutteredTableRefiner:
         back = self._plan(SpaceKind.JOINTS, lower, upper, data.q_retreat, tucked, free_empty)
         if back is None:
             return fail(f"no arm path back to the tucked pose ({self.last_motion_failure})")
-        label = str(action)
         segments = (
             Segment(index, label, "carry", arm, carry),
             Segment(index, label, "descend", arm, (data.q_above, data.q_place), detach=obj),

@@ -20,10 +20,10 @@ def resting_pose(table: TableSpec, obj: Cylinder, x: float, y: float) -> Pose:
     return ((x, y, table.height + obj.height / 2 + REST_GAP), IDENTITY_QUAT)
 
 
-def add_table(world: World, table: TableSpec) -> None:
+def add_table(world: World, table: TableSpec, name: str = "table") -> None:
     half = (table.size[0] / 2, table.size[1] / 2, table.thickness / 2)
     top = ((table.center[0], table.center[1], table.height - table.thickness / 2), IDENTITY_QUAT)
-    world.add_box("table", half, top, movable=False, rgba=(0.72, 0.58, 0.42, 1.0))
+    world.add_box(name, half, top, movable=False, rgba=(0.72, 0.58, 0.42, 1.0))
     leg_height = table.height - table.thickness
     for sx in (-1, 1):
         for sy in (-1, 1):

@@ -47,6 +47,8 @@ def validate(
     scene_of: Callable[..., Any] = build_scene,
     articulation_of: Callable[[Any], Articulation] | None = None,
     goal_check: Callable[[dict[str, Pose], dict[str, Attachment]], str | None] | None = None,
+    take: Grip | None = None,
+    let_go: Grip | None = None,
 ) -> ValidationReport:
     """Validate a solution; other domains pass their own problem, scene, moving parts and a final
     geometric goal check (poses and held objects at the end -> what is wrong, or None; by default
@@ -56,7 +58,7 @@ def validate(
     scene = scene_of(instance, margin=0.0)
     try:
         articulation = articulation_of(scene) if articulation_of else None
-        return _replay(scene, instance, segments, resolution, articulation, goal_check)
+        return _replay(scene, instance, segments, resolution, articulation, goal_check, take, let_go)
     finally:
         scene.close()
 
@@ -75,6 +77,10 @@ class ReplayState:
     held: dict[str, Attachment]
 
 
+# (scene, instance, conf, part, object, poses, held) -> what is wrong, or None; updates poses and held
+Grip = Callable[[Any, Any, RobotConf, str, str, dict[str, Pose], dict[str, Attachment]], str | None]
+
+
 class Articulation(Protocol):
     """Moving parts a gripper can take hold of (a drawer's handle): taken and let go by name."""
 
@@ -91,13 +97,17 @@ def replay(  # type: ignore[no-untyped-def]
     segments: Sequence[Segment],
     resolution: float,
     articulation: Articulation | None = None,
+    take: Grip | None = None,
+    let_go: Grip | None = None,
 ) -> Iterator[ReplayState]:
     """Every state of the trajectory at `resolution`, with objects taken and let go as they are.
 
     Held objects follow the gripper by the transform measured when they were taken; the scene is
     loaded (robot, attachments, resting objects) before each state is yielded. Names in
-    `articulation.names` are gripped through it instead, and it moves them with each state.
+    `articulation.names` are gripped through it instead, and it moves them with each state. `take`
+    and `let_go` replace the checks of taking and letting go of an object (upright cylinders on a table).
     """
+    take, let_go = take or _attach, let_go or _detach
     checker = scene.checker
     conf = RobotConf.tucked(tuple(instance.robot_start))  # type: ignore[arg-type]
     poses = scene.initial_object_poses()
@@ -118,7 +128,7 @@ def replay(  # type: ignore[no-untyped-def]
     for number, segment in enumerate(segments):
         where = f"segment {number} ({segment.label} of {segment.action})"
         kind = SpaceKind.SE2 if segment.part == BASE else SpaceKind.JOINTS
-        current = conf.base if segment.part == BASE else conf.arm(segment.part)
+        current = conf.part(segment.part)
         if (
             not segment.path
             or max(abs(a - b) for a, b in zip(segment.path[0], current, strict=False)) > CONTINUITY_TOLERANCE
@@ -126,24 +136,20 @@ def replay(  # type: ignore[no-untyped-def]
             raise ReplayError(f"{where} does not start where the robot is")
         for a, b in zip(segment.path, segment.path[1:], strict=False):
             for state in interpolate(kind, a, b, resolution)[1:]:
-                now = (
-                    conf.with_base(state)
-                    if segment.part == BASE  # type: ignore[arg-type]
-                    else conf.with_arm(segment.part, state)
-                )
+                now = conf.with_part(segment.part, state)
                 moved(now)
                 yield ReplayState(number, now, poses, held)
         end = segment.path[-1]
-        conf = conf.with_base(end) if segment.part == BASE else conf.with_arm(segment.part, end)  # type: ignore[arg-type]
-        for obj, change in ((segment.attach, _attach), (segment.detach, None)):
+        conf = conf.with_part(segment.part, end)
+        for obj, change in ((segment.attach, take), (segment.detach, None)):
             if not obj:
                 continue
             if articulation is not None and obj in articulation.names:
                 problem = articulation.grip(obj, segment.part, conf, change is not None)
             elif change is not None:
-                problem = _attach(scene, instance, conf, segment.part, obj, poses, held)
+                problem = take(scene, instance, conf, segment.part, obj, poses, held)
             else:
-                problem = _detach(scene, instance, conf, segment.part, obj, poses, held)
+                problem = let_go(scene, instance, conf, segment.part, obj, poses, held)
             if problem:
                 raise ReplayError(f"{where}: {problem}")
             load()
@@ -156,12 +162,14 @@ def _replay(  # type: ignore[no-untyped-def]
     resolution: float,
     articulation: Articulation | None = None,
     goal_check: Callable[[dict[str, Pose], dict[str, Attachment]], str | None] | None = None,
+    take: Grip | None = None,
+    let_go: Grip | None = None,
 ) -> ValidationReport:
     checked = 0
     held: dict[str, Attachment] = {}
     poses: dict[str, Pose] = {}
     try:
-        for state in replay(scene, instance, segments, resolution, articulation):
+        for state in replay(scene, instance, segments, resolution, articulation, take, let_go):
             checked += 1
             held, poses = state.held, state.poses
             hits = scene.checker.colliding(state.conf, stop_at_first=False)

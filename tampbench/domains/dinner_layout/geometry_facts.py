@@ -35,7 +35,7 @@ def stacking_failure(top: Tableware, bottom: Tableware) -> tuple[Atom, ...]:
 
 
 def side_of(base: tuple[float, float, float], point: tuple[float, float]) -> str:
-    """"left" or "right": the side of the robot at `base` (x, y, yaw) that `point` lies on."""
+    """ "left" or "right": the side of the robot at `base` (x, y, yaw) that `point` lies on."""
     x, y, yaw = base
     dx, dy = point[0] - x, point[1] - y
     lateral = -math.sin(yaw) * dx + math.cos(yaw) * dy  # the point's y in the robot's frame

@@ -17,7 +17,7 @@ no constants either (the dining room and the pair of hands are static facts).
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 
 from tampbench.taskplan.pddl import ActionSchema, Domain, Problem
 
@@ -34,22 +34,57 @@ _o, _o2, _g, _g2, _r = ("?o", "obj"), ("?b", "obj"), ("?g", "gripper"), ("?h", "
 def _reach_variants(name: str, near: str, base: ActionSchema) -> tuple[ActionSchema, ...]:
     """The action twice: with the hand on the object's side (cheap) and reaching across."""
     return tuple(
-        ActionSchema(name=f"{name}-{kind}", parameters=base.parameters, pre=(*base.pre, (fact, "?o", "?g")),
-                     pre_not=base.pre_not, add=base.add, delete=base.delete, cost=cost)
+        ActionSchema(
+            name=f"{name}-{kind}",
+            parameters=base.parameters,
+            pre=(*base.pre, (fact, "?o", "?g")),
+            pre_not=base.pre_not,
+            add=base.add,
+            delete=base.delete,
+            cost=cost,
+        )
         for kind, fact, cost in (("near", near, NEAR_COST), ("far", near.replace("near", "far"), FAR_COST))
     )
 
 
 _PICK = ActionSchema(
-    name="pick", parameters=(_o, _g, _r),
+    name="pick",
+    parameters=(_o, _g, _r),
     pre=(("robot-in", "?r"), ("on-table", "?o", "?r"), ("clear", "?o"), ("empty", "?g")),
-    add=(("holding", "?o", "?g"),), delete=(("on-table", "?o", "?r"), ("empty", "?g")),
+    add=(("holding", "?o", "?g"),),
+    delete=(("on-table", "?o", "?r"), ("empty", "?g")),
 )
 _PLACE = ActionSchema(
-    name="place", parameters=(_o, _g, _r),
+    name="place",
+    parameters=(_o, _g, _r),
     pre=(("robot-in", "?r"), ("dining-room", "?r"), ("holding", "?o", "?g")),
-    add=(("placed", "?o"), ("empty", "?g")), delete=(("holding", "?o", "?g"),),
+    add=(("placed", "?o"), ("empty", "?g")),
+    delete=(("holding", "?o", "?g"),),
 )
+
+
+def build_domain(move_cost: int = MOVE_COST) -> Domain:
+    """The domain with `move_cost` for a move between the rooms (a spec option)."""
+    moves = tuple(
+        ActionSchema(
+            name=a.name,
+            parameters=a.parameters,
+            pre=a.pre,
+            pre_not=a.pre_not,
+            add=a.add,
+            delete=a.delete,
+            cost=move_cost,
+        )
+        if a.name.startswith("move")
+        else a
+        for a in DOMAIN.actions
+    )
+    return (
+        DOMAIN
+        if move_cost == MOVE_COST
+        else Domain(name=DOMAIN.name, types=DOMAIN.types, predicates=DOMAIN.predicates, actions=moves)
+    )
+
 
 DOMAIN = Domain(
     name="dinner-layout",
@@ -78,64 +113,145 @@ DOMAIN = Domain(
         ("unstackable", (_o, _o2)),
     ),
     actions=(
-        ActionSchema(name="move", parameters=(("?from", "room"), ("?to", "room")),
-                     pre=(("robot-in", "?from"),), add=(("robot-in", "?to"),),
-                     delete=(("robot-in", "?from"),), cost=MOVE_COST),
-        ActionSchema(name="move-with-tray", parameters=(("?from", "room"), ("?to", "room")),
-                     pre=(("robot-in", "?from"), ("tray-held",), ("tray-in", "?from")),
-                     add=(("robot-in", "?to"), ("tray-in", "?to")),
-                     delete=(("robot-in", "?from"), ("tray-in", "?from")), cost=MOVE_COST),
+        ActionSchema(
+            name="move",
+            parameters=(("?from", "room"), ("?to", "room")),
+            pre=(("robot-in", "?from"),),
+            add=(("robot-in", "?to"),),
+            delete=(("robot-in", "?from"),),
+            cost=MOVE_COST,
+        ),
+        ActionSchema(
+            name="move-with-tray",
+            parameters=(("?from", "room"), ("?to", "room")),
+            pre=(("robot-in", "?from"), ("tray-held",), ("tray-in", "?from")),
+            add=(("robot-in", "?to"), ("tray-in", "?to")),
+            delete=(("robot-in", "?from"), ("tray-in", "?from")),
+            cost=MOVE_COST,
+        ),
         *_reach_variants("pick", "near", _PICK),
         *_reach_variants("place", "setting-near", _PLACE),
-        ActionSchema(name="handoff", parameters=(_o, _g, _g2),
-                     pre=(("holding", "?o", "?g"), ("empty", "?h")),
-                     add=(("holding", "?o", "?h"), ("empty", "?g")),
-                     delete=(("holding", "?o", "?g"), ("empty", "?h")), cost=HANDOFF_COST),
-        ActionSchema(name="put-on-tray", parameters=(_o, _g, _r, ("?n", "count"), ("?m", "count")),
-                     pre=(("holding", "?o", "?g"), ("robot-in", "?r"), ("tray-in", "?r"), ("tray-down",),
-                          ("tray-stacks", "?n"), ("next", "?n", "?m")),
-                     add=(("on-tray", "?o"), ("on-tray-base", "?o"), ("empty", "?g"), ("tray-stacks", "?m")),
-                     delete=(("holding", "?o", "?g"), ("tray-stacks", "?n")), cost=TRAY_COST),
-        ActionSchema(name="stack-on-tray", parameters=(_o, _o2, _g, _r),
-                     pre=(("holding", "?o", "?g"), ("robot-in", "?r"), ("tray-in", "?r"), ("tray-down",),
-                          ("on-tray", "?b"), ("clear", "?b")),
-                     pre_not=(("unstackable", "?o", "?b"),),
-                     add=(("on-tray", "?o"), ("on", "?o", "?b"), ("empty", "?g")),
-                     delete=(("holding", "?o", "?g"), ("clear", "?b")), cost=TRAY_COST),
-        ActionSchema(name="take-from-tray", parameters=(_o, _g, _r, ("?n", "count"), ("?m", "count")),
-                     pre=(("on-tray-base", "?o"), ("clear", "?o"), ("empty", "?g"), ("robot-in", "?r"),
-                          ("tray-in", "?r"), ("tray-down",), ("tray-stacks", "?m"), ("next", "?n", "?m")),
-                     add=(("holding", "?o", "?g"), ("tray-stacks", "?n")),
-                     delete=(("on-tray-base", "?o"), ("on-tray", "?o"), ("empty", "?g"),
-                             ("tray-stacks", "?m")),
-                     cost=TRAY_COST),
-        ActionSchema(name="unstack-from-tray", parameters=(_o, _o2, _g, _r),
-                     pre=(("on", "?o", "?b"), ("clear", "?o"), ("empty", "?g"), ("robot-in", "?r"),
-                          ("tray-in", "?r"), ("tray-down",)),
-                     add=(("holding", "?o", "?g"), ("clear", "?b")),
-                     delete=(("on", "?o", "?b"), ("on-tray", "?o"), ("empty", "?g")), cost=TRAY_COST),
-        ActionSchema(name="lift-tray", parameters=(_r, _g, _g2),
-                     pre=(("robot-in", "?r"), ("tray-in", "?r"), ("tray-down",), ("other-hand", "?g", "?h"),
-                          ("empty", "?g"), ("empty", "?h")),
-                     add=(("tray-held",),), delete=(("tray-down",), ("empty", "?g"), ("empty", "?h")),
-                     cost=TRAY_COST),
-        ActionSchema(name="set-tray-down", parameters=(_r, _g, _g2),
-                     pre=(("robot-in", "?r"), ("tray-in", "?r"), ("tray-held",), ("other-hand", "?g", "?h")),
-                     add=(("tray-down",), ("empty", "?g"), ("empty", "?h")), delete=(("tray-held",),),
-                     cost=TRAY_COST),
+        ActionSchema(
+            name="handoff",
+            parameters=(_o, _g, _g2),
+            pre=(("holding", "?o", "?g"), ("empty", "?h")),
+            add=(("holding", "?o", "?h"), ("empty", "?g")),
+            delete=(("holding", "?o", "?g"), ("empty", "?h")),
+            cost=HANDOFF_COST,
+        ),
+        ActionSchema(
+            name="put-on-tray",
+            parameters=(_o, _g, _r, ("?n", "count"), ("?m", "count")),
+            pre=(
+                ("holding", "?o", "?g"),
+                ("robot-in", "?r"),
+                ("tray-in", "?r"),
+                ("tray-down",),
+                ("tray-stacks", "?n"),
+                ("next", "?n", "?m"),
+            ),
+            add=(("on-tray", "?o"), ("on-tray-base", "?o"), ("empty", "?g"), ("tray-stacks", "?m")),
+            delete=(("holding", "?o", "?g"), ("tray-stacks", "?n")),
+            cost=TRAY_COST,
+        ),
+        ActionSchema(
+            name="stack-on-tray",
+            parameters=(_o, _o2, _g, _r),
+            pre=(
+                ("holding", "?o", "?g"),
+                ("robot-in", "?r"),
+                ("tray-in", "?r"),
+                ("tray-down",),
+                ("on-tray", "?b"),
+                ("clear", "?b"),
+            ),
+            pre_not=(("unstackable", "?o", "?b"),),
+            add=(("on-tray", "?o"), ("on", "?o", "?b"), ("empty", "?g")),
+            delete=(("holding", "?o", "?g"), ("clear", "?b")),
+            cost=TRAY_COST,
+        ),
+        ActionSchema(
+            name="take-from-tray",
+            parameters=(_o, _g, _r, ("?n", "count"), ("?m", "count")),
+            pre=(
+                ("on-tray-base", "?o"),
+                ("clear", "?o"),
+                ("empty", "?g"),
+                ("robot-in", "?r"),
+                ("tray-in", "?r"),
+                ("tray-down",),
+                ("tray-stacks", "?m"),
+                ("next", "?n", "?m"),
+            ),
+            add=(("holding", "?o", "?g"), ("tray-stacks", "?n")),
+            delete=(("on-tray-base", "?o"), ("on-tray", "?o"), ("empty", "?g"), ("tray-stacks", "?m")),
+            cost=TRAY_COST,
+        ),
+        ActionSchema(
+            name="unstack-from-tray",
+            parameters=(_o, _o2, _g, _r),
+            pre=(
+                ("on", "?o", "?b"),
+                ("clear", "?o"),
+                ("empty", "?g"),
+                ("robot-in", "?r"),
+                ("tray-in", "?r"),
+                ("tray-down",),
+            ),
+            add=(("holding", "?o", "?g"), ("clear", "?b")),
+            delete=(("on", "?o", "?b"), ("on-tray", "?o"), ("empty", "?g")),
+            cost=TRAY_COST,
+        ),
+        ActionSchema(
+            name="lift-tray",
+            parameters=(_r, _g, _g2),
+            pre=(
+                ("robot-in", "?r"),
+                ("tray-in", "?r"),
+                ("tray-down",),
+                ("other-hand", "?g", "?h"),
+                ("empty", "?g"),
+                ("empty", "?h"),
+            ),
+            add=(("tray-held",),),
+            delete=(("tray-down",), ("empty", "?g"), ("empty", "?h")),
+            cost=TRAY_COST,
+        ),
+        ActionSchema(
+            name="set-tray-down",
+            parameters=(_r, _g, _g2),
+            pre=(("robot-in", "?r"), ("tray-in", "?r"), ("tray-held",), ("other-hand", "?g", "?h")),
+            add=(("tray-down",), ("empty", "?g"), ("empty", "?h")),
+            delete=(("tray-held",),),
+            cost=TRAY_COST,
+        ),
     ),
 )
 
 
-def initial_problem(name: str, objects: Sequence[str], object_side: Mapping[str, str],
-                    setting_side: Mapping[str, str], tray_slots: int) -> Problem:
+def initial_problem(
+    name: str,
+    objects: Sequence[str],
+    object_side: Mapping[str, str],
+    setting_side: Mapping[str, str],
+    tray_slots: int,
+    *,
+    move_cost: int = MOVE_COST,
+    out_of_reach: Iterable[tuple[str, str, str]] = (),
+) -> Problem:
     """Every object on the kitchen table, the robot and the tray in the kitchen; the goal: every
     object placed at its setting. `object_side[o]` / `setting_side[o]`: "left" or "right" of the
-    robot as it stands at the table (the paper's OnLeft / OnRight)."""
+    robot as it stands at the table (the paper's OnLeft / OnRight). `out_of_reach`: (fact, o, g)
+    triples dropped because hand g cannot reach across that far, e.g. ("setting-far", o, "left")."""
     names: dict[str, str] = {KITCHEN: "room", DINING: "room", **{g: "gripper" for g in ARMS}}
-    init: set[tuple[str, ...]] = {("robot-in", KITCHEN), ("tray-in", KITCHEN), ("tray-down",),
-                                  ("dining-room", DINING), ("other-hand", "left", "right"),
-                                  ("other-hand", "right", "left")}
+    init: set[tuple[str, ...]] = {
+        ("robot-in", KITCHEN),
+        ("tray-in", KITCHEN),
+        ("tray-down",),
+        ("dining-room", DINING),
+        ("other-hand", "left", "right"),
+        ("other-hand", "right", "left"),
+    }
     init |= {("empty", g) for g in ARMS}
     for n in range(tray_slots + 1):  # how many stacks stand on the tray: n0 .. n<slots>
         names[f"n{n}"] = "count"
@@ -148,5 +264,11 @@ def initial_problem(name: str, objects: Sequence[str], object_side: Mapping[str,
         for g in ARMS:
             init.add(("near" if object_side[o] == g else "far", o, g))
             init.add(("setting-near" if setting_side[o] == g else "setting-far", o, g))
-    return Problem(name=name, domain=DOMAIN, objects=names, init=frozenset(init),
-                   goal=tuple(("placed", o) for o in objects))
+    init -= set(out_of_reach)
+    return Problem(
+        name=name,
+        domain=build_domain(move_cost),
+        objects=names,
+        init=frozenset(init),
+        goal=tuple(("placed", o) for o in objects),
+    )

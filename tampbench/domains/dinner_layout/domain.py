@@ -1,0 +1,106 @@
+"""The dinner layout as the harness sees it."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from tampbench.config.reader import Section
+from tampbench.domains.dinner_layout import model, spec
+from tampbench.domains.dinner_layout.geometry_facts import side_of
+from tampbench.features import Feature
+from tampbench.taskplan.pddl import Problem
+
+FAR_REACH = 0.70  # a hand reaches across to a point within this distance of its shoulder (spec.reach)
+
+
+def initial_problem(instance: spec.DinnerInstance) -> Problem:
+    """The task model with its geometric facts: OnLeft / OnRight of each piece and of its setting
+    from the room's nominal stance, and no reaching across where the other hand cannot get."""
+    sides: dict[str, str] = {}
+    setting_sides: dict[str, str] = {}
+    out_of_reach: list[tuple[str, str, str]] = []
+    for piece in instance.pieces:
+        start, dining = instance.stance(model.KITCHEN), instance.stance(model.DINING)
+        sides[piece.name] = side_of(start, (piece.x, piece.y))
+        setting_sides[piece.name] = side_of(dining, piece.setting)
+        for fact, side, point in (
+            ("far", sides[piece.name], (piece.x - start[0], piece.y - start[1])),
+            (
+                "setting-far",
+                setting_sides[piece.name],
+                (piece.setting[0] - dining[0], piece.setting[1] - dining[1]),
+            ),
+        ):
+            other = "right" if side == "left" else "left"
+            if spec.reach(point, other) > FAR_REACH:
+                out_of_reach.append((fact, piece.name, other))
+    return model.initial_problem(
+        f"{instance.problem}-{instance.seed}",
+        instance.object_names,
+        sides,
+        setting_sides,
+        instance.tray.slots,
+        move_cost=instance.move_cost,
+        out_of_reach=out_of_reach,
+    )
+
+
+@dataclass(frozen=True)
+class DinnerLayout:
+    name: str = "dinner-layout-v0"
+
+    @property
+    def features(self) -> frozenset[Feature]:
+        return model.DOMAIN.features
+
+    def read_spec(self, section: Section, name: str) -> spec.DinnerSpec:
+        return spec.read_spec(section, name)
+
+    def generate(self, problem_spec: spec.DinnerSpec, seed: int) -> spec.DinnerInstance:
+        return spec.generate(problem_spec, seed)
+
+    def instance_from_dict(self, data: Mapping[str, Any]) -> spec.DinnerInstance:
+        return spec.instance_from_dict(data)
+
+    def initial_problem(self, instance: spec.DinnerInstance) -> Problem:
+        return initial_problem(instance)
+
+    def n_objects(self, instance: spec.DinnerInstance) -> int:
+        return len(instance.pieces)
+
+    def build_scene(self, instance: spec.DinnerInstance) -> Any:
+        from tampbench.domains.dinner_layout.scene import build_scene
+
+        return build_scene(instance)
+
+    def make_refiner(
+        self, scene: Any, motion_planner: Any, interface: Any, motion_time_s: float, deadline: float
+    ) -> Any:
+        from tampbench.domains.cluttered_table.refiner import RefinerSettings
+        from tampbench.domains.dinner_layout.refiner import DinnerRefiner
+
+        settings = RefinerSettings(
+            samples_per_reference=interface.samples_per_reference,
+            candidate_order=interface.candidate_order,
+            motion_time_s=motion_time_s,
+        )
+        return DinnerRefiner(scene, motion_planner, settings, deadline)
+
+    def validate(self, instance: spec.DinnerInstance, plan: Any, segments: Any) -> Any:
+        from tampbench.domains.dinner_layout.validation import validate
+
+        return validate(instance, plan, segments)
+
+    def solution_metrics(self, instance: spec.DinnerInstance, steps: Any) -> dict[str, Any]:
+        """The plan's cost, whether it uses the tray, and how many handoffs it makes."""
+        names = [s.action.name for s in steps]
+        problem = initial_problem(instance)
+        from tampbench.taskplan.pddl import plan_cost
+
+        return {
+            "plan_cost": plan_cost(problem, [s.action for s in steps]),
+            "used_tray": "lift-tray" in names,
+            "handoffs": names.count("handoff"),
+        }

@@ -1,0 +1,171 @@
+"""The pybullet scene of a dinner-layout instance: two tables, the tray, cups, bowls and the robot.
+
+Cups are solid cylinders (their outer hull) taken from above across the whole cup; bowls are hollow
+(a floor and a ring of wall boxes) and are taken by the rim. The tray is a floor with four walls. A
+piece's pose is the centre of its bounding cylinder; the tray's is the centre of its floor's underside.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import pybullet as p
+
+from tampbench.domains.cluttered_table.grasps import top_grasp_tool_pose
+from tampbench.domains.cluttered_table.scene import REST_GAP, Scene, add_table
+from tampbench.domains.dinner_layout.spec import BOWL, DinnerInstance, Piece, TraySpec
+from tampbench.world.collision import CollisionChecker
+from tampbench.world.ik import ArmIK
+from tampbench.world.robot import Robot
+from tampbench.world.transforms import IDENTITY_QUAT, Pose, multiply, yaw_quat
+from tampbench.world.world import World
+
+TRAY = "tray"
+BOWL_WALL, BOWL_FLOOR = 0.005, 0.006
+BOWL_SEGMENTS = 16
+HANDLE_DEPTH = 0.015  # the tool point this far below the tray's rim
+HANDLE_INSET = 0.035  # the hands take the front rim this far in from the tray's sides
+NEST_CLEARANCE = 0.01  # a piece nests inside a bowl when it is this much narrower than the bowl's inside
+CUP_RGBA, BOWL_RGBA, TRAY_RGBA = (0.9, 0.9, 0.95, 1.0), (0.95, 0.8, 0.3, 1.0), (0.45, 0.3, 0.2, 1.0)
+
+
+def nests(top: Piece, bottom: Piece) -> bool:
+    return bottom.kind == BOWL and top.diameter <= bottom.diameter - 2 * BOWL_WALL - NEST_CLEARANCE
+
+
+def stacked_base(top: Piece, bottom: Piece) -> float:
+    """How far above the bottom piece's underside the top piece's underside rests."""
+    return BOWL_FLOOR if nests(top, bottom) else bottom.height
+
+
+def piece_pose(piece: Piece, x: float, y: float, support_z: float, yaw: float = 0.0) -> Pose:
+    return ((x, y, support_z + piece.height / 2 + REST_GAP), yaw_quat(yaw))
+
+
+def tray_spots(tray: TraySpec, tray_pose: Pose) -> list[tuple[float, float]]:
+    """World (x, y) of the stack positions, side by side across the tray."""
+    inner = tray.size[1] - 2 * tray.wall
+    spots = []
+    for k in range(tray.slots):
+        lateral = -inner / 2 + inner * (k + 0.5) / tray.slots
+        spot = multiply(tray_pose, ((0.0, lateral, 0.0), IDENTITY_QUAT))
+        spots.append((spot[0][0], spot[0][1]))
+    return spots
+
+
+def tray_handles(tray: TraySpec, tray_pose: Pose) -> tuple[Pose, Pose]:
+    """Tool poses on the tray's front rim for the left and the right hand (fingers across the rim)."""
+    x = -tray.size[0] / 2 + tray.wall / 2
+    z = tray.rim - HANDLE_DEPTH
+    qx, qy, qz, qw = tray_pose[1]
+    yaw = math.atan2(2 * (qw * qz + qx * qy), 1 - 2 * (qy * qy + qz * qz))
+    tools = []
+    for side in (1.0, -1.0):
+        point = multiply(tray_pose, ((x, side * (tray.size[1] / 2 - HANDLE_INSET), z), IDENTITY_QUAT))[0]
+        tools.append(top_grasp_tool_pose(point, yaw + math.pi / 2))  # fingers close across the rim
+    return tools[0], tools[1]
+
+
+def _compound(
+    world: World,
+    name: str,
+    boxes: list[tuple[tuple[float, float, float], Pose]],
+    pose: Pose,
+    rgba: tuple[float, float, float, float],
+) -> int:
+    """A static multibody made of boxes ((half extents, pose in the body frame))."""
+    client = world.client
+    halves = [list(h) for h, _ in boxes]
+    positions = [list(b[0]) for _, b in boxes]
+    orientations = [list(b[1]) for _, b in boxes]
+    types = [p.GEOM_BOX] * len(boxes)
+    collision = p.createCollisionShapeArray(
+        types,
+        halfExtents=halves,
+        collisionFramePositions=positions,
+        collisionFrameOrientations=orientations,
+        physicsClientId=client,
+    )
+    visual = p.createVisualShapeArray(
+        types,
+        halfExtents=halves,
+        visualFramePositions=positions,
+        visualFrameOrientations=orientations,
+        physicsClientId=client,
+    )
+    body = p.createMultiBody(
+        baseMass=0,
+        baseCollisionShapeIndex=collision,
+        baseVisualShapeIndex=visual,
+        basePosition=pose[0],
+        baseOrientation=pose[1],
+        physicsClientId=client,
+    )
+    p.changeVisualShape(body, -1, rgbaColor=list(rgba), physicsClientId=client)
+    return world.register(name, body, movable=True)
+
+
+def _bowl_boxes(piece: Piece) -> list[tuple[tuple[float, float, float], Pose]]:
+    r, h = piece.radius, piece.height
+    floor_half = r / math.sqrt(2)  # a square floor inside the wall ring
+    boxes = [((floor_half, floor_half, BOWL_FLOOR / 2), ((0.0, 0.0, -h / 2 + BOWL_FLOOR / 2), IDENTITY_QUAT))]
+    mid = r - BOWL_WALL / 2
+    half_length = mid * math.tan(math.pi / BOWL_SEGMENTS) + BOWL_WALL / 2
+    for k in range(BOWL_SEGMENTS):
+        angle = 2 * math.pi * k / BOWL_SEGMENTS
+        boxes.append(
+            (
+                (BOWL_WALL / 2, half_length, h / 2),
+                ((mid * math.cos(angle), mid * math.sin(angle), 0.0), yaw_quat(angle)),
+            )
+        )
+    return boxes
+
+
+def _tray_boxes(tray: TraySpec) -> list[tuple[tuple[float, float, float], Pose]]:
+    fx, fy = tray.size[0] / 2, tray.size[1] / 2
+    w = tray.wall / 2
+    z = tray.rim / 2
+    return [
+        ((fx, fy, tray.floor / 2), ((0.0, 0.0, tray.floor / 2), IDENTITY_QUAT)),
+        ((w, fy, z), ((fx - w, 0.0, z), IDENTITY_QUAT)),
+        ((w, fy, z), ((-fx + w, 0.0, z), IDENTITY_QUAT)),
+        ((fx, w, z), ((0.0, fy - w, z), IDENTITY_QUAT)),
+        ((fx, w, z), ((0.0, -fy + w, z), IDENTITY_QUAT)),
+    ]
+
+
+@dataclass
+class DinnerScene(Scene):
+    def initial_object_poses(self) -> dict[str, Pose]:
+        instance: DinnerInstance = self.instance  # type: ignore[assignment]
+        table = instance.kitchen.height
+        poses = {q.name: piece_pose(q, q.x, q.y, table) for q in instance.pieces}
+        poses[TRAY] = ((*instance.tray_xy, table + REST_GAP), IDENTITY_QUAT)
+        return poses
+
+
+def build_scene(instance: DinnerInstance, margin: float = 0.004) -> DinnerScene:
+    world = World()
+    try:
+        for name, table in (("kitchen-table", instance.kitchen), ("dining-table", instance.dining)):
+            add_table(world, table, name)
+        placeholder = ((0.0, 0.0, -5.0), IDENTITY_QUAT)
+        _compound(world, TRAY, _tray_boxes(instance.tray), placeholder, TRAY_RGBA)
+        for piece in instance.pieces:
+            if piece.kind == BOWL:
+                _compound(world, piece.name, _bowl_boxes(piece), placeholder, BOWL_RGBA)
+            else:
+                world.add_cylinder(
+                    piece.name, piece.radius, piece.height, placeholder, movable=True, rgba=CUP_RGBA
+                )
+        robot = Robot(world)
+        ik = ArmIK(world)
+        checker = CollisionChecker(world, robot, margin=margin)
+        scene = DinnerScene(world, robot, ik, checker, instance)  # type: ignore[arg-type]
+        checker.set_scene(scene.initial_object_poses())
+    except Exception:
+        world.close()
+        raise
+    return scene

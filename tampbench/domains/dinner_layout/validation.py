@@ -1,0 +1,218 @@
+"""Independent validation of a dinner-layout solution, replayed in a fresh world at fine resolution.
+
+On top of the shared replay (every state collision-free, segments continuous): a piece is taken only
+with the fingers on it (a cup's axis, a bowl's rim) and only with nothing standing on it; it is let go
+only upright and resting on something: a table, the tray's floor, or a piece it can stand on by the
+stackability rule. The tray is taken only with both hands on its front rim, and the pieces standing
+on it move with it (found by geometry, not from the refiner). The goal: every piece rests at its
+place setting on the dining table and the symbolic plan reaches the goal.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from typing import Any
+
+from tampbench.domains.cluttered_table.scene import REST_GAP
+from tampbench.domains.cluttered_table.validation import ValidationReport
+from tampbench.domains.cluttered_table.validation import validate as validate_replay
+from tampbench.domains.dinner_layout.geometry_facts import can_stack
+from tampbench.domains.dinner_layout.refiner import tableware
+from tampbench.domains.dinner_layout.scene import BOWL_WALL, TRAY, build_scene, stacked_base, tray_handles
+from tampbench.domains.dinner_layout.spec import BOWL, DinnerInstance, Piece
+from tampbench.interface.trajectory import BOTH, Segment
+from tampbench.taskplan.pddl import GroundAction
+from tampbench.world.collision import Attachment
+from tampbench.world.robot import RobotConf
+from tampbench.world.transforms import Pose, invert, multiply
+
+FINGER_TOLERANCE = 0.015  # metres between the tool point and where the fingers must close
+REST_TOLERANCE = 0.01
+SETTING_TOLERANCE = 0.02
+
+
+def validate(
+    instance: DinnerInstance, plan: Sequence[GroundAction], segments: Sequence[Segment]
+) -> ValidationReport:
+    from tampbench.domains.dinner_layout.domain import initial_problem
+
+    return validate_replay(
+        instance,
+        plan,
+        segments,
+        problem_of=initial_problem,
+        scene_of=build_scene,  # type: ignore[arg-type]
+        goal_check=lambda poses, held: goal_problem(instance, poses, held),
+        take=take,
+        let_go=let_go,
+    )
+
+
+def goal_problem(instance: DinnerInstance, poses: dict[str, Pose], held: dict[str, Attachment]) -> str | None:
+    if held:
+        return f"still held at the end: {sorted(held)}"
+    for piece in instance.pieces:
+        (x, y, z), _ = poses[piece.name]
+        off = math.hypot(x - piece.setting[0], y - piece.setting[1])
+        if off > SETTING_TOLERANCE:
+            return f"`{piece.name}` rests {off * 100:.1f} cm from its place setting"
+        if abs(z - piece.height / 2 - instance.dining.height) > REST_GAP + REST_TOLERANCE:
+            return f"`{piece.name}` is not standing on the dining table"
+    return None
+
+
+def _tilt(pose: Pose) -> float:
+    x, y, _, _ = pose[1]
+    return math.acos(max(-1.0, min(1.0, 1 - 2 * (x * x + y * y))))
+
+
+def _on_tray(instance: DinnerInstance, poses: dict[str, Pose], held: dict[str, Attachment]) -> list[str]:
+    local = invert(poses[TRAY])
+    fx = instance.tray.size[0] / 2 - instance.tray.wall
+    fy = instance.tray.size[1] / 2 - instance.tray.wall
+    inside = []
+    for piece in instance.pieces:
+        if piece.name in held:
+            continue
+        (x, y, z), _ = multiply(local, poses[piece.name])
+        if abs(x) <= fx and abs(y) <= fy and z > 0.0:
+            inside.append(piece.name)
+    return inside
+
+
+def _standing_on(
+    instance: DinnerInstance, poses: dict[str, Pose], held: dict[str, Attachment], piece: Piece
+) -> list[str]:
+    """Pieces resting on `piece` (their axis within its outline, their underside at its top or floor)."""
+    (x, y, z), _ = poses[piece.name]
+    found = []
+    for other in instance.pieces:
+        if other.name == piece.name or other.name in held:
+            continue
+        (ox, oy, oz), _ = poses[other.name]
+        base = z - piece.height / 2 + stacked_base(other, piece)
+        if (
+            math.hypot(ox - x, oy - y) < piece.radius
+            and abs(oz - other.height / 2 - base) < REST_GAP + REST_TOLERANCE
+        ):
+            found.append(other.name)
+    return found
+
+
+def take(
+    scene: Any,
+    instance: DinnerInstance,
+    conf: RobotConf,
+    part: str,
+    obj: str,
+    poses: dict[str, Pose],
+    held: dict[str, Attachment],
+) -> str | None:
+    if part not in ("left", "right"):
+        return f"the {part} cannot take `{obj}`"
+    scene.robot.set_conf(conf)
+    busy = {a.arm for a in held.values()} | {h for a in held.values() for h in (a.hands or ())}
+    if obj in held or part in busy:
+        return f"cannot take `{obj}`: it or the {part} gripper is already busy"
+    if obj == TRAY:
+        if busy:
+            return "the tray needs both hands free"
+        for arm, handle in zip(("left", "right"), tray_handles(instance.tray, poses[TRAY]), strict=True):
+            gap = math.dist(scene.robot.tool_pose(arm)[0], handle[0])
+            if gap > FINGER_TOLERANCE:
+                return f"the {arm} hand is {gap * 100:.1f} cm from its place on the tray's rim"
+        left = scene.robot.tool_pose("left")
+        for name in (TRAY, *_on_tray(instance, poses, held)):
+            hands = ("left", "right") if name == TRAY else ()
+            held[name] = Attachment("left", name, multiply(invert(left), poses[name]), hands=hands)
+        return None
+    piece = instance.piece(obj)
+    tool = scene.robot.tool_pose(part)[0]
+    (x, y, z), _ = poses[obj]
+    off_axis = math.hypot(tool[0] - x, tool[1] - y)
+    want = piece.radius - BOWL_WALL / 2 if piece.kind == BOWL else 0.0
+    if abs(off_axis - want) > FINGER_TOLERANCE:
+        where = "rim" if piece.kind == BOWL else "axis"
+        return f"the {part} gripper's fingers are {abs(off_axis - want) * 100:.1f} cm from `{obj}`'s {where}"
+    top = z + piece.height / 2
+    if not top - 0.04 <= tool[2] <= top:
+        return f"the {part} gripper's fingers are not on `{obj}`'s top"
+    on_it = _standing_on(instance, poses, held, piece)
+    if on_it:
+        return f"`{obj}` is taken with {on_it} standing on it"
+    held[obj] = Attachment(part, obj, multiply(invert(scene.robot.tool_pose(part)), poses[obj]))
+    return None
+
+
+def _supports(
+    instance: DinnerInstance,
+    poses: dict[str, Pose],
+    held: dict[str, Attachment],
+    piece: Piece,
+    x: float,
+    y: float,
+) -> list[tuple[float, str]]:
+    """Heights a piece standing at (x, y) could rest on, with what each is."""
+    found = []
+    for name, table in (("the kitchen table", instance.kitchen), ("the dining table", instance.dining)):
+        if abs(x - table.center[0]) <= table.size[0] / 2 and abs(y - table.center[1]) <= table.size[1] / 2:
+            found.append((table.height, name))
+    if TRAY not in held and _within_tray(instance, poses, x, y):
+        found.append((poses[TRAY][0][2] + instance.tray.floor, "the tray"))
+    for other in instance.pieces:
+        if other.name in (piece.name, *held):
+            continue
+        (ox, oy, oz), _ = poses[other.name]
+        if math.hypot(ox - x, oy - y) < other.radius and can_stack(tableware(piece), tableware(other)):
+            found.append((oz - other.height / 2 + stacked_base(piece, other), f"`{other.name}`"))
+    return found
+
+
+def _within_tray(instance: DinnerInstance, poses: dict[str, Pose], x: float, y: float) -> bool:
+    (lx, ly, _), _ = multiply(invert(poses[TRAY]), ((x, y, 0.0), (0.0, 0.0, 0.0, 1.0)))
+    t = instance.tray
+    return abs(lx) <= t.size[0] / 2 - t.wall and abs(ly) <= t.size[1] / 2 - t.wall
+
+
+def let_go(
+    scene: Any,
+    instance: DinnerInstance,
+    conf: RobotConf,
+    part: str,
+    obj: str,
+    poses: dict[str, Pose],
+    held: dict[str, Attachment],
+) -> str | None:
+    attachment = held.get(obj)
+    if attachment is None or (part != BOTH and attachment.arm != part):
+        return f"the {part} gripper does not hold `{obj}`"
+    scene.robot.set_conf(conf)
+    carried = [a for a in held.values() if a.arm == attachment.arm] if obj == TRAY else [attachment]
+    placed = {a.obj: multiply(scene.robot.tool_pose(a.arm), a.tool_to_object) for a in carried}
+    if _tilt(placed[obj]) > 0.05:
+        return f"`{obj}` let go tilted by {_tilt(placed[obj]):.2f} rad"
+    (x, y, z), _ = placed[obj]
+    if obj == TRAY:
+        if part != BOTH:
+            return "the tray is set down by both hands together"
+        bottom = z
+        supports = [
+            (t.height, n)
+            for n, t in (("the kitchen table", instance.kitchen), ("the dining table", instance.dining))
+            if abs(x - t.center[0]) <= t.size[0] / 2 - instance.tray.size[0] / 2
+            and abs(y - t.center[1]) <= t.size[1] / 2 - instance.tray.size[1] / 2
+        ]
+    else:
+        piece = instance.piece(obj)
+        bottom = z - piece.height / 2
+        supports = _supports(instance, poses, held, piece, x, y)
+    if not any(-1e-4 <= bottom - height <= REST_GAP + REST_TOLERANCE for height, _ in supports):
+        return (
+            f"`{obj}` let go {'' if supports else 'over nothing, '}resting on none of "
+            f"{[n for _, n in supports] or 'no support'}"
+        )
+    for a in carried:
+        del held[a.obj]
+        poses[a.obj] = placed[a.obj]
+    return None
