@@ -155,3 +155,23 @@ def test_debug_shows_the_traceback(tmp_path: Path) -> None:
 def test_drawer_spec_errors_are_located(tmp_path: Path, drawer: str, expected: str) -> None:
     write(tmp_path, "drawer.yaml", f"domain: drawer-v0\n{drawer}\n")
     check(tmp_path, "experiment: x\nproblem: drawer.yaml\n", "drawer.yaml", expected)
+
+
+@pytest.mark.parametrize(
+    ("dinner", "expected"),
+    [
+        ("pairs: 5", "pairs: at most 4"),
+        ("pairs: 0", "pairs: must be >= 1"),
+        ("room_distance: 1.0", "room_distance: must leave at least 1 m"),
+        ("pieces: {cup: {diameter: 0.08}}", "pieces -> cup -> diameter: cups are taken from above"),
+        ("pieces: {fixed: [{cup: [0.4, 0.4]}]}", "pieces -> fixed -> 0 -> bowl: missing"),
+        ("settings: [[0.34, 0.1]]", "settings -> 0: the bowl at lateral 0.1 would stand where the tray"),
+        ("settings: [[0.34, 0.66]]", "settings -> 0: bowl or cup off the dining table"),
+        ("tray: {slot: 2}", "tray -> slot"),
+        ("pairs: 4\npieces: {lateral: [0.3, 0.32]}", "could not place 8 cups and bowls"),
+    ],
+)
+def test_dinner_spec_errors_are_located(tmp_path: Path, dinner: str, expected: str) -> None:
+    write(tmp_path, "dinner.yaml", f"domain: dinner-layout-v0\n{dinner}\n")
+    where = "" if expected.startswith("could not place") else "dinner.yaml"  # generation names the problem
+    check(tmp_path, "experiment: x\nproblem: dinner.yaml\n", where, expected)

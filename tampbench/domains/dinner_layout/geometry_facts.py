@@ -8,6 +8,7 @@ stand on b, and the `near` / `far` facts of `model.initial_problem` through `sid
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 from tampbench.taskplan.pddl import Atom
@@ -32,6 +33,15 @@ def can_stack(top: Tableware, bottom: Tableware) -> bool:
 def stacking_failure(top: Tableware, bottom: Tableware) -> tuple[Atom, ...]:
     """The facts a refused stacking teaches the task planner (empty when it is possible)."""
     return () if can_stack(top, bottom) else (("unstackable", top.name, bottom.name),)
+
+
+def refused_stackings(pieces: Sequence[Tableware], top: str, bottom: str) -> list[Atom]:
+    """The module's answer when asked to put `top` on `bottom` and refusing: every stacking it
+    refuses that involves either piece (what cannot stand on `bottom`, what `top` cannot stand on)."""
+    by_name = {p.name: p for p in pieces}
+    pairs = [(p, by_name[bottom]) for p in pieces if p.name != bottom]
+    pairs += [(by_name[top], q) for q in pieces if q.name not in (top, bottom)]
+    return [fact for a, b in pairs for fact in stacking_failure(a, b)]
 
 
 def side_of(base: tuple[float, float, float], point: tuple[float, float]) -> str:

@@ -32,7 +32,7 @@ from tampbench.domains.cluttered_table.refiner import (
     PutdownData,
     RefinerSettings,
 )
-from tampbench.domains.dinner_layout.geometry_facts import Tableware, can_stack, stacking_failure
+from tampbench.domains.dinner_layout.geometry_facts import Tableware, can_stack, refused_stackings
 from tampbench.domains.dinner_layout.model import KITCHEN
 from tampbench.domains.dinner_layout.scene import (
     BOWL_WALL,
@@ -498,14 +498,8 @@ class DinnerRefiner(ClutteredTableRefiner):
             )
         if name in ("place-near", "place-far", "put-on-tray", "stack-on-tray"):
             if candidate.data is None:  # refused by the stackability module
-                # the module answers for the bottom piece: every piece that cannot stand on it
-                bottom = tableware(self.instance.piece(args[1]))
-                facts = [
-                    f
-                    for p in self.instance.pieces
-                    if p.name != args[1]
-                    for f in stacking_failure(tableware(p), bottom)
-                ]
+                pieces = [tableware(p) for p in self.instance.pieces]
+                facts = refused_stackings(pieces, args[0], args[1])
                 return StepFailure(f"{args[0]} cannot stand on {args[1]}", lambda: facts)
             after = self._after_putdown(state, args[0], candidate.data, candidate.bindings)
             return self._putdown_motion(

@@ -19,7 +19,7 @@ import numpy as np
 
 from tampbench.config.reader import Section, number_range, numbers, positive
 from tampbench.domains.cluttered_table.spec import TableSpec, _pair, _seeds_check
-from tampbench.errors import ConfigError
+from tampbench.errors import InstanceGenerationError
 
 CUP, BOWL = "cup", "bowl"
 STANDOFF = 0.20  # from the stance to the near edge of a table (the torso's front is at 0.15)
@@ -77,6 +77,7 @@ class DinnerSpec:
     min_gap: float
     random_names: bool
     seeds: tuple[int, ...]
+    fixed: tuple[tuple[tuple[float, float], tuple[float, float]], ...] = ()  # (cup, bowl) starts per pair
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)
@@ -133,7 +134,7 @@ def read_spec(section: Section, name: str) -> DinnerSpec:
         )
     tray_s = section.section("tray", required=False)
     tray = TraySpec(
-        size=tuple(tray_s.take("size", list, [0.30, 0.44], numbers(2))),  # type: ignore[arg-type]
+        size=tuple(tray_s.take("size", list, [0.30, 0.46], numbers(2))),  # type: ignore[arg-type]
         forward=tray_s.take("forward", float, 0.52, positive),
         slots=tray_s.take("slots", int, 2, _positive_int),
     )
@@ -148,8 +149,9 @@ def read_spec(section: Section, name: str) -> DinnerSpec:
     bowl_height = _pair(bowl.take("height", (float, list), [0.05, 0.06], number_range))
     bowl.finish()
     forward = _pair(pieces.take("forward", list, [0.26, 0.62], number_range))
-    lateral = _pair(pieces.take("lateral", list, [0.26, 0.62], number_range))
+    lateral = _pair(pieces.take("lateral", list, [0.28, 0.62], number_range))
     min_gap = pieces.take("min_gap", float, 0.03, positive)
+    fixed = tuple(_read_fixed(pieces))
     pieces.finish()
     if cup_diameter[1] > MAX_CUP_DIAMETER:
         raise section.error(
@@ -160,13 +162,19 @@ def read_spec(section: Section, name: str) -> DinnerSpec:
     if bowl_diameter[0] <= cup_diameter[1] + 0.03:
         raise section.error("pieces -> bowl -> diameter", "bowls must be wider than cups by more than 3 cm")
     settings_value = section.take(
-        "settings", list, [[0.34, 0.34], [0.34, -0.34], [0.34, 0.52], [0.34, -0.52]], _settings_check
+        "settings", list, [[0.34, 0.36], [0.34, -0.36], [0.34, 0.54], [0.34, -0.54]], _settings_check
     )
     settings = tuple((float(a), float(b)) for a, b in settings_value)
     cup_offset = section.take("cup_offset", float, 0.17, positive)
     random_names = section.take("random_names", bool, True)
     seeds = tuple(section.take("seeds", list, [0, 1, 2], _seeds_check))
     section.finish()
+    if fixed:
+        pairs = (len(fixed), len(fixed))
+    for k, (ahead, side) in enumerate(settings):
+        problem = _setting_problem(ahead, side, cup_offset, bowl_diameter[1] / 2, tray, table_size)
+        if problem:
+            raise section.error(f"settings -> {k}", problem)
     if pairs[1] > len(settings):
         raise section.error("pairs", f"at most {len(settings)}: one place setting per pair (see `settings`)")
     return DinnerSpec(
@@ -188,7 +196,38 @@ def read_spec(section: Section, name: str) -> DinnerSpec:
         min_gap=min_gap,
         random_names=random_names,
         seeds=seeds,
+        fixed=fixed,
     )
+
+
+def _read_fixed(pieces: Section) -> list[tuple[tuple[float, float], tuple[float, float]]]:
+    """`fixed: [{cup: [forward, lateral], bowl: [forward, lateral]}, ...]`: where each pair starts."""
+    fixed = []
+    for k, entry in enumerate(pieces.take("fixed", list, [])):
+        pair = Section(entry, pieces.source, pieces.key_path(f"fixed -> {k}"))
+        cup = pair.take("cup", list, check=numbers(2))
+        bowl = pair.take("bowl", list, check=numbers(2))
+        pair.finish()
+        fixed.append(((float(cup[0]), float(cup[1])), (float(bowl[0]), float(bowl[1]))))
+    return fixed
+
+
+def _setting_problem(ahead: float, side: float, cup_offset: float, bowl_radius: float, tray: TraySpec,
+                     table_size: tuple[float, float]) -> str | None:
+    """Why a place setting cannot be used, or None: it must leave the tray's middle free, lie on the
+    table and be within the reach of the hand on its side."""
+    if abs(side) - bowl_radius < tray.size[1] / 2 + 0.03:
+        least = tray.size[1] / 2 + 0.03
+        return f"the bowl at lateral {side} would stand where the tray is set down (|lateral| less the " \
+               f"bowl's radius must be at least {least:.2f})"
+    arm = "left" if side > 0 else "right"
+    if ahead - bowl_radius < STANDOFF + 0.02 or ahead + cup_offset > STANDOFF + table_size[0] - 0.04 \
+            or abs(side) + bowl_radius > table_size[1] / 2 - 0.02:
+        return "bowl or cup off the dining table"
+    if reach((ahead + cup_offset, side), arm) > NEAR_REACH:
+        cup_at = f"({ahead + cup_offset:.2f}, {side})"
+        return f"the cup at {cup_at} is out of the {arm} hand's reach ({NEAR_REACH} m from the shoulder)"
+    return None
 
 
 def _pairs_check(value: Any) -> str | None:
@@ -253,12 +292,12 @@ def generate(spec: DinnerSpec, seed: int) -> DinnerInstance:
                 bowl_at[0] + (spec.cup_offset if kind == CUP else 0.0),
                 spec.room_distance + bowl_at[1],
             )
-            xy = _place(rng, spec, kitchen, diameter / 2, half_tray, placed)
+            xy = spec.fixed[i][j] if spec.fixed else _place(rng, spec, kitchen, diameter / 2, half_tray,
+                                                            placed)
             if xy is None:
-                raise ConfigError(
+                raise InstanceGenerationError(
                     f"could not place {2 * pairs} cups and bowls on the kitchen table of "
                     f"`{spec.name}` (seed {seed}): make the table or the `pieces` ranges larger",
-                    source=spec.name,
                 )
             placed.append(
                 Piece(

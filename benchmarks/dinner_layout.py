@@ -1,0 +1,77 @@
+"""Benchmark: laying out a table for dinner (Srivastava et al. 2014, V.C) with 1 to 4 cup/bowl pairs.
+
+    python benchmarks/dinner_layout.py [--pairs 1 2 3 4] [--seeds 10] [--time-limit 120] [--jobs 1]
+
+Each (pairs, seed) is one run of problems/dinner_layout.yaml in its own process, cost-optimal task
+planning with fd-seq-opt-lmcut. Prints per number of pairs: the solved rate, median and quartiles of
+wall time (unsolved runs count at their time limit), how often the tray is used, the median plan
+cost, state updates and task planner calls, and the task planner's share of the wall time, which
+shows where optimal task planning becomes the bottleneck. Stored runs are reused (resumable).
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import sys
+from pathlib import Path
+
+from common import ROOT, quartiles, run_experiment
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--pairs", type=int, nargs="+", default=[1, 2, 3, 4])
+    parser.add_argument("--seeds", type=int, default=10)
+    parser.add_argument("--time-limit", type=float, default=120.0)
+    parser.add_argument("--jobs", type=int, default=1, help="runs at once (1 for clean timings)")
+    parser.add_argument("--task-planner", default="fd-seq-opt-lmcut")
+    parser.add_argument("--output", type=Path, default=ROOT / "benchmarks" / "results")
+    args = parser.parse_args()
+    print(f"dinner layout: pairs {args.pairs}, {args.seeds} seeds, {args.time_limit:g} s limit, "
+          f"{args.task_planner} + ompl-rrtconnect, jobs {args.jobs}")
+
+    def show(record) -> None:  # type: ignore[no-untyped-def]
+        print(f"  {record.n_objects // 2} pairs seed {record.instance_seed:>2}: {record.outcome:<14} "
+              f"{record.wall_time_s:6.1f} s (task {record.task_plan_time_s:5.1f} s)  "
+              f"updates {record.state_updates}  cost {record.plan_cost}  tray {record.used_tray}  "
+              f"handoffs {record.handoffs}", flush=True)
+
+    rows = []
+    for pairs in args.pairs:
+        name = f"dinner-{pairs}-pairs-{args.task_planner}"
+        config_text = (
+            f"experiment: {name}\nproblem: {ROOT / 'problems' / 'dinner_layout.yaml'}\n"
+            f"problem_overrides: {{pairs: {pairs}}}\ninstance_seeds: {list(range(args.seeds))}\n"
+            f"task_planner: {args.task_planner}\nmotion_planner: ompl-rrtconnect\n"
+            f"limits: {{time_s: {args.time_limit}, task_planner_time_s: {args.time_limit}}}\n"
+            "interface: {max_refine_attempts: 200, samples_per_reference: 3}\n"
+        )
+        rows.append((pairs, run_experiment(config_text, args.output / f"{name}.yaml", args.jobs, show)))
+
+    print()
+    print("pairs  solved   median s  (q1, q3)        tray   cost  updates  planner calls  task share")
+    for pairs, records in rows:
+        solved = [r for r in records if r.solved]
+        times = [r.wall_time_s if r.solved else max(r.wall_time_s, args.time_limit) for r in records]
+        q1, median, q3 = quartiles(times)
+        share = sum(r.task_plan_time_s for r in records) / max(sum(r.wall_time_s for r in records), 1e-9)
+
+        def med(values: list[float]) -> str:
+            return f"{statistics.median(values):g}" if values else "-"
+
+        tray = f"{sum(bool(r.used_tray) for r in solved)}/{len(solved)}"
+        cost, updates = med([r.plan_cost for r in solved]), med([r.state_updates for r in solved])
+        print(f"{pairs:>5}  {len(solved):>2}/{len(records):<3}  {median:8.2f}  ({q1:.2f}, {q3:.2f})"
+              f"  {tray:>6}  {cost:>5}  {updates:>7}"
+              f"  {med([r.task_planner_calls for r in records]):>13}  {100 * share:9.0f}%")
+    outcomes = sorted({(pairs, r.outcome) for pairs, records in rows for r in records if not r.solved})
+    for pairs, outcome in outcomes:
+        count = sum(1 for p, records in rows if p == pairs for r in records if r.outcome == outcome)
+        print(f"  {pairs} pairs, {outcome}: {count}")
+    print(f"peak memory {max(r.peak_rss_mb for _, records in rows for r in records):.0f} MB")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,94 @@
+"""The dinner layout's spec, scene geometry and validator on real pybullet scenes (no planners)."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import pytest
+
+from tampbench.config.problem import load_problem
+from tampbench.domains.dinner_layout.scene import (
+    TRAY,
+    build_scene,
+    nests,
+    stacked_base,
+    tray_handles,
+    tray_spots,
+)
+from tampbench.domains.dinner_layout.spec import BOWL, CUP, Piece, reach
+from tampbench.domains.dinner_layout.validation import goal_problem, let_go, take
+from tampbench.domains.registry import make_domain
+from tampbench.world.robot import RobotConf
+
+PROBLEM = Path(__file__).resolve().parents[1] / "problems" / "dinner_layout.yaml"
+
+
+def instance(overrides: dict, seed: int = 0):  # type: ignore[no-untyped-def, type-arg]
+    domain = make_domain("dinner-layout-v0")
+    return domain.generate(load_problem(PROBLEM, overrides).spec, seed)
+
+
+def test_instances_are_reproducible_with_random_names_and_pieces_within_reach() -> None:
+    a, b = instance({"pairs": 3}, 4), instance({"pairs": 3}, 4)
+    assert a == b and len(a.pieces) == 6
+    assert {p.kind for p in a.pieces} == {CUP, BOWL}
+    assert not any(p.name.startswith(("cup", "bowl")) for p in a.pieces)
+    for p in a.pieces:
+        assert reach((p.x, p.y), "left" if p.y > 0 else "right") <= 0.74
+        assert abs(p.y) - p.radius >= a.tray.size[1] / 2 + 0.04  # clear of the tray
+    named = instance({"pairs": 1, "random_names": False})
+    assert [p.name for p in named.pieces] == ["cup1", "bowl1"]
+
+
+def test_fixed_pieces_start_where_the_spec_says() -> None:
+    fixed = instance({"pieces": {"fixed": [{"cup": [0.4, 0.4], "bowl": [0.45, -0.4]}]}})
+    assert [(p.kind, p.x, p.y) for p in fixed.pieces] == [(CUP, 0.4, 0.4), (BOWL, 0.45, -0.4)]
+
+
+def test_a_cup_nests_in_a_bowl_and_a_bowl_stands_on_a_bowl_rim() -> None:
+    cup = Piece("c", CUP, 0.06, 0.09, 0, 0, (0, 0), 0)
+    bowl = Piece("b", BOWL, 0.12, 0.05, 0, 0, (0, 0), 0)
+    assert nests(cup, bowl) and not nests(bowl, bowl) and not nests(cup, cup)
+    assert stacked_base(cup, bowl) < 0.01 and stacked_base(bowl, bowl) == pytest.approx(0.05)
+
+
+def test_the_scene_is_collision_free_at_the_start_and_the_tray_has_its_spots_and_handles() -> None:
+    inst = instance({"pairs": 2})
+    scene = build_scene(inst)
+    try:
+        poses = scene.initial_object_poses()
+        assert not scene.checker.colliding(RobotConf.tucked(inst.robot_start), stop_at_first=False)
+        spots = tray_spots(inst.tray, poses[TRAY])
+        assert len(spots) == 2 and math.dist(spots[0], spots[1]) > 0.12  # two bowls side by side
+        left, right = tray_handles(inst.tray, poses[TRAY])
+        assert left[0][1] > 0 > right[0][1] and left[0][0] < poses[TRAY][0][0]  # front rim, both sides
+    finally:
+        scene.close()
+
+
+def test_the_validator_refuses_a_piece_taken_from_afar_or_let_go_in_the_air() -> None:
+    inst = instance({"pairs": 1})
+    scene = build_scene(inst)
+    try:
+        poses, held = scene.initial_object_poses(), {}
+        cup = inst.pieces[0].name
+        tucked = RobotConf.tucked(inst.robot_start)
+        assert "from" in (take(scene, inst, tucked, "left", cup, poses, held) or "")
+        assert "tray" in (take(scene, inst, tucked, "left", TRAY, poses, held) or "")
+        assert not held
+        # held by fiat 1 m above the table: letting go there is refused
+        from tampbench.world.collision import Attachment
+        from tampbench.world.transforms import invert, multiply
+
+        scene.robot.set_conf(tucked)
+        tool = scene.robot.tool_pose("left")
+        held[cup] = Attachment(
+            "left", cup, multiply(invert(tool), ((0.4, 0.4, tool[0][2] - 0.05), (0, 0, 0, 1)))
+        )
+        assert "resting on none" in (let_go(scene, inst, tucked, "left", cup, poses, held) or "")
+        assert "still held" in (goal_problem(inst, poses, held) or "")
+        del held[cup]
+        assert "from its place setting" in (goal_problem(inst, poses, held) or "")
+    finally:
+        scene.close()
