@@ -92,3 +92,26 @@ def test_the_validator_refuses_a_piece_taken_from_afar_or_let_go_in_the_air() ->
         assert "from its place setting" in (goal_problem(inst, poses, held) or "")
     finally:
         scene.close()
+
+
+def test_the_validator_notices_the_right_hand_slipping_on_the_carried_tray() -> None:
+    from tampbench.domains.cluttered_table.validation import ReplayError
+    from tampbench.domains.dinner_layout.validation import TrayWatch
+    from tampbench.world.transforms import invert, multiply
+
+    inst = instance({"pairs": 1})
+    scene = build_scene(inst)
+    try:
+        watch = TrayWatch()
+        watch.scene = scene
+        conf = RobotConf.tucked(inst.robot_start)
+        scene.robot.set_conf(conf)
+        watch.left_to_tray = ((0.3, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0))
+        tray = multiply(scene.robot.tool_pose("left"), watch.left_to_tray)
+        watch.right_on_tray = multiply(invert(tray), scene.robot.tool_pose("right"))
+        watch.follow(conf, {})  # both hands where they took it: fine
+        moved = conf.with_arm("right", (0.3, *conf.right[1:]))
+        with pytest.raises(ReplayError, match="slips"):
+            watch.follow(moved, {})
+    finally:
+        scene.close()

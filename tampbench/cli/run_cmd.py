@@ -32,6 +32,7 @@ def run(config: Path, output: Path | None, seeds: str | None, overwrite: bool) -
     from tampbench.execution.request import requests_for
     from tampbench.execution.runner import execute_in_process
     from tampbench.results.experiment import prepare_experiment
+    from tampbench.results.record import RunRecord
     from tampbench.results.store import ResultStore
 
     run_config = load_run_config(config, output)
@@ -64,9 +65,14 @@ def run(config: Path, output: Path | None, seeds: str | None, overwrite: bool) -
         record = execute_in_process(request, store.run_folder(request.run_id))
         store.record(record)
         records.append(record)
+        extra = "".join(
+            f"  {name} {getattr(record, name)}"
+            for name in RunRecord.domain_columns()
+            if getattr(record, name) is not None
+        )
         click.echo(
             f"{prefix}  {record.outcome:<20} {record.wall_time_s:7.1f} s  "
-            f"replans {record.state_updates:>3}  objects {record.n_objects:>3}"
+            f"replans {record.state_updates:>3}  objects {record.n_objects:>3}{extra}"
         )
     click.echo(summary_table(records))
     click.echo(f"results: {folder / 'runs.csv'}")

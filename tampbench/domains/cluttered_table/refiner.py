@@ -118,19 +118,19 @@ class ClutteredTableRefiner:
         self.deadline = deadline
         self.counters = RefinerCounters()
         self.last_motion_failure = ""
-        self.movables = frozenset(o.name for o in scene.instance.objects)
-        t = scene.instance.table
+        self.movables = self._movable_names()
+        self.base_lower, self.base_upper = self._base_bounds()
+
+    def _movable_names(self) -> frozenset[str]:
+        return frozenset(o.name for o in self.scene.instance.objects)
+
+    def _base_bounds(self) -> tuple[Vector, Vector]:
+        """Where the base may go: the table with a margin of 1.6 m around it."""
+        t = self.scene.instance.table
         margin = 1.6
-        self.base_lower = (
-            t.center[0] - t.size[0] / 2 - margin,
-            t.center[1] - t.size[1] / 2 - margin,
-            -math.pi,
-        )
-        self.base_upper = (
-            t.center[0] + t.size[0] / 2 + margin,
-            t.center[1] + t.size[1] / 2 + margin,
-            math.pi,
-        )
+        lower = (t.center[0] - t.size[0] / 2 - margin, t.center[1] - t.size[1] / 2 - margin, -math.pi)
+        upper = (t.center[0] + t.size[0] / 2 + margin, t.center[1] + t.size[1] / 2 + margin, math.pi)
+        return lower, upper
 
     # state of the pybullet scene -----------------------------------------------------------
     def initial_state(self) -> GeoState:

@@ -22,6 +22,7 @@ import math
 import time
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -95,26 +96,17 @@ def tableware(piece: Piece) -> Tableware:
 class DinnerRefiner(ClutteredTableRefiner):
     """Refiner of the dinner layout; builds on the cluttered table's grasp checks and arm motions."""
 
-    def __init__(
-        self,
-        scene: DinnerScene,
-        motion_planner,
-        settings: RefinerSettings,  # type: ignore[no-untyped-def]
-        deadline: float,
-    ) -> None:
-        self.scene = scene
-        self.planner = motion_planner
-        self.settings = settings
-        self.deadline = deadline
-        from tampbench.domains.cluttered_table.refiner import RefinerCounters
-
-        self.counters = RefinerCounters()
-        self.last_motion_failure = ""
+    def __init__(self, scene: DinnerScene, motion_planner: Any, settings: RefinerSettings,
+                 deadline: float) -> None:
         self.instance: DinnerInstance = scene.instance  # type: ignore[assignment]
-        self.movables = frozenset(self.instance.object_names) | {TRAY}
-        d = self.instance.room_distance
-        self.base_lower = (-1.2, -1.4, -math.pi)
-        self.base_upper = (1.0, d + 1.4, math.pi)
+        super().__init__(scene, motion_planner, settings, deadline)  # type: ignore[arg-type]
+
+    def _movable_names(self) -> frozenset[str]:
+        return frozenset(self.instance.object_names) | {TRAY}
+
+    def _base_bounds(self) -> tuple[tuple[float, ...], tuple[float, ...]]:
+        """Both rooms: from behind the kitchen stance to past the dining table."""
+        return (-1.2, -1.4, -math.pi), (1.0, self.instance.room_distance + 1.4, math.pi)
 
     def initial_state(self) -> GeoState:
         start = tuple(self.instance.robot_start)

@@ -15,7 +15,7 @@ from collections.abc import Sequence
 from typing import Any
 
 from tampbench.domains.cluttered_table.scene import REST_GAP
-from tampbench.domains.cluttered_table.validation import ValidationReport
+from tampbench.domains.cluttered_table.validation import ReplayError, ValidationReport
 from tampbench.domains.cluttered_table.validation import validate as validate_replay
 from tampbench.domains.dinner_layout.geometry_facts import can_stack
 from tampbench.domains.dinner_layout.refiner import tableware
@@ -30,6 +30,7 @@ from tampbench.world.transforms import Pose, invert, multiply
 FINGER_TOLERANCE = 0.015  # metres between the tool point and where the fingers must close
 REST_TOLERANCE = 0.01
 SETTING_TOLERANCE = 0.02
+GRIP_SLIP = 0.01  # how far the right hand may move on the tray's rim while both carry it
 
 
 def validate(
@@ -37,16 +38,64 @@ def validate(
 ) -> ValidationReport:
     from tampbench.domains.dinner_layout.domain import initial_problem
 
+    watch = TrayWatch()
+
+    def hooks(scene: Any) -> TrayWatch:
+        watch.scene = scene
+        return watch
+
     return validate_replay(
-        instance,
+        instance,  # type: ignore[arg-type]
         plan,
         segments,
         problem_of=initial_problem,
-        scene_of=build_scene,  # type: ignore[arg-type]
+        scene_of=build_scene,
+        articulation_of=hooks,
         goal_check=lambda poses, held: goal_problem(instance, poses, held),
-        take=take,
-        let_go=let_go,
+        take=watch.take,
+        let_go=watch.let_go,
     )
+
+
+class TrayWatch:
+    """Taking and letting go, and at every state of the replay: while the tray is carried, the right
+    hand must stay where it took the rim (the tray follows the left hand)."""
+
+    names: frozenset[str] = frozenset()  # grips nothing by name itself
+
+    def __init__(self) -> None:
+        self.scene: Any = None
+        self.right_on_tray: Pose | None = None  # the right tool in the tray's frame, while carried
+        self.left_to_tray: Pose | None = None
+
+    def grip(self, name: str, arm: str, conf: RobotConf, taking: bool) -> str | None:
+        return f"nothing is gripped by name here ({name})"
+
+    def follow(self, conf: RobotConf, poses: dict[str, Pose]) -> None:
+        if self.right_on_tray is None or self.left_to_tray is None:
+            return
+        robot = self.scene.robot
+        robot.set_conf(conf)
+        tray = multiply(robot.tool_pose("left"), self.left_to_tray)
+        now = multiply(invert(tray), robot.tool_pose("right"))
+        slip = math.dist(now[0], self.right_on_tray[0])
+        if slip > GRIP_SLIP:
+            raise ReplayError(f"the right hand slips {slip * 100:.1f} cm along the tray's rim")
+
+    def take(self, scene: Any, instance: DinnerInstance, conf: RobotConf, part: str, obj: str,
+             poses: dict[str, Pose], held: dict[str, Attachment]) -> str | None:
+        problem = take(scene, instance, conf, part, obj, poses, held)
+        if problem is None and obj == TRAY:
+            self.left_to_tray = held[TRAY].tool_to_object
+            self.right_on_tray = multiply(invert(poses[TRAY]), scene.robot.tool_pose("right"))
+        return problem
+
+    def let_go(self, scene: Any, instance: DinnerInstance, conf: RobotConf, part: str, obj: str,
+               poses: dict[str, Pose], held: dict[str, Attachment]) -> str | None:
+        problem = let_go(scene, instance, conf, part, obj, poses, held)
+        if problem is None and obj == TRAY:
+            self.right_on_tray = self.left_to_tray = None
+        return problem
 
 
 def goal_problem(instance: DinnerInstance, poses: dict[str, Pose], held: dict[str, Attachment]) -> str | None:
