@@ -41,6 +41,10 @@ def test_one_pair_is_carried_by_hand(tmp_path: Path) -> None:
     assert not record["used_tray"] and not any("tray" in a.name for a in plan)
     assert [a.name for a in plan].count("move") == 1
     assert 24 <= record["plan_cost"] < 30  # a move, two picks, two places; any plan with the tray costs 30+
+    (run,) = sorted((tmp_path / "one" / "runs").iterdir())
+    result = CliRunner().invoke(cli, ["render", str(run), "--out", str(tmp_path / "frames"), "--no-gif"])
+    assert result.exit_code == 0, result.output  # the replay with the dinner layout's own grip checks
+    assert len(list((tmp_path / "frames").glob("frame-*.png"))) == len(plan) + 1
 
 
 def test_three_pairs_go_on_the_tray(tmp_path: Path) -> None:

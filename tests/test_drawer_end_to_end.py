@@ -41,6 +41,10 @@ def test_outer_object_far_away_the_drawer_is_pulled_and_the_object_never_touched
     assert not record["outer_moved"] and all("outer" not in a.args for a in plan)
     assert [a.name for a in plan].count("open-drawer") == 1
     assert 0.0 < record["pull_distance_m"] <= 0.36
+    (run,) = sorted((tmp_path / "far" / "runs").iterdir())
+    result = CliRunner().invoke(cli, ["render", str(run), "--out", str(tmp_path / "frames"), "--no-gif"])
+    assert result.exit_code == 0, result.output  # the replay moves the drawer with the hand
+    assert len(list((tmp_path / "frames").glob("frame-*.png"))) == len(plan) + 1
 
 
 def test_blocking_outer_object_and_deep_inner_object_the_outer_one_is_moved_first(tmp_path: Path) -> None:

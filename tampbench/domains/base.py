@@ -34,6 +34,11 @@ class DomainDefinition(Protocol):
 
     def validate(self, instance: Any, plan: Any, segments: Any) -> Any: ...
 
+    def replay_hooks(self, scene: Any) -> dict[str, Any]:
+        """Keyword arguments of `validation.replay` for this domain's scene (moving parts, how pieces
+        are taken and let go); {} for upright cylinders on a table."""
+        ...
+
     def solution_metrics(self, instance: Any, steps: Any) -> dict[str, Any]:
         """Domain columns of a solved run's row (see `RunRecord`) from its refined steps; may be {}."""
         ...

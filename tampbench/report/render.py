@@ -19,11 +19,10 @@ def snapshot(
     height: int = 480,
     yaw: float = 50.0,
     pitch: float = -45.0,
-    distance: float = 2.4,
+    distance: float | None = None,
 ) -> np.ndarray:
     """An RGB image (H, W, 3) of the scene as it is now, looking at the table."""
-    table = scene.instance.table
-    target = (table.center[0] - 0.25, table.center[1], table.height * 0.6)
+    target, distance = scene.camera(distance)
     view = p.computeViewMatrixFromYawPitchRoll(
         target, distance, yaw, pitch, 0.0, 2, physicsClientId=scene.world.client
     )
@@ -74,10 +73,11 @@ def render_run(
     written: list[Path] = []
     frames: list[Any] = []
     try:
-        total = sum(1 for _ in replay(scene, instance, segments, frame_step))
+        total = _state_count(segments, frame_step)
         every = max(1, math.ceil(total / max_frames))
         last_action, last_state = -1, None
-        for number, state in enumerate(replay(scene, instance, segments, frame_step)):
+        hooks = domain.replay_hooks(scene)
+        for number, state in enumerate(replay(scene, instance, segments, frame_step, **hooks)):
             action = segments[state.segment].action_index if state.segment >= 0 else -1
             if action != last_action and last_state is not None:
                 written.append(save_png(snapshot(scene, 480, 360), out / f"frame-{len(written):02d}.png"))
@@ -98,6 +98,19 @@ def render_run(
         images[0].save(path, save_all=True, append_images=images[1:], duration=100, loop=0)
         written.append(path)
     return written
+
+
+def _state_count(segments: Any, step: float) -> int:
+    """How many states `replay` yields at `step` (without replaying: a replay moves the scene)."""
+    from tampbench.interface.trajectory import BASE
+    from tampbench.motion.query import SpaceKind, interpolate
+
+    count = 1
+    for segment in segments:
+        kind = SpaceKind.SE2 if segment.part == BASE else SpaceKind.JOINTS
+        edges = zip(segment.path, segment.path[1:], strict=False)
+        count += sum(len(interpolate(kind, a, b, step)) - 1 for a, b in edges)
+    return count
 
 
 def _start_conf(instance: Any) -> Any:

@@ -60,5 +60,8 @@ class ClutteredTable:
 
         return validate(instance, plan, segments)
 
+    def replay_hooks(self, scene: Any) -> dict[str, Any]:
+        return {}
+
     def solution_metrics(self, instance: spec.ClutteredTableInstance, steps: Any) -> dict[str, Any]:
         return {}

@@ -51,6 +51,11 @@ class Scene:
     def close(self) -> None:
         self.world.close()
 
+    def camera(self, distance: float | None = None) -> tuple[tuple[float, float, float], float]:
+        """Where pictures look (a point) and from how far (default 2.4 m)."""
+        table = self.instance.table
+        return (table.center[0] - 0.25, table.center[1], table.height * 0.6), distance or 2.4
+
     def initial_object_poses(self) -> dict[str, Pose]:
         return {o.name: resting_pose(self.instance.table, o, o.x, o.y) for o in self.instance.objects}
 

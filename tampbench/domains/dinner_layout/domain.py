@@ -93,6 +93,11 @@ class DinnerLayout:
 
         return validate(instance, plan, segments)
 
+    def replay_hooks(self, scene: Any) -> dict[str, Any]:
+        from tampbench.domains.dinner_layout.validation import replay_hooks
+
+        return replay_hooks(scene)
+
     def solution_metrics(self, instance: spec.DinnerInstance, steps: Any) -> dict[str, Any]:
         """The plan's cost, whether it uses the tray, and how many handoffs it makes."""
         names = [s.action.name for s in steps]

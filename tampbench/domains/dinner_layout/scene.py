@@ -138,6 +138,11 @@ def _tray_boxes(tray: TraySpec) -> list[tuple[tuple[float, float, float], Pose]]
 
 @dataclass
 class DinnerScene(Scene):
+    def camera(self, distance: float | None = None) -> tuple[tuple[float, float, float], float]:
+        """Both tables in view, from behind the robot."""
+        d = self.instance.room_distance  # type: ignore[attr-defined]
+        return (0.3, d / 2, 0.3), distance or d + 1.6
+
     def initial_object_poses(self) -> dict[str, Pose]:
         instance: DinnerInstance = self.instance  # type: ignore[assignment]
         table = instance.kitchen.height

@@ -57,6 +57,13 @@ def validate(
     )
 
 
+def replay_hooks(scene: Any) -> dict[str, Any]:
+    """The dinner layout's checks of taking and letting go, and of the carried tray, for `replay`."""
+    watch = TrayWatch()
+    watch.scene = scene
+    return {"articulation": watch, "take": watch.take, "let_go": watch.let_go}
+
+
 class TrayWatch:
     """Taking and letting go, and at every state of the replay: while the tray is carried, the right
     hand must stay where it took the rim (the tray follows the left hand)."""

@@ -56,6 +56,11 @@ class Drawer:
 
         return validate(instance, plan, segments)
 
+    def replay_hooks(self, scene: Any) -> dict[str, Any]:
+        from tampbench.domains.drawer.validation import DrawerArticulation
+
+        return {"articulation": DrawerArticulation(scene)}
+
     def solution_metrics(self, instance: spec.DrawerInstance, steps: Any) -> dict[str, Any]:
         """How far the solution pulls the drawer, and whether it moves the outer object first."""
         opened = [s for s in steps if s.action.name == "open-drawer"]
