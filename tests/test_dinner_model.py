@@ -73,3 +73,20 @@ def test_a_handoff_when_the_object_and_its_setting_are_on_different_sides(tmp_pa
     plan = solve(problem, tmp_path)
     names = [a.name for a in plan]
     assert "handoff" in names and "pick-near" in names and "place-near" in names
+
+
+def test_the_cost_optimal_planners_agree_on_the_cost(tmp_path: Path) -> None:
+    problem = initial_problem(
+        "t",
+        ["a", "b", "c", "d"],
+        {"a": "left", "b": "right", "c": "left", "d": "right"},
+        {"a": "right", "b": "left", "c": "left", "d": "right"},
+        2,
+    )
+    costs = {}
+    for name in ("fd-seq-opt-lmcut", "fd-seq-opt-ipdb", "fd-seq-opt-blind"):
+        result = make_task_planner(name).solve(problem, tmp_path / name, PlannerLimits(time_s=60))
+        assert result.status is TaskStatus.SOLVED and result.plan is not None, name
+        assert reaches_goal(problem, result.plan)
+        costs[name] = plan_cost(problem, result.plan)
+    assert len(set(costs.values())) == 1, costs

@@ -25,6 +25,20 @@ TASK_PLANNERS.register(
     search="astar(lmcut())",
     features_from=_NO_AXIOMS,
 )
+TASK_PLANNERS.register(
+    "fd-seq-opt-ipdb",
+    _FD,
+    "Fast Downward A* + iPDB pattern databases (cost-optimal; sizes bounded, no time limit: reproducible)",
+    search="astar(ipdb(pdb_max_size=200000, collection_max_size=2000000))",
+    features_from=_NO_AXIOMS,
+)
+TASK_PLANNERS.register(
+    "fd-seq-opt-blind",
+    _FD,
+    "Fast Downward A* without a heuristic (cost-optimal; a baseline for small state spaces)",
+    search="astar(blind())",
+    features_from=_NO_AXIOMS,
+)
 TASK_PLANNERS.register("lapkt-bfws", "tampbench.taskplan.lapkt:Lapkt", "LAPKT dual BFWS", planner="BFWS")
 TASK_PLANNERS.register(
     "pyperplan-gbf-hff",
