@@ -190,3 +190,20 @@ def test_repeated_facts_do_not_count_towards_max_traj_count(tmp_path: Path) -> N
     assert result.status == "motion-failed"
     assert len(result.trace[0]["updates"]) == 9  # every partial trajectory was looked at
     assert len(calls) == 2  # the planner was asked once about the one new state
+
+
+def test_a_definite_failure_ends_the_search_without_backtracking() -> None:
+    class Definite(GridRefiner):
+        def refine(self, action, candidate, state, index):  # type: ignore[no-untyped-def]
+            if action.name == "b":
+                self.calls.append((action.name, candidate.data))
+                return StepFailure("b is refused", lambda: [("refused", "b")], definite=True)
+            return super().refine(action, candidate, state, index)
+
+    refiner = Definite(set())
+    assert next(run(refiner, plan_of("a", "b"), Mode.ERROR_FREE), None) is None
+    assert refiner.calls == [("a", 0), ("b", 0)]  # neither a=1, a=2 nor b=1 is tried
+    refiner = Definite(set())
+    partials = list(run(refiner, plan_of("a", "b"), Mode.PARTIAL))
+    assert len(partials) == 1 and partials[0].facts == (("refused", "b"),)
+    assert refiner.calls == [("a", 0), ("b", 0)]

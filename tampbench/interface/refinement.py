@@ -60,6 +60,9 @@ class StepFailure:
     message: str
     explain: Callable[[], list[Atom]] = lambda: []
     segments: tuple[Segment, ...] = ()  # what was refined of the action before it failed
+    # no other pose instantiation can avoid it (a stacking the stackability module refuses): the
+    # search stops at it instead of backtracking over the poses of earlier actions
+    definite: bool = False
 
 
 @dataclass(frozen=True)

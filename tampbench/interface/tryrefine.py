@@ -110,3 +110,7 @@ def try_refine(
         elif mode is Mode.PARTIAL:
             facts = tuple(result.explain())
             yield PartialRefinement(tuple(records), state_now(), index, facts, result.message)
+            if result.definite:
+                return
+        elif result.definite:
+            return

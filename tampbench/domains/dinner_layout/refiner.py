@@ -62,6 +62,15 @@ STANCE_JITTER = (0.04, 0.03, 0.06)  # forward, lateral (m) and yaw (rad) around 
 HANDOFF_SPOT = (0.29, 0.0)  # where a handed-off piece is set down, from the stance
 HANDOFF_JITTER = (0.02, 0.05)
 SPOT_TOLERANCE = 0.03  # a tray spot is taken when a piece's axis stands this close to it
+MAX_STACK_HEIGHT = 0.25  # a stack on the tray stands at most this tall (m): reach, and stability
+
+
+@dataclass(frozen=True)
+class Refusal:
+    """A stacking the stackability module refuses, and the facts it answers with."""
+
+    message: str
+    facts: tuple[Atom, ...]
 
 
 @dataclass(frozen=True)
@@ -96,8 +105,9 @@ def tableware(piece: Piece) -> Tableware:
 class DinnerRefiner(ClutteredTableRefiner):
     """Refiner of the dinner layout; builds on the cluttered table's grasp checks and arm motions."""
 
-    def __init__(self, scene: DinnerScene, motion_planner: Any, settings: RefinerSettings,
-                 deadline: float) -> None:
+    def __init__(
+        self, scene: DinnerScene, motion_planner: Any, settings: RefinerSettings, deadline: float
+    ) -> None:
         self.instance: DinnerInstance = scene.instance  # type: ignore[assignment]
         super().__init__(scene, motion_planner, settings, deadline)  # type: ignore[arg-type]
 
@@ -337,13 +347,27 @@ class DinnerRefiner(ClutteredTableRefiner):
     def _stack_placements(
         self, obj: str, below: str, arm: str, state: GeoState, rng: np.random.Generator
     ) -> Iterator[Candidate]:
-        """The stackability module first: a refused stacking is one candidate that fails with its fact."""
+        """The stackability module first: a refused stacking is one candidate that fails with facts,
+        by diameter (`refused_stackings`) or because the stack would stand taller than
+        `MAX_STACK_HEIGHT` above the tray's floor."""
         top, bottom = self.instance.piece(obj), self.instance.piece(below)
         if not can_stack(tableware(top), tableware(bottom)):
-            yield Candidate({}, None, f"{obj} cannot stand on {below}")
+            pieces = [tableware(p) for p in self.instance.pieces]
+            facts = tuple(refused_stackings(pieces, obj, below))
+            yield Candidate(
+                {}, Refusal(f"{obj} cannot stand on {below}", facts), f"{obj} on {below}: refused"
+            )
             return
         (x, y, z), _ = state.object_poses[below]
         support = z - bottom.height / 2 + stacked_base(top, bottom)
+        floor = state.object_poses[TRAY][0][2] + self.instance.tray.floor
+        if support + top.height - floor > MAX_STACK_HEIGHT:
+            refusal = Refusal(
+                f"{obj} on {below} would stand {support + top.height - floor:.2f} m tall",
+                (("unstackable", obj, below),),
+            )
+            yield Candidate({}, refusal, f"{obj} on {below}: too tall")
+            return
         yield from self._placements(obj, arm, (x, y), support, state, rng)
 
     def _handoffs(
@@ -489,10 +513,9 @@ class DinnerRefiner(ClutteredTableRefiner):
                 str(action), index, args[0], candidate.data, state, candidate.bindings, explain_nothing
             )
         if name in ("place-near", "place-far", "put-on-tray", "stack-on-tray"):
-            if candidate.data is None:  # refused by the stackability module
-                pieces = [tableware(p) for p in self.instance.pieces]
-                facts = refused_stackings(pieces, args[0], args[1])
-                return StepFailure(f"{args[0]} cannot stand on {args[1]}", lambda: facts)
+            if isinstance(candidate.data, Refusal):  # by the stackability module: no pose helps
+                refusal: Refusal = candidate.data
+                return StepFailure(refusal.message, lambda: list(refusal.facts), definite=True)
             after = self._after_putdown(state, args[0], candidate.data, candidate.bindings)
             return self._putdown_motion(
                 str(action),
