@@ -39,6 +39,7 @@ from tampbench.domains.dinner_layout.scene import (
     BOWL_WALL,
     TRAY,
     DinnerScene,
+    nests,
     piece_pose,
     stacked_base,
     tray_handles,
@@ -54,7 +55,7 @@ from tampbench.world.collision import Attachment
 from tampbench.world.robot import ArmConf, RobotConf
 from tampbench.world.transforms import Pose, invert, multiply, planar_pose
 
-CUP_GRASP_DEPTH = 0.02  # the tool point this far below a cup's top
+CUP_GRASP_DEPTH = 0.012  # the tool point this far below a cup's top
 RIM_GRASP_DEPTH = 0.015  # and below a bowl's rim
 RELEASE_LIFT = 0.08  # the hand rises this far after letting go
 TRAY_LIFT = 0.06  # both hands raise the tray this much to carry it
@@ -62,6 +63,8 @@ STANCE_JITTER = (0.04, 0.03, 0.06)  # forward, lateral (m) and yaw (rad) around 
 HANDOFF_SPOT = (0.29, 0.0)  # where a handed-off piece is set down, from the stance
 HANDOFF_JITTER = (0.02, 0.05)
 SPOT_TOLERANCE = 0.03  # a tray spot is taken when a piece's axis stands this close to it
+# a piece nested in a bowl must stand out of it this far for the fingers to take it from above
+FINGER_REACH = CUP_GRASP_DEPTH + 0.011 + 0.004  # tool point below the top, fingertips below it, clearance
 MAX_STACK_HEIGHT = 0.25  # a stack on the tray stands at most this tall (m): reach, and stability
 
 
@@ -348,7 +351,8 @@ class DinnerRefiner(ClutteredTableRefiner):
         self, obj: str, below: str, arm: str, state: GeoState, rng: np.random.Generator
     ) -> Iterator[Candidate]:
         """The stackability module first: a refused stacking is one candidate that fails with facts,
-        by diameter (`refused_stackings`) or because the stack would stand taller than
+        by diameter (`refused_stackings`), because a nested piece would not stand out of its bowl
+        enough to be taken out again, or because the stack would stand taller than
         `MAX_STACK_HEIGHT` above the tray's floor."""
         top, bottom = self.instance.piece(obj), self.instance.piece(below)
         if not can_stack(tableware(top), tableware(bottom)):
@@ -361,6 +365,13 @@ class DinnerRefiner(ClutteredTableRefiner):
         (x, y, z), _ = state.object_poses[below]
         support = z - bottom.height / 2 + stacked_base(top, bottom)
         floor = state.object_poses[TRAY][0][2] + self.instance.tray.floor
+        rim = z + bottom.height / 2
+        if nests(top, bottom) and support + top.height - rim < FINGER_REACH:
+            refusal = Refusal(
+                f"{obj} would sink into {below} below the fingers' reach", (("unstackable", obj, below),)
+            )
+            yield Candidate({}, refusal, f"{obj} in {below}: could not be taken out")
+            return
         if support + top.height - floor > MAX_STACK_HEIGHT:
             refusal = Refusal(
                 f"{obj} on {below} would stand {support + top.height - floor:.2f} m tall",
