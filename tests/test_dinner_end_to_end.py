@@ -42,6 +42,8 @@ def test_one_pair_is_carried_by_hand(tmp_path: Path) -> None:
     assert not record["used_tray"] and not any("tray" in a.name for a in plan)
     assert [a.name for a in plan].count("move") == 1
     assert 24 <= record["plan_cost"] < 30  # a move, two picks, two places; any plan with the tray costs 30+
+    # seed 0: the cup's setting is on the other side from where it starts: passed over, not reached across
+    assert record["handoffs"] == 1 and "handoff" in [a.name for a in plan]
     (run,) = sorted((tmp_path / "one" / "runs").iterdir())
     result = CliRunner().invoke(cli, ["render", str(run), "--out", str(tmp_path / "frames"), "--no-gif"])
     assert result.exit_code == 0, result.output  # the replay with the dinner layout's own grip checks

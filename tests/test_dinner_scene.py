@@ -115,3 +115,14 @@ def test_the_validator_notices_the_right_hand_slipping_on_the_carried_tray() -> 
             watch.follow(moved, {})
     finally:
         scene.close()
+
+
+def test_hand_costs_come_from_the_geometry_and_far_reaches_only_where_the_other_hand_gets() -> None:
+    from tampbench.domains.dinner_layout.domain import initial_problem
+
+    inst = instance({"pieces": {"fixed": [{"cup": [0.3, 0.3], "bowl": [0.55, -0.55]}]}})
+    cup, bowl = (p.name for p in inst.pieces)
+    init = initial_problem(inst).init
+    assert ("near", cup, "left") in init and ("far", cup, "right") in init  # the right hand reaches across
+    assert ("near", bowl, "right") in init and ("far", bowl, "left") not in init  # too far for the left
+    assert ("setting-near", bowl, "left") in init  # pair 0's setting is on the robot's left
