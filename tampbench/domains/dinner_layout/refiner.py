@@ -34,13 +34,13 @@ from tampbench.domains.cluttered_table.refiner import (
     RefinerSettings,
 )
 from tampbench.domains.dinner_layout.geometry_facts import Tableware, can_stack, refused_stackings
-from tampbench.domains.dinner_layout.model import KITCHEN
 from tampbench.domains.dinner_layout.scene import (
     BOWL_WALL,
     TRAY,
     DinnerScene,
     nests,
     piece_pose,
+    pieces_on_tray,
     stacked_base,
     tray_handles,
     tray_spots,
@@ -140,26 +140,11 @@ class DinnerRefiner(ClutteredTableRefiner):
         return frozenset()  # no obstruction facts here: a grasp must be free of everything
 
     # where things are ------------------------------------------------------------------------
-    def _room_of(self, conf: RobotConf) -> str:
-        return KITCHEN if conf.base[1] < self.instance.room_distance / 2 else "dining"
-
     def _table_height(self) -> float:
-        return self.instance.kitchen.height
+        return self.instance.kitchen.height  # both tables have the same height
 
     def _on_tray(self, state: GeoState) -> list[str]:
-        """Pieces resting on the tray (directly or on one another), by geometry."""
-        tray = state.object_poses[TRAY]
-        local = invert(tray)
-        fx = self.instance.tray.size[0] / 2 - self.instance.tray.wall
-        fy = self.instance.tray.size[1] / 2 - self.instance.tray.wall
-        found = []
-        for name in self.instance.object_names:
-            if any(h.obj == name for h in state.held):
-                continue
-            (x, y, z), _ = multiply(local, state.object_poses[name])
-            if abs(x) <= fx and abs(y) <= fy and z > 0.0:
-                found.append(name)
-        return found
+        return pieces_on_tray(self.instance, state.object_poses, {h.obj for h in state.held})
 
     # pose generators -------------------------------------------------------------------------
     def candidates(

@@ -8,6 +8,7 @@ piece's pose is the centre of its bounding cylinder; the tray's is the centre of
 from __future__ import annotations
 
 import math
+from collections.abc import Collection, Mapping
 from dataclasses import dataclass
 
 import pybullet as p
@@ -18,7 +19,7 @@ from tampbench.domains.dinner_layout.spec import BOWL, DinnerInstance, Piece, Tr
 from tampbench.world.collision import CollisionChecker
 from tampbench.world.ik import ArmIK
 from tampbench.world.robot import Robot
-from tampbench.world.transforms import IDENTITY_QUAT, Pose, multiply, yaw_quat
+from tampbench.world.transforms import IDENTITY_QUAT, Pose, invert, multiply, yaw_quat
 from tampbench.world.world import World
 
 TRAY = "tray"
@@ -52,6 +53,21 @@ def tray_spots(tray: TraySpec, tray_pose: Pose) -> list[tuple[float, float]]:
         spot = multiply(tray_pose, ((0.0, lateral, 0.0), IDENTITY_QUAT))
         spots.append((spot[0][0], spot[0][1]))
     return spots
+
+
+def within_tray(tray: TraySpec, tray_pose: Pose, point: tuple[float, float, float]) -> bool:
+    """Whether `point` lies inside the tray's walls and above its underside."""
+    (x, y, z), _ = multiply(invert(tray_pose), (point, IDENTITY_QUAT))
+    return abs(x) <= tray.size[0] / 2 - tray.wall and abs(y) <= tray.size[1] / 2 - tray.wall and z > 0.0
+
+
+def pieces_on_tray(instance: DinnerInstance, poses: Mapping[str, Pose], held: Collection[str]) -> list[str]:
+    """The pieces standing on the tray (on its floor or on one another), by where they are."""
+    return [
+        p.name
+        for p in instance.pieces
+        if p.name not in held and within_tray(instance.tray, poses[TRAY], poses[p.name][0])
+    ]
 
 
 def tray_handles(tray: TraySpec, tray_pose: Pose) -> tuple[Pose, Pose]:

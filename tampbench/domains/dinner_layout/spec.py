@@ -212,17 +212,28 @@ def _read_fixed(pieces: Section) -> list[tuple[tuple[float, float], tuple[float,
     return fixed
 
 
-def _setting_problem(ahead: float, side: float, cup_offset: float, bowl_radius: float, tray: TraySpec,
-                     table_size: tuple[float, float]) -> str | None:
+def _setting_problem(
+    ahead: float,
+    side: float,
+    cup_offset: float,
+    bowl_radius: float,
+    tray: TraySpec,
+    table_size: tuple[float, float],
+) -> str | None:
     """Why a place setting cannot be used, or None: it must leave the tray's middle free, lie on the
     table and be within the reach of the hand on its side."""
     if abs(side) - bowl_radius < tray.size[1] / 2 + 0.03:
         least = tray.size[1] / 2 + 0.03
-        return f"the bowl at lateral {side} would stand where the tray is set down (|lateral| less the " \
-               f"bowl's radius must be at least {least:.2f})"
+        return (
+            f"the bowl at lateral {side} would stand where the tray is set down (|lateral| less the "
+            f"bowl's radius must be at least {least:.2f})"
+        )
     arm = "left" if side > 0 else "right"
-    if ahead - bowl_radius < STANDOFF + 0.02 or ahead + cup_offset > STANDOFF + table_size[0] - 0.04 \
-            or abs(side) + bowl_radius > table_size[1] / 2 - 0.02:
+    if (
+        ahead - bowl_radius < STANDOFF + 0.02
+        or ahead + cup_offset > STANDOFF + table_size[0] - 0.04
+        or abs(side) + bowl_radius > table_size[1] / 2 - 0.02
+    ):
         return "bowl or cup off the dining table"
     if reach((ahead + cup_offset, side), arm) > NEAR_REACH:
         cup_at = f"({ahead + cup_offset:.2f}, {side})"
@@ -292,8 +303,11 @@ def generate(spec: DinnerSpec, seed: int) -> DinnerInstance:
                 bowl_at[0] + (spec.cup_offset if kind == CUP else 0.0),
                 spec.room_distance + bowl_at[1],
             )
-            xy = spec.fixed[i][j] if spec.fixed else _place(rng, spec, kitchen, diameter / 2, half_tray,
-                                                            placed)
+            xy = (
+                spec.fixed[i][j]
+                if spec.fixed
+                else _place(rng, spec, kitchen, diameter / 2, half_tray, placed)
+            )
             if xy is None:
                 raise InstanceGenerationError(
                     f"could not place {2 * pairs} cups and bowls on the kitchen table of "

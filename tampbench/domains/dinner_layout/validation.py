@@ -19,7 +19,15 @@ from tampbench.domains.cluttered_table.validation import ReplayError, Validation
 from tampbench.domains.cluttered_table.validation import validate as validate_replay
 from tampbench.domains.dinner_layout.geometry_facts import can_stack
 from tampbench.domains.dinner_layout.refiner import tableware
-from tampbench.domains.dinner_layout.scene import BOWL_WALL, TRAY, build_scene, stacked_base, tray_handles
+from tampbench.domains.dinner_layout.scene import (
+    BOWL_WALL,
+    TRAY,
+    build_scene,
+    pieces_on_tray,
+    stacked_base,
+    tray_handles,
+    within_tray,
+)
 from tampbench.domains.dinner_layout.spec import BOWL, DinnerInstance, Piece
 from tampbench.interface.trajectory import BOTH, Segment
 from tampbench.taskplan.pddl import GroundAction
@@ -89,16 +97,32 @@ class TrayWatch:
         if slip > GRIP_SLIP:
             raise ReplayError(f"the right hand slips {slip * 100:.1f} cm along the tray's rim")
 
-    def take(self, scene: Any, instance: DinnerInstance, conf: RobotConf, part: str, obj: str,
-             poses: dict[str, Pose], held: dict[str, Attachment]) -> str | None:
+    def take(
+        self,
+        scene: Any,
+        instance: DinnerInstance,
+        conf: RobotConf,
+        part: str,
+        obj: str,
+        poses: dict[str, Pose],
+        held: dict[str, Attachment],
+    ) -> str | None:
         problem = take(scene, instance, conf, part, obj, poses, held)
         if problem is None and obj == TRAY:
             self.left_to_tray = held[TRAY].tool_to_object
             self.right_on_tray = multiply(invert(poses[TRAY]), scene.robot.tool_pose("right"))
         return problem
 
-    def let_go(self, scene: Any, instance: DinnerInstance, conf: RobotConf, part: str, obj: str,
-               poses: dict[str, Pose], held: dict[str, Attachment]) -> str | None:
+    def let_go(
+        self,
+        scene: Any,
+        instance: DinnerInstance,
+        conf: RobotConf,
+        part: str,
+        obj: str,
+        poses: dict[str, Pose],
+        held: dict[str, Attachment],
+    ) -> str | None:
         problem = let_go(scene, instance, conf, part, obj, poses, held)
         if problem is None and obj == TRAY:
             self.right_on_tray = self.left_to_tray = None
@@ -121,20 +145,6 @@ def goal_problem(instance: DinnerInstance, poses: dict[str, Pose], held: dict[st
 def _tilt(pose: Pose) -> float:
     x, y, _, _ = pose[1]
     return math.acos(max(-1.0, min(1.0, 1 - 2 * (x * x + y * y))))
-
-
-def _on_tray(instance: DinnerInstance, poses: dict[str, Pose], held: dict[str, Attachment]) -> list[str]:
-    local = invert(poses[TRAY])
-    fx = instance.tray.size[0] / 2 - instance.tray.wall
-    fy = instance.tray.size[1] / 2 - instance.tray.wall
-    inside = []
-    for piece in instance.pieces:
-        if piece.name in held:
-            continue
-        (x, y, z), _ = multiply(local, poses[piece.name])
-        if abs(x) <= fx and abs(y) <= fy and z > 0.0:
-            inside.append(piece.name)
-    return inside
 
 
 def _standing_on(
@@ -179,7 +189,7 @@ def take(
             if gap > FINGER_TOLERANCE:
                 return f"the {arm} hand is {gap * 100:.1f} cm from its place on the tray's rim"
         left = scene.robot.tool_pose("left")
-        for name in (TRAY, *_on_tray(instance, poses, held)):
+        for name in (TRAY, *pieces_on_tray(instance, poses, held)):
             hands = ("left", "right") if name == TRAY else ()
             held[name] = Attachment("left", name, multiply(invert(left), poses[name]), hands=hands)
         return None
@@ -214,7 +224,7 @@ def _supports(
     for name, table in (("the kitchen table", instance.kitchen), ("the dining table", instance.dining)):
         if abs(x - table.center[0]) <= table.size[0] / 2 and abs(y - table.center[1]) <= table.size[1] / 2:
             found.append((table.height, name))
-    if TRAY not in held and _within_tray(instance, poses, x, y):
+    if TRAY not in held and within_tray(instance.tray, poses[TRAY], (x, y, poses[TRAY][0][2] + 0.01)):
         found.append((poses[TRAY][0][2] + instance.tray.floor, "the tray"))
     for other in instance.pieces:
         if other.name in (piece.name, *held):
@@ -223,12 +233,6 @@ def _supports(
         if math.hypot(ox - x, oy - y) < other.radius and can_stack(tableware(piece), tableware(other)):
             found.append((oz - other.height / 2 + stacked_base(piece, other), f"`{other.name}`"))
     return found
-
-
-def _within_tray(instance: DinnerInstance, poses: dict[str, Pose], x: float, y: float) -> bool:
-    (lx, ly, _), _ = multiply(invert(poses[TRAY]), ((x, y, 0.0), (0.0, 0.0, 0.0, 1.0)))
-    t = instance.tray
-    return abs(lx) <= t.size[0] / 2 - t.wall and abs(ly) <= t.size[1] / 2 - t.wall
 
 
 def let_go(
