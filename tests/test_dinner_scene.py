@@ -126,3 +126,14 @@ def test_hand_costs_come_from_the_geometry_and_far_reaches_only_where_the_other_
     assert ("near", cup, "left") in init and ("far", cup, "right") in init  # the right hand reaches across
     assert ("near", bowl, "right") in init and ("far", bowl, "left") not in init  # too far for the left
     assert ("setting-near", bowl, "left") in init  # pair 0's setting is on the robot's left
+
+
+def test_an_instance_travels_as_json_unchanged() -> None:
+    import json
+
+    from tampbench.domains.dinner_layout.spec import instance_from_dict
+
+    inst = instance({"pieces": {"fixed": [{"cup": [0.4, 0.4], "bowl": [0.45, -0.4]}]}})
+    assert instance_from_dict(json.loads(json.dumps(inst.to_dict()))) == inst
+    random_one = instance({"pairs": [1, 3]}, 7)
+    assert instance_from_dict(json.loads(json.dumps(random_one.to_dict()))) == random_one
