@@ -1,6 +1,7 @@
 """Benchmark: laying out a table for dinner (Srivastava et al. 2014, V.C) with 1 to 4 cup/bowl pairs.
 
     python benchmarks/dinner_layout.py [--pairs 1 2 3 4] [--seeds 10] [--time-limit 120] [--jobs 1]
+        [--task-planner fd-seq-opt-lmcut] [--after-definite continue|restart]
 
 Each (pairs, seed) is one run of problems/dinner_layout.yaml in its own process, cost-optimal task
 planning with fd-seq-opt-lmcut. Prints per number of pairs: the solved rate, median and quartiles of
@@ -26,10 +27,13 @@ def main() -> int:
     parser.add_argument("--time-limit", type=float, default=120.0)
     parser.add_argument("--jobs", type=int, default=1, help="runs at once (1 for clean timings)")
     parser.add_argument("--task-planner", default="fd-seq-opt-lmcut")
+    parser.add_argument("--after-definite", choices=["continue", "restart"], default="continue",
+                        help="replan from the refused step (Alg. 1) or the whole problem")
     parser.add_argument("--output", type=Path, default=ROOT / "benchmarks" / "results")
     args = parser.parse_args()
     print(f"dinner layout: pairs {args.pairs}, {args.seeds} seeds, {args.time_limit:g} s limit, "
-          f"{args.task_planner} + ompl-rrtconnect, jobs {args.jobs}")
+          f"{args.task_planner} + ompl-rrtconnect, after definite failures: {args.after_definite}, "
+          f"jobs {args.jobs}")
 
     def show(record) -> None:  # type: ignore[no-untyped-def]
         print(f"  {record.n_objects // 2} pairs seed {record.instance_seed:>2}: {record.outcome:<14} "
@@ -39,13 +43,14 @@ def main() -> int:
 
     rows = []
     for pairs in args.pairs:
-        name = f"dinner-{pairs}-pairs-{args.task_planner}"
+        name = f"dinner-{pairs}-pairs-{args.task_planner}-{args.after_definite}"
         config_text = (
             f"experiment: {name}\nproblem: {ROOT / 'problems' / 'dinner_layout.yaml'}\n"
             f"problem_overrides: {{pairs: {pairs}}}\ninstance_seeds: {list(range(args.seeds))}\n"
             f"task_planner: {args.task_planner}\nmotion_planner: ompl-rrtconnect\n"
             f"limits: {{time_s: {args.time_limit}, task_planner_time_s: {args.time_limit}}}\n"
-            "interface: {max_refine_attempts: 200, samples_per_reference: 3}\n"
+            "interface: {max_refine_attempts: 200, samples_per_reference: 3, "
+            f"after_definite: {args.after_definite}}}\n"
         )
         rows.append((pairs, run_experiment(config_text, args.output / f"{name}.yaml", args.jobs, show)))
 

@@ -26,8 +26,9 @@ START = GeoState(conf=RobotConf.tucked((0.0, 0.0, 0.0)), object_poses={})
 class GridRefiner:
     """Action i has candidates 0..2; (action, candidate) pairs in `bad` fail with a fact."""
 
-    def __init__(self, bad: set[tuple[str, int]], fact: tuple[str, ...] = ("blocked", "x"),
-                 distinct: bool = False) -> None:
+    def __init__(
+        self, bad: set[tuple[str, int]], fact: tuple[str, ...] = ("blocked", "x"), distinct: bool = False
+    ) -> None:
         self.bad = bad
         self.fact = fact
         self.distinct = distinct  # a different fact for every failing candidate
@@ -184,9 +185,16 @@ def test_repeated_facts_do_not_count_towards_max_traj_count(tmp_path: Path) -> N
         return TaskPlanResult(TaskStatus.SOLVED, plan_of("a", "b"), 0.0, 0, str(tmp_path))
 
     refiner = GridRefiner({("b", 0), ("b", 1), ("b", 2)})  # the same fact every time
-    result = interface_loop(problem, refiner, START, plan_task,
-                            InterfaceSettings(max_traj_count=2, max_resets=0), seed=0,
-                            deadline=time.perf_counter() + 10, task_time_limit_s=1)
+    result = interface_loop(
+        problem,
+        refiner,
+        START,
+        plan_task,
+        InterfaceSettings(max_traj_count=2, max_resets=0),
+        seed=0,
+        deadline=time.perf_counter() + 10,
+        task_time_limit_s=1,
+    )
     assert result.status == "motion-failed"
     assert len(result.trace[0]["updates"]) == 9  # every partial trajectory was looked at
     assert len(calls) == 2  # the planner was asked once about the one new state
@@ -207,3 +215,52 @@ def test_a_definite_failure_ends_the_search_without_backtracking() -> None:
     partials = list(run(refiner, plan_of("a", "b"), Mode.PARTIAL))
     assert len(partials) == 1 and partials[0].facts == (("refused", "b"),)
     assert refiner.calls == [("a", 0), ("b", 0)]
+
+
+class DefiniteAtB(GridRefiner):
+    """Action b is refused (definitely) while the state lacks the fact that makes the planner avoid it."""
+
+    def refine(self, action, candidate, state, index):  # type: ignore[no-untyped-def]
+        self.calls.append((action.name, candidate.data))
+        if action.name == "b":
+            return StepFailure("b is refused", lambda: [("refused", "b")], definite=True)
+        return StepSuccess((), state.bind(candidate.bindings))
+
+
+def test_the_memoizing_refiner_keeps_a_failure_definite() -> None:
+    from tampbench.interface.memo import MemoizingRefiner
+
+    memo = MemoizingRefiner(DefiniteAtB(set()))
+    plan = plan_of("b")
+    candidate = next(memo.candidates(plan, 0, START, 0))
+    for _ in range(2):  # computed, then from the cache
+        result = memo.refine(plan[0], candidate, START, 0)
+        assert isinstance(result, StepFailure) and result.definite
+
+
+def test_after_a_definite_failure_the_loop_can_replan_the_whole_problem(tmp_path: Path) -> None:
+    problem = Problem("p", _toy_domain(), {}, frozenset(), ())
+    asked: list[frozenset] = []  # type: ignore[type-arg]
+
+    def plan_task(task: Problem, limit: float) -> TaskPlanResult:
+        asked.append(task.init)
+        plan = plan_of("a", "b") if ("refused", "b") not in task.init else plan_of("c", "a")
+        return TaskPlanResult(TaskStatus.SOLVED, plan, 0.0, 0, str(tmp_path))
+
+    outcomes = {}
+    for mode in ("continue", "restart"):
+        asked.clear()
+        result = interface_loop(
+            problem,
+            DefiniteAtB(set()),
+            START,
+            plan_task,
+            InterfaceSettings(after_definite=mode),
+            seed=0,
+            deadline=time.perf_counter() + 10,
+            task_time_limit_s=1,
+        )
+        assert result.status == "refined" and result.learned_facts == ["(refused b)"]
+        outcomes[mode] = [a.name for a in result.plan]
+    # continue: the refined prefix (a) stays and the new plan follows it; restart: the new plan alone
+    assert outcomes == {"continue": ["a", "c", "a"], "restart": ["c", "a"]}

@@ -28,6 +28,7 @@ class InterfaceConfig:
     max_resets: int | None = None
     samples_per_reference: int = 4
     candidate_order: str = "fewest-collisions"  # or "random": the order pose generators yield in
+    after_definite: str = "continue"  # or "restart": see `InterfaceSettings.after_definite`
 
 
 @dataclass(frozen=True)
@@ -119,6 +120,9 @@ def read_interface(section: Section) -> InterfaceConfig:
         ),
         candidate_order=interface_s.take(
             "candidate_order", str, d.candidate_order, one_of("fewest-collisions", "random")
+        ),
+        after_definite=interface_s.take(
+            "after_definite", str, d.after_definite, one_of("continue", "restart")
         ),
     )
     interface_s.finish()

@@ -88,6 +88,7 @@ def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
                 max_traj_count=interface.max_traj_count,
                 max_refine_attempts=interface.max_refine_attempts,
                 max_resets=interface.max_resets,
+                after_definite=interface.after_definite,
             ),
             seed=request.planner_seed,
             deadline=deadline,

@@ -17,7 +17,7 @@ from tampbench.interface.tryrefine import (
     try_refine,
 )
 from tampbench.taskplan.base import TaskPlanResult, TaskStatus
-from tampbench.taskplan.pddl import GroundAction, Problem, State
+from tampbench.taskplan.pddl import Atom, GroundAction, Problem, State
 
 
 @dataclass(frozen=True)
@@ -25,6 +25,10 @@ class InterfaceSettings:
     max_traj_count: int = 5  # partial trajectories tried per plan before a reset (MaxTrajCount)
     max_refine_attempts: int = 60  # refine() calls per TryRefine invocation
     max_resets: int | None = None  # None: keep going until the time limit
+    # after a definite failure's facts: "continue" replans from the failed step, keeping the refined
+    # prefix (Alg. 1); "restart" replans the whole problem with every definite fact learned so far
+    # (they hold whatever the poses), so the plan's cost is optimal for all that is known
+    after_definite: str = "continue"
 
 
 @dataclass
@@ -106,6 +110,7 @@ def interface_loop(
     plan: tuple[GroundAction, ...] = first.plan
     step, prefix, start_state = 0, (), start
     anchor_step, anchor_state = 0, initial_state
+    definite_facts: tuple[Atom, ...] = ()  # learned from definite failures, kept until a reset
     epoch = 0
     while time.perf_counter() < deadline:
         record: dict[str, Any] = {
@@ -140,16 +145,26 @@ def interface_loop(
             }
             updates.append(update)
             if failure.facts:
-                symbolic = state_at(problem, anchor_state, plan, anchor_step, failure.fail_step)
-                new_state = updated_state(symbolic, failure.facts)
+                restart = failure.definite and settings.after_definite == "restart"
+                if restart:
+                    new_state = updated_state(initial_state, (*definite_facts, *failure.facts))
+                else:
+                    symbolic = state_at(problem, anchor_state, plan, anchor_step, failure.fail_step)
+                    new_state = updated_state(symbolic, failure.facts)
                 tried.add(new_state)
                 answer = call_planner(new_state)
                 result.state_updates += 1
                 update["replan"] = answer.status.value if answer else "no time"
                 if answer is not None and answer.status is TaskStatus.SOLVED and answer.plan:
-                    plan = plan[: failure.fail_step] + answer.plan
-                    step, prefix, start_state = failure.fail_step, failure.prefix, failure.end
-                    anchor_step, anchor_state = failure.fail_step, new_state
+                    if restart:  # the whole problem again, the refined prefix dropped
+                        definite_facts += failure.facts
+                        plan, step, prefix, start_state = answer.plan, 0, (), start
+                        anchor_step, anchor_state = 0, new_state
+                        update["restart"] = True
+                    else:
+                        plan = plan[: failure.fail_step] + answer.plan
+                        step, prefix, start_state = failure.fail_step, failure.prefix, failure.end
+                        anchor_step, anchor_state = failure.fail_step, new_state
                     result.learned_facts += [_fact(f) for f in failure.facts]
                     update["new_plan"] = [str(a) for a in answer.plan]
                     new_plan_found = True
@@ -171,6 +186,7 @@ def interface_loop(
         epoch += 1
         step, prefix, start_state = 0, (), start
         anchor_step, anchor_state = 0, initial_state
+        definite_facts = ()
     result.status = "timeout"
     return result
 

@@ -9,7 +9,7 @@ refinement's only on (action, candidate, state), so both are computed once and r
 from __future__ import annotations
 
 from collections.abc import Callable, Iterator, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 from tampbench.interface.refinement import Candidate, GeoState, Refiner, StepFailure, StepSuccess
@@ -71,7 +71,7 @@ class MemoizingRefiner:
             return _reindexed(cached, index)
         result = self.inner.refine(action, candidate, state, index)
         if isinstance(result, StepFailure):
-            result = StepFailure(result.message, _once(result.explain), result.segments)
+            result = replace(result, explain=_once(result.explain))  # keeps `definite` and the rest
         self._results[key] = result
         return result
 
@@ -91,6 +91,4 @@ def _reindexed(result: StepSuccess | StepFailure, index: int) -> StepSuccess | S
     """The same refinement at another plan position: segments carry their action's index."""
     if isinstance(result, StepFailure):
         return result
-    from dataclasses import replace
-
     return StepSuccess(tuple(replace(s, action_index=index) for s in result.segments), result.end)

@@ -31,6 +31,7 @@ class PartialRefinement:
     fail_step: int
     facts: tuple[Atom, ...]
     message: str
+    definite: bool = False  # no pose of the prefix could avoid it (see `StepFailure.definite`)
 
 
 @dataclass(frozen=True)
@@ -109,7 +110,9 @@ def try_refine(
             open_generator(index)
         elif mode is Mode.PARTIAL:
             facts = tuple(result.explain())
-            yield PartialRefinement(tuple(records), state_now(), index, facts, result.message)
+            yield PartialRefinement(
+                tuple(records), state_now(), index, facts, result.message, result.definite
+            )
             if result.definite:
                 return
         elif result.definite:
