@@ -22,8 +22,9 @@ def check(config: Path) -> None:
     click.echo(f"{config}: ok, {len(requests)} runs")
     from tampbench.domains.registry import make_domain
 
+    domains = {name: make_domain(name) for name in {r.domain for r in requests}}
     for request in requests:
-        domain = make_domain(request.domain)
+        domain = domains[request.domain]
         objects = domain.n_objects(domain.instance_from_dict(request.instance))
         target = request.instance.get("target")
         click.echo(f"  {request.run_id}  objects {objects}" + (f"  target {target}" if target else ""))

@@ -144,6 +144,24 @@ def number_range(value: Any) -> str | None:
     return f"expected a number or a [low, high] pair with low <= high, got {value!r}"
 
 
+def count_or_range(what: str) -> Callable[[Any], str | None]:
+    """A count >= 1, or a [min, max] pair of counts with 1 <= min <= max (of `what`, for the message)."""
+
+    def check(value: Any) -> str | None:
+        if isinstance(value, int):
+            return None if value >= 1 else f"must be >= 1, got {value}"
+        if (
+            isinstance(value, list)
+            and len(value) == 2
+            and all(isinstance(v, int) for v in value)
+            and 1 <= value[0] <= value[1]
+        ):
+            return None
+        return f"expected a number of {what} or a [min, max] pair, got {value!r}"
+
+    return check
+
+
 def numbers(length: int) -> Callable[[Any], str | None]:
     def check(value: Any) -> str | None:
         if (

@@ -103,6 +103,33 @@ class World:
         )
         return self._add(name, collision, visual, pose, movable)
 
+    def add_boxes(
+        self,
+        name: str,
+        boxes: list[tuple[Vec3, Pose]],
+        pose: Pose,
+        *,
+        movable: bool,
+        rgba: tuple[float, float, float, float] = (0.7, 0.55, 0.4, 1.0),
+    ) -> int:
+        """One body made of boxes, each (half extents, pose in the body's frame): a bowl, a tray."""
+        halves = [list(h) for h, _ in boxes]
+        positions = [list(b[0]) for _, b in boxes]
+        orientations = [list(b[1]) for _, b in boxes]
+        types = [p.GEOM_BOX] * len(boxes)
+        collision = p.createCollisionShapeArray(
+            types, halfExtents=halves, collisionFramePositions=positions,
+            collisionFrameOrientations=orientations, physicsClientId=self.client,
+        )
+        # (colours passed to createVisualShapeArray crash pybullet 3.2.7: set them afterwards)
+        visual = p.createVisualShapeArray(
+            types, halfExtents=halves, visualFramePositions=positions,
+            visualFrameOrientations=orientations, physicsClientId=self.client,
+        )
+        body = self._add(name, collision, visual, pose, movable)
+        p.changeVisualShape(body, -1, rgbaColor=list(rgba), physicsClientId=self.client)
+        return body
+
     def add_visual_box(self, half_extents: Vec3, pose: Pose, rgba: tuple[float, float, float, float]) -> int:
         """A body with no collision shape (table legs, markers): seen in pictures, never checked."""
         visual = p.createVisualShape(

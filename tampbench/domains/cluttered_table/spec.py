@@ -8,7 +8,15 @@ from typing import Any
 
 import numpy as np
 
-from tampbench.config.reader import Section, non_negative, number_range, numbers, one_of, positive
+from tampbench.config.reader import (
+    Section,
+    count_or_range,
+    non_negative,
+    number_range,
+    numbers,
+    one_of,
+    positive,
+)
 from tampbench.errors import ConfigError, InstanceGenerationError
 
 GRIPPER_OPENING = 0.08  # metres; objects must be thinner than this to be grasped
@@ -108,7 +116,7 @@ def read_spec(section: Section, name: str) -> ClutteredTableSpec:
     table_s.finish()
 
     obj_s = section.section("objects", required=False)
-    count = obj_s.take("count", (int, list), 5, _count_check)
+    count = obj_s.take("count", (int, list), 5, count_or_range("objects"))
     radius = _pair(obj_s.take("radius", (float, list), [0.02, 0.026], number_range))
     height = _pair(obj_s.take("height", (float, list), [0.12, 0.16], number_range))
     if radius[0] <= 0:
@@ -151,19 +159,6 @@ def read_spec(section: Section, name: str) -> ClutteredTableSpec:
         grasps=grasps,
         arms=arms,
     )
-
-
-def _count_check(value: Any) -> str | None:
-    if isinstance(value, int):
-        return None if value >= 1 else f"must be >= 1, got {value}"
-    if (
-        isinstance(value, list)
-        and len(value) == 2
-        and all(isinstance(v, int) for v in value)
-        and 1 <= value[0] <= value[1]
-    ):
-        return None
-    return f"expected a number of objects or a [min, max] pair, got {value!r}"
 
 
 def _arms_check(value: Any) -> str | None:

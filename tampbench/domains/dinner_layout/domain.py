@@ -10,7 +10,7 @@ from tampbench.config.reader import Section
 from tampbench.domains.dinner_layout import model, spec
 from tampbench.domains.dinner_layout.geometry_facts import side_of
 from tampbench.features import Feature
-from tampbench.taskplan.pddl import Problem
+from tampbench.taskplan.pddl import Problem, plan_cost
 
 FAR_REACH = 0.70  # a hand reaches across to a point within this distance of its shoulder (spec.reach)
 
@@ -102,8 +102,6 @@ class DinnerLayout:
         """The plan's cost, whether it uses the tray, and how many handoffs it makes."""
         names = [s.action.name for s in steps]
         problem = initial_problem(instance)
-        from tampbench.taskplan.pddl import plan_cost
-
         return {
             "plan_cost": plan_cost(problem, [s.action for s in steps]),
             "used_tray": "lift-tray" in names,

@@ -11,8 +11,6 @@ import math
 from collections.abc import Collection, Mapping
 from dataclasses import dataclass
 
-import pybullet as p
-
 from tampbench.domains.cluttered_table.grasps import top_grasp_tool_pose
 from tampbench.domains.cluttered_table.scene import REST_GAP, Scene, add_table
 from tampbench.domains.dinner_layout.spec import BOWL, DinnerInstance, Piece, TraySpec
@@ -83,45 +81,6 @@ def tray_handles(tray: TraySpec, tray_pose: Pose) -> tuple[Pose, Pose]:
     return tools[0], tools[1]
 
 
-def _compound(
-    world: World,
-    name: str,
-    boxes: list[tuple[tuple[float, float, float], Pose]],
-    pose: Pose,
-    rgba: tuple[float, float, float, float],
-) -> int:
-    """A static multibody made of boxes ((half extents, pose in the body frame))."""
-    client = world.client
-    halves = [list(h) for h, _ in boxes]
-    positions = [list(b[0]) for _, b in boxes]
-    orientations = [list(b[1]) for _, b in boxes]
-    types = [p.GEOM_BOX] * len(boxes)
-    collision = p.createCollisionShapeArray(
-        types,
-        halfExtents=halves,
-        collisionFramePositions=positions,
-        collisionFrameOrientations=orientations,
-        physicsClientId=client,
-    )
-    visual = p.createVisualShapeArray(
-        types,
-        halfExtents=halves,
-        visualFramePositions=positions,
-        visualFrameOrientations=orientations,
-        physicsClientId=client,
-    )
-    body = p.createMultiBody(
-        baseMass=0,
-        baseCollisionShapeIndex=collision,
-        baseVisualShapeIndex=visual,
-        basePosition=pose[0],
-        baseOrientation=pose[1],
-        physicsClientId=client,
-    )
-    p.changeVisualShape(body, -1, rgbaColor=list(rgba), physicsClientId=client)
-    return world.register(name, body, movable=True)
-
-
 def _bowl_boxes(piece: Piece) -> list[tuple[tuple[float, float, float], Pose]]:
     r, h = piece.radius, piece.height
     floor_half = r / math.sqrt(2)  # a square floor inside the wall ring
@@ -173,10 +132,10 @@ def build_scene(instance: DinnerInstance, margin: float = 0.004) -> DinnerScene:
         for name, table in (("kitchen-table", instance.kitchen), ("dining-table", instance.dining)):
             add_table(world, table, name)
         placeholder = ((0.0, 0.0, -5.0), IDENTITY_QUAT)
-        _compound(world, TRAY, _tray_boxes(instance.tray), placeholder, TRAY_RGBA)
+        world.add_boxes(TRAY, _tray_boxes(instance.tray), placeholder, movable=True, rgba=TRAY_RGBA)
         for piece in instance.pieces:
             if piece.kind == BOWL:
-                _compound(world, piece.name, _bowl_boxes(piece), placeholder, BOWL_RGBA)
+                world.add_boxes(piece.name, _bowl_boxes(piece), placeholder, movable=True, rgba=BOWL_RGBA)
             else:
                 world.add_cylinder(
                     piece.name, piece.radius, piece.height, placeholder, movable=True, rgba=CUP_RGBA

@@ -17,7 +17,7 @@ from typing import Any
 
 import numpy as np
 
-from tampbench.config.reader import Section, number_range, numbers, positive
+from tampbench.config.reader import Section, count_or_range, number_range, numbers, positive
 from tampbench.domains.cluttered_table.spec import TableSpec, _pair, _seeds_check
 from tampbench.errors import InstanceGenerationError
 
@@ -118,7 +118,7 @@ class DinnerInstance:
 
 
 def read_spec(section: Section, name: str) -> DinnerSpec:
-    pairs_value = section.take("pairs", (int, list), 2, _pairs_check)
+    pairs_value = section.take("pairs", (int, list), 2, count_or_range("cup/bowl pairs"))
     pairs = (pairs_value, pairs_value) if isinstance(pairs_value, int) else (pairs_value[0], pairs_value[1])
     room_distance = section.take("room_distance", float, 3.0, positive)
     move_cost = section.take("move_cost", int, 20, _positive_int)
@@ -239,19 +239,6 @@ def _setting_problem(
         cup_at = f"({ahead + cup_offset:.2f}, {side})"
         return f"the cup at {cup_at} is out of the {arm} hand's reach ({NEAR_REACH} m from the shoulder)"
     return None
-
-
-def _pairs_check(value: Any) -> str | None:
-    if isinstance(value, int) and not isinstance(value, bool):
-        return None if value >= 1 else f"must be >= 1, got {value}"
-    if (
-        isinstance(value, list)
-        and len(value) == 2
-        and all(isinstance(v, int) for v in value)
-        and 1 <= value[0] <= value[1]
-    ):
-        return None
-    return f"expected a number of cup/bowl pairs or a [min, max] pair, got {value!r}"
 
 
 def _positive_int(value: int) -> str | None:

@@ -195,6 +195,18 @@ def take(
     return None
 
 
+def _tables_under(
+    instance: DinnerInstance, x: float, y: float, half: tuple[float, float] = (0.0, 0.0)
+) -> list[tuple[float, str]]:
+    """The tables (height, name) whose top holds a footprint of half extents `half` centred at (x, y)."""
+    return [
+        (table.height, name)
+        for name, table in (("the kitchen table", instance.kitchen), ("the dining table", instance.dining))
+        if abs(x - table.center[0]) <= table.size[0] / 2 - half[0]
+        and abs(y - table.center[1]) <= table.size[1] / 2 - half[1]
+    ]
+
+
 def _supports(
     instance: DinnerInstance,
     poses: dict[str, Pose],
@@ -204,10 +216,7 @@ def _supports(
     y: float,
 ) -> list[tuple[float, str]]:
     """Heights a piece standing at (x, y) could rest on, with what each is."""
-    found = []
-    for name, table in (("the kitchen table", instance.kitchen), ("the dining table", instance.dining)):
-        if abs(x - table.center[0]) <= table.size[0] / 2 and abs(y - table.center[1]) <= table.size[1] / 2:
-            found.append((table.height, name))
+    found = _tables_under(instance, x, y)
     if TRAY not in held and within_tray(instance.tray, poses[TRAY], (x, y, poses[TRAY][0][2] + 0.01)):
         found.append((poses[TRAY][0][2] + instance.tray.floor, "the tray"))
     for other in instance.pieces:
@@ -241,12 +250,7 @@ def let_go(
         if part != BOTH:
             return "the tray is set down by both hands together"
         bottom = z
-        supports = [
-            (t.height, n)
-            for n, t in (("the kitchen table", instance.kitchen), ("the dining table", instance.dining))
-            if abs(x - t.center[0]) <= t.size[0] / 2 - instance.tray.size[0] / 2
-            and abs(y - t.center[1]) <= t.size[1] / 2 - instance.tray.size[1] / 2
-        ]
+        supports = _tables_under(instance, x, y, (instance.tray.size[0] / 2, instance.tray.size[1] / 2))
     else:
         piece = instance.piece(obj)
         bottom = z - piece.height / 2
