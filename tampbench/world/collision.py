@@ -44,6 +44,7 @@ class CollisionChecker:
         self.checks = 0
         self.articulated = articulated
         self._held: dict[str, Attachment] = {}
+        self._touching: dict[str, frozenset[int]] = {}  # per held object: the hand links it may touch
         self._names = {info.body_id: name for name, info in world.bodies.items()}
         everything = SCENE_GROUP | ROBOT_GROUP | HELD_GROUP | ARTICULATED_GROUP
         for name, info in world.bodies.items():
@@ -75,7 +76,7 @@ class CollisionChecker:
         for name in list(self._held):
             if name not in wanted:
                 self._set_group(self.world.bodies[name].body_id, SCENE_GROUP, SCENE_MASK)
-                del self._held[name]
+                del self._held[name], self._touching[name]
         for name, attachment in wanted.items():
             if name not in self._held:
                 self._set_group(
@@ -83,6 +84,9 @@ class CollisionChecker:
                     HELD_GROUP,
                     SCENE_GROUP | ROBOT_GROUP | HELD_GROUP | ARTICULATED_GROUP,
                 )
+            if self._held.get(name) != attachment:
+                hands = (attachment.arm,) if attachment.hands is None else attachment.hands
+                self._touching[name] = frozenset().union(*(self.robot.hand_links[arm] for arm in hands))
             self._held[name] = attachment
 
     def place_held_objects(self) -> None:
@@ -119,8 +123,7 @@ class CollisionChecker:
                 continue
             held = self._held.get(name)
             if held is not None:
-                hands = (held.arm,) if held.hands is None else held.hands
-                if distance >= 0.0 or any(contact[3] in self.robot.hand_links[arm] for arm in hands):
+                if distance >= 0.0 or contact[3] in self._touching[name]:
                     continue
             elif distance >= self.margin:
                 continue
