@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import shutil
 import statistics
 from pathlib import Path
 
@@ -32,6 +31,7 @@ def run(config: Path, output: Path | None, seeds: str | None, overwrite: bool) -
     from tampbench.execution.request import requests_for
     from tampbench.execution.runner import execute_in_process
     from tampbench.results.experiment import prepare_experiment
+    from tampbench.results.folder import remove_results, results_folder
     from tampbench.results.record import RunRecord
     from tampbench.results.store import ResultStore
 
@@ -45,9 +45,9 @@ def run(config: Path, output: Path | None, seeds: str | None, overwrite: bool) -
             raise ConfigError(f"--seeds: expected non-negative integers, got {seeds!r}")
         run_config = replace(run_config, instance_seeds=chosen)
     requests = requests_for(run_config)
-    folder = run_config.output / run_config.experiment
-    if overwrite and folder.exists():
-        shutil.rmtree(folder)
+    folder = results_folder(run_config.output, run_config.experiment, source=str(config), key="experiment")
+    if overwrite:
+        remove_results(folder, run_config.output)
     prepare_experiment(folder, run_config)
     store = ResultStore(folder)
     click.echo(

@@ -56,6 +56,7 @@ def sweep(
     from tampbench.execution.executors import run_locally, run_on_dask
     from tampbench.execution.request import build_requests
     from tampbench.results.experiment import prepare_sweep
+    from tampbench.results.folder import results_folder
     from tampbench.results.store import ResultStore
 
     config = load_sweep(sweep_file, output)
@@ -81,7 +82,7 @@ def sweep(
         raise ConfigError(
             "the sweep names the same run twice (duplicate problems or seeds)", source=str(sweep_file)
         )
-    folder = config.folder
+    folder = results_folder(config.output, config.name, source=str(sweep_file), key="sweep")
     prepare_sweep(folder, config)
     store = ResultStore(folder)
     store.reconcile()

@@ -7,6 +7,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from tampbench.config.names import path_name_problem
 from tampbench.config.reader import Section, load_yaml
 from tampbench.domains.registry import DOMAINS, make_domain
 
@@ -31,6 +32,15 @@ def merge(base: dict[str, Any], overrides: dict[str, Any]) -> dict[str, Any]:
     return merged
 
 
+def name_from_file(section: Section, key: str, path: Path, stem: str | None = None) -> str:
+    """The default of a name key: the file's stem, refused with a located error when it is no plain name."""
+    name = path.stem if stem is None else stem
+    problem = path_name_problem(name)
+    if problem:
+        raise section.error(key, f"missing, and the file's name cannot stand in for it: {problem}")
+    return name
+
+
 def load_problem(
     path: Path, overrides: dict[str, Any] | None = None, override_source: str | None = None
 ) -> ProblemFile:
@@ -46,6 +56,8 @@ def load_problem(
     if domain_name not in DOMAINS:
         raise section.error("domain", DOMAINS.unknown_message(domain_name))
     domain = make_domain(domain_name)
-    name = section.take("name", str, path.stem.replace("_", "-"))
+    name = section.take("name", str, None, path_name_problem) or name_from_file(
+        section, "name", path, path.stem.replace("_", "-")
+    )
     spec = domain.read_spec(section, name)
     return ProblemFile(path=path, name=name, domain=domain, spec=spec, raw=data)

@@ -6,7 +6,8 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
-from tampbench.config.problem import ProblemFile, load_problem
+from tampbench.config.names import path_name_problem
+from tampbench.config.problem import ProblemFile, load_problem, name_from_file
 from tampbench.config.reader import Section, load_yaml, non_negative, one_of, positive
 from tampbench.motion.registry import MOTION_PLANNERS
 from tampbench.taskplan.registry import TASK_PLANNERS, check_support, make_task_planner
@@ -136,14 +137,12 @@ def check_planner_fits(task_planner: str, problem: ProblemFile, source: str, key
     )
 
 
-def plain_name(value: str) -> str | None:
-    return None if value and "/" not in value else "must be a plain name"
-
-
 def load_run_config(path: str | Path, output: str | Path | None = None) -> RunConfig:
     path = Path(path)
     section = Section(load_yaml(path), str(path))
-    experiment = section.take("experiment", str, path.stem, plain_name)
+    experiment = section.take("experiment", str, None, path_name_problem) or name_from_file(
+        section, "experiment", path
+    )
     problem_path = section.take("problem", str)
     overrides = section.take("problem_overrides", dict, {})
     resolved_problem = (path.parent / problem_path).resolve()

@@ -22,14 +22,14 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from tampbench.config.problem import ProblemFile, load_problem, merge
+from tampbench.config.names import path_name_problem
+from tampbench.config.problem import ProblemFile, load_problem, merge, name_from_file
 from tampbench.config.reader import Section, load_yaml
 from tampbench.config.run_config import (
     InterfaceConfig,
     Limits,
     check_name,
     check_planner_fits,
-    plain_name,
     read_interface,
     read_limits,
     seed_list,
@@ -89,7 +89,7 @@ def load_sweep(path: str | Path, output: str | Path | None = None) -> SweepConfi
     path = Path(path)
     data = load_yaml(path)
     section = Section(data, str(path))
-    name = section.take("sweep", str, path.stem, plain_name)
+    name = section.take("sweep", str, None, path_name_problem) or name_from_file(section, "sweep", path)
     out = section.take("output", str, "results")
     seeds = section.take("instance_seeds", list, None, seed_list)
     planner_seeds = section.take("planner_seeds", list, [0], seed_list)

@@ -127,6 +127,7 @@ def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
         "ik_calls": ik_calls,
         "collision_checks": checks,
         "plan_length": len(plan) if outcome in (Outcome.SOLVED, Outcome.INVALID_PLAN) else 0,
+        "max_plan_length": max((len(i["plan"]) for i in loop.trace), default=0),
         "trajectory_length": path_length(segments),
         "validation_states": states,
         "n_objects": domain.n_objects(instance),

@@ -28,6 +28,7 @@ ZERO_METRICS = {
     "ik_calls": 0,
     "collision_checks": 0,
     "plan_length": 0,
+    "max_plan_length": 0,
     "trajectory_length": 0.0,
     "validation_states": 0,
     "peak_rss_mb": 0.0,

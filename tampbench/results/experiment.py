@@ -7,6 +7,7 @@ from pathlib import Path
 from typing import Any
 
 from tampbench.errors import ConfigError
+from tampbench.results.folder import claim
 from tampbench.results.metadata import git_commit, machine, package_versions
 from tampbench.results.store import write_json
 
@@ -23,6 +24,7 @@ def planner_versions(task_planner: str) -> dict[str, str]:
 def prepare_experiment(folder: Path, run_config: Any) -> None:
     """Create the folder and its config.json, or check that an earlier one ran the same config."""
     resolved = json.loads(json.dumps(run_config.resolved(), default=str))  # as it is stored
+    claim(folder, "experiment")
     path = folder / "config.json"
     if path.is_file():
         try:
@@ -37,7 +39,6 @@ def prepare_experiment(folder: Path, run_config: Any) -> None:
                 "replace them, or another experiment name / --output"
             )
         return
-    folder.mkdir(parents=True, exist_ok=True)
     write_json(
         path,
         {
@@ -77,9 +78,9 @@ def prepare_sweep(folder: Path, sweep: Any) -> None:
             default=str,
         )
     )
+    claim(folder, "sweep")
     if path.is_file():
         return  # a resumed or grown sweep: run ids already tell apart what differs
-    folder.mkdir(parents=True, exist_ok=True)
     write_json(
         path,
         {

@@ -39,12 +39,14 @@ class RunRecord:
     time_limit_s: float
     variant: str = ""  # the sweep's problem parameters, e.g. "objects.count=10"
     process_wall_s: float = 0.0  # the run's whole process: start-up, run, validation, files
+    max_plan_length: int = 0  # the longest task plan the run tried to refine
     # domain columns: empty (None) where the domain has no such notion or the run found no plan
     pull_distance_m: float | None = None  # drawer: how far the solution pulls the drawer
     outer_moved: bool | None = None  # drawer: whether the solution moves the outer object
     plan_cost: int | None = None  # dinner layout: the task plan's cost (action costs of the model)
     used_tray: bool | None = None  # dinner layout: whether the plan carries pieces on the tray
     handoffs: int | None = None  # dinner layout: how many times a piece passes from hand to hand
+    objects_moved: int | None = None  # cluttered table: distinct objects other than the target picked
 
     def __post_init__(self) -> None:
         valid_outcomes = {o.value for o in Outcome}

@@ -14,6 +14,9 @@ import os
 from pathlib import Path
 from typing import Any
 
+from tampbench.config.names import path_name_problem
+from tampbench.errors import ConfigError
+from tampbench.results.folder import inside
 from tampbench.results.record import RunRecord
 
 
@@ -44,7 +47,11 @@ class ResultStore:
         self.runs_folder = folder / "runs"
 
     def run_folder(self, run_id: str) -> Path:
-        return self.runs_folder / run_id
+        """`runs/<run_id>`; a run id that is no plain name, or a folder that leads out, is refused."""
+        problem = path_name_problem(run_id)
+        if problem:
+            raise ConfigError(f"run id {problem}")
+        return inside(self.folder, self.runs_folder / run_id)
 
     def finished(self, run_id: str) -> RunRecord | None:
         path = self.run_folder(run_id) / "result.json"

@@ -64,4 +64,6 @@ class ClutteredTable:
         return {}
 
     def solution_metrics(self, instance: spec.ClutteredTableInstance, steps: Any) -> dict[str, Any]:
-        return {}
+        """How many distinct objects other than the target the solution picks up."""
+        picked = {s.action.args[0] for s in steps if s.action.name == "pick"}
+        return {"objects_moved": len(picked - {instance.target})}

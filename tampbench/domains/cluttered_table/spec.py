@@ -8,6 +8,7 @@ from typing import Any
 
 import numpy as np
 
+from tampbench.config.names import pddl_name_problem
 from tampbench.config.reader import (
     Section,
     count_or_range,
@@ -180,7 +181,7 @@ def _read_fixed(obj_s: Section) -> list[Cylinder]:
         item = Section(entry, obj_s.source, obj_s.key_path(f"fixed[{index}]"))
         result.append(
             Cylinder(
-                name=item.take("name", str, f"b{index + 1}"),
+                name=item.take("name", str, f"b{index + 1}", pddl_name_problem),
                 x=item.take("x", float),
                 y=item.take("y", float),
                 radius=item.take("radius", float, 0.024, positive),
