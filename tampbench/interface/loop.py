@@ -163,7 +163,10 @@ def interface_loop(
                         update["restart"] = True
                     else:
                         plan = plan[: failure.fail_step] + answer.plan
-                        step, prefix, start_state = failure.fail_step, failure.prefix, failure.end
+                        step, prefix = failure.fail_step, failure.prefix
+                        start_state = failure.end
+                        if failure.target is not None:  # the facts are about this instantiation
+                            start_state = start_state.remember_failed(failure.target.bindings)
                         anchor_step, anchor_state = failure.fail_step, new_state
                     result.learned_facts += [_fact(f) for f in failure.facts]
                     update["new_plan"] = [str(a) for a in answer.plan]

@@ -18,6 +18,8 @@ from tampbench.world.collision import Attachment
 from tampbench.world.robot import RobotConf
 from tampbench.world.transforms import Pose
 
+FAILED_PREFIX = "failed:"  # bindings under this prefix are remembered failed instantiations
+
 
 @dataclass(frozen=True)
 class GeoState:
@@ -30,6 +32,15 @@ class GeoState:
 
     def bind(self, values: Mapping[str, Any]) -> GeoState:
         return replace(self, bindings={**self.bindings, **values})
+
+    def remember_failed(self, values: Mapping[str, Any]) -> GeoState:
+        """Keep the instantiation whose failure the learned facts describe (Alg. 2 yields it with
+        the facts), so that pose generators can offer it again once those facts are dealt with."""
+        return self.bind({f"{FAILED_PREFIX}{k}": v for k, v in values.items()})
+
+    def failed(self, reference: str) -> Any:
+        """The value of `reference` in the failed instantiation remembered here, or None."""
+        return self.bindings.get(f"{FAILED_PREFIX}{reference}")
 
     def holding(self, arm: str) -> Attachment | None:
         for attachment in self.held:

@@ -32,6 +32,7 @@ class PartialRefinement:
     facts: tuple[Atom, ...]
     message: str
     definite: bool = False  # no pose of the prefix could avoid it (see `StepFailure.definite`)
+    target: Candidate | None = None  # the failed action's instantiation (TargetPose(axn) in Alg. 2)
 
 
 @dataclass(frozen=True)
@@ -69,12 +70,13 @@ def try_refine(
     limits: SearchLimits,
     stats: SearchStats,
 ) -> Iterator[PartialRefinement | RefinementFound]:
-    """Search refinements of plan[step:], keeping `prefix` (the refinement of plan[:step]) fixed."""
+    """Search refinements of plan[step:] from `start`, keeping `prefix` (the refinement of
+    plan[:step], which ends in `start`) fixed."""
     records: list[RefinedStep] = list(prefix)
     generators: dict[int, Iterator[Candidate]] = {}
 
-    def state_now() -> GeoState:
-        return records[-1].end if records else start
+    def state_now() -> GeoState:  # `start` is the state at `step`, where the prefix ends
+        return records[-1].end if len(records) > len(prefix) else start
 
     def open_generator(index: int) -> None:
         generators[index] = refiner.candidates(
@@ -111,7 +113,7 @@ def try_refine(
         elif mode is Mode.PARTIAL:
             facts = tuple(result.explain())
             yield PartialRefinement(
-                tuple(records), state_now(), index, facts, result.message, result.definite
+                tuple(records), state_now(), index, facts, result.message, result.definite, candidate
             )
             if result.definite:
                 return

@@ -50,6 +50,8 @@ from tampbench.world.collision import Attachment
 from tampbench.world.robot import ArmConf, RobotConf
 from tampbench.world.transforms import Pose, invert, multiply, planar_pose, yaw_quat
 
+APPROACH_HALF_WIDTH = 0.09  # metres either side of a pending approach that put-downs keep clear
+
 # IK seeds that reach forward at table height (the arm's own frame); random seeds follow them.
 REACH_SEEDS: tuple[ArmConf, ...] = (
     (0.0, 0.4, 0.0, -1.9, 0.0, 2.3, 0.785),
@@ -217,7 +219,26 @@ class ClutteredTableRefiner:
             return  # base_init is always bound
         if obj is not None and (obj not in state.object_poses or any(h.obj == obj for h in state.held)):
             return  # a base pose for grasping an object that is in a hand means nothing
-        yield from self._ranked(self._base_samples(state, obj, placing, target_ref, user, rng))
+        keep_clear = self._pending_approaches(plan[index + 1 :], state)
+        yield from self._ranked(self._base_samples(state, obj, placing, target_ref, user, rng, keep_clear))
+
+    def _pending_approaches(
+        self, rest: Sequence[GroundAction], state: GeoState
+    ) -> tuple[tuple[tuple[float, float], tuple[float, float]], ...]:
+        """The approaches of the picks still to come whose base pose is already chosen: segments
+        from the object's axis to the picking arm's base (a put-down should not land there)."""
+        corridors = []
+        for action in rest:
+            if action.name != "pick":
+                continue
+            obj, arm, base_ref = action.args[:3]
+            base = state.bindings.get(base_ref)
+            pose = state.object_poses.get(obj)
+            if base is None or pose is None or state.bindings.get(f"_for_{base_ref}") != pose:
+                continue
+            arm_xy = self._arm_base(tuple(base), arm)[0]  # type: ignore[arg-type]
+            corridors.append(((pose[0][0], pose[0][1]), (arm_xy[0], arm_xy[1])))
+        return tuple(corridors)
 
     def _base_samples(
         self,
@@ -227,6 +248,7 @@ class ClutteredTableRefiner:
         target_ref: str,
         user: GroundAction | None,
         rng: np.random.Generator,
+        keep_clear: Sequence[tuple[tuple[float, float], tuple[float, float]]] = (),
     ) -> Iterator[tuple[int, Candidate]]:
         for _ in range(self.settings.base_samples):
             if time.perf_counter() > self.deadline:
@@ -241,7 +263,7 @@ class ClutteredTableRefiner:
             else:
                 assert placing is not None
                 loc = putdown_ref(placing)
-                focus_xy = state.bindings.get(loc) or self._sample_location(state, placing, rng)
+                focus_xy = state.bindings.get(loc) or self._sample_location(state, placing, rng, keep_clear)
                 if focus_xy is None:
                     continue
                 bindings[loc] = focus_xy
@@ -337,9 +359,14 @@ class ClutteredTableRefiner:
                 t.center[1] - t.size[1] / 2 + margin, t.center[1] + t.size[1] / 2 - margin)
 
     def _sample_location(
-        self, state: GeoState, obj: str, rng: np.random.Generator
+        self,
+        state: GeoState,
+        obj: str,
+        rng: np.random.Generator,
+        keep_clear: Sequence[tuple[tuple[float, float], tuple[float, float]]] = (),
     ) -> tuple[float, float] | None:
-        """A put-down location for `obj` on the table, clear of the objects resting there now."""
+        """A put-down location for `obj` on the table, clear of the objects resting there now and
+        of the approaches `keep_clear` (segments the hand will sweep later)."""
         instance = self.scene.instance
         me = instance.obj(obj)
         base = state.conf.base
@@ -354,6 +381,9 @@ class ClutteredTableRefiner:
                 >= me.radius + instance.obj(other).radius + self.settings.putdown_clearance
                 for other, pose in state.object_poses.items()
                 if other != obj and other in self.movables and not any(h.obj == other for h in state.held)
+            )
+            clear = clear and all(
+                _segment_distance((x, y), a, b) >= me.radius + APPROACH_HALF_WIDTH for a, b in keep_clear
             )
             if clear:
                 return (round(x, 4), round(y, 4))
@@ -376,7 +406,32 @@ class ClutteredTableRefiner:
         obj, arm, _, grasp_ref = action.args[:4]
         if state.holding(arm) is not None or obj not in state.object_poses:
             return
+        again = self._failed_grasp(state, obj, arm, grasp_ref, rng)
+        if again is not None:
+            yield again
         yield from self._ranked(self._grasp_samples(state, obj, arm, grasp_ref, rng))
+
+    def _failed_grasp(
+        self, state: GeoState, obj: str, arm: str, grasp_ref: str, rng: np.random.Generator
+    ) -> Candidate | None:
+        """The grasp whose failure taught the facts the plan now deals with, when it still applies
+        (same arm, base and object pose): after its obstructions are removed it is the one grasp
+        known to be clear of everything else, so it is offered first."""
+        value, context = state.failed(grasp_ref), state.failed(f"_for_{grasp_ref}")
+        if value is None or context != (arm, state.conf.base, state.object_poses[obj]):
+            return None
+        approach, roll = value
+        point = self._grasp_point(state, obj)
+        tool = grasps.side_grasp_tool_pose(point, approach, roll)
+        pregrasp = grasps.backed_off(tool, approach)
+        checked = self._checked_grasp(state, obj, arm, tool, pregrasp, REACH_SEEDS, rng)
+        if checked is None:
+            return None
+        return Candidate(
+            {grasp_ref: value, f"_for_{grasp_ref}": context},
+            checked[1],
+            f"{grasp_ref}: approach {approach:.2f} rad (the failed grasp, again)",
+        )
 
     def _grasp_samples(
         self, state: GeoState, obj: str, arm: str, grasp_ref: str, rng: np.random.Generator
@@ -393,10 +448,13 @@ class ClutteredTableRefiner:
             if checked is None:
                 continue
             touched, data = checked
+            context = (arm, state.conf.base, state.object_poses[obj])
             yield (
                 touched,
                 Candidate(
-                    {grasp_ref: (round(approach, 4), roll)}, data, f"{grasp_ref}: approach {approach:.2f} rad"
+                    {grasp_ref: (round(approach, 4), roll), f"_for_{grasp_ref}": context},
+                    data,
+                    f"{grasp_ref}: approach {approach:.2f} rad",
                 ),
             )
 
@@ -770,6 +828,17 @@ class ClutteredTableRefiner:
         blockers |= self._blockers_along(after, after.held, conf, arm, data.q_place, data.q_retreat, False)
         blockers |= self._blockers_along(after, after.held, conf, arm, data.q_retreat, tucked, True)
         return blockers
+
+
+def _segment_distance(
+    point: tuple[float, float], a: tuple[float, float], b: tuple[float, float]
+) -> float:
+    """Distance from `point` to the segment a-b in the plane."""
+    ax, ay = b[0] - a[0], b[1] - a[1]
+    length2 = ax * ax + ay * ay
+    along = ((point[0] - a[0]) * ax + (point[1] - a[1]) * ay) / length2 if length2 else 0.0
+    t = max(0.0, min(1.0, along))
+    return math.hypot(point[0] - (a[0] + t * ax), point[1] - (a[1] + t * ay))
 
 
 def reference_subject(base_ref: str) -> tuple[str | None, str | None]:
