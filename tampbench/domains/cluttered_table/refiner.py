@@ -810,23 +810,47 @@ class ClutteredTableRefiner:
         obj, _, _, grasp_ref = action.args[:4]
         return [("obstructs", b, grasp_ref, obj) for b in sorted(blockers)]
 
+    def _transit_blockers(
+        self,
+        state: GeoState,
+        held: Sequence[Attachment],
+        conf: RobotConf,
+        arm: str,
+        start: ArmConf,
+        goal: ArmConf,
+        known: set[str],
+    ) -> set[str]:
+        """What else a planned (transit) motion must have removed, given that `known` goes anyway:
+        nothing if a path exists around every other movable, else the movables along a path that
+        ignores them all. So a failure teaches only obstructions no path could avoid, where it can."""
+        self._load(state, held)
+        carried = {h.obj for h in held}
+        lower, upper = self._arm_bounds(arm)
+        around = self._arm_valid(conf, arm, frozenset(known - carried))
+        if self._plan(SpaceKind.JOINTS, lower, upper, start, goal, around) is not None:
+            return set()
+        return self._blockers_along(state, held, conf, arm, start, goal, True)
+
     def _pick_blockers(self, state: GeoState, data: PickData, held: Attachment, tucked: ArmConf) -> set[str]:
+        """Movables in the way of a pick: those the fixed approach and lift run into, then those
+        no path between the tucked arm and the approach can avoid."""
         conf, arm = state.conf, data.arm
         with_object = (*state.held, held)
-        blockers = self._blockers_along(state, state.held, conf, arm, tucked, data.q_pre, True)
-        blockers |= self._blockers_along(state, state.held, conf, arm, data.q_pre, data.q_grasp, False)
+        blockers = self._blockers_along(state, state.held, conf, arm, data.q_pre, data.q_grasp, False)
         blockers |= self._blockers_along(state, with_object, conf, arm, data.q_grasp, data.q_raise, False)
-        blockers |= self._blockers_along(state, with_object, conf, arm, data.q_raise, tucked, True)
+        blockers |= self._transit_blockers(state, state.held, conf, arm, tucked, data.q_pre, blockers)
+        blockers |= self._transit_blockers(state, with_object, conf, arm, data.q_raise, tucked, blockers)
         return blockers
 
     def _putdown_blockers(
         self, state: GeoState, after: GeoState, data: PutdownData, tucked: ArmConf
     ) -> set[str]:
+        """Movables in the way of a put-down, in the same order as for a pick."""
         conf, arm = state.conf, data.arm
-        blockers = self._blockers_along(state, state.held, conf, arm, tucked, data.q_above, True)
-        blockers |= self._blockers_along(state, state.held, conf, arm, data.q_above, data.q_place, False)
+        blockers = self._blockers_along(state, state.held, conf, arm, data.q_above, data.q_place, False)
         blockers |= self._blockers_along(after, after.held, conf, arm, data.q_place, data.q_retreat, False)
-        blockers |= self._blockers_along(after, after.held, conf, arm, data.q_retreat, tucked, True)
+        blockers |= self._transit_blockers(state, state.held, conf, arm, tucked, data.q_above, blockers)
+        blockers |= self._transit_blockers(after, after.held, conf, arm, data.q_retreat, tucked, blockers)
         return blockers
 
 
