@@ -46,7 +46,7 @@ def test_blocked_target_is_solved_by_learning_an_obstruction(blocked: Path) -> N
     assert record.state_updates >= 1 and record.task_planner_calls >= 2
     trace = json.loads((run / "trace.json").read_text())
     facts = [f for it in trace["iterations"] for u in it.get("updates", []) for f in u["facts"]]
-    assert facts and all(f.startswith("(obstructs ") and f.endswith(" gp_b1 b1)") for f in facts)
+    assert facts and all(f.startswith("(obstructs ") and f.endswith(" gp_b1)") for f in facts)
     instance = json.loads((run / "request.json").read_text())["instance"]
     ring = {
         o["name"]

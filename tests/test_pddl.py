@@ -51,13 +51,13 @@ def test_domain_declares_the_features_of_fig_2() -> None:
 
 def test_obstruction_blocks_pick_and_picking_the_blocker_clears_it() -> None:
     problem = initial_problem(fixed_instance())
-    state = problem.init | {("obstructs", "b2", "gp_b1", "b1")}
+    state = problem.init | {("obstructs", "b2", "gp_b1")}
     at_b1 = apply(problem, state, GroundAction("move", ("base_init", "bp_b1")))
     pick_b1 = GroundAction("pick", ("b1", "left", "bp_b1", "gp_b1"))
-    assert unmet_preconditions(problem, at_b1, pick_b1) == ["needs not (obstructs b2 gp_b1 b1)"]
+    assert unmet_preconditions(problem, at_b1, pick_b1) == ["needs not (obstructs b2 gp_b1)"]
     at_b2 = apply(problem, at_b1, GroundAction("move", ("bp_b1", "bp_b2")))
     holding_b2 = apply(problem, at_b2, GroundAction("pick", ("b2", "right", "bp_b2", "gp_b2")))
-    assert ("obstructs", "b2", "gp_b1", "b1") not in holding_b2
+    assert ("obstructs", "b2", "gp_b1") not in holding_b2
     back = apply(problem, holding_b2, GroundAction("move", ("bp_b2", "bp_b1")))
     assert ("holding", "b1") in apply(problem, back, pick_b1)
     with pytest.raises(ValueError, match="not applicable"):

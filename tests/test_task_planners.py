@@ -34,10 +34,10 @@ def problem_with(blockers: bool, solvable: bool = True) -> Problem:
     problem = initial_problem(instance)
     init = set(problem.init)
     if blockers:
-        init.add(("obstructs", "b2", "gp_b1", "b1"))
+        init.add(("obstructs", "b2", "gp_b1"))
     if not solvable:
-        init.add(("obstructs", "b1", "gp_b2", "b2"))  # cyclic: each blocks the other
-        init.add(("obstructs", "b2", "gp_b1", "b1"))
+        init.add(("obstructs", "b1", "gp_b2"))  # cyclic: each blocks the other
+        init.add(("obstructs", "b2", "gp_b1"))
     return problem.with_init(init)
 
 

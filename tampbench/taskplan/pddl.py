@@ -2,7 +2,7 @@
 
 One description serves three jobs: rendering the PDDL files that planners read, applying a plan's
 actions to a symbolic state (the interface layer's state update), and checking that a plan reaches its
-goal. Atoms are tuples: ("obstructs", "b2", "gp_b1", "b1").
+goal. Atoms are tuples: ("obstructs", "b2", "gp_b1").
 """
 
 from __future__ import annotations

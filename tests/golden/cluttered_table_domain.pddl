@@ -11,8 +11,8 @@
     (is-gpfg ?q - gpose ?o - obj)
     (is-bpfpd ?p - bpose ?o - obj)
     (is-pdp ?l - loc ?o - obj)
-    (obstructs ?b - obj ?q - gpose ?o - obj)
-    (pdobstructs ?b - obj ?o - obj ?l - loc)
+    (obstructs ?b - obj ?q - gpose)
+    (pdobstructs ?b - obj ?l - loc)
   )
   (:action move
     :parameters (?from - bpose ?to - bpose)
@@ -32,15 +32,15 @@
       (on-table ?o)
       (is-bpfg ?p ?o)
       (is-gpfg ?q ?o)
-      (forall (?b - obj) (not (obstructs ?b ?q ?o)))
+      (forall (?b - obj) (not (obstructs ?b ?q)))
     )
     :effect (and
       (in ?o ?g)
       (holding ?o)
       (not (empty ?g))
       (not (on-table ?o))
-      (forall (?x - obj ?r - gpose) (not (obstructs ?o ?r ?x)))
-      (forall (?x - obj ?l - loc) (not (pdobstructs ?o ?x ?l)))
+      (forall (?r - gpose) (not (obstructs ?o ?r)))
+      (forall (?l - loc) (not (pdobstructs ?o ?l)))
     )
   )
   (:action putdown
@@ -50,7 +50,7 @@
       (robot-at ?p)
       (is-bpfpd ?p ?o)
       (is-pdp ?l ?o)
-      (forall (?b - obj) (not (pdobstructs ?b ?o ?l)))
+      (forall (?b - obj) (not (pdobstructs ?b ?l)))
     )
     :effect (and
       (empty ?g)

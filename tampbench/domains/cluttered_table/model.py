@@ -3,8 +3,12 @@
 Pose references are PDDL objects that stand for continuous values found later by pose generators:
 `bp_<o>` a base pose for grasping object o, `gp_<o>` a grasping pose for o, `pdp_<o>` a put-down
 pose for o on the table (the paper's `pdp_obj_S`), `bpd_<o>` a base pose for putting o down there,
-`base_init` the robot's start. `Obstructs(b, gp_o, o)` and `PDObstructs(b, o, pdp_o)` start false
-and are learned from motion-planning failures.
+`base_init` the robot's start. `(obstructs b gp_o)` (b obstructs the grasping pose for o) and
+`(pdobstructs b pdp_o)` (b obstructs putting o down at pdp_o) start false and are learned from
+motion-planning failures. The paper's Fig. 2 also names the object (`Obstructs(b, gp_o, o)`); a
+reference names its object already, so the model drops that argument, as section III suggests for
+arguments that add nothing: Fast Downward's translator then grounds 40 instead of 1,600 deletions
+per pick at 40 objects, and takes half the time.
 """
 
 from __future__ import annotations
@@ -46,8 +50,8 @@ DOMAIN = Domain(
         ("is-gpfg", (("?q", "gpose"), ("?o", "obj"))),
         ("is-bpfpd", (("?p", "bpose"), ("?o", "obj"))),
         ("is-pdp", (("?l", "loc"), ("?o", "obj"))),
-        ("obstructs", (("?b", "obj"), ("?q", "gpose"), ("?o", "obj"))),
-        ("pdobstructs", (("?b", "obj"), ("?o", "obj"), ("?l", "loc"))),
+        ("obstructs", (("?b", "obj"), ("?q", "gpose"))),
+        ("pdobstructs", (("?b", "obj"), ("?l", "loc"))),
     ),
     actions=(
         ActionSchema(
@@ -67,12 +71,12 @@ DOMAIN = Domain(
                 ("is-bpfg", "?p", "?o"),
                 ("is-gpfg", "?q", "?o"),
             ),
-            pre_forall_not=(Quantified((("?b", "obj"),), ("obstructs", "?b", "?q", "?o")),),
+            pre_forall_not=(Quantified((("?b", "obj"),), ("obstructs", "?b", "?q")),),
             add=(("in", "?o", "?g"), ("holding", "?o")),
             delete=(("empty", "?g"), ("on-table", "?o")),
             delete_forall=(
-                Quantified((("?x", "obj"), ("?r", "gpose")), ("obstructs", "?o", "?r", "?x")),
-                Quantified((("?x", "obj"), ("?l", "loc")), ("pdobstructs", "?o", "?x", "?l")),
+                Quantified((("?r", "gpose"),), ("obstructs", "?o", "?r")),
+                Quantified((("?l", "loc"),), ("pdobstructs", "?o", "?l")),
             ),
         ),
         ActionSchema(
@@ -84,7 +88,7 @@ DOMAIN = Domain(
                 ("is-bpfpd", "?p", "?o"),
                 ("is-pdp", "?l", "?o"),
             ),
-            pre_forall_not=(Quantified((("?b", "obj"),), ("pdobstructs", "?b", "?o", "?l")),),
+            pre_forall_not=(Quantified((("?b", "obj"),), ("pdobstructs", "?b", "?l")),),
             add=(("empty", "?g"), ("on-table", "?o")),
             delete=(("in", "?o", "?g"), ("holding", "?o")),
         ),

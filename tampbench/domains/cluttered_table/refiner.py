@@ -709,7 +709,7 @@ class ClutteredTableRefiner:
 
         def explain() -> list[Atom]:
             blockers = self._putdown_blockers(state, after, data, tucked)
-            return [("pdobstructs", b, obj, loc) for b in sorted(blockers - {obj})]
+            return [("pdobstructs", b, loc) for b in sorted(blockers - {obj})]
 
         what = f"putdown {obj} at {loc}"
         return self._putdown_motion(str(action), index, what, obj, data, state, after, explain)
@@ -808,7 +808,7 @@ class ClutteredTableRefiner:
     def _pick_facts(self, action: GroundAction, blockers: set[str], state: GeoState,
                     data: PickData) -> list[Atom]:
         obj, _, _, grasp_ref = action.args[:4]
-        return [("obstructs", b, grasp_ref, obj) for b in sorted(blockers)]
+        return [("obstructs", b, grasp_ref) for b in sorted(blockers)]
 
     def _transit_blockers(
         self,

@@ -62,7 +62,7 @@ DOMAIN = Domain(
             pre=(("empty", "?g"), ("robot-at", "?p"), ("in-drawer", "?o"), ("is-bpfg", "?p", "?o"),
                  ("is-gpfg", "?q", "?o"), ("drawer-at", "?d"), ("is-open-pull", "?d")),
             pre_not=(("unreachable-at", "?o", "?d"),),
-            pre_forall_not=(Quantified((("?b", "obj"),), ("obstructs", "?b", "?q", "?o")),),
+            pre_forall_not=(Quantified((("?b", "obj"),), ("obstructs", "?b", "?q")),),
             add=(("in", "?o", "?g"), ("holding", "?o")),
             delete=(("empty", "?g"), ("in-drawer", "?o")),
         ),
