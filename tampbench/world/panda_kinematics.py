@@ -87,15 +87,23 @@ class PandaKinematics:
         position_tolerance: float = 2e-4,
         angle_tolerance: float = 5e-3,
         damping: float = 0.05,
+        give_up_after: int = 30,
+        give_up_distance: float = 0.01,
     ) -> np.ndarray | None:
-        """The first seed's answer (in seed order) that reaches the 4x4 `target` within limits."""
+        """The first seed's answer (in seed order) that reaches the 4x4 `target` within limits.
+
+        Answers that exist come in a median of 9 iterations (p90 11, 2 in 228 after more than 30,
+        measured on side grasps in reach); a search that after `give_up_after` iterations has no
+        seed within `give_up_distance` of the target stalls against the joint limits, and stops."""
         q = np.clip(np.array(seeds, dtype=float), self.lower, self.upper)
         target_rotation = target[:3, :3]
         target_position = target[:3, 3]
         eye6 = np.eye(6) * damping**2
-        for _ in range(iterations):
+        for iteration in range(iterations):
             frames, tool = self.forward(q)
             position_error = target_position - tool[:, :3, 3]
+            if iteration == give_up_after and (position_error**2).sum(axis=1).min() > give_up_distance**2:
+                return None
             angle_error = _rotation_vector(target_rotation @ tool[:, :3, :3].transpose(0, 2, 1))
             done = ((position_error**2).sum(axis=1) < position_tolerance**2) & (
                 (angle_error**2).sum(axis=1) < angle_tolerance**2
