@@ -58,6 +58,9 @@ def test_blocked_target_is_solved_by_learning_an_obstruction(blocked: Path) -> N
     plan = parse_plan((run / "plan.txt").read_text())
     picks = [a.args[0] for a in plan if a.name == "pick"]
     assert picks[-1] == "b1" and set(picks[:-1]) & named
+    assert record.objects_moved == len(set(picks) - {"b1"}) >= 1
+    tried = [len(it["plan"]) for it in trace["iterations"]]
+    assert record.max_plan_length == max(tried) >= record.plan_length > tried[0]  # more than move + pick
     # every task planner call left its PDDL files behind
     calls = sorted((run / "task").iterdir())
     assert len(calls) == record.task_planner_calls

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 import os
+from collections.abc import Sequence
 
 import numpy as np
 import pybullet as p
@@ -52,20 +53,36 @@ class ArmIK:
         The damped-least-squares solver works on all seeds at once and answers with the first that
         converges within the joint limits; the answer is then checked by pybullet's own FK.
         """
-        if not seeds:
-            return None
-        self.calls += 1
-        matrix = np.eye(4)
-        matrix[:3, :3] = np.array(p.getMatrixFromQuaternion(target[1])).reshape(3, 3)
-        matrix[:3, 3] = target[0]
-        flange = matrix[:3, 3] - FLANGE_TO_TOOL * matrix[:3, 2]
-        if np.linalg.norm(flange - SHOULDER) > MAX_FLANGE_REACH:
-            return None  # out of reach: no need to iterate
-        answer = self.kinematics.solve(matrix, np.array(seeds, dtype=float))
-        if answer is None:
-            return None
-        q = tuple(float(v) for v in answer)
-        return q if self._verified(q, target) else None
+        return self.solve_many([target], [seeds])[0]
+
+    def solve_many(
+        self, targets: Sequence[Pose], seeds: Sequence[Sequence[tuple[float, ...]]]
+    ) -> list[tuple[float, ...] | None]:
+        """`solve` for many targets, each with its own seeds, in one batch (the same answers as one
+        by one, several times faster: the solver's cost is per numpy call, not per row)."""
+        answers: list[tuple[float, ...] | None] = [None] * len(targets)
+        matrices, batch_seeds, which = [], [], []
+        for index, (target, own) in enumerate(zip(targets, seeds, strict=True)):
+            if not own:
+                continue
+            self.calls += 1
+            matrix = np.eye(4)
+            matrix[:3, :3] = np.array(p.getMatrixFromQuaternion(target[1])).reshape(3, 3)
+            matrix[:3, 3] = target[0]
+            flange = matrix[:3, 3] - FLANGE_TO_TOOL * matrix[:3, 2]
+            if np.linalg.norm(flange - SHOULDER) > MAX_FLANGE_REACH:
+                continue  # out of reach: no need to iterate
+            matrices.append(matrix)
+            batch_seeds.append(np.array(own, dtype=float))
+            which.append(index)
+        if not matrices:
+            return answers
+        solved = self.kinematics.solve_batch(np.stack(matrices), batch_seeds)
+        for index, answer in zip(which, solved, strict=True):
+            if answer is not None:
+                q = tuple(float(v) for v in answer)
+                answers[index] = q if self._verified(q, targets[index]) else None
+        return answers
 
     def _verified(self, q: tuple[float, ...], target: Pose) -> bool:
         if any(v < lo - 1e-6 or v > hi + 1e-6 for v, lo, hi in zip(q, self.lower, self.upper, strict=False)):

@@ -17,6 +17,7 @@ import math
 import time
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -51,6 +52,7 @@ from tampbench.world.robot import ArmConf, RobotConf
 from tampbench.world.transforms import Pose, invert, multiply, planar_pose, yaw_quat
 
 APPROACH_HALF_WIDTH = 0.09  # metres either side of a pending approach that put-downs keep clear
+BEHIND = (0.12, 0.32)  # metres behind a side grasp where wrist and forearm pass low over the table
 
 # IK seeds that reach forward at table height (the arm's own frame); random seeds follow them.
 REACH_SEEDS: tuple[ArmConf, ...] = (
@@ -181,9 +183,21 @@ class ClutteredTableRefiner:
         rng: np.random.Generator,
         random_seeds: int = 2,
     ) -> ArmConf | None:
-        target = multiply(invert(arm_base), tool)
+        return self._ik_many(arm_base, [tool], [seeds], rng, random_seeds)[0]
+
+    def _ik_many(
+        self,
+        arm_base: Pose,
+        tools: Sequence[Pose],
+        seeds: Sequence[Sequence[ArmConf]],
+        rng: np.random.Generator,
+        random_seeds: int = 2,
+    ) -> list[ArmConf | None]:
+        """`_ik` for many tool poses at once (each with its seeds and `random_seeds` more)."""
+        to_arm = invert(arm_base)
         ik = self.scene.ik
-        return ik.solve(target, list(seeds) + ik.random_seeds(rng, random_seeds))
+        own = [list(s) + ik.random_seeds(rng, random_seeds) for s in seeds]
+        return ik.solve_many([multiply(to_arm, tool) for tool in tools], own)
 
     # pose generators ---------------------------------------------------------------------
     def candidates(
@@ -192,10 +206,11 @@ class ClutteredTableRefiner:
         action = plan[index]
         rng = np.random.default_rng(seed)
         self._load(state)
+        later = frozenset(a.args[0] for a in plan[index + 1 :] if a.name == "pick")
         if action.name == "move":
             return self._move_candidates(plan, index, state, rng)
         if action.name == "pick":
-            return self._pick_candidates(action, state, rng)
+            return self._pick_candidates(action, state, rng, later)
         if action.name == "putdown":
             return self._putdown_candidates(action, state, rng)
         raise ValueError(f"no pose generator for action `{action.name}`")
@@ -220,7 +235,9 @@ class ClutteredTableRefiner:
         if obj is not None and (obj not in state.object_poses or any(h.obj == obj for h in state.held)):
             return  # a base pose for grasping an object that is in a hand means nothing
         keep_clear = self._pending_approaches(plan[index + 1 :], state)
-        yield from self._ranked(self._base_samples(state, obj, placing, target_ref, user, rng, keep_clear))
+        later = frozenset(a.args[0] for a in plan[index + 1 :] if a.name == "pick")
+        samples = self._base_samples(state, obj, placing, target_ref, user, rng, keep_clear, later)
+        yield from self._ranked(samples)
 
     def _pending_approaches(
         self, rest: Sequence[GroundAction], state: GeoState
@@ -249,7 +266,10 @@ class ClutteredTableRefiner:
         user: GroundAction | None,
         rng: np.random.Generator,
         keep_clear: Sequence[tuple[tuple[float, float], tuple[float, float]]] = (),
-    ) -> Iterator[tuple[int, Candidate]]:
+        later: frozenset[str] = frozenset(),
+    ) -> Iterator[tuple[tuple[int, int], Candidate]]:
+        """Base poses, each with its rank: the movables its nominal grasp (and, for a grasp, the
+        stretch behind it) runs into, those the plan does not pick later first."""
         for _ in range(self.settings.base_samples):
             if time.perf_counter() > self.deadline:
                 return
@@ -274,13 +294,18 @@ class ClutteredTableRefiner:
                 continue
             base, touched = sample
             bindings[target_ref] = base
+            if obj is not None:
+                arm_xy = self._arm_base(base, arm)[0]
+                direction = math.atan2(focus[1] - arm_xy[1], focus[0] - arm_xy[0])
+                touched |= self._behind_grasp(state, obj, direction)
             yield (
-                touched,
+                in_the_way(touched, later),
                 Candidate(bindings, base, f"{target_ref}=({base[0]:.2f}, {base[1]:.2f}, {base[2]:.2f})"),
             )
 
-    def _ranked(self, samples: Iterator[tuple[int, Candidate]]) -> Iterator[Candidate]:
-        """The pose generator's finite sample, in the configured order."""
+    def _ranked(self, samples: Iterator[tuple[Any, Candidate]]) -> Iterator[Candidate]:
+        """The pose generator's finite sample, in the configured order (by rank: a count of
+        movables in the way, or a tuple of such counts, smallest first)."""
         wanted = self.settings.samples_per_reference
         if self.settings.candidate_order == "random":
             for count, (_, candidate) in enumerate(samples, start=1):
@@ -288,13 +313,29 @@ class ClutteredTableRefiner:
                 if count >= wanted:
                     return
             return
-        pool: list[tuple[int, int, Candidate]] = []
+        pool: list[tuple[Any, int, Candidate]] = []
         for number, (touched, candidate) in enumerate(samples):
             pool.append((touched, number, candidate))
             if len(pool) >= wanted * self.settings.pool_factor:
                 break
         for _, _, candidate in sorted(pool, key=lambda item: item[:2])[:wanted]:
             yield candidate
+
+    def _behind_grasp(self, state: GeoState, obj: str, approach: float) -> set[str]:
+        """Movables resting where the wrist and forearm pass behind a side grasp of `obj` along
+        `approach`: within reach of the hand's half-width of the segment from 12 to 32 cm back."""
+        x, y = state.object_poses[obj][0][:2]
+        dx, dy = -math.cos(approach), -math.sin(approach)
+        a = (x + BEHIND[0] * dx, y + BEHIND[0] * dy)
+        b = (x + BEHIND[1] * dx, y + BEHIND[1] * dy)
+        instance = self.scene.instance
+        held = {h.obj for h in state.held}
+        return {
+            other
+            for other, pose in state.object_poses.items()
+            if other != obj and other in self.movables and other not in held
+            and _segment_distance(pose[0][:2], a, b) < APPROACH_HALF_WIDTH + instance.obj(other).radius
+        }
 
     def _touched(self, conf: RobotConf, obj: str | None = None) -> set[str]:
         """Movables other than `obj` in collision at `conf` (scene as loaded)."""
@@ -309,8 +350,8 @@ class ClutteredTableRefiner:
         rng: np.random.Generator,
         reach_ignore: frozenset[str] | None = None,
         obj: str | None = None,
-    ) -> tuple[tuple[float, float, float], int] | None:
-        """A base pose facing `focus` and how many movables its nominal grasp (of `obj`) touches."""
+    ) -> tuple[tuple[float, float, float], set[str]] | None:
+        """A base pose facing `focus` and the movables its nominal grasp (of `obj`) touches."""
         lo, hi = self.settings.base_radius
         distance = float(rng.uniform(lo, hi))
         angle = float(rng.uniform(-math.pi, math.pi))
@@ -343,7 +384,7 @@ class ClutteredTableRefiner:
             ignore = ignore - {held.obj}
         if not self._free(conf.with_arm(arm, q), ignore):
             return None
-        return base, len(self._touched(conf.with_arm(arm, q)))
+        return base, self._touched(conf.with_arm(arm, q))
 
     def _reach_tool(
         self, focus: tuple[float, float, float], approach: float, obj: str | None, state: GeoState
@@ -401,15 +442,20 @@ class ClutteredTableRefiner:
             )
 
     def _pick_candidates(
-        self, action: GroundAction, state: GeoState, rng: np.random.Generator
+        self,
+        action: GroundAction,
+        state: GeoState,
+        rng: np.random.Generator,
+        later: frozenset[str] = frozenset(),
     ) -> Iterator[Candidate]:
+        """Grasps of the pick's object; `later`: the objects the plan picks after this step."""
         obj, arm, _, grasp_ref = action.args[:4]
         if state.holding(arm) is not None or obj not in state.object_poses:
             return
         again = self._failed_grasp(state, obj, arm, grasp_ref, rng)
         if again is not None:
             yield again
-        yield from self._ranked(self._grasp_samples(state, obj, arm, grasp_ref, rng))
+        yield from self._ranked(self._grasp_samples(state, obj, arm, grasp_ref, rng, later))
 
     def _failed_grasp(
         self, state: GeoState, obj: str, arm: str, grasp_ref: str, rng: np.random.Generator
@@ -434,23 +480,42 @@ class ClutteredTableRefiner:
         )
 
     def _grasp_samples(
-        self, state: GeoState, obj: str, arm: str, grasp_ref: str, rng: np.random.Generator
-    ) -> Iterator[tuple[int, Candidate]]:
+        self,
+        state: GeoState,
+        obj: str,
+        arm: str,
+        grasp_ref: str,
+        rng: np.random.Generator,
+        later: frozenset[str] = frozenset(),
+    ) -> Iterator[tuple[tuple[int, int], Candidate]]:
+        """Side grasps around the arm-to-object direction; IK of all raw samples in two batches
+        (grasps, then the pregrasps and raises of those that have one), then checked in order."""
         arm_base = self._arm_base(state.conf.base, arm)
         point = self._grasp_point(state, obj)
-        for approach, roll in self._approach_yaws(arm_base, point, rng):
+        approaches = list(self._approach_yaws(arm_base, point, rng))
+        tools = [grasps.side_grasp_tool_pose(point, approach, roll) for approach, roll in approaches]
+        q_grasps = self._ik_many(arm_base, tools, [REACH_SEEDS] * len(tools), rng)
+        reached = [i for i, q in enumerate(q_grasps) if q is not None]
+        waypoints = [
+            pose
+            for i in reached
+            for pose in (grasps.backed_off(tools[i], approaches[i][0]), grasps.raised(tools[i]))
+        ]
+        q_ways = self._ik_many(arm_base, waypoints, [[q_grasps[i]] for i in reached for _ in (0, 1)], rng)
+        context = (arm, state.conf.base, state.object_poses[obj])
+        for k, i in enumerate(reached):
             if time.perf_counter() > self.deadline:
                 return
-            tool = grasps.side_grasp_tool_pose(point, approach, roll)
-            checked = self._checked_grasp(
-                state, obj, arm, tool, grasps.backed_off(tool, approach), REACH_SEEDS, rng
-            )
+            q_pre, q_raise = q_ways[2 * k], q_ways[2 * k + 1]
+            if q_pre is None or q_raise is None:
+                continue
+            checked = self._grasp_checks(state, obj, arm, q_pre, q_grasps[i], q_raise)  # type: ignore[arg-type]
             if checked is None:
                 continue
             touched, data = checked
-            context = (arm, state.conf.base, state.object_poses[obj])
+            approach, roll = approaches[i]
             yield (
-                touched,
+                in_the_way(touched | self._behind_grasp(state, obj, approach), later),
                 Candidate(
                     {grasp_ref: (round(approach, 4), roll), f"_for_{grasp_ref}": context},
                     data,
@@ -470,16 +535,23 @@ class ClutteredTableRefiner:
     ) -> tuple[int, PickData] | None:
         """IK for a grasp at `tool`, its pregrasp and its raise, checked against everything but the
         other movables; with how many movables its poses touch. None when any check fails."""
-        robot = self.scene.robot
         arm_base = self._arm_base(state.conf.base, arm)
-        others = self._generator_ignore(obj)
         q_grasp = self._ik(arm_base, tool, seeds, rng)
         if q_grasp is None:
             return None
-        q_pre = self._ik(arm_base, pregrasp, [q_grasp], rng)
-        q_raise = self._ik(arm_base, grasps.raised(tool), [q_grasp], rng)
+        q_pre, q_raise = self._ik_many(arm_base, [pregrasp, grasps.raised(tool)], [[q_grasp]] * 2, rng)
         if q_pre is None or q_raise is None:
             return None
+        checked = self._grasp_checks(state, obj, arm, q_pre, q_grasp, q_raise)
+        return None if checked is None else (len(checked[0]), checked[1])
+
+    def _grasp_checks(
+        self, state: GeoState, obj: str, arm: str, q_pre: ArmConf, q_grasp: ArmConf, q_raise: ArmConf
+    ) -> tuple[set[str], PickData] | None:
+        """A grasp's poses checked against everything but the other movables, with the movables
+        they touch; None when a check fails."""
+        robot = self.scene.robot
+        others = self._generator_ignore(obj)
         self._load(state)
         if not (
             self._free(state.conf.with_arm(arm, q_pre), others)
@@ -495,7 +567,7 @@ class ClutteredTableRefiner:
         self._load(state)
         touched |= self._touched(state.conf.with_arm(arm, q_pre), obj)
         touched |= self._touched(state.conf.with_arm(arm, q_grasp), obj)
-        return len(touched), PickData(arm, q_pre, q_grasp, q_raise, tool_to_object)
+        return touched, PickData(arm, q_pre, q_grasp, q_raise, tool_to_object)
 
     def _putdown_candidates(
         self, action: GroundAction, state: GeoState, rng: np.random.Generator
@@ -852,6 +924,12 @@ class ClutteredTableRefiner:
         blockers |= self._transit_blockers(state, state.held, conf, arm, tucked, data.q_above, blockers)
         blockers |= self._transit_blockers(after, after.held, conf, arm, data.q_retreat, tucked, blockers)
         return blockers
+
+
+def in_the_way(touched: set[str], later: frozenset[str]) -> tuple[int, int]:
+    """A candidate's rank: movables in its way that the plan does not pick up later anyway, then
+    those it does (in the way of a plan that removes them already, a pose costs no new removal)."""
+    return len(touched - later), len(touched & later)
 
 
 def _segment_distance(

@@ -179,7 +179,7 @@ class DrawerRefiner(ClutteredTableRefiner):
                 if sample is None or not self._can_pull_from(sample[0], arm, rng):
                     continue
                 base, touched = sample
-                yield touched, Candidate({OPEN_BASE: base}, base, f"{OPEN_BASE}=({base[0]:.2f}, "
+                yield len(touched), Candidate({OPEN_BASE: base}, base, f"{OPEN_BASE}=({base[0]:.2f}, "
                                                                       f"{base[1]:.2f}, {base[2]:.2f})")
 
         yield from self._ranked(samples())
