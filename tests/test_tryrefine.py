@@ -173,8 +173,9 @@ def _toy_domain():  # type: ignore[no-untyped-def]
     return Domain("toy", (), (), tuple(ActionSchema(n, ()) for n in "abc"))
 
 
-def test_repeated_facts_do_not_count_towards_max_traj_count(tmp_path: Path) -> None:
-    """Partial trajectories that teach nothing new are not tries: the search goes on past them."""
+def test_repeated_facts_count_towards_max_traj_count(tmp_path: Path) -> None:
+    """A partial trajectory whose facts repeat an earlier state is a try (MaxTrajCount counts
+    attempted refinements, as in Alg. 1), answered from the cache without asking the planner."""
     problem = Problem("p", _toy_domain(), {}, frozenset(), ())
     calls: list[frozenset] = []  # type: ignore[type-arg]
 
@@ -196,8 +197,9 @@ def test_repeated_facts_do_not_count_towards_max_traj_count(tmp_path: Path) -> N
         task_time_limit_s=1,
     )
     assert result.status == "motion-failed"
-    assert len(result.trace[0]["updates"]) == 9  # every partial trajectory was looked at
+    assert len(result.trace[0]["updates"]) == 2  # MaxTrajCount tries, the repeat included
     assert len(calls) == 2  # the planner was asked once about the one new state
+    assert result.state_updates == 1
 
 
 def test_a_definite_failure_ends_the_search_without_backtracking() -> None:

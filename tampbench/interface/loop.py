@@ -133,7 +133,7 @@ def interface_loop(
         updates: list[dict[str, Any]] = []
         record["updates"] = updates
         new_plan_found = False
-        tried: set[State] = set()  # MaxTrajCount counts partial trajectories that say something new
+        tried = 0  # partial trajectories whose facts were tried (MaxTrajCount), repeats included
         for failure in search(plan, Mode.PARTIAL, partial_stats):
             if isinstance(failure, RefinementFound):  # a refinement the error-free budget missed
                 return _finish(result, record, failure, plan, clock, motion_time)
@@ -151,9 +151,9 @@ def interface_loop(
                 else:
                     symbolic = state_at(problem, anchor_state, plan, anchor_step, failure.fail_step)
                     new_state = updated_state(symbolic, failure.facts)
-                tried.add(new_state)
+                tried += 1
+                result.state_updates += new_state not in answers  # a repeat asks nobody
                 answer = call_planner(new_state)
-                result.state_updates += 1
                 update["replan"] = answer.status.value if answer else "no time"
                 if answer is not None and answer.status is TaskStatus.SOLVED and answer.plan:
                     if restart:  # the whole problem again, the refined prefix dropped
@@ -172,7 +172,7 @@ def interface_loop(
                     update["new_plan"] = [str(a) for a in answer.plan]
                     new_plan_found = True
                     break
-            if len(tried) >= settings.max_traj_count or time.perf_counter() >= deadline:
+            if tried >= settings.max_traj_count or time.perf_counter() >= deadline:
                 break
         record["partial_attempts"] = partial_stats.attempts
         _timings(record, result, clock, motion_time)

@@ -52,6 +52,7 @@ from tampbench.world.robot import ArmConf, RobotConf
 from tampbench.world.transforms import Pose, invert, multiply, planar_pose, yaw_quat
 
 APPROACH_HALF_WIDTH = 0.09  # metres either side of a pending approach that put-downs keep clear
+BASE_CHUNK = 30  # raw base-pose draws whose nominal grasps are solved in one IK batch
 BEHIND = (0.12, 0.32)  # metres behind a side grasp where wrist and forearm pass low over the table
 
 # IK seeds that reach forward at table height (the arm's own frame); random seeds follow them.
@@ -183,21 +184,23 @@ class ClutteredTableRefiner:
         rng: np.random.Generator,
         random_seeds: int = 2,
     ) -> ArmConf | None:
-        return self._ik_many(arm_base, [tool], [seeds], rng, random_seeds)[0]
+        return self._ik_many([arm_base], [tool], [seeds], rng, random_seeds)[0]
 
     def _ik_many(
         self,
-        arm_base: Pose,
+        arm_bases: Sequence[Pose],
         tools: Sequence[Pose],
         seeds: Sequence[Sequence[ArmConf]],
         rng: np.random.Generator,
         random_seeds: int = 2,
     ) -> list[ArmConf | None]:
-        """`_ik` for many tool poses at once (each with its seeds and `random_seeds` more)."""
-        to_arm = invert(arm_base)
+        """`_ik` for many tool poses at once, each with its seeds and `random_seeds` more; one arm
+        base for all of them, or one per tool."""
+        bases = list(arm_bases) * len(tools) if len(arm_bases) == 1 else list(arm_bases)
         ik = self.scene.ik
         own = [list(s) + ik.random_seeds(rng, random_seeds) for s in seeds]
-        return ik.solve_many([multiply(to_arm, tool) for tool in tools], own)
+        targets = [multiply(invert(base), tool) for base, tool in zip(bases, tools, strict=True)]
+        return ik.solve_many(targets, own)
 
     # pose generators ---------------------------------------------------------------------
     def candidates(
@@ -227,7 +230,9 @@ class ClutteredTableRefiner:
         )
         bound = state.bindings.get(target_ref)
         fresh = obj is None or state.bindings.get(f"_for_{target_ref}") == state.object_poses.get(obj)
-        if bound is not None and fresh:
+        # a grasp base was sampled for one arm's reach: another arm's pick samples its own
+        same_arm = user is None or state.bindings.get(f"_arm_{target_ref}", user.args[1]) == user.args[1]
+        if bound is not None and fresh and same_arm:
             yield Candidate({target_ref: bound}, tuple(bound), f"{target_ref} (bound)")
             return
         if obj is None and placing is None:
@@ -269,39 +274,55 @@ class ClutteredTableRefiner:
         later: frozenset[str] = frozenset(),
     ) -> Iterator[tuple[tuple[int, int], Candidate]]:
         """Base poses, each with its rank: the movables its nominal grasp (and, for a grasp, the
-        stretch behind it) runs into, those the plan does not pick later first."""
-        for _ in range(self.settings.base_samples):
-            if time.perf_counter() > self.deadline:
-                return
-            self._load(state)
-            arms = self.scene.instance.arms
-            arm = user.args[1] if user is not None else arms[int(rng.integers(len(arms)))]
-            bindings: dict[str, object] = {}
-            if obj is not None:
-                focus = self._grasp_point(state, obj)
-                bindings[f"_for_{target_ref}"] = state.object_poses[obj]
-            else:
-                assert placing is not None
-                loc = putdown_ref(placing)
-                focus_xy = state.bindings.get(loc) or self._sample_location(state, placing, rng, keep_clear)
-                if focus_xy is None:
-                    continue
-                bindings[loc] = focus_xy
-                instance = self.scene.instance
-                focus = resting_pose(instance.table, instance.obj(placing), *focus_xy)[0]
-            sample = self._sample_base_near(focus, arm, state, rng, self._reach_ignore(obj or placing), obj)
-            if sample is None:
-                continue
-            base, touched = sample
-            bindings[target_ref] = base
-            if obj is not None:
-                arm_xy = self._arm_base(base, arm)[0]
-                direction = math.atan2(focus[1] - arm_xy[1], focus[0] - arm_xy[0])
-                touched |= self._behind_grasp(state, obj, direction)
-            yield (
-                in_the_way(touched, later),
-                Candidate(bindings, base, f"{target_ref}=({base[0]:.2f}, {base[1]:.2f}, {base[2]:.2f})"),
+        stretch behind it) runs into, those the plan does not pick later first. Raw samples are
+        drawn in chunks, and the IK of a chunk's nominal grasps solved in one batch."""
+        arms = self.scene.instance.arms
+        reach_ignore = self._reach_ignore(obj or placing)
+        for _ in range(0, self.settings.base_samples, BASE_CHUNK):
+            proposals = []
+            for _ in range(BASE_CHUNK):
+                if time.perf_counter() > self.deadline:
+                    return
+                self._load(state)
+                arm = user.args[1] if user is not None else arms[int(rng.integers(len(arms)))]
+                bindings: dict[str, object] = {}
+                if obj is not None:
+                    focus = self._grasp_point(state, obj)
+                    bindings[f"_for_{target_ref}"] = state.object_poses[obj]
+                    bindings[f"_arm_{target_ref}"] = arm
+                else:
+                    assert placing is not None
+                    loc = putdown_ref(placing)
+                    focus_xy = state.bindings.get(loc)
+                    focus_xy = focus_xy or self._sample_location(state, placing, rng, keep_clear)
+                    if focus_xy is None:
+                        continue
+                    bindings[loc] = focus_xy
+                    instance = self.scene.instance
+                    focus = resting_pose(instance.table, instance.obj(placing), *focus_xy)[0]
+                proposal = self._propose_base(focus, arm, state, rng, obj)
+                if proposal is not None:
+                    proposals.append((arm, focus, bindings, *proposal))
+            answers = self._ik_many(
+                [self._arm_base(base, arm) for arm, _, _, base, _ in proposals],
+                [tool for *_, tool in proposals],
+                [REACH_SEEDS] * len(proposals),
+                rng,
+                random_seeds=1,
             )
+            for (arm, focus, bindings, base, _), q in zip(proposals, answers, strict=True):
+                touched = self._settled_base(state, base, arm, q, reach_ignore)
+                if touched is None:
+                    continue
+                bindings[target_ref] = base
+                if obj is not None:
+                    arm_xy = self._arm_base(base, arm)[0]
+                    direction = math.atan2(focus[1] - arm_xy[1], focus[0] - arm_xy[0])
+                    touched |= self._behind_grasp(state, obj, direction)
+                yield (
+                    in_the_way(touched, later),
+                    Candidate(bindings, base, f"{target_ref}=({base[0]:.2f}, {base[1]:.2f}, {base[2]:.2f})"),
+                )
 
     def _ranked(self, samples: Iterator[tuple[Any, Candidate]]) -> Iterator[Candidate]:
         """The pose generator's finite sample, in the configured order (by rank: a count of
@@ -352,6 +373,24 @@ class ClutteredTableRefiner:
         obj: str | None = None,
     ) -> tuple[tuple[float, float, float], set[str]] | None:
         """A base pose facing `focus` and the movables its nominal grasp (of `obj`) touches."""
+        proposal = self._propose_base(focus, arm, state, rng, obj)
+        if proposal is None:
+            return None
+        base, tool = proposal
+        q = self._ik(self._arm_base(base, arm), tool, REACH_SEEDS, rng, random_seeds=1)
+        touched = self._settled_base(state, base, arm, q, reach_ignore)
+        return None if touched is None else (base, touched)
+
+    def _propose_base(
+        self,
+        focus: tuple[float, float, float],
+        arm: str,
+        state: GeoState,
+        rng: np.random.Generator,
+        obj: str | None,
+    ) -> tuple[tuple[float, float, float], Pose] | None:
+        """A base pose facing `focus` within bounds and free of the scene, with the nominal grasp
+        its arm must reach (a side grasp facing the arm); None when the draw fails."""
         lo, hi = self.settings.base_radius
         distance = float(rng.uniform(lo, hi))
         angle = float(rng.uniform(-math.pi, math.pi))
@@ -369,22 +408,32 @@ class ClutteredTableRefiner:
             lo_ <= v <= hi_ for v, lo_, hi_ in zip(base, self.base_lower, self.base_upper, strict=False)
         ):
             return None
-        conf = state.conf.with_base(base)
-        if not self._free(conf):
+        if not self._free(state.conf.with_base(base)):
             return None
-        # reachable: a side grasp facing the arm has a collision-free IK answer (movables ignored)
         approach = math.atan2(focus[1] - arm_xy[1], focus[0] - arm_xy[0])
-        tool = self._reach_tool(focus, approach, obj, state)
-        q = self._ik(self._arm_base(base, arm), tool, REACH_SEEDS, rng, random_seeds=1)
+        return base, self._reach_tool(focus, approach, obj, state)
+
+    def _settled_base(
+        self,
+        state: GeoState,
+        base: tuple[float, float, float],
+        arm: str,
+        q: ArmConf | None,
+        reach_ignore: frozenset[str] | None,
+    ) -> set[str] | None:
+        """Reachable: the nominal grasp's IK answer `q` is free with movables ignored (scene as in
+        `state`); then the movables it touches. None when it is not."""
         if q is None:
             return None
+        self._load(state)
+        conf = state.conf.with_base(base)
         held = state.holding(arm)
         ignore = self.movables if reach_ignore is None else reach_ignore
         if held is not None:
             ignore = ignore - {held.obj}
         if not self._free(conf.with_arm(arm, q), ignore):
             return None
-        return base, self._touched(conf.with_arm(arm, q))
+        return self._touched(conf.with_arm(arm, q))
 
     def _reach_tool(
         self, focus: tuple[float, float, float], approach: float, obj: str | None, state: GeoState
@@ -494,14 +543,14 @@ class ClutteredTableRefiner:
         point = self._grasp_point(state, obj)
         approaches = list(self._approach_yaws(arm_base, point, rng))
         tools = [grasps.side_grasp_tool_pose(point, approach, roll) for approach, roll in approaches]
-        q_grasps = self._ik_many(arm_base, tools, [REACH_SEEDS] * len(tools), rng)
+        q_grasps = self._ik_many([arm_base], tools, [REACH_SEEDS] * len(tools), rng)
         reached = [i for i, q in enumerate(q_grasps) if q is not None]
         waypoints = [
             pose
             for i in reached
             for pose in (grasps.backed_off(tools[i], approaches[i][0]), grasps.raised(tools[i]))
         ]
-        q_ways = self._ik_many(arm_base, waypoints, [[q_grasps[i]] for i in reached for _ in (0, 1)], rng)
+        q_ways = self._ik_many([arm_base], waypoints, [[q_grasps[i]] for i in reached for _ in (0, 1)], rng)
         context = (arm, state.conf.base, state.object_poses[obj])
         for k, i in enumerate(reached):
             if time.perf_counter() > self.deadline:
@@ -539,7 +588,7 @@ class ClutteredTableRefiner:
         q_grasp = self._ik(arm_base, tool, seeds, rng)
         if q_grasp is None:
             return None
-        q_pre, q_raise = self._ik_many(arm_base, [pregrasp, grasps.raised(tool)], [[q_grasp]] * 2, rng)
+        q_pre, q_raise = self._ik_many([arm_base], [pregrasp, grasps.raised(tool)], [[q_grasp]] * 2, rng)
         if q_pre is None or q_raise is None:
             return None
         checked = self._grasp_checks(state, obj, arm, q_pre, q_grasp, q_raise)
