@@ -704,7 +704,7 @@ class ClutteredTableRefiner:
         valid: Callable[[Vector], bool],
     ) -> tuple[Vector, ...] | None:
         check = self.settings.check_resolution
-        if kind is SpaceKind.JOINTS and first_invalid(kind, (start, goal), valid, check) is None:
+        if first_invalid(kind, (start, goal), valid, check) is None:
             return (start, goal)  # the straight line is free: no planner call needed
         # a path that fails the re-check at the validation resolution is no path: plan once more,
         # checking edges as finely as the re-check does
