@@ -62,6 +62,12 @@ def test_overlapping_fixed_objects_are_refused() -> None:
         ({"target": "middle"}, "unknown value `middle`"),
         ({"table": {"size": [1.0]}}, "expected a list of 2 numbers"),
         ({"grasps": "top"}, "expected one of: side"),
+        (
+            {"objects": {"fixed": [{"x": 1.0, "y": 0.0, "radius": 0.045}]}, "target": "b1"},
+            "objects -> fixed\\[0\\] -> radius: objects must be thinner than the gripper",
+        ),
+        ({"robot_start": [4.0, 0.0, 0.0]}, "robot_start: .* outside where the base may go"),
+        ({"robot_start": [0.15, -2.5, 0.0]}, "robot_start: .* outside where the base may go"),
     ],
 )
 def test_bad_spec_values_name_the_key(data: dict, message: str) -> None:  # type: ignore[type-arg]

@@ -29,6 +29,7 @@ from tampbench.domains.cluttered_table.model import (
     putdown_ref,
 )
 from tampbench.domains.cluttered_table.scene import Scene, resting_pose
+from tampbench.domains.cluttered_table.spec import BASE_MARGIN
 from tampbench.interface.refinement import (
     Candidate,
     GeoState,
@@ -132,7 +133,7 @@ class ClutteredTableRefiner:
     def _base_bounds(self) -> tuple[Vector, Vector]:
         """Where the base may go: the table with a margin of 1.6 m around it."""
         t = self.scene.instance.table
-        margin = 1.6
+        margin = BASE_MARGIN
         lower = (t.center[0] - t.size[0] / 2 - margin, t.center[1] - t.size[1] / 2 - margin, -math.pi)
         upper = (t.center[0] + t.size[0] / 2 + margin, t.center[1] + t.size[1] / 2 + margin, math.pi)
         return lower, upper

@@ -23,6 +23,8 @@ from tampbench.errors import ConfigError, InstanceGenerationError
 GRIPPER_OPENING = 0.08  # metres; objects must be thinner than this to be grasped
 TARGET_RULES = ("random", "center", "farthest")
 PLACEMENT_ATTEMPTS = 20000
+BASE_MARGIN = 1.6  # metres around the table within which the robot's base may move
+FIXED_GAP = 0.005  # metres fixed objects keep between their surfaces
 
 
 @dataclass(frozen=True)
@@ -142,6 +144,12 @@ def read_spec(section: Section, name: str) -> ClutteredTableSpec:
         raise section.error("target", one_of(*TARGET_RULES)(target) or "")
     grasps = section.take("grasps", str, "side", one_of("side"))
     start = tuple(section.take("robot_start", list, [0.15, 0.0, 0.0], numbers(3)))
+    if any(abs(start[i] - table.center[i]) > table.size[i] / 2 + BASE_MARGIN for i in (0, 1)):
+        raise section.error(
+            "robot_start",
+            f"({start[0]}, {start[1]}) lies outside where the base may go: within {BASE_MARGIN} m "
+            "of the table's edges",
+        )
     arms = tuple(section.take("arms", list, ["left", "right"], _arms_check))
     seeds = section.take("seeds", list, [0, 1, 2], _seeds_check)
     section.finish()
@@ -168,6 +176,17 @@ def _arms_check(value: Any) -> str | None:
     return f"expected a non-empty list of distinct arms from [left, right], got {value!r}"
 
 
+def _graspable_radius(value: float) -> str | None:
+    if value <= 0:
+        return f"must be > 0, got {value}"
+    if 2 * value >= GRIPPER_OPENING - 0.01:
+        return (
+            f"objects must be thinner than the gripper's opening ({GRIPPER_OPENING * 100:.0f} cm) "
+            f"less 1 cm: radius {value} is too large (at most 0.034)"
+        )
+    return None
+
+
 def _seeds_check(value: Any) -> str | None:
     if value and all(isinstance(v, int) and not isinstance(v, bool) and v >= 0 for v in value):
         return None
@@ -184,7 +203,7 @@ def _read_fixed(obj_s: Section) -> list[Cylinder]:
                 name=item.take("name", str, f"b{index + 1}", pddl_name_problem),
                 x=item.take("x", float),
                 y=item.take("y", float),
-                radius=item.take("radius", float, 0.024, positive),
+                radius=item.take("radius", float, 0.024, _graspable_radius),
                 height=item.take("height", float, 0.14, positive),
             )
         )
@@ -281,8 +300,11 @@ def check_instance(instance: ClutteredTableInstance) -> None:
             raise ConfigError(f"object `{o.name}` at ({o.x}, {o.y}) is not on the table")
     for i, a in enumerate(instance.objects):
         for b in instance.objects[i + 1 :]:
-            if math.hypot(a.x - b.x, a.y - b.y) < a.radius + b.radius + 0.005:
-                raise ConfigError(f"objects `{a.name}` and `{b.name}` overlap")
+            if math.hypot(a.x - b.x, a.y - b.y) < a.radius + b.radius + FIXED_GAP:
+                raise ConfigError(
+                    f"objects `{a.name}` and `{b.name}` overlap (fixed objects must stand at least "
+                    f"{FIXED_GAP * 1000:.0f} mm apart, surface to surface)"
+                )
 
 
 def instance_from_dict(data: Any) -> ClutteredTableInstance:
