@@ -26,6 +26,7 @@ from tampbench.domains.cluttered_table.model import (
     GRASP_BASE_PREFIX,
     INIT_BASE,
     PUTDOWN_BASE_PREFIX,
+    grasp_ref,
     putdown_ref,
 )
 from tampbench.domains.cluttered_table.scene import Scene, resting_pose
@@ -210,7 +211,7 @@ class ClutteredTableRefiner:
         action = plan[index]
         rng = np.random.default_rng(seed)
         self._load(state)
-        later = frozenset(a.args[0] for a in plan[index + 1 :] if a.name == "pick")
+        later = self._free_later(plan[index + 1 :], state)
         if action.name == "move":
             return self._move_candidates(plan, index, state, rng)
         if action.name == "pick":
@@ -241,9 +242,20 @@ class ClutteredTableRefiner:
         if obj is not None and (obj not in state.object_poses or any(h.obj == obj for h in state.held)):
             return  # a base pose for grasping an object that is in a hand means nothing
         keep_clear = self._pending_approaches(plan[index + 1 :], state)
-        later = frozenset(a.args[0] for a in plan[index + 1 :] if a.name == "pick")
+        later = self._free_later(plan[index + 1 :], state)
         samples = self._base_samples(state, obj, placing, target_ref, user, rng, keep_clear, later)
         yield from self._ranked(samples)
+
+    def _free_later(self, rest: Sequence[GroundAction], state: GeoState) -> frozenset[str]:
+        """Objects the rest of the plan picks up that may stand in a pose's way at no new cost: not
+        the goal's object, and none whose own pick has failed already (the plan may pick those
+        late because they wait for this one: in their way, this pose would make a cycle)."""
+        goal = self.scene.instance.target
+        return frozenset(
+            a.args[0]
+            for a in rest
+            if a.name == "pick" and a.args[0] != goal and state.failed(grasp_ref(a.args[0])) is None
+        )
 
     def _pending_approaches(
         self, rest: Sequence[GroundAction], state: GeoState
@@ -321,7 +333,7 @@ class ClutteredTableRefiner:
                     direction = math.atan2(focus[1] - arm_xy[1], focus[0] - arm_xy[0])
                     touched |= self._behind_grasp(state, obj, direction)
                 yield (
-                    in_the_way(touched, later),
+                    in_the_way(touched, later, self.scene.instance.target),
                     Candidate(bindings, base, f"{target_ref}=({base[0]:.2f}, {base[1]:.2f}, {base[2]:.2f})"),
                 )
 
@@ -355,7 +367,9 @@ class ClutteredTableRefiner:
         return {
             other
             for other, pose in state.object_poses.items()
-            if other != obj and other in self.movables and other not in held
+            if other != obj
+            and other in self.movables
+            and other not in held
             and _segment_distance(pose[0][:2], a, b) < APPROACH_HALF_WIDTH + instance.obj(other).radius
         }
 
@@ -446,8 +460,12 @@ class ClutteredTableRefiner:
         """Where `obj`'s axis may be put down: (x_min, x_max, y_min, y_max), the whole table top."""
         t = self.scene.instance.table
         margin = self.scene.instance.obj(obj).radius + 0.02
-        return (t.center[0] - t.size[0] / 2 + margin, t.center[0] + t.size[0] / 2 - margin,
-                t.center[1] - t.size[1] / 2 + margin, t.center[1] + t.size[1] / 2 - margin)
+        return (
+            t.center[0] - t.size[0] / 2 + margin,
+            t.center[0] + t.size[0] / 2 - margin,
+            t.center[1] - t.size[1] / 2 + margin,
+            t.center[1] + t.size[1] / 2 - margin,
+        )
 
     def _sample_location(
         self,
@@ -565,7 +583,9 @@ class ClutteredTableRefiner:
             touched, data = checked
             approach, roll = approaches[i]
             yield (
-                in_the_way(touched | self._behind_grasp(state, obj, approach), later),
+                in_the_way(
+                    touched | self._behind_grasp(state, obj, approach), later, self.scene.instance.target
+                ),
                 Candidate(
                     {grasp_ref: (round(approach, 4), roll), f"_for_{grasp_ref}": context},
                     data,
@@ -774,8 +794,14 @@ class ClutteredTableRefiner:
         return self._pick_motion(str(action), index, obj, data, state, candidate.bindings, explain)
 
     def _pick_motion(
-        self, label: str, index: int, obj: str, data: PickData, state: GeoState,
-        bindings: Mapping[str, object], explain: Callable[[], list[Atom]],
+        self,
+        label: str,
+        index: int,
+        obj: str,
+        data: PickData,
+        state: GeoState,
+        bindings: Mapping[str, object],
+        explain: Callable[[], list[Atom]],
     ) -> StepSuccess | StepFailure:
         """tucked -> pregrasp (planned), -> grasp (straight), take `obj`, -> raise (straight), -> tucked."""
         arm = data.arm
@@ -847,8 +873,17 @@ class ClutteredTableRefiner:
             bindings={**state.bindings, **bindings},
         )
 
-    def _putdown_motion(self, label: str, index: int, what: str, obj: str, data: PutdownData, state: GeoState,
-                        after: GeoState, explain: Callable[[], list[Atom]]) -> StepSuccess | StepFailure:
+    def _putdown_motion(
+        self,
+        label: str,
+        index: int,
+        what: str,
+        obj: str,
+        data: PutdownData,
+        state: GeoState,
+        after: GeoState,
+        explain: Callable[[], list[Atom]],
+    ) -> StepSuccess | StepFailure:
         """tucked -> above (planned), -> place (straight), let go, -> retreat (straight), -> tucked."""
         arm = data.arm
         lower, upper = self._arm_bounds(arm)
@@ -927,8 +962,9 @@ class ClutteredTableRefiner:
                 hits |= self.scene.checker.colliding(conf.with_arm(arm, q), ignore, stop_at_first=False)
         return hits
 
-    def _pick_facts(self, action: GroundAction, blockers: set[str], state: GeoState,
-                    data: PickData) -> list[Atom]:
+    def _pick_facts(
+        self, action: GroundAction, blockers: set[str], state: GeoState, data: PickData
+    ) -> list[Atom]:
         obj, _, _, grasp_ref = action.args[:4]
         return [("obstructs", b, grasp_ref) for b in sorted(blockers)]
 
@@ -976,15 +1012,15 @@ class ClutteredTableRefiner:
         return blockers
 
 
-def in_the_way(touched: set[str], later: frozenset[str]) -> tuple[int, int]:
-    """A candidate's rank: movables in its way that the plan does not pick up later anyway, then
-    those it does (in the way of a plan that removes them already, a pose costs no new removal)."""
-    return len(touched - later), len(touched & later)
+def in_the_way(touched: set[str], later: frozenset[str], goal: str) -> tuple[int, int, int]:
+    """A candidate's rank: whether the goal's object is in its way (every other pick is there to
+    clear the goal's way, so that is a cycle), then the movables in its way that the plan does not
+    pick up later anyway, then those it does (a pose in the way of removals the plan makes
+    already costs no new one)."""
+    return int(goal in touched), len(touched - later - {goal}), len(touched & later)
 
 
-def _segment_distance(
-    point: tuple[float, float], a: tuple[float, float], b: tuple[float, float]
-) -> float:
+def _segment_distance(point: tuple[float, float], a: tuple[float, float], b: tuple[float, float]) -> float:
     """Distance from `point` to the segment a-b in the plane."""
     ax, ay = b[0] - a[0], b[1] - a[1]
     length2 = ax * ax + ay * ay
