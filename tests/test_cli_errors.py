@@ -175,3 +175,43 @@ def test_dinner_spec_errors_are_located(tmp_path: Path, dinner: str, expected: s
     write(tmp_path, "dinner.yaml", f"domain: dinner-layout-v0\n{dinner}\n")
     where = "" if expected.startswith("could not place") else "dinner.yaml"  # generation names the problem
     check(tmp_path, "experiment: x\nproblem: dinner.yaml\n", where, expected)
+
+
+def test_duplicate_keys_are_refused(tmp_path: Path, problem: Path) -> None:
+    check(
+        tmp_path,
+        f"problem: {problem.name}\nlimits: {{time_s: 5}}\nlimits: {{time_s: 50}}\n",
+        "config.yaml: not valid YAML at line 3, column 1: the key `limits` appears twice",
+    )
+
+
+@pytest.mark.parametrize("value", [".nan", ".inf", "-.inf"])
+def test_non_finite_numbers_are_refused(tmp_path: Path, problem: Path, value: str) -> None:
+    check(
+        tmp_path,
+        f"problem: {problem.name}\nlimits: {{time_s: {value}}}\n",
+        "limits -> time_s: expected finite",
+    )
+    write(tmp_path, "table.yaml", f"domain: cluttered-table-v0\ntable: {{center: [{value}, 0.0]}}\n")
+    check(tmp_path, f"problem: {problem.name}\n", "table.yaml: table -> center: expected finite numbers")
+
+
+def test_invalid_utf8_is_refused(tmp_path: Path) -> None:
+    (tmp_path / "config.yaml").write_bytes(b"problem: \xff\xfe\n")
+    result = CliRunner().invoke(cli, ["check", str(tmp_path / "config.yaml")])
+    assert result.exit_code == 2 and "config.yaml: not UTF-8 text" in result.output
+
+
+def test_repeated_seeds_are_refused(tmp_path: Path, problem: Path) -> None:
+    check(
+        tmp_path,
+        f"problem: {problem.name}\ninstance_seeds: [0, 0]\n",
+        "instance_seeds: seeds must be distinct",
+    )
+
+
+def test_zero_workers_are_refused(tmp_path: Path, problem: Path) -> None:
+    sweep = write(tmp_path, "sweep.yaml", f"problems:\n  - file: {problem.name}\ninstance_seeds: [0]\n")
+    result = CliRunner().invoke(cli, ["sweep", str(sweep), "--workers", "0", "--output", str(tmp_path / "r")])
+    assert result.exit_code == 2 and "--workers must be >= 1, got 0" in result.output
+    assert not (tmp_path / "r").exists()

@@ -62,9 +62,9 @@ def sweep(
     config = load_sweep(sweep_file, output)
     if executor == "dask" and not scheduler:
         raise ConfigError("--executor dask needs --scheduler tcp://HOST:PORT (or TAMPBENCH_DASK_SCHEDULER)")
-    workers = workers or os.cpu_count() or 1
-    if workers < 1:
+    if workers is not None and workers < 1:
         raise ConfigError(f"--workers must be >= 1, got {workers}")
+    workers = workers or os.cpu_count() or 1
     requests = []
     for variant in config.variants:
         requests += build_requests(

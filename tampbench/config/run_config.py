@@ -72,7 +72,7 @@ def seed_list(value: Any) -> str | None:
         and value
         and all(isinstance(v, int) and not isinstance(v, bool) and v >= 0 for v in value)
     ):
-        return None
+        return None if len(set(value)) == len(value) else f"seeds must be distinct, got {value!r}"
     return f"expected a non-empty list of non-negative integers, got {value!r}"
 
 
