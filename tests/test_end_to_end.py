@@ -181,3 +181,20 @@ def test_render_an_instance_and_a_solution(blocked: Path, tmp_path: Path, data_d
     assert len(frames) == plan_length + 1  # the start, then the end of every action
     with Image.open(tmp_path / "run" / "solution.gif") as gif:
         assert gif.n_frames > 10
+
+
+def test_a_tampbench_folder_in_the_working_directory_does_not_shadow_the_package(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Started from a clone's parent (which holds a `tampbench/` folder), runs still import the
+    installed package: each run's process starts in its own run folder."""
+    shadow = tmp_path / "tampbench"
+    shadow.mkdir()
+    (shadow / "__init__.py").write_text("raise ImportError('the working folder shadowed the package')\n")
+    (tmp_path / "table.yaml").write_text("domain: cluttered-table-v0\nobjects: {count: 2}\n")
+    (tmp_path / "exp.yaml").write_text("problem: table.yaml\ninstance_seeds: [0]\nlimits: {time_s: 30}\n")
+    monkeypatch.chdir(tmp_path)
+    output = run_config(Path("exp.yaml"), Path("results"))
+    assert "solved" in output, output
+    record = RunRecord.from_dict(json.loads(next(Path("results/exp/runs").glob("*/result.json")).read_text()))
+    assert record.solved, record.reason

@@ -266,3 +266,31 @@ def test_after_a_definite_failure_the_loop_can_replan_the_whole_problem(tmp_path
         outcomes[mode] = [a.name for a in result.plan]
     # continue: the refined prefix (a) stays and the new plan follows it; restart: the new plan alone
     assert outcomes == {"continue": ["a", "c", "a"], "restart": ["c", "a"]}
+
+
+def test_partial_trajectories_that_teach_nothing_count_towards_max_traj_count(tmp_path: Path) -> None:
+    """Failures without facts are partial trajectories too: MaxTrajCount of them reset the search
+    instead of letting it run through its whole budget."""
+    problem = Problem("p", _toy_domain(), {}, frozenset(), ())
+
+    class Silent(GridRefiner):
+        def refine(self, action, candidate, state, index):  # type: ignore[no-untyped-def]
+            result = super().refine(action, candidate, state, index)
+            return StepFailure(result.message) if isinstance(result, StepFailure) else result
+
+    def plan_task(task: Problem, limit: float) -> TaskPlanResult:
+        return TaskPlanResult(TaskStatus.SOLVED, plan_of("a", "b"), 0.0, 0, str(tmp_path))
+
+    result = interface_loop(
+        problem,
+        Silent({("b", 0), ("b", 1), ("b", 2)}),
+        START,
+        plan_task,
+        InterfaceSettings(max_traj_count=2, max_resets=0),
+        seed=0,
+        deadline=time.perf_counter() + 10,
+        task_time_limit_s=1,
+    )
+    assert result.status == "motion-failed" and result.state_updates == 0
+    assert [len(it["updates"]) for it in result.trace] == [2]
+    assert all(u["facts"] == [] for u in result.trace[0]["updates"])

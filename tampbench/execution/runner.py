@@ -42,7 +42,12 @@ def hard_limit_s(request: RunRequest) -> float:
 
 
 def execute_in_process(request: RunRequest, folder: Path) -> RunRecord:
-    """Run `request` in a child process (its own session) and return its record."""
+    """Run `request` in a child process (its own session) and return its record.
+
+    The child runs in its own run folder, so that a `tampbench/` folder in the user's working
+    directory cannot shadow the package on its import path (`python -m` puts the working
+    directory first)."""
+    folder = folder.resolve()
     folder.mkdir(parents=True, exist_ok=True)
     outcome_file = folder / "outcome.json"
     if outcome_file.exists():
@@ -56,6 +61,7 @@ def execute_in_process(request: RunRequest, folder: Path) -> RunRecord:
             stderr=subprocess.STDOUT,
             stdin=subprocess.DEVNULL,
             start_new_session=True,
+            cwd=folder,
             env={**os.environ, "PYTHONUNBUFFERED": "1"},
         )
         timed_out = False

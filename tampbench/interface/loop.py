@@ -133,8 +133,8 @@ def interface_loop(
         updates: list[dict[str, Any]] = []
         record["updates"] = updates
         new_plan_found = False
-        tried = 0  # partial trajectories whose facts were tried (MaxTrajCount), repeats included
-        for failure in search(plan, Mode.PARTIAL, partial_stats):
+        # `tried`: partial trajectories tried (MaxTrajCount), repeats and ones that taught nothing too
+        for tried, failure in enumerate(search(plan, Mode.PARTIAL, partial_stats), start=1):
             if isinstance(failure, RefinementFound):  # a refinement the error-free budget missed
                 return _finish(result, record, failure, plan, clock, motion_time)
             update: dict[str, Any] = {
@@ -151,7 +151,6 @@ def interface_loop(
                 else:
                     symbolic = state_at(problem, anchor_state, plan, anchor_step, failure.fail_step)
                     new_state = updated_state(symbolic, failure.facts)
-                tried += 1
                 result.state_updates += new_state not in answers  # a repeat asks nobody
                 answer = call_planner(new_state)
                 update["replan"] = answer.status.value if answer else "no time"

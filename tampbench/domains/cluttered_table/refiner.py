@@ -475,28 +475,32 @@ class ClutteredTableRefiner:
         keep_clear: Sequence[tuple[tuple[float, float], tuple[float, float]]] = (),
     ) -> tuple[float, float] | None:
         """A put-down location for `obj` on the table, clear of the objects resting there now and
-        of the approaches `keep_clear` (segments the hand will sweep later)."""
+        of the approaches `keep_clear` (segments the hand will sweep later): of 20 draws, the one
+        with the widest gap to its nearest neighbour (the 20 cm hand needs room around it)."""
         instance = self.scene.instance
         me = instance.obj(obj)
         base = state.conf.base
+        held = {h.obj for h in state.held}
+        resting = [
+            (pose[0][0], pose[0][1], instance.obj(other).radius)
+            for other, pose in state.object_poses.items()
+            if other != obj and other in self.movables and other not in held
+        ]
         x_min, x_max, y_min, y_max = self._location_box(obj)
+        best: tuple[float, tuple[float, float]] | None = None
         for _ in range(20):
             x = float(rng.uniform(x_min, x_max))
             y = float(rng.uniform(y_min, y_max))
             if math.hypot(x - base[0], y - base[1]) > self.settings.putdown_radius + 0.6:
                 continue
-            clear = all(
-                math.hypot(x - pose[0][0], y - pose[0][1])
-                >= me.radius + instance.obj(other).radius + self.settings.putdown_clearance
-                for other, pose in state.object_poses.items()
-                if other != obj and other in self.movables and not any(h.obj == other for h in state.held)
-            )
-            clear = clear and all(
-                _segment_distance((x, y), a, b) >= me.radius + APPROACH_HALF_WIDTH for a, b in keep_clear
-            )
-            if clear:
-                return (round(x, 4), round(y, 4))
-        return None
+            gap = min((math.hypot(x - ox, y - oy) - me.radius - r for ox, oy, r in resting), default=1.0)
+            if gap < self.settings.putdown_clearance:
+                continue
+            if any(_segment_distance((x, y), a, b) < me.radius + APPROACH_HALF_WIDTH for a, b in keep_clear):
+                continue
+            if best is None or gap > best[0]:
+                best = (gap, (round(x, 4), round(y, 4)))
+        return None if best is None else best[1]
 
     def _approach_yaws(
         self, arm_base: Pose, focus: tuple[float, float, float], rng: np.random.Generator
