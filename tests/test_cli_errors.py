@@ -215,3 +215,30 @@ def test_zero_workers_are_refused(tmp_path: Path, problem: Path) -> None:
     result = CliRunner().invoke(cli, ["sweep", str(sweep), "--workers", "0", "--output", str(tmp_path / "r")])
     assert result.exit_code == 2 and "--workers must be >= 1, got 0" in result.output
     assert not (tmp_path / "r").exists()
+
+
+def test_check_reads_a_sweep_file_without_running_it(tmp_path: Path, problem: Path) -> None:
+    sweep = write(
+        tmp_path,
+        "sweep.yaml",
+        f"problems:\n  - file: {problem.name}\n    parameters: {{objects.count: [2, 3]}}\n"
+        "instance_seeds: [0, 1]\ntask_planners: [fd-lama-first, fd-ff-ehc]\n",
+    )
+    result = CliRunner().invoke(cli, ["check", str(sweep)])
+    assert result.exit_code == 0, result.output
+    assert "sweep.yaml: ok, a sweep of 2 problem variants, 8 runs" in result.output
+    assert not (tmp_path / "results").exists()
+
+
+def test_a_huge_grid_is_refused_before_anything_is_generated(tmp_path: Path, problem: Path) -> None:
+    values = list(range(1, 120))
+    sweep = write(
+        tmp_path,
+        "sweep.yaml",
+        f"problems:\n  - file: {problem.name}\n    parameters: {{objects.count: {values}, "
+        f"objects.height: {[0.12 + i / 10000 for i in range(100)]}}}\n",
+    )
+    for command in (["check", str(sweep)], ["sweep", str(sweep), "--output", str(tmp_path / "r")]):
+        result = CliRunner().invoke(cli, command)
+        assert result.exit_code == 2, result.output
+        assert "problems[0] -> parameters: a grid of 11900 problem variants; at most 10000" in result.output

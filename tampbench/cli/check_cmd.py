@@ -13,13 +13,22 @@ from tampbench.cli.main import reports_errors
 @click.argument("config", type=click.Path(path_type=Path))
 @reports_errors
 def check(config: Path) -> None:
-    """Check CONFIG (keys, planners, feature support, instances) and print what would run."""
+    """Check CONFIG, a run config or a sweep file (keys, planners, feature support, instances),
+    and print what would run, without running it."""
+    from tampbench.config.reader import load_yaml
     from tampbench.config.run_config import load_run_config
-    from tampbench.execution.request import requests_for
+    from tampbench.execution.request import requests_for, sweep_requests
 
-    run_config = load_run_config(config)
-    requests = requests_for(run_config)
-    click.echo(f"{config}: ok, {len(requests)} runs")
+    data = load_yaml(config)
+    if isinstance(data, dict) and "problems" in data and "problem" not in data:
+        from tampbench.config.sweep_config import load_sweep
+
+        sweep = load_sweep(config)
+        requests = sweep_requests(sweep)
+        click.echo(f"{config}: ok, a sweep of {len(sweep.variants)} problem variants, {len(requests)} runs")
+    else:
+        requests = requests_for(load_run_config(config))
+        click.echo(f"{config}: ok, {len(requests)} runs")
     from tampbench.domains.registry import make_domain
 
     domains = {name: make_domain(name) for name in {r.domain for r in requests}}

@@ -54,7 +54,7 @@ def sweep(
     from tampbench.config.sweep_config import load_sweep
     from tampbench.errors import ConfigError
     from tampbench.execution.executors import run_locally, run_on_dask
-    from tampbench.execution.request import build_requests
+    from tampbench.execution.request import sweep_requests
     from tampbench.results.experiment import prepare_sweep
     from tampbench.results.folder import results_folder
     from tampbench.results.store import ResultStore
@@ -65,18 +65,7 @@ def sweep(
     if workers is not None and workers < 1:
         raise ConfigError(f"--workers must be >= 1, got {workers}")
     workers = workers or os.cpu_count() or 1
-    requests = []
-    for variant in config.variants:
-        requests += build_requests(
-            variant.problem,
-            variant.variant,
-            variant.instance_seeds,
-            config.planner_seeds,
-            config.task_planners,
-            config.motion_planners,
-            config.limits,
-            config.interface,
-        )
+    requests = sweep_requests(config)
     ids = [r.run_id for r in requests]
     if len(set(ids)) != len(ids):
         raise ConfigError(

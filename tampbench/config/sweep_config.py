@@ -18,6 +18,7 @@ interface: {max_traj_count: 5}
 from __future__ import annotations
 
 import itertools
+import math
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -36,6 +37,8 @@ from tampbench.config.run_config import (
 )
 from tampbench.motion.registry import MOTION_PLANNERS
 from tampbench.taskplan.registry import TASK_PLANNERS
+
+MAX_VARIANTS = 10_000  # problem variants one sweep entry may make (each is generated and checked)
 
 
 @dataclass(frozen=True)
@@ -113,6 +116,12 @@ def load_sweep(path: str | Path, output: str | Path | None = None) -> SweepConfi
             if not isinstance(values, list) or not values:
                 raise item.error(f"parameters -> {key}", "expected a non-empty list of values")
         item.finish()
+        count = math.prod(len(values) for values in grid.values())
+        if count > MAX_VARIANTS:
+            raise item.error(
+                "parameters",
+                f"a grid of {count} problem variants; at most {MAX_VARIANTS} in one sweep (split it)",
+            )
         keys = list(grid)
         for combination in itertools.product(*(grid[k] for k in keys)):
             variant_overrides = dict(overrides)

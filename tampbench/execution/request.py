@@ -127,3 +127,20 @@ def build_requests(
                 )
             )
     return requests
+
+
+def sweep_requests(sweep: Any) -> list[RunRequest]:
+    """Every run of a sweep (a `SweepConfig`): its problem variants x seeds x planners."""
+    requests: list[RunRequest] = []
+    for variant in sweep.variants:
+        requests += build_requests(
+            variant.problem,
+            variant.variant,
+            variant.instance_seeds,
+            sweep.planner_seeds,
+            sweep.task_planners,
+            sweep.motion_planners,
+            sweep.limits,
+            sweep.interface,
+        )
+    return requests
