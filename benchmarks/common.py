@@ -25,12 +25,13 @@ def run_experiment(config_text: str, config_path: Path, jobs: int,
     from tampbench.execution.request import requests_for
     from tampbench.execution.runner import execute_in_process
     from tampbench.results.experiment import prepare_experiment
+    from tampbench.results.folder import results_folder
     from tampbench.results.store import ResultStore
 
     config_path.parent.mkdir(parents=True, exist_ok=True)
     config_path.write_text(config_text, encoding="utf-8")
     config = load_run_config(config_path, config_path.parent)
-    folder = config.output / config.experiment
+    folder = results_folder(config.output, config.experiment)
     prepare_experiment(folder, config)
     store = ResultStore(folder)
 

@@ -101,3 +101,22 @@ def test_ik_answers_are_verified_and_within_limits(world: World) -> None:
     assert math.dist(reached[0], tool[0]) < 1e-3
     unreachable = ((3.0, 0.0, 0.0), IDENTITY_QUAT)
     assert ik.solve(unreachable, ik.random_seeds(rng, 4)) is None
+
+
+def test_ik_in_one_batch_answers_as_one_by_one(world: World) -> None:
+    """`solve_many` iterates every target's seeds together; each answer is the one `solve` gives."""
+    ik = ArmIK(world)
+    rng = np.random.default_rng(2)
+    targets = []
+    for _ in range(30):
+        point = (rng.uniform(0.3, 0.9), rng.uniform(-0.5, 0.5), rng.uniform(-0.25, 0.05))
+        targets.append(side_grasp_tool_pose(point, rng.uniform(-1.0, 1.0), 0.0))
+    seeds = [list(REACH_SEEDS) + ik.random_seeds(rng, 2) for _ in targets]
+    together = ik.solve_many(targets, seeds)
+    alone = [ik.solve(target, own) for target, own in zip(targets, seeds, strict=True)]
+    assert sum(q is not None for q in alone) >= 10  # reachable and unreachable targets both
+    assert sum(q is None for q in alone) >= 1
+    for a, b in zip(together, alone, strict=True):
+        assert (a is None) == (b is None)
+        if a is not None:
+            assert np.allclose(a, b, atol=1e-9)

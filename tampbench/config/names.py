@@ -21,21 +21,25 @@ def _shown(value: str) -> str:
     return text if len(text) <= 60 else text[:57] + "..."
 
 
+def _mismatch(value: str, pattern: re.Pattern[str], expected: str) -> str | None:
+    if isinstance(value, str) and pattern.fullmatch(value):
+        return None
+    return f"must be {expected}, got {_shown(value)}"
+
+
 def path_name_problem(value: str) -> str | None:
     """None when `value` is a safe name for a file or folder, else what is wrong with it."""
-    if isinstance(value, str) and PATH_NAME.fullmatch(value):
-        return None
-    return (
-        f"must be a plain name (a letter or digit, then letters, digits, `.`, `_` or `-`; at most "
-        f"100 characters), got {_shown(value)}"
+    return _mismatch(
+        value,
+        PATH_NAME,
+        "a plain name (a letter or digit, then letters, digits, `.`, `_` or `-`; at most 100 characters)",
     )
 
 
 def pddl_name_problem(value: str) -> str | None:
     """None when `value` is a safe PDDL object name, else what is wrong with it."""
-    if isinstance(value, str) and PDDL_NAME.fullmatch(value):
-        return None
-    return (
-        f"must be a PDDL name (a lowercase letter, then lowercase letters, digits, `_` or `-`; at "
-        f"most 40 characters), got {_shown(value)}"
+    return _mismatch(
+        value,
+        PDDL_NAME,
+        "a PDDL name (a lowercase letter, then lowercase letters, digits, `_` or `-`; at most 40 characters)",
     )

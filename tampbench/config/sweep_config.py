@@ -61,10 +61,6 @@ class SweepConfig:
     output: Path
     raw: dict[str, Any]
 
-    @property
-    def folder(self) -> Path:
-        return self.output / self.name
-
 
 def _names(registry: Any) -> Any:
     single = check_name(registry)

@@ -36,10 +36,7 @@ def results_folder(output: Path, name: str, *, source: str | None = None, key: s
     root = output.resolve()
     if root.exists() and not root.is_dir():
         raise ConfigError(f"--output: {output} exists and is not a folder")
-    folder = root / name
-    if folder.is_symlink():
-        raise ConfigError(f"{folder} is a symbolic link; tampbench writes results only into real folders")
-    return folder
+    return root / name  # `claim` and `remove_results` refuse it if it is a symbolic link
 
 
 def _has_marker(folder: Path) -> bool:

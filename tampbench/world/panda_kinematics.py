@@ -80,10 +80,6 @@ class PandaKinematics:
             frames[:, i] = current
         return frames, current @ self.tool_offset
 
-    def solve(self, target: np.ndarray, seeds: np.ndarray, **options: float) -> np.ndarray | None:
-        """The first seed's answer (in seed order) that reaches the 4x4 `target` within limits."""
-        return self.solve_batch(target[None], [np.asarray(seeds, dtype=float)], **options)[0]
-
     def solve_batch(
         self,
         targets: np.ndarray,

@@ -213,7 +213,7 @@ class ClutteredTableRefiner:
         self._load(state)
         later = self._free_later(plan[index + 1 :], state)
         if action.name == "move":
-            return self._move_candidates(plan, index, state, rng)
+            return self._move_candidates(plan, index, state, rng, later)
         if action.name == "pick":
             return self._pick_candidates(action, state, rng, later)
         if action.name == "putdown":
@@ -221,9 +221,15 @@ class ClutteredTableRefiner:
         raise ValueError(f"no pose generator for action `{action.name}`")
 
     def _move_candidates(
-        self, plan: Sequence[GroundAction], index: int, state: GeoState, rng: np.random.Generator
+        self,
+        plan: Sequence[GroundAction],
+        index: int,
+        state: GeoState,
+        rng: np.random.Generator,
+        later: frozenset[str] = frozenset(),
     ) -> Iterator[Candidate]:
-        """Base poses for the move's target reference, sampled by what the reference means."""
+        """Base poses for the move's target reference, sampled by what the reference means;
+        `later`: the objects the rest of the plan removes anyway (see `_free_later`)."""
         target_ref = plan[index].args[1]
         obj, placing = reference_subject(target_ref)
         user = next(
@@ -242,7 +248,6 @@ class ClutteredTableRefiner:
         if obj is not None and (obj not in state.object_poses or any(h.obj == obj for h in state.held)):
             return  # a base pose for grasping an object that is in a hand means nothing
         keep_clear = self._pending_approaches(plan[index + 1 :], state)
-        later = self._free_later(plan[index + 1 :], state)
         samples = self._base_samples(state, obj, placing, target_ref, user, rng, keep_clear, later)
         yield from self._ranked(samples)
 
@@ -293,10 +298,10 @@ class ClutteredTableRefiner:
         reach_ignore = self._reach_ignore(obj or placing)
         for _ in range(0, self.settings.base_samples, BASE_CHUNK):
             proposals = []
+            self._load(state)  # generators are lazy: refinement may have loaded another state
             for _ in range(BASE_CHUNK):
                 if time.perf_counter() > self.deadline:
                     return
-                self._load(state)
                 arm = user.args[1] if user is not None else arms[int(rng.integers(len(arms)))]
                 bindings: dict[str, object] = {}
                 if obj is not None:
@@ -362,16 +367,21 @@ class ClutteredTableRefiner:
         dx, dy = -math.cos(approach), -math.sin(approach)
         a = (x + BEHIND[0] * dx, y + BEHIND[0] * dy)
         b = (x + BEHIND[1] * dx, y + BEHIND[1] * dy)
-        instance = self.scene.instance
-        held = {h.obj for h in state.held}
         return {
             other
-            for other, pose in state.object_poses.items()
-            if other != obj
-            and other in self.movables
-            and other not in held
-            and _segment_distance(pose[0][:2], a, b) < APPROACH_HALF_WIDTH + instance.obj(other).radius
+            for other, ox, oy, radius in self._resting(state, obj)
+            if _segment_distance((ox, oy), a, b) < APPROACH_HALF_WIDTH + radius
         }
+
+    def _resting(self, state: GeoState, obj: str) -> list[tuple[str, float, float, float]]:
+        """The movables other than `obj` resting in the scene (none held): name, x, y, radius."""
+        instance = self.scene.instance
+        held = {h.obj for h in state.held}
+        return [
+            (other, pose[0][0], pose[0][1], instance.obj(other).radius)
+            for other, pose in state.object_poses.items()
+            if other != obj and other in self.movables and other not in held
+        ]
 
     def _touched(self, conf: RobotConf, obj: str | None = None) -> set[str]:
         """Movables other than `obj` in collision at `conf` (scene as loaded)."""
@@ -477,15 +487,9 @@ class ClutteredTableRefiner:
         """A put-down location for `obj` on the table, clear of the objects resting there now and
         of the approaches `keep_clear` (segments the hand will sweep later): of 20 draws, the one
         with the widest gap to its nearest neighbour (the 20 cm hand needs room around it)."""
-        instance = self.scene.instance
-        me = instance.obj(obj)
+        me = self.scene.instance.obj(obj)
         base = state.conf.base
-        held = {h.obj for h in state.held}
-        resting = [
-            (pose[0][0], pose[0][1], instance.obj(other).radius)
-            for other, pose in state.object_poses.items()
-            if other != obj and other in self.movables and other not in held
-        ]
+        resting = self._resting(state, obj)
         x_min, x_max, y_min, y_max = self._location_box(obj)
         best: tuple[float, tuple[float, float]] | None = None
         for _ in range(20):
@@ -493,7 +497,7 @@ class ClutteredTableRefiner:
             y = float(rng.uniform(y_min, y_max))
             if math.hypot(x - base[0], y - base[1]) > self.settings.putdown_radius + 0.6:
                 continue
-            gap = min((math.hypot(x - ox, y - oy) - me.radius - r for ox, oy, r in resting), default=1.0)
+            gap = min((math.hypot(x - ox, y - oy) - me.radius - r for _, ox, oy, r in resting), default=1.0)
             if gap < self.settings.putdown_clearance:
                 continue
             if any(_segment_distance((x, y), a, b) < me.radius + APPROACH_HALF_WIDTH for a, b in keep_clear):

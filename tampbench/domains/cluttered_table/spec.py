@@ -124,13 +124,9 @@ def read_spec(section: Section, name: str) -> ClutteredTableSpec:
     height = _pair(obj_s.take("height", (float, list), [0.12, 0.16], number_range))
     if radius[0] <= 0:
         raise obj_s.error("radius", f"must be > 0, got {radius[0]}")
-    if 2 * radius[1] >= GRIPPER_OPENING - 0.01:
-        raise obj_s.error(
-            "radius",
-            f"objects must be thinner than the gripper's opening "
-            f"({GRIPPER_OPENING * 100:.0f} cm) less 1 cm: radius "
-            f"{radius[1]} is too large (at most 0.034)",
-        )
+    radius_problem = _graspable_radius(radius[1])
+    if radius_problem:
+        raise obj_s.error("radius", radius_problem)
     spacing = obj_s.take("min_spacing", float, 0.09, positive)
     edge = obj_s.take("edge_margin", float, 0.05, non_negative)
     fixed = tuple(_read_fixed(obj_s))
