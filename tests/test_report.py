@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import csv
 import math
+import zlib
 from pathlib import Path
 
 import pandas as pd
@@ -17,11 +18,23 @@ from tampbench.results.record import RunRecord
 from tampbench.results.store import ResultStore
 
 
-def record(seed: int, planner: str, size: int, outcome: str, time_s: float, updates: int = 0) -> RunRecord:
+def record(
+    seed: int,
+    planner: str,
+    size: int,
+    outcome: str,
+    time_s: float,
+    updates: int = 0,
+    *,
+    problem: str = "table",
+    variant: str | None = None,
+    approach: str = "interface-layer",
+) -> RunRecord:
     solved = outcome == "solved"
     return RunRecord(
-        run_id=f"r-{planner}-{size}-{seed}",
-        problem="table",
+        run_id=f"r-{problem}-{approach}-{planner}-{size}-{seed}"
+        + ("" if variant is None else f"-{zlib.crc32(variant.encode())}"),
+        problem=problem,
         domain="cluttered-table-v0",
         instance_seed=seed,
         planner_seed=0,
@@ -46,7 +59,9 @@ def record(seed: int, planner: str, size: int, outcome: str, time_s: float, upda
         peak_rss_mb=200.0,
         planner_peak_rss_mb=30.0,
         time_limit_s=60.0,
-        variant=f"objects.count={size}",
+        variant=f"objects.count={size}" if variant is None else variant,
+        approach=approach,
+        ik_time_s=time_s / 8,
     )
 
 
@@ -64,13 +79,16 @@ RECORDS = [
 ]
 
 
-@pytest.fixture
-def results(tmp_path: Path) -> Path:
-    folder = tmp_path / "fixture"
+def store_of(folder: Path, records: list[RunRecord]) -> Path:
     store = ResultStore(folder)
-    for r in RECORDS:
+    for r in records:
         store.record(r)
     return folder
+
+
+@pytest.fixture
+def results(tmp_path: Path) -> Path:
+    return store_of(tmp_path / "fixture", RECORDS)
 
 
 def test_report_tables_match_pandas(results: Path, tmp_path: Path) -> None:
@@ -98,13 +116,19 @@ def test_report_tables_match_pandas(results: Path, tmp_path: Path) -> None:
         assert float(row["state_updates_median"]) == pytest.approx(group[group.solved].state_updates.median())
     markdown = (out / "report.md").read_text()
     assert markdown.index("## Unexplained outcomes") < markdown.index("## Outcomes")
-    assert "r-fd-lama-first-10-1" in markdown
-    assert "| 5 | fd-lama-first | ompl-rrtconnect | 3 | 3 | 100%" in markdown
+    assert "r-table-interface-layer-fd-lama-first-10-1" in markdown
+    assert (
+        "| table | objects.count=5 | 5 | interface-layer | fd-lama-first | ompl-rrtconnect | 3 | 3 | 100%"
+        in markdown
+    )
     assert "3.00 / 5.00 / 7.00" in markdown  # lama on the seeds both planners solved (0 and 2)
-    assert (out / "report.html").read_text().startswith("<!doctype html>")
-    for name in ("coverage", "time_vs_objects", "time_breakdown", "updates_vs_objects"):
+    html = (out / "report.html").read_text()
+    assert html.startswith("<!doctype html>") and "<table>" in html and "<th>task planner</th>" in html
+    names = ("coverage", "solved_vs_objects", "time_vs_objects", "time_breakdown", "updates_vs_objects")
+    for name in (*names, "outcomes", "scatter-1"):
         with Image.open(out / f"{name}.png") as image:
             assert image.size[0] > 100 and image.size[1] > 100 and image.getextrema() != ((255, 255),) * 4
+        assert (out / f"{name}.svg").read_text().lstrip().startswith("<?xml")
 
 
 def test_wilson_interval() -> None:
@@ -115,12 +139,106 @@ def test_wilson_interval() -> None:
 
 def test_aggregate_groups_by_size_and_planner() -> None:
     rows = aggregate(RECORDS)
-    assert [(r.n_objects, r.task_planner) for r in rows] == [
+    assert [(r.n_objects, r.task_planner) for r in rows.itertuples()] == [
         (5, "fd-lama-first"),
         (5, "lapkt-bfws"),
         (10, "fd-lama-first"),
         (10, "lapkt-bfws"),
     ]
+    assert list(rows["crashs"]) == [0, 0, 0, 1] and list(rows["timeouts"]) == [0, 1, 0, 0]
+
+
+MIXED = [  # two problems of one size, and one problem swept over `target`
+    *(record(s, "fd-lama-first", 10, "solved", 1.0 + s, problem="dense", variant="") for s in range(3)),
+    *(record(s, "fd-lama-first", 10, "timeout", 60.0, problem="sparse", variant="") for s in range(3)),
+    *(
+        record(
+            s, "fd-lama-first", n, "solved", 2.0 + s, problem="swept", variant=f"objects.count={n},target={t}"
+        )
+        for s in range(2)
+        for n in (5, 10)
+        for t in ("center", "random")
+    ),
+]
+
+
+def test_mixed_folders_give_a_row_per_problem_and_variant(tmp_path: Path) -> None:
+    rows = aggregate(MIXED)
+    keys = [(r.problem, r.variant, r.n_objects) for r in rows.itertuples()]
+    assert keys == [
+        ("dense", "", 10),
+        ("sparse", "", 10),
+        ("swept", "objects.count=5,target=center", 5),
+        ("swept", "objects.count=10,target=center", 10),
+        ("swept", "objects.count=5,target=random", 5),
+        ("swept", "objects.count=10,target=random", 10),
+    ]
+    assert list(rows["solved"]) == [3, 0, 2, 2, 2, 2]
+    # the size parameter is not part of a series: one line per target over the number of objects
+    assert list(rows["series"]) == [
+        "",
+        "",
+        "target=center",
+        "target=center",
+        "target=random",
+        "target=random",
+    ]
+    from tampbench.report.plots import series_labels
+
+    assert series_labels(rows).nunique() == 4
+    folder = store_of(tmp_path / "mixed", MIXED)
+    out = tmp_path / "report"
+    result = CliRunner().invoke(cli, ["report", str(folder), "--out", str(out), "--no-thumbnails"])
+    assert result.exit_code == 0, result.output
+    markdown = (out / "report.md").read_text()
+    assert "| dense | – | 10 |" in markdown and "| sparse | – | 10 |" in markdown
+    assert "## Paired comparisons" not in markdown  # one combination per group: nothing to pair
+
+
+def paired_records() -> list[RunRecord]:
+    """Two approaches on ten instances: no-feedback is slower on the eight both solve, and solves
+    none of the two only the interface layer solves."""
+    records = []
+    for seed in range(10):
+        records.append(record(seed, "fd-lama-first", 20, "solved", 1.0 + seed))
+        slower = "timeout" if seed >= 8 else "solved"
+        records.append(
+            record(
+                seed,
+                "fd-lama-first",
+                20,
+                slower,
+                60.0 if seed >= 8 else 3.0 + 2 * seed,
+                approach="no-feedback",
+            )
+        )
+    return records
+
+
+def test_paired_comparison_within_a_folder(tmp_path: Path) -> None:
+    from scipy.stats import binomtest, wilcoxon
+
+    folder = store_of(tmp_path / "paired", paired_records())
+    out = tmp_path / "report"
+    result = CliRunner().invoke(cli, ["report", str(folder), "--out", str(out), "--no-thumbnails"])
+    assert result.exit_code == 0, result.output
+    markdown = (out / "report.md").read_text()
+    a = [1.0 + s for s in range(8)]
+    b = [3.0 + 2 * s for s in range(8)]
+    p_wilcoxon = wilcoxon(a, b).pvalue
+    assert p_wilcoxon < 0.01
+    p_mcnemar = binomtest(0, 2, 0.5).pvalue
+    assert p_mcnemar == pytest.approx(0.5)
+    row = (
+        "| table objects.count=20 (20 objects) | interface-layer: fd-lama-first + ompl-rrtconnect "
+        "| no-feedback: fd-lama-first + ompl-rrtconnect | 10 | 10 | 8 | 8 | 2 | 0 | 4.50 | 10.00 |"
+    )
+    assert row in markdown
+    assert f"| {p_wilcoxon:.3g} | {p_mcnemar:.3g} |" in markdown
+    paired = pd.read_csv(out / "paired.csv")
+    assert len(paired) == 10 and set(paired["outcome_b"]) == {"solved", "timeout"}
+    assert paired.loc[paired.instance_seed == 9, "time_b"].item() == 60.0  # unsolved: at the limit
+    assert (out / "scatter-1.png").is_file() and (out / "scatter-1.svg").is_file()
 
 
 def test_comparison_of_two_folders(results: Path, tmp_path: Path) -> None:
@@ -133,9 +251,11 @@ def test_comparison_of_two_folders(results: Path, tmp_path: Path) -> None:
     assert result.exit_code == 0, result.output
     text = (out / "comparison.md").read_text()
     assert (
-        "| cluttered-table-v0 | 5 | fd-lama-first | ompl-rrtconnect | 3/3 | 3/3 | 3 | 2.00 | 4.00 | 2.00 |"
-        in text
+        "| table objects.count=5 (5 objects) | A interface-layer: fd-lama-first + ompl-rrtconnect "
+        "| B interface-layer: fd-lama-first + ompl-rrtconnect | 3 | 3 | 3 | 3 | 0 | 0 | 2.00 | 4.00 | 2.00 "
+        "| 0.25 | 1 |" in text
     )
+    assert (out / "paired.csv").is_file() and (out / "comparison.html").read_text().count("<table>") >= 2
 
 
 def test_report_errors(tmp_path: Path) -> None:

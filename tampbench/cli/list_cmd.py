@@ -7,7 +7,8 @@ import click
 
 @click.command(name="list")
 def list_names() -> None:
-    """List the domains and planners that configs may name."""
+    """List the domains, planners and approaches that configs may name."""
+    from tampbench.approaches.registry import APPROACHES
     from tampbench.domains.registry import DOMAINS
     from tampbench.features import describe
     from tampbench.motion.registry import MOTION_PLANNERS
@@ -25,3 +26,6 @@ def list_names() -> None:
     click.echo("motion planners:")
     for name in MOTION_PLANNERS:
         click.echo(f"  {name:<24} {MOTION_PLANNERS.entry(name).summary}")
+    click.echo("approaches:")
+    for name in APPROACHES:
+        click.echo(f"  {name:<24} {APPROACHES.entry(name).summary}")

@@ -6,6 +6,7 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
+from tampbench.approaches.registry import APPROACHES, DEFAULT_APPROACH
 from tampbench.config.names import path_name_problem
 from tampbench.config.problem import ProblemFile, load_problem, name_from_file
 from tampbench.config.reader import Section, load_yaml, non_negative, one_of, positive
@@ -44,6 +45,7 @@ class RunConfig:
     limits: Limits
     interface: InterfaceConfig
     output: Path
+    approach: str = DEFAULT_APPROACH
 
     def resolved(self) -> dict[str, Any]:
         """Everything that decides what runs, as plain data (goes into config.json)."""
@@ -58,6 +60,7 @@ class RunConfig:
             },
             "instance_seeds": list(self.instance_seeds),
             "planner_seed": self.planner_seed,
+            "approach": self.approach,
             "task_planner": self.task_planner,
             "motion_planner": self.motion_planner,
             "limits": asdict(self.limits),
@@ -151,6 +154,7 @@ def load_run_config(path: str | Path, output: str | Path | None = None) -> RunCo
     problem = load_problem(resolved_problem, overrides, override_source=str(path))
     seeds = section.take("instance_seeds", list, list(problem.spec.seeds), seed_list)
     planner_seed = section.take("planner_seed", int, 0, non_negative)
+    approach = section.take("approach", str, DEFAULT_APPROACH, check_name(APPROACHES))
     task_planner = section.take("task_planner", str, "fd-lama-first", check_name(TASK_PLANNERS))
     motion_planner = section.take("motion_planner", str, "ompl-rrtconnect", check_name(MOTION_PLANNERS))
     limits = read_limits(section)
@@ -170,4 +174,5 @@ def load_run_config(path: str | Path, output: str | Path | None = None) -> RunCo
         limits=limits,
         interface=interface,
         output=output_dir.resolve(),
+        approach=approach,
     )

@@ -9,6 +9,7 @@ problems:
       objects.count: [5, 10]
 task_planners: [fd-lama-first, lapkt-bfws]
 motion_planners: [ompl-rrtconnect]
+approaches: [interface-layer, no-feedback]   # default: [interface-layer]
 instance_seeds: [0, 1, 2]
 planner_seeds: [0]
 limits: {time_s: 30}
@@ -23,6 +24,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from tampbench.approaches.registry import APPROACHES, DEFAULT_APPROACH
 from tampbench.config.names import path_name_problem
 from tampbench.config.problem import ProblemFile, load_problem, merge, name_from_file
 from tampbench.config.reader import Section, load_yaml
@@ -60,6 +62,7 @@ class SweepConfig:
     interface: InterfaceConfig
     output: Path
     raw: dict[str, Any]
+    approaches: tuple[str, ...] = (DEFAULT_APPROACH,)
 
 
 def _names(registry: Any) -> Any:
@@ -94,6 +97,7 @@ def load_sweep(path: str | Path, output: str | Path | None = None) -> SweepConfi
     planner_seeds = section.take("planner_seeds", list, [0], seed_list)
     task_planners = section.take("task_planners", list, ["fd-lama-first"], _names(TASK_PLANNERS))
     motion_planners = section.take("motion_planners", list, ["ompl-rrtconnect"], _names(MOTION_PLANNERS))
+    approaches = section.take("approaches", list, [DEFAULT_APPROACH], _names(APPROACHES))
     limits = read_limits(section)
     interface = read_interface(section)
     entries = section.take(
@@ -141,4 +145,5 @@ def load_sweep(path: str | Path, output: str | Path | None = None) -> SweepConfi
         interface=interface,
         output=(Path(output) if output is not None else Path(out)).resolve(),
         raw=data,
+        approaches=tuple(approaches),
     )

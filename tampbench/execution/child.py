@@ -44,8 +44,9 @@ def set_process_limits(request: RunRequest) -> None:
 
 def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
     """Run one request; returns the outcome mapping that becomes the run's row."""
+    from tampbench.approaches.registry import approach_function
     from tampbench.domains.registry import make_domain
-    from tampbench.interface.loop import InterfaceSettings, interface_loop
+    from tampbench.interface.loop import InterfaceSettings
     from tampbench.interface.memo import MemoizingRefiner
     from tampbench.interface.trajectory import path_length
     from tampbench.motion.ompl_planner import configure_ompl
@@ -79,12 +80,12 @@ def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
         refiner = domain.make_refiner(
             scene, motion_planner, interface, limits.motion_planner_time_s, deadline
         )
-        loop = interface_loop(
+        loop = approach_function(request.approach)(
             problem,
             MemoizingRefiner(refiner),
             refiner.initial_state(),
             plan_task,
-            InterfaceSettings(
+            settings=InterfaceSettings(
                 max_traj_count=interface.max_traj_count,
                 max_refine_attempts=interface.max_refine_attempts,
                 max_resets=interface.max_resets,
@@ -97,13 +98,14 @@ def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
         )
         wall = time.perf_counter() - start
         counters = refiner.counters
-        ik_calls, checks = scene.ik.calls, scene.checker.checks
+        ik_calls, checks, ik_time = scene.ik.calls, scene.checker.checks, scene.ik.time_s
     finally:
         scene.close()
     segments = [s for step in loop.steps for s in step.segments]
     plan = list(loop.plan)
     write_json(folder / "trace.json", {"iterations": loop.trace, "learned_facts": loop.learned_facts})
     outcome, reason, states = Outcome.UNEXPLAINED, loop.message, 0
+    validation_started = time.perf_counter()
     if loop.status == "refined":
         report = domain.validate(instance, plan, segments)
         states = report.states_checked
@@ -114,12 +116,15 @@ def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
     else:
         outcome = LOOP_OUTCOMES.get(loop.status, Outcome.UNEXPLAINED)
         reason = loop.message or loop.status
+    validation_time = time.perf_counter() - validation_started
     return {
         "outcome": outcome.value,
         "reason": reason,
         "wall_time_s": wall,
         "task_plan_time_s": loop.task_plan_time_s,
         "motion_plan_time_s": counters.motion_time_s,
+        "ik_time_s": ik_time,
+        "validation_time_s": validation_time,
         "task_planner_calls": loop.task_planner_calls,
         "state_updates": loop.state_updates,
         "resets": loop.resets,

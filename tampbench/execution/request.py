@@ -9,6 +9,7 @@ from collections.abc import Sequence
 from dataclasses import asdict, dataclass
 from typing import Any
 
+from tampbench.approaches.registry import DEFAULT_APPROACH
 from tampbench.config.problem import ProblemFile
 from tampbench.config.run_config import InterfaceConfig, Limits, RunConfig
 
@@ -26,6 +27,7 @@ class RunRequest:
     limits: Limits
     interface: InterfaceConfig
     variant: str = ""
+    approach: str = DEFAULT_APPROACH
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)
@@ -50,11 +52,13 @@ def run_id_for(
     motion_planner: str,
     limits: Limits,
     interface: InterfaceConfig,
+    approach: str = DEFAULT_APPROACH,
 ) -> str:
     """A readable, stable id: the same problem, seeds and planner settings give the same id."""
     identity = json.dumps(
         {
             "problem": problem,
+            "approach": approach,
             "spec": spec,
             "instance_seed": instance_seed,
             "planner_seed": planner_seed,
@@ -67,7 +71,7 @@ def run_id_for(
         default=str,
     )
     digest = hashlib.sha256(identity.encode()).hexdigest()[:10]
-    return f"{problem}-s{instance_seed}-p{planner_seed}-{task_planner}-{motion_planner}-{digest}"
+    return f"{problem}-s{instance_seed}-p{planner_seed}-{approach}-{task_planner}-{motion_planner}-{digest}"
 
 
 def requests_for(config: RunConfig) -> list[RunRequest]:
@@ -81,6 +85,7 @@ def requests_for(config: RunConfig) -> list[RunRequest]:
         [config.motion_planner],
         config.limits,
         config.interface,
+        [config.approach],
     )
 
 
@@ -93,14 +98,15 @@ def build_requests(
     motion_planners: Sequence[str],
     limits: Limits,
     interface: InterfaceConfig,
+    approaches: Sequence[str] = (DEFAULT_APPROACH,),
 ) -> list[RunRequest]:
     """The grid of runs of one problem (variant); each instance is generated once per seed."""
     spec_dict = problem.spec.to_dict()
     requests = []
     for seed in instance_seeds:
         instance = problem.domain.generate(problem.spec, seed).to_dict()
-        for planner_seed, task_planner, motion_planner in itertools.product(
-            planner_seeds, task_planners, motion_planners
+        for approach, planner_seed, task_planner, motion_planner in itertools.product(
+            approaches, planner_seeds, task_planners, motion_planners
         ):
             requests.append(
                 RunRequest(
@@ -113,6 +119,7 @@ def build_requests(
                         motion_planner,
                         limits,
                         interface,
+                        approach,
                     ),
                     problem=problem.name,
                     domain=problem.domain.name,
@@ -124,6 +131,7 @@ def build_requests(
                     limits=limits,
                     interface=interface,
                     variant=variant,
+                    approach=approach,
                 )
             )
     return requests
@@ -142,5 +150,6 @@ def sweep_requests(sweep: Any) -> list[RunRequest]:
             sweep.motion_planners,
             sweep.limits,
             sweep.interface,
+            sweep.approaches,
         )
     return requests

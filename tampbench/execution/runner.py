@@ -21,6 +21,8 @@ ZERO_METRICS = {
     "wall_time_s": 0.0,
     "task_plan_time_s": 0.0,
     "motion_plan_time_s": 0.0,
+    "ik_time_s": 0.0,
+    "validation_time_s": 0.0,
     "task_planner_calls": 0,
     "state_updates": 0,
     "resets": 0,
@@ -140,6 +142,7 @@ def _record(request: RunRequest, data: dict[str, Any], elapsed: float) -> RunRec
         reason=str(data.get("reason", "")),
         time_limit_s=request.limits.time_s,
         variant=request.variant,
+        approach=request.approach,
         process_wall_s=elapsed,
         **metrics,
         **{name: data.get(name) for name in RunRecord.domain_columns()},  # a domain's `solution_metrics`

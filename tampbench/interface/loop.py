@@ -29,6 +29,8 @@ class InterfaceSettings:
     # prefix (Alg. 1); "restart" replans the whole problem with every definite fact learned so far
     # (they hold whatever the poses), so the plan's cost is optimal for all that is known
     after_definite: str = "continue"
+    # False only for the `error-free-only` ablation: a failed error-free search resets at once
+    partial_trajectories: bool = True
 
 
 @dataclass
@@ -129,51 +131,53 @@ def interface_loop(
         if time.perf_counter() >= deadline:
             _timings(record, result, clock, motion_time)
             break
-        partial_stats = SearchStats()
-        updates: list[dict[str, Any]] = []
-        record["updates"] = updates
         new_plan_found = False
-        # `tried`: partial trajectories tried (MaxTrajCount), repeats and ones that taught nothing too
-        for tried, failure in enumerate(search(plan, Mode.PARTIAL, partial_stats), start=1):
-            if isinstance(failure, RefinementFound):  # a refinement the error-free budget missed
-                return _finish(result, record, failure, plan, clock, motion_time)
-            update: dict[str, Any] = {
-                "fail_step": failure.fail_step,
-                "failed_action": str(plan[failure.fail_step]),
-                "cause": failure.message,
-                "facts": [_fact(f) for f in failure.facts],
-            }
-            updates.append(update)
-            if failure.facts:
-                restart = failure.definite and settings.after_definite == "restart"
-                if restart:
-                    new_state = updated_state(initial_state, (*definite_facts, *failure.facts))
-                else:
-                    symbolic = state_at(problem, anchor_state, plan, anchor_step, failure.fail_step)
-                    new_state = updated_state(symbolic, failure.facts)
-                result.state_updates += new_state not in answers  # a repeat asks nobody
-                answer = call_planner(new_state)
-                update["replan"] = answer.status.value if answer else "no time"
-                if answer is not None and answer.status is TaskStatus.SOLVED and answer.plan:
-                    if restart:  # the whole problem again, the refined prefix dropped
-                        definite_facts += failure.facts
-                        plan, step, prefix, start_state = answer.plan, 0, (), start
-                        anchor_step, anchor_state = 0, new_state
-                        update["restart"] = True
+        # the ablation `error-free-only` skips this: a failed error-free search resets at once
+        if settings.partial_trajectories:
+            partial_stats = SearchStats()
+            updates: list[dict[str, Any]] = []
+            record["updates"] = updates
+            # `tried`: partial trajectories tried (MaxTrajCount), repeats and ones that taught nothing too
+            for tried, failure in enumerate(search(plan, Mode.PARTIAL, partial_stats), start=1):
+                if isinstance(failure, RefinementFound):  # a refinement the error-free budget missed
+                    return _finish(result, record, failure, plan, clock, motion_time)
+                update: dict[str, Any] = {
+                    "fail_step": failure.fail_step,
+                    "failed_action": str(plan[failure.fail_step]),
+                    "cause": failure.message,
+                    "facts": [_fact(f) for f in failure.facts],
+                }
+                updates.append(update)
+                if failure.facts:
+                    restart = failure.definite and settings.after_definite == "restart"
+                    if restart:
+                        new_state = updated_state(initial_state, (*definite_facts, *failure.facts))
                     else:
-                        plan = plan[: failure.fail_step] + answer.plan
-                        step, prefix = failure.fail_step, failure.prefix
-                        start_state = failure.end
-                        if failure.target is not None:  # the facts are about this instantiation
-                            start_state = start_state.remember_failed(failure.target.bindings)
-                        anchor_step, anchor_state = failure.fail_step, new_state
-                    result.learned_facts += [_fact(f) for f in failure.facts]
-                    update["new_plan"] = [str(a) for a in answer.plan]
-                    new_plan_found = True
+                        symbolic = state_at(problem, anchor_state, plan, anchor_step, failure.fail_step)
+                        new_state = updated_state(symbolic, failure.facts)
+                    result.state_updates += new_state not in answers  # a repeat asks nobody
+                    answer = call_planner(new_state)
+                    update["replan"] = answer.status.value if answer else "no time"
+                    if answer is not None and answer.status is TaskStatus.SOLVED and answer.plan:
+                        if restart:  # the whole problem again, the refined prefix dropped
+                            definite_facts += failure.facts
+                            plan, step, prefix, start_state = answer.plan, 0, (), start
+                            anchor_step, anchor_state = 0, new_state
+                            update["restart"] = True
+                        else:
+                            plan = plan[: failure.fail_step] + answer.plan
+                            step, prefix = failure.fail_step, failure.prefix
+                            start_state = failure.end
+                            if failure.target is not None:  # the facts are about this instantiation
+                                start_state = start_state.remember_failed(failure.target.bindings)
+                            anchor_step, anchor_state = failure.fail_step, new_state
+                        result.learned_facts += [_fact(f) for f in failure.facts]
+                        update["new_plan"] = [str(a) for a in answer.plan]
+                        new_plan_found = True
+                        break
+                if tried >= settings.max_traj_count or time.perf_counter() >= deadline:
                     break
-            if tried >= settings.max_traj_count or time.perf_counter() >= deadline:
-                break
-        record["partial_attempts"] = partial_stats.attempts
+            record["partial_attempts"] = partial_stats.attempts
         _timings(record, result, clock, motion_time)
         if new_plan_found:
             record["result"] = "replanned"

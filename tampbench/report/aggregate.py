@@ -1,24 +1,26 @@
-"""Aggregates of run records per (domain, size, task planner, motion planner).
+"""Aggregates of run records, built with pandas.
 
-Times are compared only over the instances that every combination of the same (domain, size)
-solved, so that a planner is not rewarded for giving up early on hard instances.
+Runs are grouped by the instances they ran on, (domain, problem, problem variant, number of objects),
+and compared by *combination*, (approach, task planner, motion planner). Times are compared only
+over the instances that every combination of the group solved, so that a combination is not
+rewarded for giving up early on hard instances.
 """
 
 from __future__ import annotations
 
 import math
-import statistics
-from collections.abc import Iterable, Sequence
-from dataclasses import dataclass
+import re
+from collections.abc import Sequence
+
+import pandas as pd
 
 from tampbench.results.record import RunRecord
 
-Combo = tuple[str, str]  # (task planner, motion planner)
-Group = tuple[str, int]  # (domain, number of objects)
-
-
-def instance_key(record: RunRecord) -> tuple[str, str, int, int]:
-    return (record.problem, record.variant, record.instance_seed, record.planner_seed)
+GROUP = ["domain", "problem", "variant", "n_objects"]  # runs on the same instances
+COMBO = ["approach", "task_planner", "motion_planner"]  # what is compared
+INSTANCE = ["problem", "variant", "instance_seed", "planner_seed"]  # one instance, one seed
+FAILURES = ["timeout", "memout", "crash"]  # counted per combination in the table
+_PART = re.compile(r",(?=[A-Za-z_][\w.]*=)")  # variant "a=1,b=[1, 2]" -> "a=1", "b=[1, 2]"
 
 
 def wilson_interval(successes: int, total: int, z: float = 1.96) -> tuple[float, float]:
@@ -32,90 +34,100 @@ def wilson_interval(successes: int, total: int, z: float = 1.96) -> tuple[float,
     return (max(0.0, centre - half), min(1.0, centre + half))
 
 
-def quartiles(values: Sequence[float]) -> tuple[float, float, float]:
-    if not values:
-        return (math.nan, math.nan, math.nan)
-    if len(values) == 1:
-        return (values[0], values[0], values[0])
-    q1, q2, q3 = statistics.quantiles(values, n=4, method="inclusive")
-    return (q1, q2, q3)
+def records_frame(records: Sequence[RunRecord]) -> pd.DataFrame:
+    """One row per run, with `combo` (a readable label of the combination) and `series` (the
+    problem variant without the parameters that only set the number of objects, so that a plot
+    over the number of objects draws one line per series and combination)."""
+    frame = pd.DataFrame([r.to_dict() for r in records], columns=RunRecord.columns())
+    frame["combo"] = frame.apply(lambda r: combo_label(r.approach, r.task_planner, r.motion_planner), axis=1)
+    frame["series"] = _series_variants(frame)
+    return frame
 
 
-def median(values: Iterable[float]) -> float:
-    values = list(values)
-    return statistics.median(values) if values else math.nan
+def combo_label(approach: str, task_planner: str, motion_planner: str) -> str:
+    return f"{approach}: {task_planner} + {motion_planner}"
 
 
-@dataclass(frozen=True)
-class Row:
-    domain: str
-    n_objects: int
-    task_planner: str
-    motion_planner: str
-    runs: int
-    solved: int
-    solved_rate: float
-    ci_low: float
-    ci_high: float
-    common_instances: int
-    time_q1: float
-    time_median: float
-    time_q3: float
-    task_time_median: float
-    motion_time_median: float
-    state_updates_median: float
-    task_planner_calls_median: float
-    motion_planner_calls_median: float
-    plan_length_median: float
-    trajectory_length_median: float
-    plan_cost_median: float
+def _series_variants(frame: pd.DataFrame) -> pd.Series:
+    """Each run's variant with its size parameters removed: a parameter is a size parameter of its
+    problem when its values map one to one onto numbers of objects."""
+    parts = frame["variant"].map(lambda v: [p for p in _PART.split(v) if p] if v else [])
+    size_keys: dict[str, set[str]] = {}
+    for problem, rows in frame.groupby("problem"):
+        sizes: dict[str, dict[str, set[int]]] = {}
+        for variant_parts, n in zip(parts[rows.index], rows["n_objects"], strict=True):
+            for part in variant_parts:
+                key, _, value = part.partition("=")
+                sizes.setdefault(key, {}).setdefault(value, set()).add(int(n))
+        size_keys[str(problem)] = {
+            key
+            for key, by_value in sizes.items()
+            if len(by_value) > 1
+            and all(len(ns) == 1 for ns in by_value.values())
+            and len({next(iter(ns)) for ns in by_value.values()}) == len(by_value)
+        }
+    return pd.Series(
+        [
+            ",".join(p for p in variant_parts if p.partition("=")[0] not in size_keys[problem])
+            for problem, variant_parts in zip(frame["problem"], parts, strict=True)
+        ],
+        index=frame.index,
+        dtype=object,
+    )
 
-    @staticmethod
-    def columns() -> list[str]:
-        return list(Row.__dataclass_fields__)
+
+def common_instances(group: pd.DataFrame) -> pd.Series:
+    """True for the solved runs whose instance every combination of `group` solved."""
+    solved = group[group["solved"]]
+    combos = group["combo"].nunique()
+    solved_by = solved.groupby(INSTANCE)["combo"].nunique()
+    everyone = solved_by[solved_by == combos].index
+    keys = pd.MultiIndex.from_frame(group[INSTANCE])
+    return pd.Series(keys.isin(everyone), index=group.index) & group["solved"]
 
 
-def aggregate(records: Sequence[RunRecord]) -> list[Row]:
-    groups: dict[Group, dict[Combo, list[RunRecord]]] = {}
-    for record in records:
-        group = groups.setdefault((record.domain, record.n_objects), {})
-        group.setdefault((record.task_planner, record.motion_planner), []).append(record)
-    rows: list[Row] = []
-    for (domain, size), combos in sorted(groups.items()):
-        solved_sets = [{instance_key(r) for r in runs if r.solved} for runs in combos.values()]
-        common = set.intersection(*solved_sets) if solved_sets else set()
-        for (task_planner, motion_planner), runs in sorted(combos.items()):
-            solved = [r for r in runs if r.solved]
-            compared = [r for r in solved if instance_key(r) in common]
+def aggregate(records: Sequence[RunRecord]) -> pd.DataFrame:
+    """One row per (group, combination): runs, solved rate with its Wilson interval, time
+    quartiles over the commonly solved instances, medians of the effort counters, failures."""
+    frame = records_frame(records).sort_values(
+        ["domain", "problem", "series", "n_objects", "variant", *COMBO], kind="stable"
+    )
+    rows = []
+    for _, group in frame.groupby(GROUP, sort=False, dropna=False):
+        common = common_instances(group)
+        for _, runs in group.groupby(COMBO, sort=False):
+            solved = runs[runs["solved"]]
+            compared = runs[common[runs.index]]
             low, high = wilson_interval(len(solved), len(runs))
-            q1, q2, q3 = quartiles([r.wall_time_s for r in compared])
-            costs = [float(r.plan_cost) for r in solved if r.plan_cost is not None]
+            times = compared["wall_time_s"]
+            first = runs.iloc[0]
             rows.append(
-                Row(
-                    domain=domain,
-                    n_objects=size,
-                    task_planner=task_planner,
-                    motion_planner=motion_planner,
-                    runs=len(runs),
-                    solved=len(solved),
-                    solved_rate=len(solved) / len(runs),
-                    ci_low=low,
-                    ci_high=high,
-                    common_instances=len(compared),
-                    time_q1=q1,
-                    time_median=q2,
-                    time_q3=q3,
-                    task_time_median=median(r.task_plan_time_s for r in compared),
-                    motion_time_median=median(r.motion_plan_time_s for r in compared),
-                    state_updates_median=median(r.state_updates for r in solved),
-                    task_planner_calls_median=median(r.task_planner_calls for r in solved),
-                    motion_planner_calls_median=median(r.motion_planner_calls for r in solved),
-                    plan_length_median=median(r.plan_length for r in solved),
-                    trajectory_length_median=median(r.trajectory_length for r in solved),
-                    plan_cost_median=median(costs),
-                )
+                {
+                    **{key: first[key] for key in [*GROUP, "series", *COMBO, "combo"]},
+                    "runs": len(runs),
+                    "solved": len(solved),
+                    "solved_rate": len(solved) / len(runs),
+                    "ci_low": low,
+                    "ci_high": high,
+                    "common_instances": len(compared),
+                    "time_q1": times.quantile(0.25),
+                    "time_median": times.median(),
+                    "time_q3": times.quantile(0.75),
+                    "task_time_median": compared["task_plan_time_s"].median(),
+                    "motion_time_median": compared["motion_plan_time_s"].median(),
+                    "state_updates_median": solved["state_updates"].median(),
+                    "task_planner_calls_median": solved["task_planner_calls"].median(),
+                    "motion_planner_calls_median": solved["motion_planner_calls"].median(),
+                    "ik_calls_median": solved["ik_calls"].median(),
+                    "collision_checks_median": solved["collision_checks"].median(),
+                    "plan_length_median": solved["plan_length"].median(),
+                    "trajectory_length_median": solved["trajectory_length"].median(),
+                    "plan_cost_median": pd.to_numeric(solved["plan_cost"], errors="coerce").median(),
+                    "peak_rss_mb_max": runs["peak_rss_mb"].max(),
+                    **{f"{name}s": int((runs["outcome"] == name).sum()) for name in FAILURES},
+                }
             )
-    return rows
+    return pd.DataFrame(rows)
 
 
 def outcome_counts(records: Sequence[RunRecord]) -> dict[str, int]:

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import csv
 import html
 import json
 import math
@@ -10,9 +9,12 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+import pandas as pd
+
 from tampbench.errors import TampbenchError
 from tampbench.report import plots
-from tampbench.report.aggregate import Row, aggregate, instance_key, median, outcome_counts
+from tampbench.report.aggregate import aggregate, outcome_counts, records_frame
+from tampbench.report.paired import Paired, between, within
 from tampbench.results.record import RunRecord
 from tampbench.results.store import ResultStore, write_atomic
 
@@ -40,61 +42,139 @@ def table(headers: Sequence[str], rows: Sequence[Sequence[str]]) -> list[str]:
     return lines
 
 
-SUMMARY_HEADERS = [
-    "domain",
-    "objects",
-    "task planner",
-    "motion planner",
-    "runs",
-    "solved",
-    "solved (95% CI)",
-    "compared",
-    "time q1 / median / q3 (s)",
-    "task s",
-    "motion s",
-    "state updates",
-    "task calls",
-    "motion calls",
-    "plan length",
-    "trajectory length",
-    "plan cost",
+SUMMARY = [  # (header, cell of an aggregate row)
+    ("problem", lambda r: str(r.problem)),
+    ("variant", lambda r: str(r.variant) or "–"),
+    ("objects", lambda r: str(int(r.n_objects))),
+    ("approach", lambda r: str(r.approach)),
+    ("task planner", lambda r: str(r.task_planner)),
+    ("motion planner", lambda r: str(r.motion_planner)),
+    ("runs", lambda r: str(int(r.runs))),
+    ("solved", lambda r: str(int(r.solved))),
+    (
+        "solved (95% CI)",
+        lambda r: f"{100 * r.solved_rate:.0f}% ({100 * r.ci_low:.0f}–{100 * r.ci_high:.0f})",
+    ),
+    ("compared", lambda r: str(int(r.common_instances))),
+    ("time q1 / median / q3 (s)", lambda r: f"{fmt(r.time_q1)} / {fmt(r.time_median)} / {fmt(r.time_q3)}"),
+    ("task s", lambda r: fmt(r.task_time_median)),
+    ("motion s", lambda r: fmt(r.motion_time_median)),
+    ("state updates", lambda r: fmt(r.state_updates_median, 1)),
+    ("task calls", lambda r: fmt(r.task_planner_calls_median, 1)),
+    ("motion calls", lambda r: fmt(r.motion_planner_calls_median, 1)),
+    ("IK calls", lambda r: fmt(r.ik_calls_median, 0)),
+    ("collision checks", lambda r: fmt(r.collision_checks_median, 0)),
+    ("plan length", lambda r: fmt(r.plan_length_median, 1)),
+    ("trajectory length", lambda r: fmt(r.trajectory_length_median)),
+    ("plan cost", lambda r: fmt(r.plan_cost_median)),
+    ("peak MB", lambda r: fmt(r.peak_rss_mb_max, 0)),
+    ("timeout / memout / crash", lambda r: f"{r.timeouts} / {r.memouts} / {r.crashs}"),
 ]
 
+PAIRED_HEADERS = [
+    "instances",
+    "A",
+    "B",
+    "runs",
+    "solved A",
+    "solved B",
+    "both",
+    "only A",
+    "only B",
+    "median s A",
+    "median s B",
+    "median ratio B/A",
+    "Wilcoxon p",
+    "McNemar p",
+]
 
-def summary_cells(row: Row) -> list[str]:
-    return [
-        row.domain,
-        str(row.n_objects),
-        row.task_planner,
-        row.motion_planner,
-        str(row.runs),
-        f"{row.solved}",
-        f"{100 * row.solved_rate:.0f}% ({100 * row.ci_low:.0f}–{100 * row.ci_high:.0f})",
-        str(row.common_instances),
-        f"{fmt(row.time_q1)} / {fmt(row.time_median)} / {fmt(row.time_q3)}",
-        fmt(row.task_time_median),
-        fmt(row.motion_time_median),
-        fmt(row.state_updates_median, 1),
-        fmt(row.task_planner_calls_median, 1),
-        fmt(row.motion_planner_calls_median, 1),
-        fmt(row.plan_length_median, 1),
-        fmt(row.trajectory_length_median),
-        fmt(row.plan_cost_median),
+PER_INSTANCE_ROWS = 50  # per pair in the Markdown; every row is in paired.csv
+
+
+def summary_table(rows: pd.DataFrame) -> list[str]:
+    return table([h for h, _ in SUMMARY], [[cell(r) for _, cell in SUMMARY] for r in rows.itertuples()])
+
+
+def paired_lines(pairs: Sequence[Paired]) -> list[str]:
+    """The paired-comparison table and, per pair, its per-instance table."""
+    lines = table(
+        PAIRED_HEADERS,
+        [
+            [
+                p.group,
+                p.a,
+                p.b,
+                str(p.instances),
+                str(p.solved_a),
+                str(p.solved_b),
+                str(p.both),
+                str(p.only_a),
+                str(p.only_b),
+                fmt(p.median_a),
+                fmt(p.median_b),
+                fmt(p.median_ratio),
+                fmt_p(p.wilcoxon_p),
+                fmt_p(p.mcnemar_p),
+            ]
+            for p in pairs
+        ],
+    )
+    lines += [
+        "",
+        "Medians over the instances both solved; the ratio is the median of the per-instance ratios "
+        "(below 1: B is faster). Wilcoxon signed-rank (two-sided) on the times of the instances both "
+        "solved; exact McNemar (two-sided) on solved / unsolved; `–` where nothing differs.",
+        "",
+        "### Per instance",
+        "",
     ]
+    for p in pairs:
+        lines += [f"**{p.group}**: A = {p.a}, B = {p.b}", ""]
+        shown = p.table.head(PER_INSTANCE_ROWS)
+        lines += table(
+            ["instance seed", "planner seed", "A", "time A (s)", "B", "time B (s)", "B/A"],
+            [
+                [
+                    str(r.instance_seed),
+                    str(r.planner_seed),
+                    str(r.outcome_a),
+                    fmt(r.time_a),
+                    str(r.outcome_b),
+                    fmt(r.time_b),
+                    fmt(r.ratio),
+                ]
+                for r in shown.itertuples()
+            ],
+        )
+        if len(p.table) > len(shown):
+            lines.append(f"({len(p.table) - len(shown)} more rows in `paired.csv`)")
+        lines.append("")
+    return lines
+
+
+def fmt_p(value: float) -> str:
+    if value != value:  # NaN
+        return "–"
+    return f"{value:.3g}"
 
 
 def write_report(folder: Path, out: Path, thumbnails: bool = True) -> Path:
     """Everything for one results folder; returns the Markdown file."""
     records = load_records(folder)
+    frame = records_frame(records)
     rows = aggregate(records)
+    pairs = within(frame)
     out.mkdir(parents=True, exist_ok=True)
-    _write_aggregates(rows, out / "aggregates.csv")
+    write_atomic(out / "aggregates.csv", rows.to_csv(index=False))
     images = {
-        "coverage": plots.coverage_plot(records, out / "coverage.png"),
+        "coverage": plots.coverage_plot(frame, out / "coverage.png"),
+        "solved rate vs objects": plots.solved_rate_plot(rows, out / "solved_vs_objects.png"),
         "time vs objects": plots.time_vs_objects_plot(rows, out / "time_vs_objects.png"),
-        "time breakdown": plots.time_breakdown_plot(rows, out / "time_breakdown.png"),
-        "state updates vs objects": plots.updates_vs_objects_plot(records, out / "updates_vs_objects.png"),
+        "time breakdown": plots.time_breakdown_plot(frame, out / "time_breakdown.png"),
+        "state updates vs objects": plots.updates_vs_objects_plot(frame, out / "updates_vs_objects.png"),
+        "outcomes": plots.outcomes_plot(frame, out / "outcomes.png"),
     }
+    scatters = _scatters(pairs, out)
     thumbs = _thumbnails(folder, records, out) if thumbnails else {}
     lines = [f"# tampbench report: {folder.name}", "", f"Results folder: `{folder}`", ""]
     lines += _provenance(folder)
@@ -107,15 +187,21 @@ def write_report(folder: Path, out: Path, thumbnails: bool = True) -> Path:
     lines += table(["outcome", "runs"], [[k, str(v)] for k, v in outcome_counts(records).items()])
     lines += [
         "",
-        "## Per domain, size and planner combination",
+        "## Per problem, variant, size and combination",
         "",
         "Times (wall clock, task planning, motion planning) are medians over the instances that "
-        "*every* planner combination of the same domain and size solved (`compared` of them); "
-        "the other columns are over each combination's own solved runs.",
+        "*every* combination (approach, task planner, motion planner) of the same problem, variant "
+        "and size solved (`compared` of them); the other columns are over each combination's own "
+        "solved runs; peak MB is the largest run's.",
         "",
     ]
-    lines += table(SUMMARY_HEADERS, [summary_cells(r) for r in rows])
-    lines += ["", "## Plots", ""]
+    lines += summary_table(rows)
+    if pairs:
+        lines += ["", "## Paired comparisons (instance by instance)", ""]
+        lines += paired_lines(pairs)
+        write_atomic(out / "paired.csv", _paired_csv(pairs))
+        lines += [f"![{name}]({path.name})" for name, path in scatters.items()]
+    lines += ["", "## Plots", "", "Every plot is also written as SVG beside its PNG.", ""]
     lines += [f"![{name}]({path.name})" for name, path in images.items()]
     if thumbs:
         lines += ["", "## Instances", ""]
@@ -127,79 +213,46 @@ def write_report(folder: Path, out: Path, thumbnails: bool = True) -> Path:
 
 
 def write_comparison(first: Path, second: Path, out: Path) -> Path:
-    """A comparative report of two results folders (e.g. two planner versions), per combination."""
-    a, b = load_records(first), load_records(second)
+    """Folder A against folder B (e.g. two versions), each combination paired with itself."""
+    frame_a, frame_b = records_frame(load_records(first)), records_frame(load_records(second))
+    pairs = between(frame_a, frame_b)
     out.mkdir(parents=True, exist_ok=True)
-
-    def by_combo(records: list[RunRecord]) -> dict[tuple[str, int, str, str], list[RunRecord]]:
-        groups: dict[tuple[str, int, str, str], list[RunRecord]] = {}
-        for r in records:
-            groups.setdefault((r.domain, r.n_objects, r.task_planner, r.motion_planner), []).append(r)
-        return groups
-
-    groups_a, groups_b = by_combo(a), by_combo(b)
-    rows = []
-    for key in sorted(set(groups_a) | set(groups_b)):
-        runs_a, runs_b = groups_a.get(key, []), groups_b.get(key, [])
-        solved_a = {instance_key(r): r for r in runs_a if r.solved}
-        solved_b = {instance_key(r): r for r in runs_b if r.solved}
-        common = sorted(set(solved_a) & set(solved_b))
-        time_a = median(solved_a[k].wall_time_s for k in common)
-        time_b = median(solved_b[k].wall_time_s for k in common)
-        ratio = time_b / time_a if common and time_a > 0 else math.nan
-        rows.append(
-            [
-                key[0],
-                str(key[1]),
-                key[2],
-                key[3],
-                f"{len(solved_a)}/{len(runs_a)}",
-                f"{len(solved_b)}/{len(runs_b)}",
-                str(len(common)),
-                fmt(time_a),
-                fmt(time_b),
-                fmt(ratio),
-            ]
-        )
     lines = [
         f"# tampbench comparison: {first.name} (A) vs {second.name} (B)",
         "",
         f"A: `{first}`  ",
         f"B: `{second}`",
         "",
-        "Median times over the instances both solved; ratio = B / A (below 1: B is faster).",
+        "Each combination of each problem, variant and size in A is paired with the same in B, "
+        "instance by instance.",
         "",
     ]
-    lines += table(
-        [
-            "domain",
-            "objects",
-            "task planner",
-            "motion planner",
-            "solved A",
-            "solved B",
-            "both",
-            "median s A",
-            "median s B",
-            "ratio",
-        ],
-        rows,
-    )
+    if pairs:
+        lines += paired_lines(pairs)
+        write_atomic(out / "paired.csv", _paired_csv(pairs))
+        lines += [f"![{name}]({path.name})" for name, path in _scatters(pairs, out).items()]
+    else:
+        lines.append("The two folders have no problem, variant, size and combination in common.")
     markdown = "\n".join(lines) + "\n"
     write_atomic(out / "comparison.md", markdown)
     write_atomic(out / "comparison.html", _html(markdown, "comparison"))
     return out / "comparison.md"
 
 
-def _write_aggregates(rows: Sequence[Row], path: Path) -> None:
-    import io
+def _scatters(pairs: Sequence[Paired], out: Path) -> dict[str, Path]:
+    """One scatter plot per (A, B), over every group they were compared on."""
+    by_pair: dict[tuple[str, str], list[Paired]] = {}
+    for pair in pairs:
+        by_pair.setdefault((pair.a, pair.b), []).append(pair)
+    images = {}
+    for number, ((a, b), group) in enumerate(sorted(by_pair.items()), start=1):
+        images[f"{a} vs {b}"] = plots.scatter_plot(group, out / f"scatter-{number}.png")
+    return images
 
-    buffer = io.StringIO()
-    writer = csv.DictWriter(buffer, fieldnames=Row.columns())
-    writer.writeheader()
-    for row in rows:
-        writer.writerow(row.__dict__)
-    write_atomic(path, buffer.getvalue())
+
+def _paired_csv(pairs: Sequence[Paired]) -> str:
+    tables = [p.table.assign(group=p.group, a=p.a, b=p.b) for p in pairs]
+    return pd.concat(tables, ignore_index=True).to_csv(index=False)
 
 
 def _provenance(folder: Path) -> list[str]:
@@ -239,43 +292,16 @@ def _thumbnails(folder: Path, records: Sequence[RunRecord], out: Path) -> dict[s
     return pictures
 
 
-def _html(markdown: str, title: str) -> str:
-    """A self-contained HTML page of the (simple) Markdown this module writes."""
-    body: list[str] = []
-    in_table = False
-    for line in markdown.splitlines():
-        if line.startswith("|"):
-            cells = [c.strip() for c in line.strip("|").split("|")]
-            if all(set(c) <= {"-", " "} for c in cells):
-                continue
-            if not in_table:
-                body.append("<table>")
-                in_table = True
-                body.append("<tr>" + "".join(f"<th>{html.escape(c)}</th>" for c in cells) + "</tr>")
-            else:
-                body.append("<tr>" + "".join(f"<td>{html.escape(c)}</td>" for c in cells) + "</tr>")
-            continue
-        if in_table:
-            body.append("</table>")
-            in_table = False
-        if line.startswith("# "):
-            body.append(f"<h1>{html.escape(line[2:])}</h1>")
-        elif line.startswith("## "):
-            body.append(f"<h2>{html.escape(line[3:])}</h2>")
-        elif line.startswith("!["):
-            alt, _, rest = line[2:].partition("](")
-            body.append(f'<img alt="{html.escape(alt)}" src="{html.escape(rest.rstrip(")"))}">')
-        elif line.startswith("- "):
-            body.append(f"<li>{html.escape(line[2:])}</li>")
-        elif line.strip():
-            body.append(f"<p>{html.escape(line)}</p>")
-    if in_table:
-        body.append("</table>")
+def _html(markdown_text: str, title: str) -> str:
+    """A self-contained HTML page of the report's Markdown (the `markdown` package, with tables)."""
+    import markdown
+
+    body = markdown.markdown(markdown_text, extensions=["tables"])
     style = (
         "body{font-family:sans-serif;max-width:1200px;margin:2em auto}table{border-collapse:collapse;"
         "font-size:12px}td,th{border:1px solid #ccc;padding:3px 6px}img{max-width:600px;margin:4px}"
     )
     return (
         f"<!doctype html><html><head><meta charset='utf-8'><title>{html.escape(title)}</title>"
-        f"<style>{style}</style></head><body>{''.join(body)}</body></html>\n"
+        f"<style>{style}</style></head><body>{body}</body></html>\n"
     )

@@ -1,12 +1,21 @@
-"""PNG plots of a results folder (matplotlib, headless)."""
+"""The report's plots (matplotlib, headless), each written as PNG and SVG.
+
+Lines over the number of objects are drawn per *series*: problem, problem variant without its size
+parameters, and combination (approach, task planner, motion planner); parts that are the same for
+every line are left out of the legend.
+"""
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from pathlib import Path
 
-from tampbench.report.aggregate import Row, median
-from tampbench.results.record import RunRecord
+import pandas as pd
+
+from tampbench.report.paired import Paired, group_label
+
+OUTCOME_ORDER = ["solved", "timeout", "motion-failed", "memout", "crash"]
 
 
 def _pyplot():  # type: ignore[no-untyped-def]
@@ -18,107 +27,197 @@ def _pyplot():  # type: ignore[no-untyped-def]
     return plt
 
 
-def combo_label(task_planner: str, motion_planner: str) -> str:
-    return f"{task_planner} + {motion_planner}"
+def series_labels(frame: pd.DataFrame) -> pd.Series:
+    """A legend label per row of `frame` (runs or aggregate rows) from the parts that differ."""
+    parts = ["problem", "series", "combo"]
+    varying = [p for p in parts if frame[p].nunique() > 1] or ["combo"]
+    return frame[varying].astype(str).agg(lambda values: " · ".join(v for v in values if v), axis=1)
 
 
-def coverage_plot(records: Sequence[RunRecord], path: Path) -> Path:
-    """Fraction of runs solved within t seconds, per planner combination (a cactus plot)."""
+def coverage_plot(frame: pd.DataFrame, path: Path) -> Path:
+    """Fraction of runs solved within t seconds (log axis), one panel per group of instances."""
     plt = _pyplot()
-    figure, axes = plt.subplots(figsize=(6, 4))
-    combos: dict[str, list[RunRecord]] = {}
-    for r in records:
-        combos.setdefault(combo_label(r.task_planner, r.motion_planner), []).append(r)
-    for label, runs in sorted(combos.items()):
-        times = sorted(r.wall_time_s for r in runs if r.solved)
-        limit = max((r.time_limit_s for r in runs), default=1.0)
-        xs = [0.0] + [t for t in times for _ in (0, 1)] + [limit]
-        ys = [0.0] + [v for i in range(len(times)) for v in (i / len(runs), (i + 1) / len(runs))]
-        ys.append(len(times) / len(runs))
-        axes.plot(xs, ys, label=label)
-    axes.set_xlabel("time (s)")
-    axes.set_ylabel("fraction of runs solved")
-    axes.set_ylim(0, 1.05)
-    axes.grid(alpha=0.3)
-    axes.legend(fontsize=7)
-    axes.set_title("Coverage")
+    frame = frame.sort_values(["problem", "series", "n_objects", "variant"], kind="stable")
+    groups = list(frame.groupby(["problem", "variant", "n_objects"], sort=False))
+    columns = min(3, len(groups))
+    rows = math.ceil(len(groups) / columns)
+    figure, axes_grid = plt.subplots(rows, columns, figsize=(4.2 * columns, 3.2 * rows), squeeze=False)
+    for axes, ((problem, variant, size), group) in zip(axes_grid.flat, groups, strict=False):
+        limit = float(group["time_limit_s"].max())
+        for label, runs in group.groupby("combo", sort=True):
+            times = sorted(runs.loc[runs["solved"], "wall_time_s"].clip(lower=1e-3))
+            xs = [1e-3, *times, limit]
+            ys = [0.0, *[(i + 1) / len(runs) for i in range(len(times))], len(times) / len(runs)]
+            axes.step(xs, ys, where="post", label=label)
+        axes.set_xscale("log")
+        axes.set_xlim(left=max(1e-2, min(0.5, limit / 1000)), right=limit)
+        axes.set_ylim(0, 1.05)
+        axes.set_title(group_label(str(problem), str(variant), int(size)), fontsize=8)
+        axes.set_xlabel("time (s)")
+        axes.set_ylabel("fraction solved")
+        axes.grid(alpha=0.3, which="both")
+        axes.legend(fontsize=6)
+    for axes in list(axes_grid.flat)[len(groups) :]:
+        axes.set_visible(False)
+    figure.suptitle("Coverage over time")
     return _save(figure, plt, path)
 
 
-def time_vs_objects_plot(rows: Sequence[Row], path: Path) -> Path:
+def solved_rate_plot(rows: pd.DataFrame, path: Path) -> Path:
+    """Solved rate vs. number of objects, with 95% Wilson intervals."""
     plt = _pyplot()
     figure, axes = plt.subplots(figsize=(6, 4))
-    for label, points in _series(rows, "time_median").items():
-        axes.plot([x for x, _ in points], [y for _, y in points], marker="o", label=label)
+    for label, points in rows.assign(label=series_labels(rows)).groupby("label", sort=True):
+        points = points.sort_values("n_objects")
+        errors = [points["solved_rate"] - points["ci_low"], points["ci_high"] - points["solved_rate"]]
+        axes.errorbar(
+            points["n_objects"], points["solved_rate"], yerr=errors, marker="o", capsize=3, label=label
+        )
     axes.set_xlabel("objects")
-    axes.set_ylabel("median time (s), commonly solved")
+    axes.set_ylabel("solved rate (95% Wilson interval)")
+    axes.set_ylim(-0.02, 1.05)
+    axes.grid(alpha=0.3)
+    axes.legend(fontsize=7)
+    axes.set_title("Solved rate vs. number of objects")
+    return _save(figure, plt, path)
+
+
+def time_vs_objects_plot(rows: pd.DataFrame, path: Path) -> Path:
+    """Median time over the commonly solved instances, with quartile bars."""
+    plt = _pyplot()
+    figure, axes = plt.subplots(figsize=(6, 4))
+    rows = rows[rows["common_instances"] > 0]
+    for label, points in rows.assign(label=series_labels(rows)).groupby("label", sort=True):
+        points = points.sort_values("n_objects")
+        errors = [points["time_median"] - points["time_q1"], points["time_q3"] - points["time_median"]]
+        axes.errorbar(
+            points["n_objects"], points["time_median"], yerr=errors, marker="o", capsize=3, label=label
+        )
+    axes.set_xlabel("objects")
+    axes.set_ylabel("median time (s), commonly solved; bars: quartiles")
     axes.grid(alpha=0.3)
     axes.legend(fontsize=7)
     axes.set_title("Median time vs. number of objects")
     return _save(figure, plt, path)
 
 
-def updates_vs_objects_plot(records: Sequence[RunRecord], path: Path) -> Path:
+def updates_vs_objects_plot(frame: pd.DataFrame, path: Path) -> Path:
     plt = _pyplot()
     figure, axes = plt.subplots(figsize=(6, 4))
-    combos: dict[str, dict[int, list[int]]] = {}
-    for r in records:
-        if r.solved:
-            by_size = combos.setdefault(combo_label(r.task_planner, r.motion_planner), {})
-            by_size.setdefault(r.n_objects, []).append(r.state_updates)
-    for label, by_size in sorted(combos.items()):
-        sizes = sorted(by_size)
-        axes.plot(sizes, [median(by_size[s]) for s in sizes], marker="s", label=label)
+    solved = frame[frame["solved"]]
+    solved = solved.assign(label=series_labels(solved)) if len(solved) else solved.assign(label=[])
+    for label, runs in solved.groupby("label", sort=True):
+        medians = runs.groupby("n_objects")["state_updates"].median()
+        axes.plot(medians.index, medians.values, marker="s", label=label)
     axes.set_xlabel("objects")
     axes.set_ylabel("median state updates (solved runs)")
     axes.grid(alpha=0.3)
-    axes.legend(fontsize=7)
+    if len(solved):
+        axes.legend(fontsize=7)
     axes.set_title("State updates vs. number of objects")
     return _save(figure, plt, path)
 
 
-def time_breakdown_plot(rows: Sequence[Row], path: Path) -> Path:
-    """Median task-planning, motion-planning and other time per (size, combination)."""
-    plt = _pyplot()
-    figure, axes = plt.subplots(figsize=(7, 4))
-    labels, task, motion, other = [], [], [], []
-    for row in rows:
-        if row.common_instances == 0:
-            continue
-        labels.append(f"{row.n_objects} obj\n{row.task_planner}\n{row.motion_planner}")
-        task.append(row.task_time_median)
-        motion.append(row.motion_time_median)
-        other.append(max(0.0, row.time_median - row.task_time_median - row.motion_time_median))
-    positions = range(len(labels))
-    axes.bar(positions, task, label="task planning")
-    axes.bar(positions, motion, bottom=task, label="motion planning")
-    axes.bar(
-        positions,
-        other,
-        bottom=[a + b for a, b in zip(task, motion, strict=True)],
-        label="other (IK, checks, generators)",
+BREAKDOWN = [
+    ("task planning", "task_plan_time_s"),
+    ("motion planning", "motion_plan_time_s"),
+    ("inverse kinematics", "ik_time_s"),
+    ("other (collision checks, generators)", "other_time_s"),
+    ("validation", "validation_time_s"),
+]
+
+
+def time_breakdown(frame: pd.DataFrame) -> pd.DataFrame:
+    """Mean seconds per run of each part, per group and combination. Each run's parts add up to its
+    time (other = wall - task - motion - IK) plus validation, so the bars add up too."""
+    other = (
+        frame["wall_time_s"] - frame["task_plan_time_s"] - frame["motion_plan_time_s"] - frame["ik_time_s"]
     )
-    axes.set_xticks(list(positions), labels, fontsize=6)
-    axes.set_ylabel("median time (s)")
-    axes.legend(fontsize=7)
+    frame = frame.assign(other_time_s=other.clip(lower=0.0)).sort_values(
+        ["problem", "series", "n_objects", "variant", "combo"], kind="stable"
+    )
+    columns = [column for _, column in BREAKDOWN]
+    keys = ["problem", "variant", "n_objects", "combo"]
+    return frame.groupby(keys, sort=False)[columns].mean().reset_index()
+
+
+def time_breakdown_plot(frame: pd.DataFrame, path: Path) -> Path:
+    """Horizontal stacked bars, one per group and combination, top to bottom."""
+    plt = _pyplot()
+    parts = time_breakdown(frame)
+    figure, axes = plt.subplots(figsize=(11, 1.2 + 0.35 * len(parts)))
+    labels = [
+        f"{group_label(str(r.problem), str(r.variant), int(r.n_objects))} | {r.combo}"
+        for r in parts.itertuples()
+    ]
+    positions = list(range(len(parts)))[::-1]
+    left = [0.0] * len(parts)
+    for name, column in BREAKDOWN:
+        values = list(parts[column])
+        axes.barh(positions, values, left=left, label=name)
+        left = [a + b for a, b in zip(left, values, strict=True)]
+    axes.set_yticks(positions, labels, fontsize=6)
+    axes.set_xlabel("mean seconds per run (all runs)")
+    axes.legend(fontsize=7, loc="lower right")
     axes.set_title("Where the time goes")
     return _save(figure, plt, path)
 
 
-def _series(rows: Sequence[Row], field: str) -> dict[str, list[tuple[int, float]]]:
-    series: dict[str, list[tuple[int, float]]] = {}
-    for row in rows:
-        value = getattr(row, field)
-        if value == value:  # not NaN
-            series.setdefault(combo_label(row.task_planner, row.motion_planner), []).append(
-                (row.n_objects, value)
-            )
-    return {k: sorted(v) for k, v in sorted(series.items())}
+def outcomes_plot(frame: pd.DataFrame, path: Path) -> Path:
+    """Runs per outcome, per combination (stacked)."""
+    plt = _pyplot()
+    counts = frame.groupby(["combo", "outcome"]).size().unstack(fill_value=0)
+    order = [o for o in OUTCOME_ORDER if o in counts.columns]
+    order += sorted(set(counts.columns) - set(order))
+    figure, axes = plt.subplots(figsize=(max(6.0, 1.2 * len(counts) + 2), 4))
+    bottom = [0] * len(counts)
+    for outcome in order:
+        values = list(counts[outcome])
+        axes.bar(range(len(counts)), values, bottom=bottom, label=outcome)
+        bottom = [a + b for a, b in zip(bottom, values, strict=True)]
+    axes.set_xticks(list(range(len(counts))), [c.replace(": ", ":\n") for c in counts.index], fontsize=6)
+    axes.set_ylabel("runs")
+    axes.legend(fontsize=7)
+    axes.set_title("Outcomes per combination")
+    return _save(figure, plt, path)
+
+
+def scatter_plot(pairs: Sequence[Paired], path: Path) -> Path:
+    """Time of A vs. time of B per instance (log axes, unsolved at the time limit, the diagonal),
+    one colour per group of instances."""
+    plt = _pyplot()
+    figure, axes = plt.subplots(figsize=(5, 5))
+    low, high = math.inf, 0.0
+    for pair in pairs:
+        table = pair.table
+        if table.empty:
+            continue
+        xs, ys = table["time_a"].clip(lower=1e-2), table["time_b"].clip(lower=1e-2)
+        both = table["outcome_a"].eq("solved") & table["outcome_b"].eq("solved")
+        points = axes.scatter(xs[both], ys[both], s=18, label=pair.group)
+        axes.scatter(xs[~both], ys[~both], s=30, marker="x", color=points.get_facecolor()[0])
+        low, high = min(low, float(xs.min()), float(ys.min())), max(high, float(xs.max()), float(ys.max()))
+    if high > 0:
+        low, high = low / 1.5, high * 1.5
+        axes.plot([low, high], [low, high], color="grey", linewidth=0.8)
+        axes.set_xlim(low, high)
+        axes.set_ylim(low, high)
+    axes.set_xscale("log")
+    axes.set_yscale("log")
+    first = pairs[0] if pairs else None
+    axes.set_xlabel(f"A: {first.a if first else ''} (s)", fontsize=7)
+    axes.set_ylabel(f"B: {first.b if first else ''} (s)", fontsize=7)
+    axes.grid(alpha=0.3, which="both")
+    axes.legend(fontsize=6, title="x: not solved by both (at the limit)", title_fontsize=6)
+    axes.set_title("Time per instance")
+    return _save(figure, plt, path)
 
 
 def _save(figure, plt, path: Path) -> Path:  # type: ignore[no-untyped-def]
+    """Write `path` (PNG) and the same figure as SVG beside it; returns the PNG."""
     path.parent.mkdir(parents=True, exist_ok=True)
     figure.tight_layout()
     figure.savefig(path, dpi=110)
+    figure.savefig(path.with_suffix(".svg"))
     plt.close(figure)
     return path

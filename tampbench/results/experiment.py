@@ -72,6 +72,7 @@ def prepare_sweep(folder: Path, sweep: Any) -> None:
                 "task_planners": list(sweep.task_planners),
                 "motion_planners": list(sweep.motion_planners),
                 "planner_seeds": list(sweep.planner_seeds),
+                "approaches": list(sweep.approaches),
                 "limits": sweep.limits.__dict__,
                 "interface": sweep.interface.__dict__,
             },

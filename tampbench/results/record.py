@@ -38,8 +38,11 @@ class RunRecord:
     planner_peak_rss_mb: float
     time_limit_s: float
     variant: str = ""  # the sweep's problem parameters, e.g. "objects.count=10"
+    approach: str = "interface-layer"  # the TAMP approach (`tampbench list`)
     process_wall_s: float = 0.0  # the run's whole process: start-up, run, validation, files
     max_plan_length: int = 0  # the longest task plan the run tried to refine
+    ik_time_s: float = 0.0  # inside inverse kinematics (part of wall_time_s)
+    validation_time_s: float = 0.0  # re-checking the solution (after wall_time_s, inside process_wall_s)
     # domain columns: empty (None) where the domain has no such notion or the run found no plan
     pull_distance_m: float | None = None  # drawer: how far the solution pulls the drawer
     outer_moved: bool | None = None  # drawer: whether the solution moves the outer object

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 import os
+import time
 from collections.abc import Sequence
 
 import numpy as np
@@ -40,6 +41,7 @@ class ArmIK:
         self.upper = [float(i[9]) for i in infos]
         self.kinematics = panda_kinematics()
         self.calls = 0
+        self.time_s = 0.0  # spent in `solve_many` (the run's `ik_time_s`)
         world.on_close(self.close)
 
     def close(self) -> None:
@@ -60,6 +62,15 @@ class ArmIK:
     ) -> list[tuple[float, ...] | None]:
         """`solve` for many targets, each with its own seeds, in one batch (the same answers as one
         by one, several times faster: the solver's cost is per numpy call, not per row)."""
+        started = time.perf_counter()
+        try:
+            return self._solve_many(targets, seeds)
+        finally:
+            self.time_s += time.perf_counter() - started
+
+    def _solve_many(
+        self, targets: Sequence[Pose], seeds: Sequence[Sequence[tuple[float, ...]]]
+    ) -> list[tuple[float, ...] | None]:
         answers: list[tuple[float, ...] | None] = [None] * len(targets)
         matrices, batch_seeds, which = [], [], []
         for index, (target, own) in enumerate(zip(targets, seeds, strict=True)):

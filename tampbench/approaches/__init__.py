@@ -1,0 +1,1 @@
+"""TAMP approaches: the interface layer (Alg. 1 + Alg. 2) and the baselines it is compared with."""
