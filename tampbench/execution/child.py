@@ -50,6 +50,7 @@ def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
     from tampbench.interface.memo import MemoizingRefiner
     from tampbench.interface.trajectory import path_length
     from tampbench.motion.ompl_planner import configure_ompl
+    from tampbench.motion.recording import RecordingPlanner
     from tampbench.motion.registry import MOTION_PLANNERS
     from tampbench.taskplan.base import PlannerLimits
     from tampbench.taskplan.registry import make_task_planner
@@ -59,7 +60,7 @@ def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
     instance = domain.instance_from_dict(request.instance)
     problem = domain.initial_problem(instance)
     task_planner = make_task_planner(request.task_planner)
-    motion_planner = MOTION_PLANNERS.make(request.motion_planner)
+    motion_planner = RecordingPlanner(MOTION_PLANNERS.make(request.motion_planner))
     limits = request.limits
     calls = 0
 
@@ -104,6 +105,7 @@ def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
     segments = [s for step in loop.steps for s in step.segments]
     plan = list(loop.plan)
     write_json(folder / "trace.json", {"iterations": loop.trace, "learned_facts": loop.learned_facts})
+    write_json(folder / "motion_queries.json", {"queries": [q.to_dict() for q in motion_planner.records]})
     outcome, reason, states = Outcome.UNEXPLAINED, loop.message, 0
     validation_started = time.perf_counter()
     if loop.status == "refined":
