@@ -1,7 +1,7 @@
 """Benchmark: laying out a table for dinner (Srivastava et al. 2014, V.C) with 1 to 4 cup/bowl pairs.
 
     python benchmarks/dinner_layout.py [--pairs 1 2 3 4] [--seeds 10] [--time-limit 120] [--jobs 1]
-        [--task-planner fd-seq-opt-lmcut] [--after-definite continue|restart]
+        [--task-planner fd-seq-opt-lmcut] [--after-definite continue|restart] [--check-optimal]
 
 Each (pairs, seed) is one run of problems/dinner_layout.yaml in its own process, cost-optimal task
 planning with fd-seq-opt-lmcut. Prints per number of pairs: the solved rate, median and quartiles of
@@ -20,6 +20,32 @@ from pathlib import Path
 from common import ROOT, quartiles, run_experiment
 
 
+def optimal_cost_for_learned(run_folder: Path, task_planner: str) -> int | None:
+    """The optimal plan cost from the initial state with every fact the run learned (outside the
+    timed run): a solved plan is optimal for what was learned when its cost equals this."""
+    import json
+    import tempfile
+
+    from tampbench.domains.registry import make_domain
+    from tampbench.execution.request import RunRequest
+    from tampbench.taskplan.base import PlannerLimits, TaskStatus
+    from tampbench.taskplan.pddl import plan_cost
+    from tampbench.taskplan.registry import make_task_planner
+
+    request = RunRequest.from_dict(json.loads((run_folder / "request.json").read_text("utf-8")))
+    learned = json.loads((run_folder / "trace.json").read_text("utf-8"))["learned_facts"]
+    domain = make_domain(request.domain)
+    problem = domain.initial_problem(domain.instance_from_dict(request.instance))
+    facts = {tuple(fact.strip("()").split()) for fact in learned}
+    task = problem.with_init(problem.init | facts)
+    with tempfile.TemporaryDirectory() as scratch:
+        limits = PlannerLimits(time_s=600, memory_mb=4096)
+        answer = make_task_planner(task_planner).solve(task, Path(scratch), limits)
+    if answer.status is not TaskStatus.SOLVED or answer.plan is None:
+        return None
+    return plan_cost(task, answer.plan)
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--pairs", type=int, nargs="+", default=[1, 2, 3, 4])
@@ -30,6 +56,9 @@ def main() -> int:
     parser.add_argument("--after-definite", choices=["continue", "restart"], default="continue",
                         help="replan from the refused step (Alg. 1) or the whole problem")
     parser.add_argument("--output", type=Path, default=ROOT / "benchmarks" / "results")
+    parser.add_argument("--check-optimal", action="store_true",
+                        help="after the runs, plan each solved run's problem once more from the initial "
+                        "state with all it learned, and count the plans whose cost is optimal for that")
     args = parser.parse_args()
     print(f"dinner layout: pairs {args.pairs}, {args.seeds} seeds, {args.time_limit:g} s limit, "
           f"{args.task_planner} + ompl-rrtconnect, after definite failures: {args.after_definite}, "
@@ -52,11 +81,12 @@ def main() -> int:
             "interface: {max_refine_attempts: 200, samples_per_reference: 3, "
             f"after_definite: {args.after_definite}}}\n"
         )
-        rows.append((pairs, run_experiment(config_text, args.output / f"{name}.yaml", args.jobs, show)))
+        rows.append((pairs, run_experiment(config_text, args.output / f"{name}.yaml", args.jobs, show), name))
 
     print()
-    print("pairs  solved   median s  (q1, q3)        tray   cost  updates  planner calls  task share")
-    for pairs, records in rows:
+    print("pairs  solved   median s  (q1, q3)        tray   cost  first  updates  planner calls  task share"
+          + ("  optimal" if args.check_optimal else ""))
+    for pairs, records, name in rows:
         solved = [r for r in records if r.solved]
         times = [r.wall_time_s if r.solved else max(r.wall_time_s, args.time_limit) for r in records]
         q1, median, q3 = quartiles(times)
@@ -67,14 +97,20 @@ def main() -> int:
 
         tray = f"{sum(bool(r.used_tray) for r in solved)}/{len(solved)}"
         cost, updates = med([r.plan_cost for r in solved]), med([r.state_updates for r in solved])
+        first = med([r.first_plan_cost for r in solved if r.first_plan_cost is not None])
+        optimal = ""
+        if args.check_optimal:
+            best = [optimal_cost_for_learned(args.output / name / "runs" / r.run_id, args.task_planner)
+                    for r in solved]
+            optimal = f"  {sum(b == r.plan_cost for b, r in zip(best, solved, strict=True)):>3}/{len(solved)}"
         print(f"{pairs:>5}  {len(solved):>2}/{len(records):<3}  {median:8.2f}  ({q1:.2f}, {q3:.2f})"
-              f"  {tray:>6}  {cost:>5}  {updates:>7}"
-              f"  {med([r.task_planner_calls for r in records]):>13}  {100 * share:9.0f}%")
-    outcomes = sorted({(pairs, r.outcome) for pairs, records in rows for r in records if not r.solved})
+              f"  {tray:>6}  {cost:>5}  {first:>5}  {updates:>7}"
+              f"  {med([r.task_planner_calls for r in records]):>13}  {100 * share:9.0f}%{optimal}")
+    outcomes = sorted({(pairs, r.outcome) for pairs, records, _ in rows for r in records if not r.solved})
     for pairs, outcome in outcomes:
-        count = sum(1 for p, records in rows if p == pairs for r in records if r.outcome == outcome)
+        count = sum(1 for p, records, _ in rows if p == pairs for r in records if r.outcome == outcome)
         print(f"  {pairs} pairs, {outcome}: {count}")
-    print(f"peak memory {max(r.peak_rss_mb for _, records in rows for r in records):.0f} MB")
+    print(f"peak memory {max(r.peak_rss_mb for _, records, _ in rows for r in records):.0f} MB")
     return 0
 
 

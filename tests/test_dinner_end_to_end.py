@@ -42,6 +42,7 @@ def test_one_pair_is_carried_by_hand(tmp_path: Path) -> None:
     assert not record["used_tray"] and not any("tray" in a.name for a in plan)
     assert [a.name for a in plan].count("move") == 1
     assert 24 <= record["plan_cost"] < 30  # a move, two picks, two places; any plan with the tray costs 30+
+    assert record["first_plan_cost"] == record["plan_cost"]  # nothing refused: the first plan it is
     # seed 0: the cup's setting is on the other side from where it starts: passed over, not reached across
     assert record["handoffs"] == 1 and "handoff" in [a.name for a in plan]
     (run,) = sorted((tmp_path / "one" / "runs").iterdir())
@@ -55,6 +56,7 @@ def test_three_pairs_go_on_the_tray(tmp_path: Path) -> None:
     names = [a.name for a in plan]
     assert record["used_tray"] and "lift-tray" in names and "set-tray-down" in names
     assert names.count("place-near") + names.count("place-far") == 6
+    assert 0 < record["first_plan_cost"] <= record["plan_cost"]  # optimal first, refusals only add
 
 
 def test_a_bowl_on_a_cup_is_refused_and_becomes_a_fact(tmp_path: Path) -> None:

@@ -49,7 +49,7 @@ def no_feedback_loop(
         result.status = FIRST_PLAN_FAILURES.get(first.status, "task-planner-failed")
         result.message = f"first task plan: {first.status.value}: {first.message}"
         return result
-    plan = first.plan
+    plan = result.first_plan = first.plan
     epoch = 0
     while time.perf_counter() < deadline:
         clock, motion_before = time.perf_counter(), motion_time()

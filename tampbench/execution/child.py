@@ -53,6 +53,7 @@ def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
     from tampbench.motion.recording import RecordingPlanner
     from tampbench.motion.registry import MOTION_PLANNERS
     from tampbench.taskplan.base import PlannerLimits
+    from tampbench.taskplan.pddl import plan_cost
     from tampbench.taskplan.registry import make_task_planner
 
     configure_ompl(request.planner_seed)
@@ -73,6 +74,7 @@ def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
             PlannerLimits(time_s=time_limit, memory_mb=max(256, limits.memory_mb // 2)),
         )
 
+    costed = any(action.cost is not None for action in problem.domain.actions)  # a model with costs
     start = time.perf_counter()
     deadline = start + limits.time_s
     scene = domain.build_scene(instance)
@@ -135,6 +137,7 @@ def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
         "collision_checks": checks,
         "plan_length": len(plan) if outcome in (Outcome.SOLVED, Outcome.INVALID_PLAN) else 0,
         "max_plan_length": max((len(i["plan"]) for i in loop.trace), default=0),
+        "first_plan_cost": plan_cost(problem, loop.first_plan) if loop.first_plan and costed else None,
         "trajectory_length": path_length(segments),
         "validation_states": states,
         "n_objects": domain.n_objects(instance),

@@ -39,6 +39,7 @@ class LoopResult:
     #              "motion-failed"
     steps: tuple[RefinedStep, ...] = ()
     plan: tuple[GroundAction, ...] = ()
+    first_plan: tuple[GroundAction, ...] = ()  # the task planner's plan of the initial state
     message: str = ""
     trace: list[dict[str, Any]] = field(default_factory=list)
     task_planner_calls: int = 0
@@ -110,6 +111,7 @@ def interface_loop(
         result.message = f"first task plan: {first.status.value}: {first.message}"
         return result
     plan: tuple[GroundAction, ...] = first.plan
+    result.first_plan = first.plan
     step, prefix, start_state = 0, (), start
     anchor_step, anchor_state = 0, initial_state
     definite_facts: tuple[Atom, ...] = ()  # learned from definite failures, kept until a reset

@@ -123,6 +123,9 @@ def aggregate(records: Sequence[RunRecord]) -> pd.DataFrame:
                     "plan_length_median": solved["plan_length"].median(),
                     "trajectory_length_median": solved["trajectory_length"].median(),
                     "plan_cost_median": pd.to_numeric(solved["plan_cost"], errors="coerce").median(),
+                    "first_plan_cost_median": pd.to_numeric(
+                        solved["first_plan_cost"], errors="coerce"
+                    ).median(),
                     "peak_rss_mb_max": runs["peak_rss_mb"].max(),
                     **{f"{name}s": int((runs["outcome"] == name).sum()) for name in FAILURES},
                 }

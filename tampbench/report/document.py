@@ -66,7 +66,7 @@ SUMMARY = [  # (header, cell of an aggregate row)
     ("collision checks", lambda r: fmt(r.collision_checks_median, 0)),
     ("plan length", lambda r: fmt(r.plan_length_median, 1)),
     ("trajectory length", lambda r: fmt(r.trajectory_length_median)),
-    ("plan cost", lambda r: fmt(r.plan_cost_median)),
+    ("plan cost (first plan's)", lambda r: f"{fmt(r.plan_cost_median)} ({fmt(r.first_plan_cost_median)})"),
     ("peak MB", lambda r: fmt(r.peak_rss_mb_max, 0)),
     ("timeout / memout / crash", lambda r: f"{r.timeouts} / {r.memouts} / {r.crashs}"),
 ]

@@ -43,6 +43,7 @@ class RunRecord:
     max_plan_length: int = 0  # the longest task plan the run tried to refine
     ik_time_s: float = 0.0  # inside inverse kinematics (part of wall_time_s)
     validation_time_s: float = 0.0  # re-checking the solution (after wall_time_s, inside process_wall_s)
+    first_plan_cost: int | None = None  # the first task plan's cost (None: no first plan)
     # domain columns: empty (None) where the domain has no such notion or the run found no plan
     pull_distance_m: float | None = None  # drawer: how far the solution pulls the drawer
     outer_moved: bool | None = None  # drawer: whether the solution moves the outer object
@@ -73,7 +74,7 @@ class RunRecord:
 
     @staticmethod
     def domain_columns() -> list[str]:
-        """The optional columns only some domains fill (empty elsewhere)."""
+        """The optional columns, empty where a run has no such value (most are a domain's own)."""
         return [f.name for f in fields(RunRecord) if f.default is None]
 
     @staticmethod

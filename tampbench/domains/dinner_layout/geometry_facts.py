@@ -35,13 +35,10 @@ def stacking_failure(top: Tableware, bottom: Tableware) -> tuple[Atom, ...]:
     return () if can_stack(top, bottom) else (("unstackable", top.name, bottom.name),)
 
 
-def refused_stackings(pieces: Sequence[Tableware], top: str, bottom: str) -> list[Atom]:
-    """The module's answer when asked to put `top` on `bottom` and refusing: every stacking it
-    refuses that involves either piece (what cannot stand on `bottom`, what `top` cannot stand on)."""
-    by_name = {p.name: p for p in pieces}
-    pairs = [(p, by_name[bottom]) for p in pieces if p.name != bottom]
-    pairs += [(by_name[top], q) for q in pieces if q.name not in (top, bottom)]
-    return [fact for a, b in pairs for fact in stacking_failure(a, b)]
+def refused_stackings(pieces: Sequence[Tableware]) -> list[Atom]:
+    """The module's answer when it refuses a stacking by diameter: every stacking of `pieces` it
+    refuses for that reason (true of the pieces wherever they stand), so one refusal teaches all."""
+    return [fact for a in pieces for b in pieces if a.name != b.name for fact in stacking_failure(a, b)]
 
 
 def side_of(base: tuple[float, float, float], point: tuple[float, float]) -> str:

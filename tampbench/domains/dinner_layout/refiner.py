@@ -68,6 +68,12 @@ FINGER_REACH = CUP_GRASP_DEPTH + 0.011 + 0.004  # tool point below the top, fing
 MAX_STACK_HEIGHT = 0.25  # a stack on the tray stands at most this tall (m): reach, and stability
 
 
+def sinks(top: Piece, bottom: Piece) -> bool:
+    """Whether `top`, nested in the bowl `bottom`, would stand out of it less than the fingers need
+    to take it out again: a property of the two pieces only (wherever the bowl stands)."""
+    return nests(top, bottom) and stacked_base(top, bottom) + top.height - bottom.height < FINGER_REACH
+
+
 @dataclass(frozen=True)
 class Refusal:
     """A stacking the stackability module refuses, and the facts it answers with."""
@@ -342,7 +348,7 @@ class DinnerRefiner(ClutteredTableRefiner):
         top, bottom = self.instance.piece(obj), self.instance.piece(below)
         if not can_stack(tableware(top), tableware(bottom)):
             pieces = [tableware(p) for p in self.instance.pieces]
-            facts = tuple(refused_stackings(pieces, obj, below))
+            facts = tuple(refused_stackings(pieces))
             yield Candidate(
                 {}, Refusal(f"{obj} cannot stand on {below}", facts), f"{obj} on {below}: refused"
             )
@@ -350,10 +356,12 @@ class DinnerRefiner(ClutteredTableRefiner):
         (x, y, z), _ = state.object_poses[below]
         support = z - bottom.height / 2 + stacked_base(top, bottom)
         floor = state.object_poses[TRAY][0][2] + self.instance.tray.floor
-        rim = z + bottom.height / 2
-        if nests(top, bottom) and support + top.height - rim < FINGER_REACH:
+        if sinks(top, bottom):  # a property of the pair: so is every other pair that would sink
+            pieces = self.instance.pieces
+            every = [(a.name, b.name) for a in pieces for b in pieces if sinks(a, b)]
             refusal = Refusal(
-                f"{obj} would sink into {below} below the fingers' reach", (("unstackable", obj, below),)
+                f"{obj} would sink into {below} below the fingers' reach",
+                tuple(("unstackable", a, b) for a, b in every),
             )
             yield Candidate({}, refusal, f"{obj} in {below}: could not be taken out")
             return

@@ -97,16 +97,32 @@ class TrayWatch:
         if slip > GRIP_SLIP:
             raise ReplayError(f"the right hand slips {slip * 100:.1f} cm along the tray's rim")
 
-    def take(self, scene: Any, instance: DinnerInstance, conf: RobotConf, part: str, obj: str,
-             poses: dict[str, Pose], held: dict[str, Attachment]) -> str | None:
+    def take(
+        self,
+        scene: Any,
+        instance: DinnerInstance,
+        conf: RobotConf,
+        part: str,
+        obj: str,
+        poses: dict[str, Pose],
+        held: dict[str, Attachment],
+    ) -> str | None:
         problem = take(scene, instance, conf, part, obj, poses, held)
         if problem is None and obj == TRAY:
             self.left_to_tray = held[TRAY].tool_to_object
             self.right_on_tray = multiply(invert(poses[TRAY]), scene.robot.tool_pose("right"))
         return problem
 
-    def let_go(self, scene: Any, instance: DinnerInstance, conf: RobotConf, part: str, obj: str,
-               poses: dict[str, Pose], held: dict[str, Attachment]) -> str | None:
+    def let_go(
+        self,
+        scene: Any,
+        instance: DinnerInstance,
+        conf: RobotConf,
+        part: str,
+        obj: str,
+        poses: dict[str, Pose],
+        held: dict[str, Attachment],
+    ) -> str | None:
         problem = let_go(scene, instance, conf, part, obj, poses, held)
         if problem is None and obj == TRAY:
             self.right_on_tray = self.left_to_tray = None
