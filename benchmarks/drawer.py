@@ -24,10 +24,10 @@ from common import ROOT, quartiles, run_experiment
 
 def blocking(request) -> tuple[bool, float]:  # type: ignore[no-untyped-def]
     """Whether the outer object stands in the way of the shortest useful opening, and that opening."""
-    from tampbench.domains.cluttered_table.refiner import RefinerSettings
     from tampbench.domains.drawer.refiner import DrawerRefiner
     from tampbench.domains.drawer.spec import OUTER
     from tampbench.domains.registry import make_domain
+    from tampbench.manipulation.refiner import RefinerSettings
 
     domain = make_domain(request.domain)
     scene = domain.build_scene(domain.instance_from_dict(request.instance))

@@ -95,8 +95,8 @@ def test_the_validator_refuses_a_piece_taken_from_afar_or_let_go_in_the_air() ->
 
 
 def test_the_validator_notices_the_right_hand_slipping_on_the_carried_tray() -> None:
-    from tampbench.domains.cluttered_table.validation import ReplayError
     from tampbench.domains.dinner_layout.validation import TrayWatch
+    from tampbench.manipulation.replay import ReplayError
     from tampbench.world.transforms import invert, multiply
 
     inst = instance({"pairs": 1})

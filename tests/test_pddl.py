@@ -5,8 +5,9 @@ from pathlib import Path
 import pytest
 
 from tampbench.domains.cluttered_table.model import DOMAIN, initial_problem
-from tampbench.domains.cluttered_table.spec import Cylinder, generate
+from tampbench.domains.cluttered_table.spec import generate
 from tampbench.features import Feature
+from tampbench.manipulation.table import Cylinder
 from tampbench.taskplan.pddl import (
     GroundAction,
     apply,

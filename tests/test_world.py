@@ -8,8 +8,8 @@ import numpy as np
 import pybullet as p
 import pytest
 
-from tampbench.domains.cluttered_table.grasps import side_grasp_tool_pose
-from tampbench.domains.cluttered_table.refiner import REACH_SEEDS
+from tampbench.manipulation.grasps import side_grasp_tool_pose
+from tampbench.manipulation.refiner import REACH_SEEDS
 from tampbench.world.collision import Attachment, CollisionChecker
 from tampbench.world.ik import TOOL_LINK, ArmIK
 from tampbench.world.panda_kinematics import panda_kinematics

@@ -19,29 +19,20 @@ from tampbench.config.reader import (
     positive,
 )
 from tampbench.errors import ConfigError, InstanceGenerationError
+from tampbench.manipulation.table import (
+    BASE_MARGIN,
+    Cylinder,
+    CylinderObjects,
+    TableSpec,
+    arms_check,
+    number_pair,
+    seeds_check,
+)
 
 GRIPPER_OPENING = 0.08  # metres; objects must be thinner than this to be grasped
 TARGET_RULES = ("random", "center", "farthest")
 PLACEMENT_ATTEMPTS = 20000
-BASE_MARGIN = 1.6  # metres around the table within which the robot's base may move
 FIXED_GAP = 0.005  # metres fixed objects keep between their surfaces
-
-
-@dataclass(frozen=True)
-class Cylinder:
-    name: str
-    x: float
-    y: float
-    radius: float
-    height: float
-
-
-@dataclass(frozen=True)
-class TableSpec:
-    center: tuple[float, float]
-    size: tuple[float, float]
-    height: float  # height of the top surface
-    thickness: float = 0.04
 
 
 @dataclass(frozen=True)
@@ -66,22 +57,6 @@ class ClutteredTableSpec:
         return asdict(self)
 
 
-class CylinderObjects:
-    """Lookups for an instance whose `objects` are `Cylinder`s (shared by the domains' instances)."""
-
-    objects: tuple[Cylinder, ...]
-
-    @property
-    def object_names(self) -> list[str]:
-        return [o.name for o in self.objects]
-
-    def obj(self, name: str) -> Cylinder:
-        for o in self.objects:
-            if o.name == name:
-                return o
-        raise KeyError(name)
-
-
 @dataclass(frozen=True)
 class ClutteredTableInstance(CylinderObjects):
     """One generated problem: the table, the objects with their poses, the target, the robot start."""
@@ -100,12 +75,6 @@ class ClutteredTableInstance(CylinderObjects):
         return asdict(self)
 
 
-def _pair(value: Any) -> tuple[float, float]:
-    if isinstance(value, list):
-        return (float(value[0]), float(value[1]))
-    return (float(value), float(value))
-
-
 def read_spec(section: Section, name: str) -> ClutteredTableSpec:
     """Validate a cluttered-table problem mapping (already past its `domain` key)."""
     table_s = section.section("table", required=False)
@@ -120,8 +89,8 @@ def read_spec(section: Section, name: str) -> ClutteredTableSpec:
 
     obj_s = section.section("objects", required=False)
     count = obj_s.take("count", (int, list), 5, count_or_range("objects"))
-    radius = _pair(obj_s.take("radius", (float, list), [0.02, 0.026], number_range))
-    height = _pair(obj_s.take("height", (float, list), [0.12, 0.16], number_range))
+    radius = number_pair(obj_s.take("radius", (float, list), [0.02, 0.026], number_range))
+    height = number_pair(obj_s.take("height", (float, list), [0.12, 0.16], number_range))
     if radius[0] <= 0:
         raise obj_s.error("radius", f"must be > 0, got {radius[0]}")
     radius_problem = _graspable_radius(radius[1])
@@ -146,8 +115,8 @@ def read_spec(section: Section, name: str) -> ClutteredTableSpec:
             f"({start[0]}, {start[1]}) lies outside where the base may go: within {BASE_MARGIN} m "
             "of the table's edges",
         )
-    arms = tuple(section.take("arms", list, ["left", "right"], _arms_check))
-    seeds = section.take("seeds", list, [0, 1, 2], _seeds_check)
+    arms = tuple(section.take("arms", list, ["left", "right"], arms_check))
+    seeds = section.take("seeds", list, [0, 1, 2], seeds_check)
     section.finish()
     return ClutteredTableSpec(
         name=name,
@@ -166,12 +135,6 @@ def read_spec(section: Section, name: str) -> ClutteredTableSpec:
     )
 
 
-def _arms_check(value: Any) -> str | None:
-    if value and all(a in ("left", "right") for a in value) and len(set(value)) == len(value):
-        return None
-    return f"expected a non-empty list of distinct arms from [left, right], got {value!r}"
-
-
 def _graspable_radius(value: float) -> str | None:
     if value <= 0:
         return f"must be > 0, got {value}"
@@ -181,12 +144,6 @@ def _graspable_radius(value: float) -> str | None:
             f"less 1 cm: radius {value} is too large (at most 0.034)"
         )
     return None
-
-
-def _seeds_check(value: Any) -> str | None:
-    if value and all(isinstance(v, int) and not isinstance(v, bool) and v >= 0 for v in value):
-        return None
-    return f"expected a non-empty list of non-negative integers, got {value!r}"
 
 
 def _read_fixed(obj_s: Section) -> list[Cylinder]:

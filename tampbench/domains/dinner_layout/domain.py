@@ -78,8 +78,8 @@ class DinnerLayout:
     def make_refiner(
         self, scene: Any, motion_planner: Any, interface: Any, motion_time_s: float, deadline: float
     ) -> Any:
-        from tampbench.domains.cluttered_table.refiner import RefinerSettings
         from tampbench.domains.dinner_layout.refiner import DinnerRefiner
+        from tampbench.manipulation.refiner import RefinerSettings
 
         settings = RefinerSettings(
             samples_per_reference=interface.samples_per_reference,

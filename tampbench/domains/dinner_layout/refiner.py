@@ -26,13 +26,6 @@ from typing import Any
 
 import numpy as np
 
-from tampbench.domains.cluttered_table import grasps
-from tampbench.domains.cluttered_table.refiner import (
-    ClutteredTableRefiner,
-    PickData,
-    PutdownData,
-    RefinerSettings,
-)
 from tampbench.domains.dinner_layout.geometry_facts import Tableware, can_stack, refused_stackings
 from tampbench.domains.dinner_layout.scene import (
     BOWL_WALL,
@@ -46,9 +39,16 @@ from tampbench.domains.dinner_layout.scene import (
     tray_spots,
 )
 from tampbench.domains.dinner_layout.spec import BOWL, DinnerInstance, Piece
-from tampbench.domains.drawer.refiner import TOP_SEEDS
 from tampbench.interface.refinement import Candidate, GeoState, StepFailure, StepSuccess
 from tampbench.interface.trajectory import BOTH, Segment
+from tampbench.manipulation import grasps
+from tampbench.manipulation.refiner import (
+    TOP_SEEDS,
+    PickData,
+    PickPlaceRefiner,
+    PutdownData,
+    RefinerSettings,
+)
 from tampbench.motion.query import SpaceKind, first_invalid
 from tampbench.taskplan.pddl import Atom, GroundAction
 from tampbench.world.collision import Attachment
@@ -111,7 +111,7 @@ def tableware(piece: Piece) -> Tableware:
     return Tableware(piece.name, piece.kind, piece.diameter, piece.height)
 
 
-class DinnerRefiner(ClutteredTableRefiner):
+class DinnerRefiner(PickPlaceRefiner):
     """Refiner of the dinner layout; builds on the cluttered table's grasp checks and arm motions."""
 
     def __init__(

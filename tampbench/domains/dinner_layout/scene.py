@@ -11,9 +11,9 @@ import math
 from collections.abc import Collection, Mapping
 from dataclasses import dataclass
 
-from tampbench.domains.cluttered_table.grasps import top_grasp_tool_pose
-from tampbench.domains.cluttered_table.scene import REST_GAP, Scene, add_table
 from tampbench.domains.dinner_layout.spec import BOWL, DinnerInstance, Piece, TraySpec
+from tampbench.manipulation.grasps import top_grasp_tool_pose
+from tampbench.manipulation.table import REST_GAP, Scene, add_table
 from tampbench.world.collision import CollisionChecker
 from tampbench.world.ik import ArmIK
 from tampbench.world.robot import Robot

@@ -18,8 +18,8 @@ from typing import Any
 import numpy as np
 
 from tampbench.config.reader import Section, count_or_range, number_range, numbers, positive
-from tampbench.domains.cluttered_table.spec import TableSpec, _pair, _seeds_check
 from tampbench.errors import InstanceGenerationError
+from tampbench.manipulation.table import TableSpec, number_pair, seeds_check
 
 CUP, BOWL = "cup", "bowl"
 STANDOFF = 0.20  # from the stance to the near edge of a table (the torso's front is at 0.15)
@@ -141,15 +141,15 @@ def read_spec(section: Section, name: str) -> DinnerSpec:
     tray_s.finish()
     pieces = section.section("pieces", required=False)
     cup = pieces.section("cup", required=False)
-    cup_diameter = _pair(cup.take("diameter", (float, list), [0.056, 0.062], number_range))
-    cup_height = _pair(cup.take("height", (float, list), [0.08, 0.09], number_range))
+    cup_diameter = number_pair(cup.take("diameter", (float, list), [0.056, 0.062], number_range))
+    cup_height = number_pair(cup.take("height", (float, list), [0.08, 0.09], number_range))
     cup.finish()
     bowl = pieces.section("bowl", required=False)
-    bowl_diameter = _pair(bowl.take("diameter", (float, list), [0.115, 0.125], number_range))
-    bowl_height = _pair(bowl.take("height", (float, list), [0.05, 0.06], number_range))
+    bowl_diameter = number_pair(bowl.take("diameter", (float, list), [0.115, 0.125], number_range))
+    bowl_height = number_pair(bowl.take("height", (float, list), [0.05, 0.06], number_range))
     bowl.finish()
-    forward = _pair(pieces.take("forward", list, [0.26, 0.62], number_range))
-    lateral = _pair(pieces.take("lateral", list, [0.28, 0.62], number_range))
+    forward = number_pair(pieces.take("forward", list, [0.26, 0.62], number_range))
+    lateral = number_pair(pieces.take("lateral", list, [0.28, 0.62], number_range))
     min_gap = pieces.take("min_gap", float, 0.03, positive)
     fixed = tuple(_read_fixed(pieces))
     pieces.finish()
@@ -167,7 +167,7 @@ def read_spec(section: Section, name: str) -> DinnerSpec:
     settings = tuple((float(a), float(b)) for a, b in settings_value)
     cup_offset = section.take("cup_offset", float, 0.17, positive)
     random_names = section.take("random_names", bool, True)
-    seeds = tuple(section.take("seeds", list, [0, 1, 2], _seeds_check))
+    seeds = tuple(section.take("seeds", list, [0, 1, 2], seeds_check))
     section.finish()
     if fixed:
         pairs = (len(fixed), len(fixed))

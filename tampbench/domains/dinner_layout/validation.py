@@ -14,9 +14,6 @@ import math
 from collections.abc import Sequence
 from typing import Any
 
-from tampbench.domains.cluttered_table.scene import REST_GAP
-from tampbench.domains.cluttered_table.validation import ReplayError, ValidationReport
-from tampbench.domains.cluttered_table.validation import validate as validate_replay
 from tampbench.domains.dinner_layout.geometry_facts import can_stack
 from tampbench.domains.dinner_layout.refiner import tableware
 from tampbench.domains.dinner_layout.scene import (
@@ -30,6 +27,9 @@ from tampbench.domains.dinner_layout.scene import (
 )
 from tampbench.domains.dinner_layout.spec import BOWL, DinnerInstance, Piece
 from tampbench.interface.trajectory import BOTH, Segment
+from tampbench.manipulation.replay import ReplayError, ValidationReport
+from tampbench.manipulation.replay import validate as validate_replay
+from tampbench.manipulation.table import REST_GAP
 from tampbench.taskplan.pddl import GroundAction
 from tampbench.world.collision import Attachment
 from tampbench.world.robot import RobotConf

@@ -44,8 +44,8 @@ class Drawer:
 
     def make_refiner(self, scene: Any, motion_planner: Any, interface: Any, motion_time_s: float,
                      deadline: float) -> Any:
-        from tampbench.domains.cluttered_table.refiner import RefinerSettings
         from tampbench.domains.drawer.refiner import DrawerRefiner
+        from tampbench.manipulation.refiner import RefinerSettings
 
         settings = RefinerSettings(samples_per_reference=interface.samples_per_reference,
                                    candidate_order=interface.candidate_order, motion_time_s=motion_time_s)

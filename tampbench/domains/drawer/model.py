@@ -11,8 +11,8 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from tampbench.domains.cluttered_table import model as table_model
 from tampbench.domains.drawer.spec import INNER, DrawerInstance
+from tampbench.manipulation import pick_place_model as table_model
 from tampbench.taskplan.pddl import ActionSchema, Domain, Problem, Quantified
 
 PULL_CLOSED, PULL_OPEN = "pull_closed", "pull_open"

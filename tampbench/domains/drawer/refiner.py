@@ -19,13 +19,13 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from tampbench.domains.cluttered_table import grasps
-from tampbench.domains.cluttered_table.refiner import REACH_SEEDS, ClutteredTableRefiner, PickData
 from tampbench.domains.drawer.model import OPEN_BASE, PULL_CLOSED
 from tampbench.domains.drawer.scene import CARCASS, DRAWER, DrawerScene
 from tampbench.domains.drawer.spec import INNER
 from tampbench.interface.refinement import Candidate, GeoState, StepFailure, StepSuccess
 from tampbench.interface.trajectory import Segment
+from tampbench.manipulation import grasps
+from tampbench.manipulation.refiner import REACH_SEEDS, TOP_SEEDS, PickData, PickPlaceRefiner
 from tampbench.motion.query import SpaceKind, first_invalid
 from tampbench.taskplan.pddl import Atom, GroundAction
 from tampbench.world.collision import Attachment
@@ -37,9 +37,6 @@ HANDLE_APPROACH = 0.08  # the hand comes to the handle from this far in front
 RELEASE_BACKOFF = 0.06  # and backs off this far after letting go
 RELEASE_LIFT = 0.075  # or lifts its fingers this far, over the handle bar
 MIN_PULL = 0.04
-# IK seeds for grasps from above (the arm's own frame): Panda's "ready" pose and a longer reach
-TOP_SEEDS: tuple[ArmConf, ...] = ((0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785),
-                                  (0.0, 0.3, 0.0, -1.8, 0.0, 2.1, 0.785))
 FINGER_CLEARANCE = 0.08  # room for the hand and wrist, coming down in front of the cabinet top
 
 
@@ -58,7 +55,7 @@ def drawer_pose(pull: float) -> Pose:
     return ((pull, 0.0, 0.0), IDENTITY_QUAT)
 
 
-class DrawerRefiner(ClutteredTableRefiner):
+class DrawerRefiner(PickPlaceRefiner):
     scene: DrawerScene
 
     def __init__(self, *args, **kwargs) -> None:  # type: ignore[no-untyped-def]

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from tampbench.domains.cluttered_table.scene import OBJECT_RGBA, REST_GAP, TARGET_RGBA, Scene, add_table
 from tampbench.domains.drawer.cabinet import Cabinet
 from tampbench.domains.drawer.spec import INNER, DrawerInstance
+from tampbench.manipulation.table import OBJECT_RGBA, REST_GAP, TARGET_RGBA, Scene, add_table
 from tampbench.world.collision import CollisionChecker
 from tampbench.world.ik import ArmIK
 from tampbench.world.robot import Robot

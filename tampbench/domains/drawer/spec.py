@@ -13,16 +13,16 @@ from typing import Any
 import numpy as np
 
 from tampbench.config.reader import Section, number_range, numbers, positive
-from tampbench.domains.cluttered_table.spec import (
+from tampbench.domains.drawer.cabinet import CabinetSpec
+from tampbench.errors import ConfigError
+from tampbench.manipulation.table import (
     Cylinder,
     CylinderObjects,
     TableSpec,
-    _arms_check,
-    _pair,
-    _seeds_check,
+    arms_check,
+    number_pair,
+    seeds_check,
 )
-from tampbench.domains.drawer.cabinet import CabinetSpec
-from tampbench.errors import ConfigError
 
 INNER, OUTER = "inner", "outer"
 
@@ -90,8 +90,8 @@ def read_spec(section: Section, name: str) -> DrawerSpec:
     inner = section.section("inner", required=False)
     inner_radius = inner.take("radius", float, 0.022, positive)
     inner_height = inner.take("height", float, 0.12, positive)
-    inner_depth = _pair(inner.take("depth", (float, list), [0.06, 0.30], number_range))
-    inner_lateral = _pair(inner.take("lateral", (float, list), [-0.08, 0.08], number_range))
+    inner_depth = number_pair(inner.take("depth", (float, list), [0.06, 0.30], number_range))
+    inner_lateral = number_pair(inner.take("lateral", (float, list), [-0.08, 0.08], number_range))
     inner.finish()
     inside = cabinet.depth - 2 * cabinet.wall - 0.01
     if inner_depth[0] < inner_radius + 0.01 or inner_depth[1] > inside - inner_radius:
@@ -105,8 +105,8 @@ def read_spec(section: Section, name: str) -> DrawerSpec:
     outer = section.section("outer", required=False)
     outer_radius = outer.take("radius", float, 0.03, positive)
     outer_height = outer.take("height", float, 0.15, positive)
-    outer_distance = _pair(outer.take("distance", (float, list), [0.10, 0.35], number_range))
-    outer_lateral = _pair(outer.take("lateral", (float, list), [-0.25, 0.25], number_range))
+    outer_distance = number_pair(outer.take("distance", (float, list), [0.10, 0.35], number_range))
+    outer_lateral = number_pair(outer.take("lateral", (float, list), [-0.25, 0.25], number_range))
     outer.finish()
     room = cabinet.front_x - (table.center[0] - table.size[0] / 2)
     if outer_distance[0] < outer_radius or outer_distance[1] > room - outer_radius:
@@ -114,8 +114,8 @@ def read_spec(section: Section, name: str) -> DrawerSpec:
                                                  f"{room - outer_radius:.3f}] (on the counter in front)")
     goal_region = _read_goal(section, table, cabinet)
     start = tuple(section.take("robot_start", list, [0.1, -0.6, 0.0], numbers(3)))
-    arms = tuple(section.take("arms", list, ["right"], _arms_check))
-    seeds = tuple(section.take("seeds", list, list(range(5)), _seeds_check))
+    arms = tuple(section.take("arms", list, ["right"], arms_check))
+    seeds = tuple(section.take("seeds", list, list(range(5)), seeds_check))
     section.finish()
     return DrawerSpec(name=name, table=table, cabinet=cabinet, inner_radius=inner_radius,
                       inner_height=inner_height, inner_depth=inner_depth, inner_lateral=inner_lateral,

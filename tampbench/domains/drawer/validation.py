@@ -6,12 +6,12 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
-from tampbench.domains.cluttered_table.validation import GRASP_TOLERANCE, ValidationReport
-from tampbench.domains.cluttered_table.validation import validate as replay_validate
 from tampbench.domains.drawer.model import initial_problem
 from tampbench.domains.drawer.scene import DRAWER, DrawerScene, build_scene
 from tampbench.domains.drawer.spec import INNER, DrawerInstance
 from tampbench.interface.trajectory import Segment
+from tampbench.manipulation.replay import GRASP_TOLERANCE, ValidationReport
+from tampbench.manipulation.replay import validate as replay_validate
 from tampbench.taskplan.pddl import GroundAction
 from tampbench.world.robot import RobotConf
 from tampbench.world.transforms import Pose

@@ -1,0 +1,40 @@
+"""Pose references (the paper's Sec. III): symbols of the task model that stand for poses.
+
+The task planner sees only these names; the interface layer's pose generators instantiate them.
+The manipulation domains share one naming: `base_init` (where the robot starts), `bp_<o>` (a base
+pose from which o can be grasped), `gp_<o>` (a grasping pose for o), `pdp_<o>` (a put-down pose
+for o) and `bpd_<o>` (a base pose from which o can be put down at `pdp_<o>`).
+"""
+
+from __future__ import annotations
+
+INIT_BASE = "base_init"
+GRASP_BASE_PREFIX = "bp_"
+GRASP_PREFIX = "gp_"
+PUTDOWN_PREFIX = "pdp_"
+PUTDOWN_BASE_PREFIX = "bpd_"
+
+
+def grasp_base_ref(obj: str) -> str:
+    return f"{GRASP_BASE_PREFIX}{obj}"
+
+
+def grasp_ref(obj: str) -> str:
+    return f"{GRASP_PREFIX}{obj}"
+
+
+def putdown_ref(obj: str) -> str:
+    return f"{PUTDOWN_PREFIX}{obj}"
+
+
+def putdown_base_ref(obj: str) -> str:
+    return f"{PUTDOWN_BASE_PREFIX}{obj}"
+
+
+def reference_subject(base_ref: str) -> tuple[str | None, str | None]:
+    """What a base-pose reference is about: (o, None) for bp_<o>, (None, o) for bpd_<o>."""
+    if base_ref.startswith(GRASP_BASE_PREFIX):
+        return base_ref[len(GRASP_BASE_PREFIX) :], None
+    if base_ref.startswith(PUTDOWN_BASE_PREFIX):
+        return None, base_ref[len(PUTDOWN_BASE_PREFIX) :]
+    return None, None

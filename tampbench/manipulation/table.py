@@ -1,0 +1,117 @@
+"""Tables and the cylinders on them: spec pieces, the scene with the robot, resting poses.
+
+Shared by every domain whose objects stand on tables (a domain's instance has a `table` and
+`objects` made of `Cylinder`s, with the `CylinderObjects` lookups).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+from tampbench.world.collision import CollisionChecker
+from tampbench.world.ik import ArmIK
+from tampbench.world.robot import Robot
+from tampbench.world.transforms import IDENTITY_QUAT, Pose
+from tampbench.world.world import World
+
+BASE_MARGIN = 1.6  # metres around the table within which the robot's base may move
+REST_GAP = 0.002  # objects rest this far above the table top, so resting is not touching
+TARGET_RGBA = (0.85, 0.15, 0.15, 1.0)
+OBJECT_RGBA = (0.2, 0.45, 0.85, 1.0)
+
+
+@dataclass(frozen=True)
+class Cylinder:
+    name: str
+    x: float
+    y: float
+    radius: float
+    height: float
+
+
+@dataclass(frozen=True)
+class TableSpec:
+    center: tuple[float, float]
+    size: tuple[float, float]
+    height: float  # height of the top surface
+    thickness: float = 0.04
+
+
+class CylinderObjects:
+    """Lookups for an instance whose `objects` are `Cylinder`s (shared by the domains' instances)."""
+
+    objects: tuple[Cylinder, ...]
+
+    @property
+    def object_names(self) -> list[str]:
+        return [o.name for o in self.objects]
+
+    def obj(self, name: str) -> Cylinder:
+        for o in self.objects:
+            if o.name == name:
+                return o
+        raise KeyError(name)
+
+
+def number_pair(value: Any) -> tuple[float, float]:
+    """A value or a [low, high] list of a spec, as (low, high)."""
+    if isinstance(value, list):
+        return (float(value[0]), float(value[1]))
+    return (float(value), float(value))
+
+
+def arms_check(value: Any) -> str | None:
+    if value and all(a in ("left", "right") for a in value) and len(set(value)) == len(value):
+        return None
+    return f"expected a non-empty list of distinct arms from [left, right], got {value!r}"
+
+
+def seeds_check(value: Any) -> str | None:
+    if value and all(isinstance(v, int) and not isinstance(v, bool) and v >= 0 for v in value):
+        return None
+    return f"expected a non-empty list of non-negative integers, got {value!r}"
+
+
+def resting_pose(table: TableSpec, obj: Cylinder, x: float, y: float) -> Pose:
+    return ((x, y, table.height + obj.height / 2 + REST_GAP), IDENTITY_QUAT)
+
+
+def add_table(world: World, table: TableSpec, name: str = "table") -> None:
+    half = (table.size[0] / 2, table.size[1] / 2, table.thickness / 2)
+    top = ((table.center[0], table.center[1], table.height - table.thickness / 2), IDENTITY_QUAT)
+    world.add_box(name, half, top, movable=False, rgba=(0.72, 0.58, 0.42, 1.0))
+    leg_height = table.height - table.thickness
+    for sx in (-1, 1):
+        for sy in (-1, 1):
+            leg = (
+                (
+                    table.center[0] + sx * (half[0] - 0.04),
+                    table.center[1] + sy * (half[1] - 0.04),
+                    leg_height / 2,
+                ),
+                IDENTITY_QUAT,
+            )
+            world.add_visual_box((0.025, 0.025, leg_height / 2), leg, (0.5, 0.4, 0.3, 1.0))
+
+
+@dataclass
+class Scene:
+    """The world of one instance with the robot, its IK solver and a collision checker."""
+
+    world: World
+    robot: Robot
+    ik: ArmIK
+    checker: CollisionChecker
+    instance: Any  # the domain's instance: its `table` and `objects` (`Cylinder`s) at least
+
+    def close(self) -> None:
+        self.world.close()
+
+    def camera(self, distance: float | None = None) -> tuple[tuple[float, float, float], float]:
+        """Where pictures look (a point) and from how far (default 2.4 m)."""
+        table = self.instance.table
+        return (table.center[0] - 0.25, table.center[1], table.height * 0.6), distance or 2.4
+
+    def initial_object_poses(self) -> dict[str, Pose]:
+        return {o.name: resting_pose(self.instance.table, o, o.x, o.y) for o in self.instance.objects}
