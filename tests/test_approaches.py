@@ -12,6 +12,7 @@ from click.testing import CliRunner
 from tampbench.approaches.registry import APPROACHES, approach_function
 from tampbench.cli.main import cli
 from tampbench.interface.loop import InterfaceSettings
+from tampbench.outcomes import Outcome
 from tampbench.results.record import RunRecord
 from tampbench.taskplan.base import TaskPlanResult, TaskStatus
 from tampbench.taskplan.pddl import Problem
@@ -54,7 +55,7 @@ def test_baselines_learn_nothing_and_never_replan(name: str, tmp_path: Path) -> 
     """Step b always fails: the interface layer replans around it, the baselines reseed until their
     reset budget is spent, asking the task planner once."""
     result, asked = _run_approach(name, {("b", 0), ("b", 1), ("b", 2)}, tmp_path, max_resets=3)
-    assert result.status == "motion-failed" and result.resets == 4
+    assert result.failure is Outcome.MOTION_FAILED and result.resets == 4
     assert len(asked) == 1 and result.task_planner_calls == 1
     assert result.state_updates == 0 and result.learned_facts == []
     assert all("updates" not in it for it in result.trace)
@@ -63,14 +64,14 @@ def test_baselines_learn_nothing_and_never_replan(name: str, tmp_path: Path) -> 
 
 def test_the_interface_layer_replans_where_the_baselines_fail(tmp_path: Path) -> None:
     result, asked = _run_approach("interface-layer", {("b", 0), ("b", 1), ("b", 2)}, tmp_path, max_resets=3)
-    assert result.status == "refined" and [a.name for a in result.plan] == ["a", "c"]
+    assert result.failure is None and [a.name for a in result.plan] == ["a", "c"]
     assert len(asked) == 2
 
 
 @pytest.mark.parametrize("name", ["interface-layer", "no-feedback", "error-free-only"])
 def test_every_approach_refines_a_plan_that_works(name: str, tmp_path: Path) -> None:
     result, _ = _run_approach(name, {("b", 0)}, tmp_path)
-    assert result.status == "refined" and [a.name for a in result.plan] == ["a", "b"]
+    assert result.failure is None and [a.name for a in result.plan] == ["a", "b"]
 
 
 def test_an_unknown_approach_is_a_located_error(tmp_path: Path) -> None:

@@ -16,6 +16,7 @@ from tampbench.interface.tryrefine import (
     SearchStats,
     try_refine,
 )
+from tampbench.outcomes import Outcome
 from tampbench.taskplan.base import TaskPlanResult, TaskStatus
 from tampbench.taskplan.pddl import GroundAction, Problem
 from tampbench.world.robot import RobotConf
@@ -137,7 +138,7 @@ def test_loop_updates_the_state_replans_and_keeps_the_refined_prefix(tmp_path: P
         deadline=time.perf_counter() + 10,
         task_time_limit_s=1,
     )
-    assert result.status == "refined"
+    assert result.failure is None
     assert [a.name for a in result.plan] == ["a", "c"]
     assert result.state_updates == 1 and result.learned_facts == ["(blocked x)"]
     assert ("blocked", "x") in seen_states[1]
@@ -162,7 +163,7 @@ def test_loop_resets_after_max_traj_count(tmp_path: Path) -> None:
         deadline=time.perf_counter() + 10,
         task_time_limit_s=1,
     )
-    assert result.status == "motion-failed" and result.resets == 2
+    assert result.failure is Outcome.MOTION_FAILED and result.resets == 2
     assert [it["result"] for it in result.trace] == ["reset", "reset"]
     assert all(len(it["updates"]) == 2 for it in result.trace)
 
@@ -196,7 +197,7 @@ def test_repeated_facts_count_towards_max_traj_count(tmp_path: Path) -> None:
         deadline=time.perf_counter() + 10,
         task_time_limit_s=1,
     )
-    assert result.status == "motion-failed"
+    assert result.failure is Outcome.MOTION_FAILED
     assert len(result.trace[0]["updates"]) == 2  # MaxTrajCount tries, the repeat included
     assert len(calls) == 2  # the planner was asked once about the one new state
     assert result.state_updates == 1
@@ -262,7 +263,7 @@ def test_after_a_definite_failure_the_loop_can_replan_the_whole_problem(tmp_path
             deadline=time.perf_counter() + 10,
             task_time_limit_s=1,
         )
-        assert result.status == "refined" and result.learned_facts == ["(refused b)"]
+        assert result.failure is None and result.learned_facts == ["(refused b)"]
         outcomes[mode] = [a.name for a in result.plan]
     # continue: the refined prefix (a) stays and the new plan follows it; restart: the new plan alone
     assert outcomes == {"continue": ["a", "c", "a"], "restart": ["c", "a"]}
@@ -291,6 +292,6 @@ def test_partial_trajectories_that_teach_nothing_count_towards_max_traj_count(tm
         deadline=time.perf_counter() + 10,
         task_time_limit_s=1,
     )
-    assert result.status == "motion-failed" and result.state_updates == 0
+    assert result.failure is Outcome.MOTION_FAILED and result.state_updates == 0
     assert [len(it["updates"]) for it in result.trace] == [2]
     assert all(u["facts"] == [] for u in result.trace[0]["updates"])

@@ -18,6 +18,7 @@ from tampbench.interface.loop import (
 )
 from tampbench.interface.refinement import GeoState, Refiner
 from tampbench.interface.tryrefine import Mode, RefinementFound, SearchLimits, SearchStats, try_refine
+from tampbench.outcomes import Outcome
 from tampbench.taskplan.base import TaskStatus
 from tampbench.taskplan.pddl import Problem
 
@@ -39,14 +40,14 @@ def no_feedback_loop(
     `settings.max_resets` bounds the reseeded searches after the first (None: until the deadline);
     `settings.max_refine_attempts` bounds each search, as in the interface layer.
     """
-    result = LoopResult(status="timeout")
+    result = LoopResult()
     remaining = deadline - time.perf_counter()
     if remaining <= 0.05:
         return result
     first = plan_task(problem, min(task_time_limit_s, remaining))
     result.task_planner_calls, result.task_plan_time_s = 1, first.time_s
     if first.status is not TaskStatus.SOLVED or first.plan is None:
-        result.status = FIRST_PLAN_FAILURES.get(first.status, "task-planner-failed")
+        result.failure = FIRST_PLAN_FAILURES.get(first.status, Outcome.TASK_PLANNER_FAILED)
         result.message = f"first task plan: {first.status.value}: {first.message}"
         return result
     plan = result.first_plan = first.plan
@@ -80,14 +81,14 @@ def no_feedback_loop(
         }
         result.trace.append(record)
         if isinstance(found, RefinementFound):
-            result.status, result.steps, result.plan = "refined", found.steps, plan
+            result.failure, result.steps, result.plan = None, found.steps, plan
             return result
         if time.perf_counter() >= deadline:
             break
         epoch += 1
         result.resets += 1
         if settings.max_resets is not None and result.resets > settings.max_resets:
-            result.status = "motion-failed"
+            result.failure = Outcome.MOTION_FAILED
             result.message = f"no refinement after {settings.max_resets} reseeded searches"
             return result
     return result

@@ -18,14 +18,6 @@ from tampbench.execution.request import RunRequest
 from tampbench.outcomes import Outcome
 from tampbench.results.store import write_json
 
-LOOP_OUTCOMES = {
-    "unsolvable": Outcome.UNSOLVABLE,
-    "timeout": Outcome.TIMEOUT,
-    "task-planner-failed": Outcome.TASK_PLANNER_FAILED,
-    "unsupported": Outcome.UNSUPPORTED,
-    "motion-failed": Outcome.MOTION_FAILED,
-}
-
 
 def peak_rss_mb(who: int) -> float:
     return resource.getrusage(who).ru_maxrss / 1024.0  # kilobytes on Linux
@@ -110,7 +102,7 @@ def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
     write_json(folder / "motion_queries.json", {"queries": [q.to_dict() for q in motion_planner.records]})
     outcome, reason, states = Outcome.UNEXPLAINED, loop.message, 0
     validation_started = time.perf_counter()
-    if loop.status == "refined":
+    if loop.failure is None:
         report = domain.validate(instance, plan, segments)
         states = report.states_checked
         outcome = Outcome.SOLVED if report.valid else Outcome.INVALID_PLAN
@@ -118,8 +110,8 @@ def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
         (folder / "plan.txt").write_text("\n".join(map(str, plan)) + "\n", encoding="utf-8")
         write_json(folder / "trajectory.json", {"segments": [s.to_dict() for s in segments]})
     else:
-        outcome = LOOP_OUTCOMES.get(loop.status, Outcome.UNEXPLAINED)
-        reason = loop.message or loop.status
+        outcome = loop.failure
+        reason = loop.message or loop.failure.value
     validation_time = time.perf_counter() - validation_started
     return {
         "outcome": outcome.value,
@@ -135,7 +127,7 @@ def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
         "motion_planner_calls": counters.motion_planner_calls,
         "ik_calls": ik_calls,
         "collision_checks": checks,
-        "plan_length": len(plan) if outcome in (Outcome.SOLVED, Outcome.INVALID_PLAN) else 0,
+        "plan_length": len(plan) if loop.failure is None else 0,
         "max_plan_length": max((len(i["plan"]) for i in loop.trace), default=0),
         "first_plan_cost": plan_cost(problem, loop.first_plan) if loop.first_plan and costed else None,
         "trajectory_length": path_length(segments),

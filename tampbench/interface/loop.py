@@ -16,6 +16,7 @@ from tampbench.interface.tryrefine import (
     SearchStats,
     try_refine,
 )
+from tampbench.outcomes import Outcome
 from tampbench.taskplan.base import TaskPlanResult, TaskStatus
 from tampbench.taskplan.pddl import Atom, GroundAction, Problem, State
 
@@ -35,8 +36,9 @@ class InterfaceSettings:
 
 @dataclass
 class LoopResult:
-    status: str  # "refined", "unsolvable", "timeout", "task-planner-failed", "unsupported",
-    #              "motion-failed"
+    """A run of an approach: the refinement, or the outcome that says why there is none."""
+
+    failure: Outcome | None = Outcome.TIMEOUT  # None once a refinement is found (validation decides)
     steps: tuple[RefinedStep, ...] = ()
     plan: tuple[GroundAction, ...] = ()
     first_plan: tuple[GroundAction, ...] = ()  # the task planner's plan of the initial state
@@ -72,7 +74,7 @@ def interface_loop(
 
     `motion_time` reports the motion-planning time spent so far (for the per-iteration trace).
     """
-    result = LoopResult(status="timeout")
+    result = LoopResult()
     initial_state: State = problem.init
     answers: dict[State, TaskPlanResult] = {}  # the planners are deterministic: ask once per state
 
@@ -107,7 +109,7 @@ def interface_loop(
     if first is None:
         return result
     if first.status is not TaskStatus.SOLVED or first.plan is None:
-        result.status = FIRST_PLAN_FAILURES.get(first.status, "task-planner-failed")
+        result.failure = FIRST_PLAN_FAILURES.get(first.status, Outcome.TASK_PLANNER_FAILED)
         result.message = f"first task plan: {first.status.value}: {first.message}"
         return result
     plan: tuple[GroundAction, ...] = first.plan
@@ -188,21 +190,21 @@ def interface_loop(
         record["result"] = "reset"
         result.resets += 1
         if settings.max_resets is not None and result.resets > settings.max_resets:
-            result.status = "motion-failed"
+            result.failure = Outcome.MOTION_FAILED
             result.message = f"no refinement after {settings.max_resets} resets"
             return result
         epoch += 1
         step, prefix, start_state = 0, (), start
         anchor_step, anchor_state = 0, initial_state
         definite_facts = ()
-    result.status = "timeout"
+    result.failure = Outcome.TIMEOUT
     return result
 
 
 FIRST_PLAN_FAILURES = {
-    TaskStatus.UNSOLVABLE: "unsolvable",
-    TaskStatus.UNSUPPORTED: "unsupported",
-    TaskStatus.TIMEOUT: "timeout",
+    TaskStatus.UNSOLVABLE: Outcome.UNSOLVABLE,
+    TaskStatus.UNSUPPORTED: Outcome.UNSUPPORTED,
+    TaskStatus.TIMEOUT: Outcome.TIMEOUT,
 }
 
 
@@ -227,5 +229,5 @@ def _finish(
 ) -> LoopResult:
     record["result"] = "refined"
     _timings(record, result, clock, motion_time)
-    result.status, result.steps, result.plan = "refined", found.steps, plan
+    result.failure, result.steps, result.plan = None, found.steps, plan
     return result
