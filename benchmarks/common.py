@@ -25,15 +25,15 @@ def run_experiment(config_text: str, config_path: Path, jobs: int,
     from tampbench.execution.request import requests_for
     from tampbench.execution.runner import execute_in_process
     from tampbench.results.experiment import prepare_experiment
-    from tampbench.results.folder import results_folder
+    from tampbench.results.folder import claim, results_folder
+    from tampbench.results.lock import folder_lock
     from tampbench.results.store import ResultStore
 
     config_path.parent.mkdir(parents=True, exist_ok=True)
     config_path.write_text(config_text, encoding="utf-8")
     config = load_run_config(config_path, config_path.parent)
     folder = results_folder(config.output, config.experiment)
-    prepare_experiment(folder, config)
-    store = ResultStore(folder)
+    claim(folder, "experiment")
 
     def one(request):  # type: ignore[no-untyped-def]
         done = store.finished(request.run_id)
@@ -44,5 +44,8 @@ def run_experiment(config_text: str, config_path: Path, jobs: int,
         on_record(record)
         return record
 
-    with ThreadPoolExecutor(max_workers=jobs) as pool:
-        return list(pool.map(one, requests_for(config)))
+    with folder_lock(folder):
+        prepare_experiment(folder, config)
+        store = ResultStore(folder)
+        with ThreadPoolExecutor(max_workers=jobs) as pool:
+            return list(pool.map(one, requests_for(config)))

@@ -236,6 +236,10 @@ def test_remove_results_checks_place_and_marker(tmp_path: Path) -> None:
         remove_results(nested, output)
     with pytest.raises(ConfigError, match="does not lie directly inside"):
         remove_results(output, output)
+    (folder / "runs").mkdir()
+    (folder / "runs.csv").write_text("x\n")
     remove_results(folder, output)
-    assert not folder.exists() and output.is_dir()
+    # the results are gone; the folder, its marker and its lock file (which the caller holds) stay
+    assert sorted(p.name for p in folder.iterdir()) == [MARKER] and output.is_dir()
     remove_results(folder, output)  # nothing there: nothing to do
+    remove_results(output / "missing", output)

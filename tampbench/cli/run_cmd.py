@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import statistics
 from pathlib import Path
+from typing import Any
 
 import click
 
@@ -29,11 +30,9 @@ def run(config: Path, output: Path | None, seeds: str | None, overwrite: bool) -
     from tampbench.config.run_config import load_run_config
     from tampbench.errors import ConfigError
     from tampbench.execution.request import requests_for
-    from tampbench.execution.runner import execute_in_process
     from tampbench.results.experiment import prepare_experiment
-    from tampbench.results.folder import remove_results, results_folder
-    from tampbench.results.record import RunRecord
-    from tampbench.results.store import ResultStore
+    from tampbench.results.folder import claim, remove_results, results_folder
+    from tampbench.results.lock import folder_lock
 
     run_config = load_run_config(config, output)
     if seeds is not None:
@@ -46,9 +45,20 @@ def run(config: Path, output: Path | None, seeds: str | None, overwrite: bool) -
         run_config = replace(run_config, instance_seeds=chosen)
     requests = requests_for(run_config)
     folder = results_folder(run_config.output, run_config.experiment, source=str(config), key="experiment")
-    if overwrite:
-        remove_results(folder, run_config.output)
-    prepare_experiment(folder, run_config)
+    claim(folder, "experiment")
+    with folder_lock(folder):
+        if overwrite:
+            remove_results(folder, run_config.output)
+        prepare_experiment(folder, run_config)
+        _run_all(requests, folder, run_config)
+
+
+def _run_all(requests: list, folder: Path, run_config: Any) -> None:  # type: ignore[type-arg]
+    """Each request in its own process, one after the other, skipping finished ones."""
+    from tampbench.execution.runner import execute_in_process
+    from tampbench.results.record import RunRecord
+    from tampbench.results.store import ResultStore
+
     store = ResultStore(folder)
     click.echo(
         f"{run_config.experiment}: {len(requests)} runs of {run_config.problem.name} with "

@@ -53,11 +53,10 @@ def sweep(
     """Run every combination in SWEEP_FILE; finished runs are skipped, so running again resumes."""
     from tampbench.config.sweep_config import load_sweep
     from tampbench.errors import ConfigError
-    from tampbench.execution.executors import run_locally, run_on_dask
     from tampbench.execution.request import sweep_requests
     from tampbench.results.experiment import prepare_sweep
-    from tampbench.results.folder import results_folder
-    from tampbench.results.store import ResultStore
+    from tampbench.results.folder import claim, results_folder
+    from tampbench.results.lock import folder_lock
 
     config = load_sweep(sweep_file, output)
     if executor == "dask" and not scheduler:
@@ -72,12 +71,24 @@ def sweep(
             "the sweep names the same run twice (duplicate problems or seeds)", source=str(sweep_file)
         )
     folder = results_folder(config.output, config.name, source=str(sweep_file), key="sweep")
-    prepare_sweep(folder, config)
+    claim(folder, "sweep")
+    with folder_lock(folder):
+        prepare_sweep(folder, config)
+        _run_sweep(requests, folder, config.name, workers, executor, scheduler, progress)
+
+
+def _run_sweep(  # type: ignore[no-untyped-def]
+    requests, folder: Path, name: str, workers: int, executor: str, scheduler: str | None, progress: bool
+) -> None:
+    """The runs not finished yet, on the executor; each record stored as it arrives."""
+    from tampbench.execution.executors import run_locally, run_on_dask
+    from tampbench.results.store import ResultStore
+
     store = ResultStore(folder)
     store.reconcile()
     todo = [r for r in requests if store.finished(r.run_id) is None]
     click.echo(
-        f"{config.name}: {len(requests)} runs, {len(requests) - len(todo)} already done, "
+        f"{name}: {len(requests)} runs, {len(requests) - len(todo)} already done, "
         f"{len(todo)} to run on {workers} {'worker' if workers == 1 else 'workers'} "
         f"({executor}) -> {folder}"
     )

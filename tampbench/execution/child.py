@@ -137,7 +137,25 @@ def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
     }
 
 
+def die_with_parent() -> None:
+    """Ask the kernel to kill this run when the process that started it dies (a `kill -9`ed sweep
+    leaves no run behind writing into its folder); Linux only, elsewhere a no-op."""
+    import ctypes
+    import os
+    import signal
+
+    parent = os.getppid()
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(1, signal.SIGKILL, 0, 0, 0)  # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        return
+    if os.getppid() != parent:  # the parent died before the request took effect
+        os._exit(1)
+
+
 def main(argv: list[str]) -> int:
+    die_with_parent()
     folder = Path(argv[1])
     request = RunRequest.from_dict(json.loads((folder / "request.json").read_text("utf-8")))
     set_process_limits(request)

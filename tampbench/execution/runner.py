@@ -5,6 +5,7 @@ from __future__ import annotations
 import contextlib
 import json
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -50,10 +51,10 @@ def execute_in_process(request: RunRequest, folder: Path) -> RunRecord:
     directory cannot shadow the package on its import path (`python -m` puts the working
     directory first)."""
     folder = folder.resolve()
+    if folder.is_dir() and not folder.is_symlink():
+        shutil.rmtree(folder)  # what an interrupted earlier attempt left: every run starts clean
     folder.mkdir(parents=True, exist_ok=True)
     outcome_file = folder / "outcome.json"
-    if outcome_file.exists():
-        outcome_file.unlink()
     write_json(folder / "request.json", request.to_dict())
     start = time.perf_counter()
     with (folder / "run.log").open("w", encoding="utf-8") as log:

@@ -15,6 +15,7 @@ from pathlib import Path
 
 from tampbench.config.names import path_name_problem
 from tampbench.errors import ConfigError
+from tampbench.results.lock import LOCK
 
 MARKER = ".tampbench-results"
 
@@ -63,7 +64,8 @@ def claim(folder: Path, kind: str) -> None:
 
 
 def remove_results(folder: Path, output: Path) -> None:
-    """Delete the results folder `folder` (for `--overwrite`), after every safety check."""
+    """Delete the results in `folder` (for `--overwrite`), after every safety check: everything
+    but its marker and its lock file (`tampbench.results.lock`), which the caller may hold."""
     if folder.is_symlink():
         raise ConfigError(f"--overwrite: {folder} is a symbolic link; not deleting it")
     if not folder.exists():
@@ -78,4 +80,10 @@ def remove_results(folder: Path, output: Path) -> None:
         raise ConfigError(
             f"--overwrite: {folder} was not made by tampbench (it has no {MARKER} file); not deleting it"
         )
-    shutil.rmtree(folder)
+    for entry in folder.iterdir():
+        if entry.name in (MARKER, LOCK):
+            continue
+        if entry.is_dir() and not entry.is_symlink():
+            shutil.rmtree(entry)
+        else:
+            entry.unlink()
