@@ -94,7 +94,7 @@ limits: {{time_s: 30}}
     outcomes = sorted(r["outcome"] for r in rows(tmp_path / "mixed"))
     assert len(outcomes) == 3
     assert "solved" in outcomes and "timeout" in outcomes
-    assert {"memout", "crash"} & set(outcomes)
+    assert outcomes == ["memout", "solved", "timeout"]  # pybullet's failed allocation at 256 MB included
     reasons = {r["outcome"]: r["reason"] for r in rows(tmp_path / "mixed")}
     assert "killed at the hard wall-clock limit" in reasons["timeout"]
 
@@ -149,3 +149,41 @@ def test_dask_executor_needs_a_scheduler(tmp_path: Path) -> None:
     )
     assert result.exit_code == 2 and "--executor dask needs --scheduler" in result.output
     assert os.environ.get("TAMPBENCH_DASK_SCHEDULER") is None
+
+
+def test_a_run_killed_from_outside_is_a_crash_not_a_memout(tmp_path: Path) -> None:
+    """SIGKILL far below the memory limit is somebody's kill, recorded with its signal."""
+    import psutil
+
+    file = tmp_path / "killed.yaml"
+    file.write_text(
+        f"sweep: killed\nproblems: [{{file: {DATA / 'blocked_table.yaml'}}}]\napproaches: [no-feedback]\n"
+        "instance_seeds: [0]\nlimits: {time_s: 30}\n"
+    )
+    command = [
+        sys.executable,
+        "-m",
+        "tampbench",
+        "sweep",
+        str(file),
+        "--output",
+        str(tmp_path),
+        "--no-progress",
+    ]
+    sweep_process = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 60
+    victim = None
+    while time.time() < deadline and victim is None:
+        for child in psutil.Process(sweep_process.pid).children(recursive=True):
+            try:
+                if "tampbench.execution.child" in " ".join(child.cmdline()):
+                    victim = child
+            except psutil.Error:
+                continue
+        time.sleep(0.05)
+    assert victim is not None
+    time.sleep(2.0)
+    victim.kill()
+    assert sweep_process.wait(timeout=60) == 0
+    (row,) = rows(tmp_path / "killed")
+    assert row["outcome"] == "crash" and "SIGKILL" in row["reason"] and "peak memory" in row["reason"]

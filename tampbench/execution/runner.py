@@ -67,12 +67,7 @@ def execute_in_process(request: RunRequest, folder: Path) -> RunRecord:
             cwd=folder,
             env={**os.environ, "PYTHONUNBUFFERED": "1"},
         )
-        timed_out = False
-        try:
-            process.wait(timeout=hard_limit_s(request))
-        except subprocess.TimeoutExpired:
-            timed_out = True
-            _kill_group(process)
+        timed_out, peak_mb = _wait(process, hard_limit_s(request))
     elapsed = time.perf_counter() - start
     data: dict[str, Any] = {}
     if outcome_file.is_file():
@@ -81,18 +76,30 @@ def execute_in_process(request: RunRequest, folder: Path) -> RunRecord:
         except ValueError:
             data = {}
     if not data:
+        outcome = _death_outcome(process.returncode, timed_out, folder, peak_mb, request.limits.memory_mb)
         data = {
-            "outcome": _death_outcome(process.returncode, timed_out, folder).value,
-            "reason": _death_reason(process.returncode, timed_out, folder),
+            "outcome": outcome.value,
+            "reason": _death_reason(process.returncode, timed_out, folder, peak_mb),
             "wall_time_s": elapsed,
         }
     return _record(request, data, elapsed)
 
 
-def _kill_group(process: subprocess.Popen[bytes]) -> None:
-    with contextlib.suppress(ProcessLookupError):
-        os.killpg(process.pid, signal.SIGKILL)
-    process.wait()
+def _wait(process: subprocess.Popen[bytes], limit_s: float) -> tuple[bool, float]:
+    """Wait for the run's process (killing its group at `limit_s`); returns whether it was killed
+    so, and its peak resident memory in MB (from the kernel's accounting of the reaped child)."""
+    deadline = time.monotonic() + limit_s
+    timed_out = False
+    while True:
+        pid, status, usage = os.wait4(process.pid, os.WNOHANG)
+        if pid == process.pid:
+            process.returncode = os.waitstatus_to_exitcode(status)
+            return timed_out, usage.ru_maxrss / 1024.0
+        if time.monotonic() >= deadline and not timed_out:
+            timed_out = True
+            with contextlib.suppress(ProcessLookupError):
+                os.killpg(process.pid, signal.SIGKILL)
+        time.sleep(0.05)
 
 
 def _log_tail(folder: Path, lines: int = 200) -> str:
@@ -104,22 +111,31 @@ def _log_tail(folder: Path, lines: int = 200) -> str:
         return ""
 
 
-def _death_outcome(code: int | None, timed_out: bool, folder: Path) -> Outcome:
+# what Python, C++ (OMPL, Fast Downward) and Bullet print when an allocation fails
+OUT_OF_MEMORY = ("MemoryError", "std::bad_alloc", "out-of-memory")
+MEMOUT_SHARE = 0.8  # a run killed by SIGKILL is a memout when its peak memory reached this share of its limit
+
+
+def _death_outcome(code: int | None, timed_out: bool, folder: Path, peak_mb: float, limit_mb: int) -> Outcome:
+    """Why a run's process died without writing its outcome: its time limit, its memory (an
+    allocation failure in its log, or the kernel's SIGKILL near the memory limit), or a crash."""
     if timed_out or code == -signal.SIGXCPU:
         return Outcome.TIMEOUT
     tail = _log_tail(folder)
-    if "MemoryError" in tail or "std::bad_alloc" in tail or code == -signal.SIGKILL:
+    if any(sign in tail for sign in OUT_OF_MEMORY):
+        return Outcome.MEMOUT
+    if code == -signal.SIGKILL and peak_mb >= MEMOUT_SHARE * limit_mb:
         return Outcome.MEMOUT
     return Outcome.CRASH
 
 
-def _death_reason(code: int | None, timed_out: bool, folder: Path) -> str:
+def _death_reason(code: int | None, timed_out: bool, folder: Path, peak_mb: float) -> str:
     if timed_out:
         return "killed at the hard wall-clock limit"
     if code == -signal.SIGXCPU:
         return "stopped at its CPU-time limit"
     if code is not None and code < 0:
-        return f"the run's process died of signal {signal.Signals(-code).name}"
+        return f"the run's process died of signal {signal.Signals(-code).name} (peak memory {peak_mb:.0f} MB)"
     last = [line for line in _log_tail(folder, 20).splitlines() if line.strip()]
     return f"the run's process exited with code {code}" + (f": {last[-1][:200]}" if last else "")
 
