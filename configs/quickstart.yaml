@@ -13,7 +13,8 @@ limits:
   time_s: 30                      # per run
   memory_mb: 4096
   task_planner_time_s: 10
-  motion_planner_time_s: 1.0
+  motion_planner_iterations: 100  # one OMPL call's work (reproducible under load)
+  motion_planner_time_s: 10.0     # its backstop
 interface:
   max_traj_count: 5               # MaxTrajCount of Alg. 1
   max_refine_attempts: 60         # motion refinements per TryRefine call

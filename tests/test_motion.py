@@ -70,3 +70,51 @@ def test_invalid_start_and_unreachable_goal() -> None:
     )
     result = planner.plan(closed, 0.3)
     assert result.status is MotionStatus.FAILED and result.path is None
+
+
+def enclosed(state: tuple[float, ...]) -> bool:
+    """The goal (0.5, 0.5) stands inside a closed box: no path reaches it."""
+    inside = abs(state[0] - 0.5) < 0.2 and abs(state[1] - 0.5) < 0.2
+    return inside or not (abs(state[0] - 0.5) < 0.3 and abs(state[1] - 0.5) < 0.3)
+
+
+@pytest.mark.parametrize("planner", ["RRTConnect", "BITstar", "KPIECE1"])
+def test_a_call_is_bounded_by_iterations_whatever_the_load(planner: str) -> None:
+    """With no path, the planner runs its iteration budget exactly, on an idle machine and beside
+    CPU burners alike; only the time backstop would depend on the load, and it is not reached."""
+    import subprocess
+    import sys
+
+    blocked = MotionQuery(SpaceKind.JOINTS, (-1, -1), (1, 1), (-0.5, 0.5), (0.5, 0.5), enclosed, 0.01)
+    motion = MOTION_PLANNERS.make(f"ompl-{planner.lower()}", max_iterations=40)
+    idle = motion.plan(blocked, time_limit_s=60.0)
+    burners = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(3)]
+    try:
+        loaded = motion.plan(blocked, time_limit_s=60.0)
+    finally:
+        for burner in burners:
+            burner.kill()
+            burner.wait()
+    for result in (idle, loaded):
+        assert result.status is MotionStatus.FAILED and not result.stopped_by_time
+    assert idle.iterations == loaded.iterations == 41  # the 41st question is answered "stop"
+    backstop = motion.plan(blocked, time_limit_s=0.05)  # far too short for 40 iterations here? it says so
+    assert backstop.status is MotionStatus.FAILED
+    assert backstop.stopped_by_time == (backstop.iterations <= 40)
+
+
+def test_prm_cannot_be_bounded_by_iterations(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    from click.testing import CliRunner
+
+    from tampbench.cli.main import cli
+
+    with pytest.raises(ValueError, match="second thread"):
+        MOTION_PLANNERS.make("ompl-prm", max_iterations=10)
+    config = tmp_path / "prm.yaml"
+    problem = __import__("pathlib").Path(__file__).parent / "data" / "open_table.yaml"
+    config.write_text(
+        f"problem: {problem}\nmotion_planner: ompl-prm\nlimits: {{motion_planner_iterations: 50}}\n"
+    )
+    result = CliRunner().invoke(cli, ["check", str(config)])
+    assert result.exit_code == 2 and "limits -> motion_planner_iterations" in result.output
+    assert "Traceback" not in result.output

@@ -19,7 +19,9 @@ class Limits:
     time_s: float = 60.0  # wall clock of one run (interface layer + validation excluded)
     memory_mb: int = 4096  # address-space limit of the run's process
     task_planner_time_s: float = 10.0  # one task-planner call
-    motion_planner_time_s: float = 1.0  # one motion-planner call
+    # one motion-planner call's work, load-independent (None: the planner's own, see OmplPlanner)
+    motion_planner_iterations: int | None = None
+    motion_planner_time_s: float = 10.0  # one call's time limit: a backstop where iterations bound it
     grace_s: float = 60.0  # a run's process is killed after 1.5 x time_s + grace_s (validation, start-up)
 
 
@@ -95,6 +97,12 @@ def read_limits(section: Section) -> Limits:
             "memory_mb", int, d.memory_mb, lambda v: None if v >= 256 else f"must be >= 256, got {v}"
         ),
         task_planner_time_s=limits_s.take("task_planner_time_s", float, d.task_planner_time_s, positive),
+        motion_planner_iterations=limits_s.take(
+            "motion_planner_iterations",
+            int,
+            d.motion_planner_iterations,
+            lambda v: None if v >= 1 else f"must be >= 1, got {v}",
+        ),
         motion_planner_time_s=limits_s.take(
             "motion_planner_time_s", float, d.motion_planner_time_s, positive
         ),
@@ -133,6 +141,22 @@ def read_interface(section: Section) -> InterfaceConfig:
     return interface
 
 
+def check_iterations_fit(motion_planners: list[str], limits: Limits, section: Section) -> None:
+    """`limits.motion_planner_iterations` bounds planners whose loop can be counted; PRM's cannot."""
+    from tampbench.motion.ompl_planner import MULTI_THREADED
+
+    if limits.motion_planner_iterations is None:
+        return
+    for name in motion_planners:
+        entry = MOTION_PLANNERS.entry(name)
+        if entry.kwargs.get("planner") in MULTI_THREADED:
+            raise section.error(
+                "limits -> motion_planner_iterations",
+                f"`{name}` grows its roadmap in a second thread and can be bounded by time only "
+                "(limits -> motion_planner_time_s); leave motion_planner_iterations out",
+            )
+
+
 def check_planner_fits(task_planner: str, problem: ProblemFile, source: str, key: str) -> None:
     planner = make_task_planner(task_planner)
     check_support(
@@ -158,6 +182,7 @@ def load_run_config(path: str | Path, output: str | Path | None = None) -> RunCo
     task_planner = section.take("task_planner", str, "fd-lama-first", check_name(TASK_PLANNERS))
     motion_planner = section.take("motion_planner", str, "ompl-rrtconnect", check_name(MOTION_PLANNERS))
     limits = read_limits(section)
+    check_iterations_fit([motion_planner], limits, section)
     interface = read_interface(section)
     out = section.take("output", str, "results")
     section.finish()

@@ -31,6 +31,7 @@ from tampbench.config.reader import Section, load_yaml
 from tampbench.config.run_config import (
     InterfaceConfig,
     Limits,
+    check_iterations_fit,
     check_name,
     check_planner_fits,
     read_interface,
@@ -99,6 +100,7 @@ def load_sweep(path: str | Path, output: str | Path | None = None) -> SweepConfi
     motion_planners = section.take("motion_planners", list, ["ompl-rrtconnect"], _names(MOTION_PLANNERS))
     approaches = section.take("approaches", list, [DEFAULT_APPROACH], _names(APPROACHES))
     limits = read_limits(section)
+    check_iterations_fit(motion_planners, limits, section)
     interface = read_interface(section)
     entries = section.take(
         "problems", list, check=lambda v: None if v else "expected a non-empty list of problems"

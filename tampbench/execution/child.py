@@ -53,7 +53,9 @@ def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
     instance = domain.instance_from_dict(request.instance)
     problem = domain.initial_problem(instance)
     task_planner = make_task_planner(request.task_planner)
-    motion_planner = RecordingPlanner(MOTION_PLANNERS.make(request.motion_planner))
+    iterations = request.limits.motion_planner_iterations
+    overrides = {} if iterations is None else {"max_iterations": iterations}
+    motion_planner = RecordingPlanner(MOTION_PLANNERS.make(request.motion_planner, **overrides))
     limits = request.limits
     calls = 0
 
@@ -125,6 +127,7 @@ def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
         "state_updates": loop.state_updates,
         "resets": loop.resets,
         "motion_planner_calls": counters.motion_planner_calls,
+        "motion_time_stops": sum(q.stopped_by_time for q in motion_planner.records),
         "ik_calls": ik_calls,
         "collision_checks": checks,
         "plan_length": len(plan) if loop.failure is None else 0,

@@ -28,6 +28,7 @@ ZERO_METRICS = {
     "state_updates": 0,
     "resets": 0,
     "motion_planner_calls": 0,
+    "motion_time_stops": 0,
     "ik_calls": 0,
     "collision_checks": 0,
     "plan_length": 0,

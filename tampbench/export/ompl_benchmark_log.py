@@ -28,6 +28,8 @@ PROPERTIES = [  # (name, SQL type, value of (query, record))
     ("status", "ENUM", lambda q, r: STATUS.index(q["status"])),
     ("length", "REAL", lambda q, r: "nan" if q["path_length"] is None else q["path_length"]),
     ("states", "INTEGER", lambda q, r: q["states"]),
+    ("iterations", "INTEGER", lambda q, r: q.get("iterations", 0)),
+    ("stopped_by_time", "BOOLEAN", lambda q, r: int(q.get("stopped_by_time", False))),
     ("space", "VARCHAR(16)", lambda q, r: q["space"]),
     ("dimension", "INTEGER", lambda q, r: q["dimension"]),
     ("time_limit", "REAL", lambda q, r: q["time_limit_s"]),

@@ -36,6 +36,12 @@ OPTIMIZING = {
 }
 
 
+MULTI_THREADED = {"PRM", "PRMstar"}  # a Python termination condition would deadlock them
+# iterations of one call, where calibrated: on this project's machine RRTConnect's calls that found a
+# path took at most 79 iterations and a failing one 86 in its former 1-s limit (2026-12-16)
+DEFAULT_ITERATIONS = {"RRTConnect": 100}
+
+
 def configure_ompl(seed: int | None) -> None:
     """Quiet OMPL's DEBUG-level default log and seed its process-global RNG (before any sample)."""
     from ompl import util as ou
@@ -56,11 +62,21 @@ def ompl_version() -> str:
 
 @dataclass
 class OmplPlanner:
-    """One OMPL planner by class name; optimizing planners stop at their first solution."""
+    """One OMPL planner by class name; optimizing planners stop at their first solution.
+
+    A call is bounded by work: `max_iterations` iterations of the planner's loop (each asks the
+    termination condition once), so that its answer does not depend on the machine's load; the
+    time limit is a backstop, and a call it ends says so (`MotionResult.stopped_by_time`).
+    """
 
     name: str
     planner: str = "RRTConnect"
     simplify: bool = True
+    max_iterations: int | None = None  # None: bounded by the time limit only
+
+    def __post_init__(self) -> None:
+        if self.max_iterations is not None and self.planner in MULTI_THREADED:
+            raise ValueError(f"{self.planner} grows its roadmap in a second thread: bounded by time only")
 
     def plan(self, query: MotionQuery, time_limit_s: float) -> MotionResult:
         from ompl import base as ob
@@ -106,16 +122,41 @@ class OmplPlanner:
             objective = ob.PathLengthOptimizationObjective(info)
             objective.setCostThreshold(ob.Cost(math.inf))
             setup.setOptimizationObjective(objective)
-        solved = setup.solve(time_limit_s)
+        iterations = [0]
+        stopped_by_time = [False]
+        if self.max_iterations is None:  # OMPL's own timed condition
+            solved = setup.solve(time_limit_s)
+            stopped_by_time[0] = not solved
+        else:
+            solve_start = time.perf_counter()
+
+            def stop() -> bool:
+                iterations[0] += 1
+                if iterations[0] > self.max_iterations:  # type: ignore[operator]
+                    return True
+                if time.perf_counter() - solve_start >= time_limit_s:
+                    stopped_by_time[0] = True
+                    return True
+                return False
+
+            solved = setup.solve(ob.PlannerTerminationCondition(stop))
         if not solved or not setup.haveExactSolutionPath():
-            return MotionResult(MotionStatus.FAILED, None, time.perf_counter() - start_time)
+            return MotionResult(
+                MotionStatus.FAILED,
+                None,
+                time.perf_counter() - start_time,
+                iterations[0],
+                stopped_by_time[0],
+            )
         path = setup.getSolutionPath()
         if self.simplify:
             _shorten(info, path)
         states = tuple(to_vector(path.getState(i)) for i in range(path.getStateCount()))
         # the path's ends are exactly the query's (simplification keeps them)
         states = (tuple(query.start), *states[1:-1], tuple(query.goal))
-        return MotionResult(MotionStatus.SOLVED, states, time.perf_counter() - start_time)
+        return MotionResult(
+            MotionStatus.SOLVED, states, time.perf_counter() - start_time, iterations[0], stopped_by_time[0]
+        )
 
 
 def _shorten(info: object, path: object) -> None:

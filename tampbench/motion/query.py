@@ -42,6 +42,8 @@ class MotionResult:
     status: MotionStatus
     path: tuple[Vector, ...] | None
     time_s: float
+    iterations: int = 0  # the planner's iterations (its work; what bounds it, see `OmplPlanner`)
+    stopped_by_time: bool = False  # the time backstop ended it before its iteration budget
 
     def __post_init__(self) -> None:
         if (self.status is MotionStatus.SOLVED) != (self.path is not None):

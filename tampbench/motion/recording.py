@@ -21,6 +21,8 @@ class QueryRecord:
     solved: bool
     path_length: float | None  # summed straight-line length of the returned path, yaw wrapped
     states: int  # states of the returned path (0 when unsolved)
+    iterations: int = 0  # the planner's iterations
+    stopped_by_time: bool = False  # ended by the time backstop, not its iteration budget
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)
@@ -58,6 +60,8 @@ class RecordingPlanner:
                 solved=result.status is MotionStatus.SOLVED,
                 path_length=path_length(query, result),
                 states=len(result.path) if result.path is not None else 0,
+                iterations=result.iterations,
+                stopped_by_time=result.stopped_by_time,
             )
         )
         return result

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from tampbench.motion.ompl_planner import OMPL_PLANNERS
+from tampbench.motion.ompl_planner import DEFAULT_ITERATIONS, OMPL_PLANNERS
 from tampbench.motion.query import MotionPlanner
 from tampbench.registry import Registry
 
@@ -13,4 +13,5 @@ for _planner in OMPL_PLANNERS:
         "tampbench.motion.ompl_planner:OmplPlanner",
         f"OMPL {_planner}",
         planner=_planner,
+        max_iterations=DEFAULT_ITERATIONS.get(_planner),
     )

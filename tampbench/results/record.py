@@ -43,6 +43,7 @@ class RunRecord:
     max_plan_length: int = 0  # the longest task plan the run tried to refine
     ik_time_s: float = 0.0  # inside inverse kinematics (part of wall_time_s)
     validation_time_s: float = 0.0  # re-checking the solution (after wall_time_s, inside process_wall_s)
+    motion_time_stops: int = 0  # motion-planner calls ended by the time backstop, not their iterations
     first_plan_cost: int | None = None  # the first task plan's cost (None: no first plan)
     # domain columns: empty (None) where the domain has no such notion or the run found no plan
     pull_distance_m: float | None = None  # drawer: how far the solution pulls the drawer
