@@ -108,20 +108,28 @@ def main() -> int:
                     quartiles(times)[1],
                     statistics.median(calls) if calls else float("nan"),
                     len(common),
+                    statistics.median(r.motion_planner_calls for r in records),
+                    statistics.median(r.collision_checks for r in records),
+                    statistics.median(r.task_planner_calls for r in records),
                 )
             )
     print()
     print(
         f"{'scenario':<20} {'approach':<16} {'solved':>8} {'median s':>9} {'motion calls':>13} {'common':>7}"
+        f" {'calls (all)':>12} {'checks (all)':>13} {'task calls':>11}"
     )
-    for label, approach, solved, total, median, calls, common in summary:
-        print(f"{label:<20} {approach:<16} {solved:>3}/{total:<4} {median:>9.2f} {calls:>13g} {common:>7}")
+    for label, approach, solved, total, median, calls, common, all_calls, checks, task in summary:
+        print(
+            f"{label:<20} {approach:<16} {solved:>3}/{total:<4} {median:>9.2f} {calls:>13g} {common:>7}"
+            f" {all_calls:>12g} {checks:>13g} {task:>11g}"
+        )
+    print("(motion calls: median over the instances every approach solved; `(all)`: over every run)")
     print()
     print(
         "ratios per scenario: motion calls no-feedback / interface-layer (commonly solved instances), "
         "solved interface-layer / no-feedback"
     )
-    rows = {(label, approach): (solved, calls) for label, approach, solved, _, _, calls, _ in summary}
+    rows = {(row[0], row[1]): (row[2], row[5]) for row in summary}
     for label, *_ in scenarios:
         ours, theirs = rows.get((label, "interface-layer")), rows.get((label, "no-feedback"))
         if ours and theirs:
