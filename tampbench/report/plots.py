@@ -63,42 +63,49 @@ def coverage_plot(frame: pd.DataFrame, path: Path) -> Path:
     return _save(figure, plt, path)
 
 
-def solved_rate_plot(rows: pd.DataFrame, path: Path) -> Path:
-    """Solved rate vs. number of objects, with 95% Wilson intervals."""
+def _lines_over_objects(
+    rows: pd.DataFrame, value: str, low: str, high: str, ylabel: str, title: str, path: Path
+) -> Path:
+    """One line per series over the number of objects, with bars from `low` to `high`."""
     plt = _pyplot()
     figure, axes = plt.subplots(figsize=(6, 4))
     for label, points in rows.assign(label=series_labels(rows)).groupby("label", sort=True):
         points = points.sort_values("n_objects")
-        errors = [points["solved_rate"] - points["ci_low"], points["ci_high"] - points["solved_rate"]]
-        axes.errorbar(
-            points["n_objects"], points["solved_rate"], yerr=errors, marker="o", capsize=3, label=label
-        )
+        errors = [points[value] - points[low], points[high] - points[value]]
+        axes.errorbar(points["n_objects"], points[value], yerr=errors, marker="o", capsize=3, label=label)
     axes.set_xlabel("objects")
-    axes.set_ylabel("solved rate (95% Wilson interval)")
-    axes.set_ylim(-0.02, 1.05)
+    axes.set_ylabel(ylabel)
     axes.grid(alpha=0.3)
-    axes.legend(fontsize=7)
-    axes.set_title("Solved rate vs. number of objects")
+    if len(rows):
+        axes.legend(fontsize=7)
+    axes.set_title(title)
     return _save(figure, plt, path)
+
+
+def solved_rate_plot(rows: pd.DataFrame, path: Path) -> Path:
+    """Solved rate vs. number of objects, with 95% Wilson intervals."""
+    return _lines_over_objects(
+        rows,
+        "solved_rate",
+        "ci_low",
+        "ci_high",
+        "solved rate (95% Wilson interval)",
+        "Solved rate vs. number of objects",
+        path,
+    )
 
 
 def time_vs_objects_plot(rows: pd.DataFrame, path: Path) -> Path:
     """Median time over the commonly solved instances, with quartile bars."""
-    plt = _pyplot()
-    figure, axes = plt.subplots(figsize=(6, 4))
-    rows = rows[rows["common_instances"] > 0]
-    for label, points in rows.assign(label=series_labels(rows)).groupby("label", sort=True):
-        points = points.sort_values("n_objects")
-        errors = [points["time_median"] - points["time_q1"], points["time_q3"] - points["time_median"]]
-        axes.errorbar(
-            points["n_objects"], points["time_median"], yerr=errors, marker="o", capsize=3, label=label
-        )
-    axes.set_xlabel("objects")
-    axes.set_ylabel("median time (s), commonly solved; bars: quartiles")
-    axes.grid(alpha=0.3)
-    axes.legend(fontsize=7)
-    axes.set_title("Median time vs. number of objects")
-    return _save(figure, plt, path)
+    return _lines_over_objects(
+        rows[rows["common_instances"] > 0],
+        "time_median",
+        "time_q1",
+        "time_q3",
+        "median time (s), commonly solved; bars: quartiles",
+        "Median time vs. number of objects",
+        path,
+    )
 
 
 def updates_vs_objects_plot(frame: pd.DataFrame, path: Path) -> Path:
