@@ -184,6 +184,6 @@ def test_a_run_killed_from_outside_is_a_crash_not_a_memout(tmp_path: Path) -> No
     assert victim is not None
     time.sleep(2.0)
     victim.kill()
-    assert sweep_process.wait(timeout=60) == 0
+    assert sweep_process.wait(timeout=60) == 3  # a run crashed: the sweep says so in its exit code
     (row,) = rows(tmp_path / "killed")
     assert row["outcome"] == "crash" and "SIGKILL" in row["reason"] and "peak memory" in row["reason"]

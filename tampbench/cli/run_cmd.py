@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import statistics
+import sys
 from pathlib import Path
 from typing import Any
 
@@ -22,9 +23,17 @@ from tampbench.cli.main import reports_errors
 )
 @click.option("--seeds", default=None, help="Comma-separated instance seeds overriding the config.")
 @click.option("--overwrite", is_flag=True, help="Delete earlier results of this experiment first.")
+@click.option(
+    "--resume-other-version", is_flag=True, help="Add runs to results another tampbench version made."
+)
 @reports_errors
-def run(config: Path, output: Path | None, seeds: str | None, overwrite: bool) -> None:
-    """Run the experiment described by CONFIG; results go to RESULTS/<experiment>/."""
+def run(
+    config: Path, output: Path | None, seeds: str | None, overwrite: bool, resume_other_version: bool
+) -> None:
+    """Run the experiment described by CONFIG; results go to RESULTS/<experiment>/.
+
+    Exit code 0 when every run ended with an outcome of the closed list other than `crash` and
+    `unexplained`, 3 when some run crashed or ended unexplained, 2 for bad input."""
     from dataclasses import replace
 
     from tampbench.config.run_config import load_run_config
@@ -49,11 +58,22 @@ def run(config: Path, output: Path | None, seeds: str | None, overwrite: bool) -
     with folder_lock(folder):
         if overwrite:
             remove_results(folder, run_config.output)
-        prepare_experiment(folder, run_config)
-        _run_all(requests, folder, run_config)
+        prepare_experiment(folder, run_config, resume_other_version)
+        records = _run_all(requests, folder, run_config)
+    exit_for_failures(records)
 
 
-def _run_all(requests: list, folder: Path, run_config: Any) -> None:  # type: ignore[type-arg]
+def exit_for_failures(records: list) -> None:  # type: ignore[type-arg]
+    """Exit with code 3 (after saying so) when any run crashed or ended unexplained."""
+    bad = [r for r in records if r.outcome in ("crash", "unexplained")]
+    if bad:
+        click.echo(
+            f"{len(bad)} of {len(records)} runs ended `crash` or `unexplained` (exit code 3)", err=True
+        )
+        sys.exit(3)
+
+
+def _run_all(requests: list, folder: Path, run_config: Any) -> list:  # type: ignore[type-arg]
     """Each request in its own process, one after the other, skipping finished ones."""
     from tampbench.execution.runner import execute_in_process
     from tampbench.results.record import RunRecord
@@ -86,6 +106,7 @@ def _run_all(requests: list, folder: Path, run_config: Any) -> None:  # type: ig
         )
     click.echo(summary_table(records))
     click.echo(f"results: {folder / 'runs.csv'}")
+    return records
 
 
 def summary_table(records: list) -> str:  # type: ignore[type-arg]

@@ -41,6 +41,9 @@ from tampbench.cli.main import reports_errors
     help="Results root (default: the sweep's `output`, else ./results).",
 )
 @click.option("--progress/--no-progress", default=True, help="Show a progress bar.")
+@click.option(
+    "--resume-other-version", is_flag=True, help="Add runs to results another tampbench version made."
+)
 @reports_errors
 def sweep(
     sweep_file: Path,
@@ -49,14 +52,19 @@ def sweep(
     scheduler: str | None,
     output: Path | None,
     progress: bool,
+    resume_other_version: bool,
 ) -> None:
-    """Run every combination in SWEEP_FILE; finished runs are skipped, so running again resumes."""
+    """Run every combination in SWEEP_FILE; finished runs are skipped, so running again resumes.
+
+    Exit code 0 when no run crashed or ended unexplained, 3 when some did, 2 for bad input."""
+    from tampbench.cli.run_cmd import exit_for_failures
     from tampbench.config.sweep_config import load_sweep
     from tampbench.errors import ConfigError
     from tampbench.execution.request import sweep_requests
     from tampbench.results.experiment import prepare_sweep
     from tampbench.results.folder import claim, results_folder
     from tampbench.results.lock import folder_lock
+    from tampbench.results.store import ResultStore
 
     config = load_sweep(sweep_file, output)
     if executor == "dask" and not scheduler:
@@ -73,8 +81,9 @@ def sweep(
     folder = results_folder(config.output, config.name, source=str(sweep_file), key="sweep")
     claim(folder, "sweep")
     with folder_lock(folder):
-        prepare_sweep(folder, config)
+        prepare_sweep(folder, config, resume_other_version)
         _run_sweep(requests, folder, config.name, workers, executor, scheduler, progress)
+    exit_for_failures(ResultStore(folder).finished_records())
 
 
 def _run_sweep(  # type: ignore[no-untyped-def]

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import time
 from pathlib import Path
 from typing import Any
 
@@ -21,16 +22,44 @@ def planner_versions(task_planner: str) -> dict[str, str]:
     return {"task_planner": f"{task_planner}: {version}", "motion_planner": ompl_version()}
 
 
-def prepare_experiment(folder: Path, run_config: Any) -> None:
-    """Create the folder and its config.json, or check that an earlier one ran the same config."""
+def check_version(folder: Path, stored: dict[str, Any], allow_other_version: bool) -> None:
+    """Refuse to add runs to a folder another tampbench version made (its results would mix)."""
+    from tampbench import __version__
+
+    made_by = stored.get("packages", {}).get("tampbench")
+    if made_by and made_by != __version__ and not allow_other_version:
+        raise ConfigError(
+            f"{folder} holds results of tampbench {made_by}, and this is tampbench {__version__}: "
+            "resuming would mix the results of two versions; use --overwrite, another --output, or "
+            "--resume-other-version"
+        )
+
+
+def _note_resume(path: Path, stored: dict[str, Any], seeds: list[int] | None) -> None:
+    """Record in config.json who resumed the folder, and the instance seeds it now holds."""
+    from tampbench import __version__
+
+    if seeds is not None:
+        before = stored.get("config", {}).get("instance_seeds", [])
+        stored["config"]["instance_seeds"] = sorted(set(before) | set(seeds))
+    stored.setdefault("resumed", []).append(
+        {"tampbench": __version__, "git_commit": git_commit(), "date": time.strftime("%Y-%m-%d %H:%M:%S")}
+    )
+    write_json(path, stored)
+
+
+def prepare_experiment(folder: Path, run_config: Any, allow_other_version: bool = False) -> None:
+    """Create the folder and its config.json, or check that an earlier one ran the same config
+    (with the same tampbench version) and note the resumption and any new seeds in it."""
     resolved = json.loads(json.dumps(run_config.resolved(), default=str))  # as it is stored
     claim(folder, "experiment")
     path = folder / "config.json"
     if path.is_file():
         try:
-            earlier = json.loads(path.read_text(encoding="utf-8")).get("config")
+            stored = json.loads(path.read_text(encoding="utf-8"))
         except ValueError:
-            earlier = None
+            stored = {}
+        earlier = stored.get("config")
         comparable = {k: v for k, v in resolved.items() if k not in ("instance_seeds", "source")}
         before = {k: v for k, v in (earlier or {}).items() if k not in ("instance_seeds", "source")}
         if comparable != before:
@@ -38,6 +67,8 @@ def prepare_experiment(folder: Path, run_config: Any) -> None:
                 f"{folder} holds results of a different configuration; use --overwrite to "
                 "replace them, or another experiment name / --output"
             )
+        check_version(folder, stored, allow_other_version)
+        _note_resume(path, stored, list(run_config.instance_seeds))
         return
     write_json(
         path,
@@ -51,7 +82,7 @@ def prepare_experiment(folder: Path, run_config: Any) -> None:
     )
 
 
-def prepare_sweep(folder: Path, sweep: Any) -> None:
+def prepare_sweep(folder: Path, sweep: Any, allow_other_version: bool = False) -> None:
     """config.json of a sweep: the sweep file as read, its grid, and provenance."""
     path = folder / "config.json"
     resolved = json.loads(
@@ -80,8 +111,15 @@ def prepare_sweep(folder: Path, sweep: Any) -> None:
         )
     )
     claim(folder, "sweep")
-    if path.is_file():
-        return  # a resumed or grown sweep: run ids already tell apart what differs
+    if path.is_file():  # a resumed or grown sweep: run ids already tell apart what differs
+        try:
+            stored = json.loads(path.read_text(encoding="utf-8"))
+        except ValueError:
+            stored = {}
+        check_version(folder, stored, allow_other_version)
+        if stored:
+            _note_resume(path, stored, None)
+        return
     write_json(
         path,
         {
