@@ -48,4 +48,6 @@ def run_experiment(config_text: str, config_path: Path, jobs: int,
         prepare_experiment(folder, config)
         store = ResultStore(folder)
         with ThreadPoolExecutor(max_workers=jobs) as pool:
-            return list(pool.map(one, requests_for(config)))
+            records = list(pool.map(one, requests_for(config)))
+        store.reconcile()
+        return records

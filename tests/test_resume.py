@@ -41,3 +41,17 @@ def test_resume_notes_new_seeds_and_refuses_another_version(tmp_path: Path) -> N
     )
     assert result.exit_code == 0, result.output
     assert "(already done)" in result.output
+
+
+def test_a_crashed_run_runs_again_on_resume(tmp_path: Path) -> None:
+    config = tmp_path / "open.yaml"
+    config.write_text(f"experiment: again\nproblem: {DATA / 'open_table.yaml'}\ninstance_seeds: [0]\n")
+    assert CliRunner().invoke(cli, ["run", str(config), "--output", str(tmp_path)]).exit_code == 0
+    (run,) = (tmp_path / "again" / "runs").iterdir()
+    crashed = {**json.loads((run / "result.json").read_text()), "outcome": "crash", "solved": False}
+    (run / "result.json").write_text(json.dumps(crashed))  # as if its process had died
+    result = CliRunner().invoke(cli, ["run", str(config), "--output", str(tmp_path)])
+    assert result.exit_code == 0, result.output
+    assert "ended `crash`: running it again" in result.output
+    rows = [json.loads(line) for line in (tmp_path / "again" / "runs.jsonl").read_text().splitlines()]
+    assert [r["outcome"] for r in rows] == ["solved"]  # one row, the new one

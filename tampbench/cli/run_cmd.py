@@ -92,6 +92,9 @@ def _run_all(requests: list, folder: Path, run_config: Any) -> list:  # type: ig
             records.append(done)
             click.echo(f"{prefix}  {done.outcome:<20} (already done)")
             continue
+        earlier = store.stored(request.run_id)
+        if earlier is not None:
+            click.echo(f"{prefix}  ran before and ended `{earlier.outcome}`: running it again")
         record = execute_in_process(request, store.run_folder(request.run_id))
         store.record(record)
         records.append(record)
@@ -104,6 +107,7 @@ def _run_all(requests: list, folder: Path, run_config: Any) -> list:  # type: ig
             f"{prefix}  {record.outcome:<20} {record.wall_time_s:7.1f} s  "
             f"replans {record.state_updates:>3}  objects {record.n_objects:>3}{extra}"
         )
+    store.reconcile()  # one row per run, also for the runs that ran again
     click.echo(summary_table(records))
     click.echo(f"results: {folder / 'runs.csv'}")
     return records

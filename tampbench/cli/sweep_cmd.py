@@ -96,6 +96,9 @@ def _run_sweep(  # type: ignore[no-untyped-def]
     store = ResultStore(folder)
     store.reconcile()
     todo = [r for r in requests if store.finished(r.run_id) is None]
+    again = sum(store.stored(r.run_id) is not None for r in todo)
+    if again:
+        click.echo(f"{again} runs ended `crash` or `unexplained` before: running them again")
     click.echo(
         f"{name}: {len(requests)} runs, {len(requests) - len(todo)} already done, "
         f"{len(todo)} to run on {workers} {'worker' if workers == 1 else 'workers'} "
@@ -123,6 +126,7 @@ def _run_sweep(  # type: ignore[no-untyped-def]
     finally:
         if bar is not None:
             bar.close()
+    store.reconcile()  # one row per run, also for the runs that ran again
     records = store.finished_records()
     click.echo(f"done: {sum(r.solved for r in records)}/{len(records)} solved; tampbench report {folder}")
 

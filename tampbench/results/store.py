@@ -41,6 +41,9 @@ def _append_line(path: Path, line: str) -> None:
         os.fsync(handle.fileno())
 
 
+RETRIED = ("crash", "unexplained")  # outcomes a resumed experiment runs again
+
+
 class ResultStore:
     def __init__(self, folder: Path) -> None:
         self.folder = folder
@@ -54,6 +57,13 @@ class ResultStore:
         return inside(self.folder, self.runs_folder / run_id)
 
     def finished(self, run_id: str) -> RunRecord | None:
+        """The stored result of a run, or None when it must (still, or again) run: it has none, or
+        it ended `crash` or `unexplained`, which say nothing about the planners (so a resumed
+        experiment runs them again)."""
+        record = self.stored(run_id)
+        return None if record is None or record.outcome in RETRIED else record
+
+    def stored(self, run_id: str) -> RunRecord | None:
         path = self.run_folder(run_id) / "result.json"
         if not path.is_file():
             return None
@@ -63,7 +73,8 @@ class ResultStore:
             return None
 
     def record(self, record: RunRecord) -> None:
-        """Store one finished run: its result.json, then a row in runs.jsonl and runs.csv."""
+        """Store one finished run: its result.json, then a row in runs.jsonl and runs.csv (a run
+        that ran again has two rows until `reconcile`, which the commands call when they end)."""
         write_json(self.run_folder(record.run_id) / "result.json", record.to_dict())
         _append_line(self.folder / "runs.jsonl", json.dumps(record.to_dict()) + "\n")
         csv_path = self.folder / "runs.csv"
