@@ -1,9 +1,10 @@
-# A first experiment: five small randomized cluttered tables, about a minute on two cores.
+# A first experiment: five randomized cluttered tables of 20 cylinders, target in the middle; in
+# two of them the interface layer learns obstructions and replans. About a minute on two cores.
 #   tampbench run configs/quickstart.yaml
 experiment: quickstart
 problem: ../problems/cluttered_table.yaml
 problem_overrides:
-  objects: {count: 8}
+  objects: {count: 20}
   target: center
 instance_seeds: [0, 1, 2, 3, 4]
 planner_seed: 0
