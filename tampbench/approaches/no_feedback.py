@@ -10,16 +10,9 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 
-from tampbench.interface.loop import (
-    FIRST_PLAN_FAILURES,
-    InterfaceSettings,
-    LoopResult,
-    TaskPlanFn,
-)
+from tampbench.interface.loop import InterfaceSettings, LoopResult, TaskPlanFn
 from tampbench.interface.refinement import GeoState, Refiner
 from tampbench.interface.tryrefine import Mode, RefinementFound, SearchLimits, SearchStats, try_refine
-from tampbench.outcomes import Outcome
-from tampbench.taskplan.base import TaskStatus
 from tampbench.taskplan.pddl import Problem
 
 
@@ -46,11 +39,9 @@ def no_feedback_loop(
         return result
     first = plan_task(problem, min(task_time_limit_s, remaining))
     result.task_planner_calls, result.task_plan_time_s = 1, first.time_s
-    if first.status is not TaskStatus.SOLVED or first.plan is None:
-        result.failure = FIRST_PLAN_FAILURES.get(first.status, Outcome.TASK_PLANNER_FAILED)
-        result.message = f"first task plan: {first.status.value}: {first.message}"
+    plan = result.accept_first_plan(first)
+    if plan is None:
         return result
-    plan = result.first_plan = first.plan
     epoch = 0
     while time.perf_counter() < deadline:
         clock, motion_before = time.perf_counter(), motion_time()
@@ -86,9 +77,6 @@ def no_feedback_loop(
         if time.perf_counter() >= deadline:
             break
         epoch += 1
-        result.resets += 1
-        if settings.max_resets is not None and result.resets > settings.max_resets:
-            result.failure = Outcome.MOTION_FAILED
-            result.message = f"no refinement after {settings.max_resets} reseeded searches"
+        if result.count_reset(settings.max_resets, "reseeded searches"):
             return result
     return result

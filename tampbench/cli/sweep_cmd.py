@@ -64,7 +64,6 @@ def sweep(
     from tampbench.results.experiment import prepare_sweep
     from tampbench.results.folder import claim, results_folder
     from tampbench.results.lock import folder_lock
-    from tampbench.results.store import ResultStore
 
     config = load_sweep(sweep_file, output)
     if executor == "dask" and not scheduler:
@@ -82,14 +81,15 @@ def sweep(
     claim(folder, "sweep")
     with folder_lock(folder):
         prepare_sweep(folder, config, resume_other_version)
-        _run_sweep(requests, folder, config.name, workers, executor, scheduler, progress)
-    exit_for_failures(ResultStore(folder).finished_records())
+        records = _run_sweep(requests, folder, config.name, workers, executor, scheduler, progress)
+    exit_for_failures(records)
 
 
 def _run_sweep(  # type: ignore[no-untyped-def]
     requests, folder: Path, name: str, workers: int, executor: str, scheduler: str | None, progress: bool
-) -> None:
-    """The runs not finished yet, on the executor; each record stored as it arrives."""
+):
+    """The runs not finished yet, on the executor; each record stored as it arrives. Returns every
+    finished run of the folder."""
     from tampbench.execution.executors import run_locally, run_on_dask
     from tampbench.results.store import ResultStore
 
@@ -129,6 +129,7 @@ def _run_sweep(  # type: ignore[no-untyped-def]
     store.reconcile()  # one row per run, also for the runs that ran again
     records = store.finished_records()
     click.echo(f"done: {sum(r.solved for r in records)}/{len(records)} solved; tampbench report {folder}")
+    return records
 
 
 def _progress(total: int, enabled: bool):  # type: ignore[no-untyped-def]

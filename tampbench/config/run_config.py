@@ -142,19 +142,18 @@ def read_interface(section: Section) -> InterfaceConfig:
 
 
 def check_iterations_fit(motion_planners: list[str], limits: Limits, section: Section) -> None:
-    """`limits.motion_planner_iterations` bounds planners whose loop can be counted; PRM's cannot."""
-    from tampbench.motion.ompl_planner import MULTI_THREADED
-
+    """`limits.motion_planner_iterations` bounds planners whose loop can be counted (the planner
+    says which); PRM's cannot."""
     if limits.motion_planner_iterations is None:
         return
     for name in motion_planners:
-        entry = MOTION_PLANNERS.entry(name)
-        if entry.kwargs.get("planner") in MULTI_THREADED:
+        try:
+            MOTION_PLANNERS.make(name, max_iterations=limits.motion_planner_iterations)
+        except ValueError as error:
             raise section.error(
                 "limits -> motion_planner_iterations",
-                f"`{name}` grows its roadmap in a second thread and can be bounded by time only "
-                "(limits -> motion_planner_time_s); leave motion_planner_iterations out",
-            )
+                f"`{name}`: {error} (limits -> motion_planner_time_s); leave motion_planner_iterations out",
+            ) from None
 
 
 def check_planner_fits(task_planner: str, problem: ProblemFile, source: str, key: str) -> None:

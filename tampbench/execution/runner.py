@@ -52,7 +52,7 @@ def execute_in_process(request: RunRequest, folder: Path) -> RunRecord:
     directory cannot shadow the package on its import path (`python -m` puts the working
     directory first)."""
     folder = folder.resolve()
-    if folder.is_dir() and not folder.is_symlink():
+    if folder.is_dir():  # resolved: the real folder, checked to lie inside the results folder
         shutil.rmtree(folder)  # what an interrupted earlier attempt left: every run starts clean
     folder.mkdir(parents=True, exist_ok=True)
     outcome_file = folder / "outcome.json"

@@ -50,6 +50,25 @@ class LoopResult:
     task_plan_time_s: float = 0.0
     learned_facts: list[str] = field(default_factory=list)
 
+    def accept_first_plan(self, answer: TaskPlanResult) -> tuple[GroundAction, ...] | None:
+        """The task planner's plan of the initial state, kept as `first_plan`; None, with the
+        failure and its message recorded, when there is none."""
+        if answer.status is not TaskStatus.SOLVED or answer.plan is None:
+            self.failure = FIRST_PLAN_FAILURES.get(answer.status, Outcome.TASK_PLANNER_FAILED)
+            self.message = f"first task plan: {answer.status.value}: {answer.message}"
+            return None
+        self.first_plan = answer.plan
+        return answer.plan
+
+    def count_reset(self, max_resets: int | None, searches: str) -> bool:
+        """One more reset; True, with the failure recorded, when that is more than `max_resets`."""
+        self.resets += 1
+        if max_resets is not None and self.resets > max_resets:
+            self.failure = Outcome.MOTION_FAILED
+            self.message = f"no refinement after {max_resets} {searches}"
+            return True
+        return False
+
 
 TaskPlanFn = Callable[[Problem, float], TaskPlanResult]
 
@@ -108,12 +127,10 @@ def interface_loop(
     first = call_planner(initial_state)
     if first is None:
         return result
-    if first.status is not TaskStatus.SOLVED or first.plan is None:
-        result.failure = FIRST_PLAN_FAILURES.get(first.status, Outcome.TASK_PLANNER_FAILED)
-        result.message = f"first task plan: {first.status.value}: {first.message}"
+    accepted = result.accept_first_plan(first)
+    if accepted is None:
         return result
-    plan: tuple[GroundAction, ...] = first.plan
-    result.first_plan = first.plan
+    plan: tuple[GroundAction, ...] = accepted
     step, prefix, start_state = 0, (), start
     anchor_step, anchor_state = 0, initial_state
     definite_facts: tuple[Atom, ...] = ()  # learned from definite failures, kept until a reset
@@ -188,10 +205,7 @@ def interface_loop(
             continue
         # MaxTrajCount reached (or nothing left to try): clear learned facts, reseed, start over
         record["result"] = "reset"
-        result.resets += 1
-        if settings.max_resets is not None and result.resets > settings.max_resets:
-            result.failure = Outcome.MOTION_FAILED
-            result.message = f"no refinement after {settings.max_resets} resets"
+        if result.count_reset(settings.max_resets, "resets"):
             return result
         epoch += 1
         step, prefix, start_state = 0, (), start

@@ -71,7 +71,6 @@ def compare(runs_a: pd.DataFrame, runs_b: pd.DataFrame, a: str, b: str, group: s
             merged[f"solved_{side}"], merged[f"time_limit_s_{side}"]
         )
     both = merged[merged["solved_a"] & merged["solved_b"]]
-    ratios = (both["time_b"] / both["time_a"]).where(both["time_a"] > 0)
     merged["ratio"] = (merged["time_b"] / merged["time_a"]).where(
         merged["solved_a"] & merged["solved_b"] & (merged["time_a"] > 0)
     )
@@ -89,7 +88,7 @@ def compare(runs_a: pd.DataFrame, runs_b: pd.DataFrame, a: str, b: str, group: s
         only_b=only_b,
         median_a=float(both["time_a"].median()) if len(both) else math.nan,
         median_b=float(both["time_b"].median()) if len(both) else math.nan,
-        median_ratio=float(ratios.median()) if ratios.notna().any() else math.nan,
+        median_ratio=float(merged["ratio"].median()) if merged["ratio"].notna().any() else math.nan,
         wilcoxon_p=wilcoxon_p(both["time_a"], both["time_b"]),
         mcnemar_p=mcnemar_exact(only_a, only_b),
         table=merged[PER_INSTANCE],

@@ -112,7 +112,8 @@ def tableware(piece: Piece) -> Tableware:
 
 
 class DinnerRefiner(PickPlaceRefiner):
-    """Refiner of the dinner layout; builds on the cluttered table's grasp checks and arm motions."""
+    """Refiner of the dinner layout; builds on the shared pick-and-place refiner's grasp checks and
+    arm motions."""
 
     def __init__(
         self, scene: DinnerScene, motion_planner: Any, settings: RefinerSettings, deadline: float

@@ -1,4 +1,4 @@
-"""The symbolic model of the drawer domain: the cluttered table's pick and put-down on the counter,
+"""The symbolic model of the drawer domain: the shared pick-and-place pick and put-down on the counter,
 plus open-drawer and pick-from-drawer over a pull-distance reference.
 
 `pull_closed` is the closed drawer; `pull_open` is a reference to how far the drawer is pulled, a

@@ -1,4 +1,5 @@
-"""Pose generators and refinement of the drawer actions, on top of the cluttered table's.
+"""Pose generators and refinement of the drawer actions, on top of the shared pick-and-place
+refiner (`tampbench.manipulation.refiner`).
 
 open-drawer: tucked -> in front of the handle (OMPL), -> around the handle (straight), the drawer
 follows the hand along a straight Cartesian pull of `pull_open` metres checked at every centimetre,

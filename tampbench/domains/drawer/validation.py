@@ -1,4 +1,4 @@
-"""Independent validation of a drawer solution: the cluttered table's replay, with the drawer
+"""Independent validation of a drawer solution: the shared replay (`manipulation.replay`), with the drawer
 following the hand that holds its handle and the object in the drawer following the drawer."""
 
 from __future__ import annotations
