@@ -147,6 +147,8 @@ def interface_loop(
         stats = SearchStats()
         found = next(search(plan, Mode.ERROR_FREE, stats), None)
         record["error_free_attempts"] = stats.attempts
+        if stats.empty_generators:
+            record["empty_generators"] = {str(k): v for k, v in sorted(stats.empty_generators.items())}
         if isinstance(found, RefinementFound):
             return _finish(result, record, found, plan, clock, motion_time)
         if time.perf_counter() >= deadline:
@@ -199,6 +201,10 @@ def interface_loop(
                 if tried >= settings.max_traj_count or time.perf_counter() >= deadline:
                     break
             record["partial_attempts"] = partial_stats.attempts
+            if partial_stats.empty_generators:
+                record["partial_empty_generators"] = {
+                    str(k): v for k, v in sorted(partial_stats.empty_generators.items())
+                }
         _timings(record, result, clock, motion_time)
         if new_plan_found:
             record["result"] = "replanned"

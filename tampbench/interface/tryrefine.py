@@ -10,7 +10,7 @@ from __future__ import annotations
 import time
 import zlib
 from collections.abc import Iterator, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from enum import Enum
 
 from tampbench.interface.refinement import Candidate, GeoState, RefinedStep, Refiner, StepSuccess
@@ -50,6 +50,9 @@ class SearchLimits:
 class SearchStats:
     attempts: int = 0
     exhausted_budget: bool = False
+    # plan positions whose pose generator yielded no candidate at all, with how often (the trace
+    # shows them: a search that ends there has no failure to learn from)
+    empty_generators: dict[int, int] = field(default_factory=dict)
 
 
 def generator_seed(base_seed: int, epoch: int, index: int, action: GroundAction) -> int:
@@ -74,6 +77,7 @@ def try_refine(
     plan[:step], which ends in `start`) fixed."""
     records: list[RefinedStep] = list(prefix)
     generators: dict[int, Iterator[Candidate]] = {}
+    yielded: dict[int, bool] = {}  # per open generator: has it given a candidate yet
 
     def state_now() -> GeoState:  # `start` is the state at `step`, where the prefix ends
         return records[-1].end if len(records) > len(prefix) else start
@@ -82,6 +86,7 @@ def try_refine(
         generators[index] = refiner.candidates(
             plan, index, state_now(), generator_seed(seed, epoch, index, plan[index])
         )
+        yielded[index] = False
 
     if step >= len(plan):
         yield RefinementFound(tuple(records))
@@ -93,11 +98,14 @@ def try_refine(
             return
         candidate = next(generators[index], None)
         if candidate is None:  # exhausted: backtrack to the previous action's next candidate
+            if not yielded[index]:
+                stats.empty_generators[index] = stats.empty_generators.get(index, 0) + 1
             del generators[index]
             index -= 1
             if index >= step:
                 records.pop()
             continue
+        yielded[index] = True
         if stats.attempts >= limits.max_attempts:
             stats.exhausted_budget = True
             return

@@ -334,7 +334,7 @@ class PickPlaceRefiner:
                 random_seeds=1,
             )
             for (arm, focus, bindings, base, _), q in zip(proposals, answers, strict=True):
-                touched = self._settled_base(state, base, arm, q, reach_ignore)
+                touched = self._settled_base(state, base, arm, q, reach_ignore, grasping=obj is not None)
                 if touched is None:
                     continue
                 bindings[target_ref] = base
@@ -450,14 +450,21 @@ class PickPlaceRefiner:
         arm: str,
         q: ArmConf | None,
         reach_ignore: frozenset[str] | None,
+        grasping: bool = False,
     ) -> set[str] | None:
         """Reachable: the nominal grasp's IK answer `q` is free with movables ignored (scene as in
-        `state`); then the movables it touches. None when it is not."""
+        `state`); then the movables it touches. None when it is not. A base for grasping is
+        checked with `arm`'s hand empty, as it will be when it picks (the plan puts down what it
+        holds now before that)."""
         if q is None:
             return None
-        self._load(state)
-        conf = state.conf.with_base(base)
         held = state.holding(arm)
+        if grasping and held is not None:
+            self._load(state, [h for h in state.held if h.arm != arm])
+            held = None
+        else:
+            self._load(state)
+        conf = state.conf.with_base(base)
         ignore = self.movables if reach_ignore is None else reach_ignore
         if held is not None:
             ignore = ignore - {held.obj}
