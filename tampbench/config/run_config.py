@@ -33,6 +33,9 @@ class InterfaceConfig:
     samples_per_reference: int = 4
     candidate_order: str = "fewest-collisions"  # or "random": the order pose generators yield in
     after_definite: str = "continue"  # or "restart": see `InterfaceSettings.after_definite`
+    # "relevant": the task planner reads the objects that can matter (the domain's `task_view`);
+    # "all": every object, as the domain's model states it
+    task_objects: str = "relevant"
 
 
 @dataclass(frozen=True)
@@ -136,6 +139,7 @@ def read_interface(section: Section) -> InterfaceConfig:
         after_definite=interface_s.take(
             "after_definite", str, d.after_definite, one_of("continue", "restart")
         ),
+        task_objects=interface_s.take("task_objects", str, d.task_objects, one_of("relevant", "all")),
     )
     interface_s.finish()
     return interface

@@ -59,11 +59,13 @@ def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
     limits = request.limits
     calls = 0
 
+    view = domain.task_view if request.interface.task_objects == "relevant" else (lambda task: task)
+
     def plan_task(task: Any, time_limit: float) -> Any:
         nonlocal calls
         calls += 1
         return task_planner.solve(
-            task,
+            view(task),
             folder / "task" / f"call-{calls:03d}",
             PlannerLimits(time_s=time_limit, memory_mb=max(256, limits.memory_mb // 2)),
         )

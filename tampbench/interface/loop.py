@@ -147,6 +147,7 @@ def interface_loop(
         stats = SearchStats()
         found = next(search(plan, Mode.ERROR_FREE, stats), None)
         record["error_free_attempts"] = stats.attempts
+        record["error_free_log"] = " ".join(stats.attempts_log)
         if stats.empty_generators:
             record["empty_generators"] = {str(k): v for k, v in sorted(stats.empty_generators.items())}
         if isinstance(found, RefinementFound):
@@ -201,6 +202,7 @@ def interface_loop(
                 if tried >= settings.max_traj_count or time.perf_counter() >= deadline:
                     break
             record["partial_attempts"] = partial_stats.attempts
+            record["partial_log"] = " ".join(partial_stats.attempts_log)
             if partial_stats.empty_generators:
                 record["partial_empty_generators"] = {
                     str(k): v for k, v in sorted(partial_stats.empty_generators.items())

@@ -38,3 +38,11 @@ def reference_subject(base_ref: str) -> tuple[str | None, str | None]:
     if base_ref.startswith(PUTDOWN_BASE_PREFIX):
         return None, base_ref[len(PUTDOWN_BASE_PREFIX) :]
     return None, None
+
+
+def reference_object(reference: str) -> str | None:
+    """The object a pose reference is about (o for bp_<o>, gp_<o>, pdp_<o>, bpd_<o>), else None."""
+    for prefix in (GRASP_BASE_PREFIX, GRASP_PREFIX, PUTDOWN_PREFIX, PUTDOWN_BASE_PREFIX):
+        if reference.startswith(prefix):
+            return reference[len(prefix) :]
+    return None

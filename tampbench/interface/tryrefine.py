@@ -53,6 +53,8 @@ class SearchStats:
     # plan positions whose pose generator yielded no candidate at all, with how often (the trace
     # shows them: a search that ends there has no failure to learn from)
     empty_generators: dict[int, int] = field(default_factory=dict)
+    # every refine() call in order: "<plan position><+ or -> <seconds, candidate drawing included>"
+    attempts_log: list[str] = field(default_factory=list)
 
 
 def generator_seed(base_seed: int, epoch: int, index: int, action: GroundAction) -> int:
@@ -96,6 +98,7 @@ def try_refine(
     while index >= step:
         if time.perf_counter() > limits.deadline:
             return
+        began = time.perf_counter()
         candidate = next(generators[index], None)
         if candidate is None:  # exhausted: backtrack to the previous action's next candidate
             if not yielded[index]:
@@ -111,6 +114,8 @@ def try_refine(
             return
         stats.attempts += 1
         result = refiner.refine(plan[index], candidate, state_now(), index)
+        mark = "+" if isinstance(result, StepSuccess) else "-"
+        stats.attempts_log.append(f"{index}{mark}{time.perf_counter() - began:.2f}")
         if isinstance(result, StepSuccess):
             records.append(RefinedStep(plan[index], candidate, result.segments, result.end))
             index += 1

@@ -9,6 +9,7 @@ from typing import Any
 from tampbench.config.reader import Section
 from tampbench.domains.cluttered_table import model, spec
 from tampbench.features import Feature
+from tampbench.manipulation.relevance import relevant_part
 from tampbench.taskplan.pddl import Problem
 
 
@@ -33,6 +34,10 @@ class ClutteredTable:
 
     def initial_problem(self, instance: spec.ClutteredTableInstance) -> Problem:
         return model.initial_problem(instance)
+
+    def task_view(self, problem: Problem) -> Problem:
+        """What the task planner reads: the objects that can matter (`manipulation.relevance`)."""
+        return relevant_part(problem)
 
     def n_objects(self, instance: spec.ClutteredTableInstance) -> int:
         return len(instance.objects)

@@ -67,6 +67,10 @@ class DinnerLayout:
     def initial_problem(self, instance: spec.DinnerInstance) -> Problem:
         return initial_problem(instance)
 
+    def task_view(self, problem: Problem) -> Problem:
+        """What the task planner reads: the whole problem (every piece has a goal)."""
+        return problem
+
     def n_objects(self, instance: spec.DinnerInstance) -> int:
         return len(instance.pieces)
 

@@ -34,6 +34,10 @@ class Drawer:
     def initial_problem(self, instance: spec.DrawerInstance) -> Problem:
         return model.initial_problem(instance)
 
+    def task_view(self, problem: Problem) -> Problem:
+        """What the task planner reads: the whole problem (a few objects, each of which may matter)."""
+        return problem
+
     def n_objects(self, instance: spec.DrawerInstance) -> int:
         return len(instance.objects)
 
