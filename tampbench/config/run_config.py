@@ -36,6 +36,8 @@ class InterfaceConfig:
     # "relevant": the task planner reads the objects that can matter (the domain's `task_view`);
     # "all": every object, as the domain's model states it
     task_objects: str = "relevant"
+    # True: a task plan's runs of consecutive moves are refined as one move (the domain's `plan_view`)
+    merge_moves: bool = True
 
 
 @dataclass(frozen=True)
@@ -140,6 +142,7 @@ def read_interface(section: Section) -> InterfaceConfig:
             "after_definite", str, d.after_definite, one_of("continue", "restart")
         ),
         task_objects=interface_s.take("task_objects", str, d.task_objects, one_of("relevant", "all")),
+        merge_moves=interface_s.take("merge_moves", bool, d.merge_moves),
     )
     interface_s.finish()
     return interface

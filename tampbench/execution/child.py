@@ -11,6 +11,7 @@ import resource
 import sys
 import time
 import traceback
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -60,15 +61,19 @@ def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
     calls = 0
 
     view = domain.task_view if request.interface.task_objects == "relevant" else (lambda task: task)
+    merge = request.interface.merge_moves
 
     def plan_task(task: Any, time_limit: float) -> Any:
         nonlocal calls
         calls += 1
-        return task_planner.solve(
+        answer = task_planner.solve(
             view(task),
             folder / "task" / f"call-{calls:03d}",
             PlannerLimits(time_s=time_limit, memory_mb=max(256, limits.memory_mb // 2)),
         )
+        if merge and answer.plan:
+            answer = replace(answer, plan=domain.plan_view(answer.plan))
+        return answer
 
     costed = any(action.cost is not None for action in problem.domain.actions)  # a model with costs
     start = time.perf_counter()

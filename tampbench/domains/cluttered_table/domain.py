@@ -9,8 +9,9 @@ from typing import Any
 from tampbench.config.reader import Section
 from tampbench.domains.cluttered_table import model, spec
 from tampbench.features import Feature
+from tampbench.manipulation.direct_moves import direct_moves
 from tampbench.manipulation.relevance import relevant_part
-from tampbench.taskplan.pddl import Problem
+from tampbench.taskplan.pddl import GroundAction, Problem
 
 
 @dataclass(frozen=True)
@@ -38,6 +39,10 @@ class ClutteredTable:
     def task_view(self, problem: Problem) -> Problem:
         """What the task planner reads: the objects that can matter (`manipulation.relevance`)."""
         return relevant_part(problem)
+
+    def plan_view(self, plan: tuple[GroundAction, ...]) -> tuple[GroundAction, ...]:
+        """What the interface layer refines of a task plan: its runs of moves driven as one."""
+        return direct_moves(plan)
 
     def n_objects(self, instance: spec.ClutteredTableInstance) -> int:
         return len(instance.objects)

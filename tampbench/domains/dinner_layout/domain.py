@@ -10,7 +10,7 @@ from tampbench.config.reader import Section
 from tampbench.domains.dinner_layout import model, spec
 from tampbench.domains.dinner_layout.geometry_facts import side_of
 from tampbench.features import Feature
-from tampbench.taskplan.pddl import Problem, plan_cost
+from tampbench.taskplan.pddl import GroundAction, Problem, plan_cost
 
 FAR_REACH = 0.70  # a hand reaches across to a point within this distance of its shoulder (spec.reach)
 
@@ -70,6 +70,10 @@ class DinnerLayout:
     def task_view(self, problem: Problem) -> Problem:
         """What the task planner reads: the whole problem (every piece has a goal)."""
         return problem
+
+    def plan_view(self, plan: tuple[GroundAction, ...]) -> tuple[GroundAction, ...]:
+        """What the interface layer refines of a task plan: the plan as it is (its moves have costs)."""
+        return plan
 
     def n_objects(self, instance: spec.DinnerInstance) -> int:
         return len(instance.pieces)

@@ -9,7 +9,7 @@ from typing import Any
 from tampbench.config.reader import Section
 from tampbench.domains.drawer import model, spec
 from tampbench.features import Feature
-from tampbench.taskplan.pddl import Problem
+from tampbench.taskplan.pddl import GroundAction, Problem
 
 
 @dataclass(frozen=True)
@@ -37,6 +37,10 @@ class Drawer:
     def task_view(self, problem: Problem) -> Problem:
         """What the task planner reads: the whole problem (a few objects, each of which may matter)."""
         return problem
+
+    def plan_view(self, plan: tuple[GroundAction, ...]) -> tuple[GroundAction, ...]:
+        """What the interface layer refines of a task plan: the plan as it is."""
+        return plan
 
     def n_objects(self, instance: spec.DrawerInstance) -> int:
         return len(instance.objects)

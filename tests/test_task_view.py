@@ -1,4 +1,4 @@
-"""The task planner's view of a cluttered table: only the objects that can matter to the goal."""
+"""The task planner's view of a cluttered table (only the objects that can matter) and the plan it refines."""
 
 from __future__ import annotations
 
@@ -6,6 +6,7 @@ from pathlib import Path
 
 from tampbench.domains.cluttered_table.model import initial_problem
 from tampbench.domains.cluttered_table.spec import generate
+from tampbench.manipulation.direct_moves import direct_moves
 from tampbench.manipulation.relevance import relevant_objects, relevant_part
 from tampbench.taskplan.base import PlannerLimits, TaskStatus
 from tampbench.taskplan.pddl import GroundAction, apply, reaches_goal
@@ -60,3 +61,29 @@ def test_an_unsolvable_problem_stays_unsolvable(tmp_path: Path) -> None:
         relevant_part(cycle), tmp_path, PlannerLimits(time_s=60)
     )
     assert answer.status is TaskStatus.UNSOLVABLE
+
+
+def test_runs_of_moves_are_driven_as_one_and_the_plan_still_reaches_the_goal() -> None:
+    problem = problem_of_six()
+    state = problem.with_init(problem.init | {("obstructs", "b2", "gp_b1")})
+    plan = tuple(
+        GroundAction(name, tuple(args.split()))
+        for name, args in [
+            ("move", "base_init bp_b4"),
+            ("move", "bp_b4 bp_b3"),
+            ("move", "bp_b3 bp_b2"),
+            ("pick", "b2 left bp_b2 gp_b2"),
+            ("move", "bp_b2 bp_b5"),
+            ("move", "bp_b5 bp_b2"),  # there and back: no move at all
+            ("move", "bp_b2 bp_b1"),
+            ("pick", "b1 right bp_b1 gp_b1"),
+        ]
+    )
+    merged = direct_moves(plan)
+    assert [str(a) for a in merged] == [
+        "(move base_init bp_b2)",
+        "(pick b2 left bp_b2 gp_b2)",
+        "(move bp_b2 bp_b1)",
+        "(pick b1 right bp_b1 gp_b1)",
+    ]
+    assert reaches_goal(state, plan) and reaches_goal(state, merged)
