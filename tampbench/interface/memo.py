@@ -27,10 +27,20 @@ class MemoStats:
 
 
 @dataclass
+class _Draws:
+    """A pose generator's candidates drawn so far, and the generator while it has more: a search
+    that asks again (the partial-trajectory search after the error-free one, or a backtrack) gets
+    the drawn ones replayed and the rest from the same generator, whether or not it ran to its end."""
+
+    drawn: list[Candidate]
+    source: Iterator[Candidate] | None
+
+
+@dataclass
 class MemoizingRefiner:
     inner: Refiner
     stats: MemoStats = field(default_factory=MemoStats)
-    _candidates: dict[Any, list[Candidate]] = field(default_factory=dict)
+    _candidates: dict[Any, _Draws] = field(default_factory=dict)
     _results: dict[Any, StepSuccess | StepFailure] = field(default_factory=dict)
 
     def candidates(
@@ -45,16 +55,24 @@ class MemoizingRefiner:
             state_key(state),
             tuple(sorted((k, repr(v)) for k, v in state.bindings.items())),
         )
-        cached = self._candidates.get(key)
-        if cached is not None:
+        draws = self._candidates.get(key)
+        if draws is None:
+            draws = self._candidates[key] = _Draws([], self.inner.candidates(plan, index, state, seed))
+        else:
             self.stats.candidate_hits += 1
-            yield from cached
-            return
-        drawn: list[Candidate] = []
-        for candidate in self.inner.candidates(plan, index, state, seed):
-            drawn.append(candidate)
-            yield candidate
-        self._candidates[key] = drawn  # only once the generator ran to its end
+        position = 0
+        while True:
+            if position < len(draws.drawn):
+                yield draws.drawn[position]
+                position += 1
+                continue
+            if draws.source is None:
+                return
+            candidate = next(draws.source, None)
+            if candidate is None:
+                draws.source = None
+                return
+            draws.drawn.append(candidate)
 
     def refine(
         self, action: GroundAction, candidate: Candidate, state: GeoState, index: int

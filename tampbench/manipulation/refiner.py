@@ -55,6 +55,7 @@ from tampbench.world.transforms import Pose, invert, multiply, planar_pose, yaw_
 
 APPROACH_HALF_WIDTH = 0.09  # metres either side of a pending approach that put-downs keep clear
 BASE_CHUNK = 30  # raw base-pose draws whose nominal grasps are solved in one IK batch
+FAILED_CORRIDOR = 0.35  # metres behind an object, along its failed grasp's approach, kept clear
 BEHIND = (0.12, 0.32)  # metres behind a side grasp where wrist and forearm pass low over the table
 
 # IK seeds that reach forward at table height (the arm's own frame); random seeds follow them.
@@ -270,8 +271,9 @@ class PickPlaceRefiner:
     def _pending_approaches(
         self, rest: Sequence[GroundAction], state: GeoState
     ) -> tuple[tuple[tuple[float, float], tuple[float, float]], ...]:
-        """The approaches of the picks still to come whose base pose is already chosen: segments
-        from the object's axis to the picking arm's base (a put-down should not land there)."""
+        """The approaches of the picks still to come whose base pose is already chosen (segments
+        from the object's axis to the picking arm's base) or whose failed grasp the plan is
+        clearing the way for (35 cm back along its approach): a put-down should not land there."""
         corridors = []
         for action in rest:
             if action.name != "pick":
@@ -279,6 +281,11 @@ class PickPlaceRefiner:
             obj, arm, base_ref = action.args[:3]
             base = state.bindings.get(base_ref)
             pose = state.object_poses.get(obj)
+            failed = self._failed_approach(state, obj)
+            if failed is not None and pose is not None:  # the grasp the plan is clearing the way for
+                x, y = pose[0][0], pose[0][1]
+                back = (x - FAILED_CORRIDOR * math.cos(failed[0]), y - FAILED_CORRIDOR * math.sin(failed[0]))
+                corridors.append(((x, y), back))
             if base is None or pose is None or state.bindings.get(f"_for_{base_ref}") != pose:
                 continue
             arm_xy = self._arm_base(tuple(base), arm)[0]  # type: ignore[arg-type]
@@ -301,6 +308,7 @@ class PickPlaceRefiner:
         drawn in chunks, and the IK of a chunk's nominal grasps solved in one batch."""
         arms = self.scene.instance.arms
         reach_ignore = self._reach_ignore(obj or placing)
+        failed = None if obj is None else self._failed_approach(state, obj)
         for _ in range(0, self.settings.base_samples, BASE_CHUNK):
             proposals = []
             self._load(state)  # generators are lazy: refinement may have loaded another state
@@ -316,14 +324,17 @@ class PickPlaceRefiner:
                 else:
                     assert placing is not None
                     loc = putdown_ref(placing)
-                    focus_xy = state.bindings.get(loc)
+                    focus_xy = self._bound_location(state, placing, loc)
                     focus_xy = focus_xy or self._sample_location(state, placing, rng, keep_clear)
                     if focus_xy is None:
                         continue
                     bindings[loc] = focus_xy
                     instance = self.scene.instance
                     focus = resting_pose(instance.table, instance.obj(placing), *focus_xy)[0]
-                proposal = self._propose_base(focus, arm, state, rng, obj)
+                facing = None
+                if failed is not None and len(proposals) % 2 == 0:
+                    facing = failed[0]  # the arm behind the failed grasp, so that it reaches it again
+                proposal = self._propose_base(focus, arm, state, rng, obj, facing)
                 if proposal is not None:
                     proposals.append((arm, focus, bindings, *proposal))
             answers = self._ik_many(
@@ -346,6 +357,19 @@ class PickPlaceRefiner:
                     in_the_way(touched, later, self.scene.instance.target),
                     Candidate(bindings, base, f"{target_ref}=({base[0]:.2f}, {base[1]:.2f}, {base[2]:.2f})"),
                 )
+
+    @staticmethod
+    def _bound_location(state: GeoState, obj: str, loc: str) -> tuple[float, float] | None:
+        """The put-down location `loc` already stands for, unless `obj` was put down there before
+        and picked up again: the plan moves it once more because that spot did not serve (it
+        stood in the way of a later pick), so the generator draws another."""
+        bound = state.bindings.get(loc)
+        last = state.object_poses.get(obj)
+        if bound is None or last is None:
+            return bound
+        if math.hypot(last[0][0] - bound[0], last[0][1] - bound[1]) < 1e-3:
+            return None
+        return bound
 
     def _ranked(self, samples: Iterator[tuple[Any, Candidate]]) -> Iterator[Candidate]:
         """The pose generator's finite sample, in the configured order (by rank: a count of
@@ -418,12 +442,16 @@ class PickPlaceRefiner:
         state: GeoState,
         rng: np.random.Generator,
         obj: str | None,
+        facing: float | None = None,
     ) -> tuple[tuple[float, float, float], Pose] | None:
         """A base pose facing `focus` within bounds and free of the scene, with the nominal grasp
-        its arm must reach (a side grasp facing the arm); None when the draw fails."""
+        its arm must reach (a side grasp facing the arm); None when the draw fails. `facing`: an
+        approach direction the arm should lie behind (within 0.2 rad)."""
         lo, hi = self.settings.base_radius
         distance = float(rng.uniform(lo, hi))
         angle = float(rng.uniform(-math.pi, math.pi))
+        if facing is not None:
+            angle = facing + math.pi + float(rng.uniform(-0.2, 0.2))
         arm_xy = (focus[0] + distance * math.cos(angle), focus[1] + distance * math.sin(angle))
         yaw = math.atan2(focus[1] - arm_xy[1], focus[0] - arm_xy[0]) + float(rng.uniform(-0.3, 0.3))
         g = self.scene.robot.geometry
@@ -549,11 +577,13 @@ class PickPlaceRefiner:
         self, state: GeoState, obj: str, arm: str, grasp_ref: str, rng: np.random.Generator
     ) -> Candidate | None:
         """The grasp whose failure taught the facts the plan now deals with, when it still applies
-        (same arm, base and object pose): after its obstructions are removed it is the one grasp
-        known to be clear of everything else, so it is offered first."""
-        value, context = state.failed(grasp_ref), state.failed(f"_for_{grasp_ref}")
-        if value is None or context != (arm, state.conf.base, state.object_poses[obj]):
+        (the object has not moved since) and this arm reaches it from here: after its obstructions
+        are removed it is the one grasp known to be clear of everything else, so it is offered
+        first, whichever arm the plan now picks with (the hand's pose decides what it touches)."""
+        value = self._failed_approach(state, obj)
+        if value is None:
             return None
+        context = (arm, state.conf.base, state.object_poses[obj])
         approach, roll = value
         point = self._grasp_point(state, obj)
         tool = grasps.side_grasp_tool_pose(point, approach, roll)
@@ -566,6 +596,14 @@ class PickPlaceRefiner:
             checked[1],
             f"{grasp_ref}: approach {approach:.2f} rad (the failed grasp, again)",
         )
+
+    def _failed_approach(self, state: GeoState, obj: str) -> tuple[float, float] | None:
+        """(approach, roll) of the remembered failed grasp of `obj`, if `obj` is where it was then."""
+        grasp = grasp_ref(obj)
+        value, context = state.failed(grasp), state.failed(f"_for_{grasp}")
+        if value is None or context is None or context[2] != state.object_poses.get(obj):
+            return None
+        return value  # type: ignore[no-any-return]
 
     def _grasp_samples(
         self,
