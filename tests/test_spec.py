@@ -1,10 +1,11 @@
 from __future__ import annotations
 
+from dataclasses import replace
+
 import pytest
 
-from tampbench.domains.cluttered_table.domain import ClutteredTable
-from tampbench.domains.cluttered_table.spec import generate, instance_from_dict
-from tampbench.errors import ConfigError, InstanceGenerationError
+from tampbench.domains.cluttered_table.spec import check_instance, generate, instance_from_dict
+from tampbench.errors import ConfigError
 from tests.helpers import spec_from
 
 
@@ -38,18 +39,26 @@ def test_fixed_objects_are_used_as_given() -> None:
     assert [o.name for o in instance.objects] == ["cup"] and instance.target == "cup"
 
 
-def test_too_many_objects_is_a_clear_error() -> None:
-    spec = spec_from({"objects": {"count": 500}})
-    with pytest.raises(InstanceGenerationError, match="cannot fit"):
-        generate(spec, 0)
+def test_too_many_objects_is_a_located_error() -> None:
+    with pytest.raises(ConfigError, match="objects -> count: 500 objects .* cannot fit"):
+        spec_from({"objects": {"count": 500}})
 
 
-def test_overlapping_fixed_objects_are_refused() -> None:
-    spec = spec_from(
-        {"objects": {"fixed": [{"name": "a", "x": 0.9, "y": 0.0}, {"name": "b", "x": 0.91, "y": 0.0}]}}
-    )
+def test_overlapping_or_off_table_fixed_objects_are_refused_with_their_key() -> None:
+    overlapping = [{"name": "a", "x": 0.9, "y": 0.0}, {"name": "b", "x": 0.91, "y": 0.0}]
+    with pytest.raises(ConfigError, match=r"objects -> fixed\[1\]: objects `a` and `b` overlap"):
+        spec_from({"objects": {"fixed": overlapping}})
+    with pytest.raises(ConfigError, match=r"objects -> fixed\[0\]: object `a` .* is not on the table"):
+        spec_from({"objects": {"fixed": [{"name": "a", "x": 3.0, "y": 0.0}]}})
+
+
+def test_an_instance_with_overlapping_objects_is_refused() -> None:
+    spec = spec_from({"objects": {"count": 2}})
+    instance = generate(spec, 0)
+    a, b = instance.objects
+    crowded = replace(instance, objects=(a, replace(b, x=a.x + 0.01, y=a.y)))
     with pytest.raises(ConfigError, match="overlap"):
-        ClutteredTable().generate(spec, 0)
+        check_instance(crowded)
 
 
 @pytest.mark.parametrize(

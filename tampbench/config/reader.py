@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import difflib
 import math
+import reprlib
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -24,8 +25,42 @@ _TYPE_NAMES = {
 }
 
 
+MAX_NODES = 100_000  # values in a document once its aliases (`*name`) are expanded
+
+
 class _UniqueKeyLoader(yaml.SafeLoader):
-    """PyYAML's safe loader, refusing a mapping that names one key twice (the last would win)."""
+    """PyYAML's safe loader, refusing a mapping that names one key twice (the last would win) and
+    a document that aliases expand beyond `MAX_NODES` values (a few levels of `*name` lists make
+    billions: every later use of the value, an error message's included, would expand them)."""
+
+    def compose_document(self) -> Any:
+        node = super().compose_document()  # type: ignore[no-untyped-call]
+        sizes: dict[int, int] = {}
+
+        def expanded(item: yaml.Node) -> int:
+            known = sizes.get(id(item))
+            if known is not None:
+                return known
+            sizes[id(item)] = 1  # a node that contains itself counts once
+            children: list[yaml.Node] = []
+            if isinstance(item, yaml.SequenceNode):
+                children = list(item.value)
+            elif isinstance(item, yaml.MappingNode):
+                children = [part for pair in item.value for part in pair]
+            total = 1 + sum(expanded(child) for child in children)
+            sizes[id(item)] = total
+            if total > MAX_NODES:
+                raise yaml.composer.ComposerError(
+                    None,
+                    None,
+                    f"its aliases (`*name`) expand to more than {MAX_NODES:,} values",
+                    item.start_mark,
+                )
+            return total
+
+        if node is not None:
+            expanded(node)
+        return node
 
     def construct_mapping(self, node: yaml.MappingNode, deep: bool = False) -> dict[Any, Any]:
         seen: set[Any] = set()
@@ -48,6 +83,8 @@ def load_yaml(path: str | Path) -> Any:
             return yaml.load(handle, Loader=_UniqueKeyLoader)  # noqa: S506 - a SafeLoader subclass
     except UnicodeDecodeError as error:
         raise ConfigError(f"not UTF-8 text (byte {error.start})", source=str(path)) from None
+    except RecursionError:
+        raise ConfigError("nested too deeply to read", source=str(path)) from None
     except yaml.YAMLError as error:
         mark = getattr(error, "problem_mark", None)
         where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
@@ -138,6 +175,11 @@ def _expected(kind: type | tuple[type, ...]) -> str:
     return " or ".join(_TYPE_NAMES.get(k, k.__name__) for k in kinds)
 
 
+_SHORT = reprlib.Repr()  # a bounded repr: a huge value is described by its start
+_SHORT.maxlist = _SHORT.maxdict = 4
+_SHORT.maxlevel = 3
+
+
 def _describe(value: Any) -> str:
     if value is None:
         return "nothing"
@@ -145,7 +187,7 @@ def _describe(value: Any) -> str:
         return f"a boolean ({value})"
     for kind, name in _TYPE_NAMES.items():
         if isinstance(value, kind):
-            text = repr(value)
+            text = _SHORT.repr(value)
             return f"{name} ({text[:40]})"
     return type(value).__name__
 
@@ -170,7 +212,7 @@ def number_range(value: Any) -> str | None:
         and value[0] <= value[1]
     ):
         return None
-    return f"expected a number or a [low, high] pair with low <= high, got {value!r}"
+    return f"expected a number or a [low, high] pair with low <= high, got {_SHORT.repr(value)}"
 
 
 def count_or_range(what: str) -> Callable[[Any], str | None]:
@@ -186,7 +228,7 @@ def count_or_range(what: str) -> Callable[[Any], str | None]:
             and 1 <= value[0] <= value[1]
         ):
             return None
-        return f"expected a number of {what} or a [min, max] pair, got {value!r}"
+        return f"expected a number of {what} or a [min, max] pair, got {_SHORT.repr(value)}"
 
     return check
 
@@ -199,7 +241,7 @@ def numbers(length: int) -> Callable[[Any], str | None]:
             and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value)
         ):
             return None
-        return f"expected a list of {length} numbers, got {value!r}"
+        return f"expected a list of {length} numbers, got {_SHORT.repr(value)}"
 
     return check
 

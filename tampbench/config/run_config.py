@@ -93,25 +93,38 @@ def check_name(registry: Any) -> Any:
     return check
 
 
+WEEK_S = 7 * 24 * 3600.0  # the longest time limit accepted (a larger one is a typo, and overflows rlimits)
+MAX_MEMORY_MB = 1 << 20  # 1 TB
+
+
+def seconds(value: float) -> str | None:
+    """A positive time limit of at most a week."""
+    return positive(value) or (
+        None if value <= WEEK_S else f"must be at most a week ({WEEK_S:.0f} s), got {value}"
+    )
+
+
 def read_limits(section: Section) -> Limits:
     limits_s = section.section("limits", required=False)
     d = Limits()
+
+    def megabytes(v: int) -> str | None:
+        if v < 256:
+            return f"must be >= 256, got {v}"
+        return None if v <= MAX_MEMORY_MB else f"must be at most {MAX_MEMORY_MB} (1 TB), got {v}"
+
     limits = Limits(
-        time_s=limits_s.take("time_s", float, d.time_s, positive),
-        memory_mb=limits_s.take(
-            "memory_mb", int, d.memory_mb, lambda v: None if v >= 256 else f"must be >= 256, got {v}"
-        ),
-        task_planner_time_s=limits_s.take("task_planner_time_s", float, d.task_planner_time_s, positive),
+        time_s=limits_s.take("time_s", float, d.time_s, seconds),
+        memory_mb=limits_s.take("memory_mb", int, d.memory_mb, megabytes),
+        task_planner_time_s=limits_s.take("task_planner_time_s", float, d.task_planner_time_s, seconds),
         motion_planner_iterations=limits_s.take(
             "motion_planner_iterations",
             int,
             d.motion_planner_iterations,
             lambda v: None if v >= 1 else f"must be >= 1, got {v}",
         ),
-        motion_planner_time_s=limits_s.take(
-            "motion_planner_time_s", float, d.motion_planner_time_s, positive
-        ),
-        grace_s=limits_s.take("grace_s", float, d.grace_s, non_negative),
+        motion_planner_time_s=limits_s.take("motion_planner_time_s", float, d.motion_planner_time_s, seconds),
+        grace_s=limits_s.take("grace_s", float, d.grace_s, lambda v: non_negative(v) or seconds(max(v, 1.0))),
     )
     limits_s.finish()
     if limits.task_planner_time_s > limits.time_s:

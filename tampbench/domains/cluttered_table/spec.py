@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator, Sequence
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
@@ -103,6 +104,12 @@ def read_spec(section: Section, name: str) -> ClutteredTableSpec:
     count_pair = (count, count) if isinstance(count, int) else (int(count[0]), int(count[1]))
     if fixed:
         count_pair = (len(fixed), len(fixed))
+        for index, problem in _fixed_problems(table, fixed):
+            raise obj_s.error(f"fixed[{index}]", problem)
+    else:
+        room = _room_problem(table, count_pair[1], spacing, edge, radius[1])
+        if room:
+            raise obj_s.error("edge_margin" if room.startswith("the table") else "count", room)
 
     target = section.take("target", str, "random")
     if target not in TARGET_RULES and target not in {o.name for o in fixed}:
@@ -187,19 +194,43 @@ def generate(spec: ClutteredTableSpec, seed: int) -> ClutteredTableInstance:
     )
 
 
+def _room_problem(table: TableSpec, count: int, spacing: float, edge: float, radius: float) -> str | None:
+    """Why `count` objects cannot be placed at `spacing` on `table`, or None when they may fit."""
+    half_x = table.size[0] / 2 - edge - radius
+    half_y = table.size[1] / 2 - edge - radius
+    if half_x <= 0 or half_y <= 0:
+        return f"the table ({table.size[0]} x {table.size[1]} m) is too small for an edge margin of {edge} m"
+    capacity = (2 * half_x / spacing + 1) * (2 * half_y / spacing + 1)
+    if count > capacity:
+        return (
+            f"{count} objects with min_spacing {spacing} m cannot fit on a {table.size[0]} x "
+            f"{table.size[1]} m table (at most about {int(capacity)}); lower objects.count or "
+            "objects.min_spacing"
+        )
+    return None
+
+
+def _fixed_problems(table: TableSpec, objects: Sequence[Cylinder]) -> Iterator[tuple[int, str]]:
+    """(index, why) for each fixed object off the table or too close to an earlier one."""
+    for index, o in enumerate(objects):
+        if (
+            abs(o.x - table.center[0]) > table.size[0] / 2 - o.radius
+            or abs(o.y - table.center[1]) > table.size[1] / 2 - o.radius
+        ):
+            yield index, f"object `{o.name}` at ({o.x}, {o.y}) is not on the table"
+        for other in objects[:index]:
+            if math.hypot(o.x - other.x, o.y - other.y) < o.radius + other.radius + FIXED_GAP:
+                rule = f"fixed objects stand {FIXED_GAP * 1000:.0f} mm apart or more"
+                yield index, f"objects `{other.name}` and `{o.name}` overlap ({rule})"
+
+
 def _place(spec: ClutteredTableSpec, count: int, rng: np.random.Generator) -> list[Cylinder]:
     t = spec.table
     half_x = t.size[0] / 2 - spec.edge_margin - spec.radius[1]
     half_y = t.size[1] / 2 - spec.edge_margin - spec.radius[1]
-    if half_x <= 0 or half_y <= 0:
-        raise InstanceGenerationError(f"{spec.name}: the table is too small for its edge margin")
-    capacity = (2 * half_x / spec.min_spacing + 1) * (2 * half_y / spec.min_spacing + 1)
-    if count > capacity:
-        raise InstanceGenerationError(
-            f"{spec.name}: {count} objects with min_spacing {spec.min_spacing} m cannot fit on a "
-            f"{t.size[0]} x {t.size[1]} m table (at most about {int(capacity)}); "
-            "lower objects.count or objects.min_spacing"
-        )
+    room = _room_problem(t, count, spec.min_spacing, spec.edge_margin, spec.radius[1])
+    if room:
+        raise InstanceGenerationError(f"{spec.name}: {room}")
     placed: list[Cylinder] = []
     attempts = 0
     while len(placed) < count:
@@ -243,21 +274,10 @@ def _choose_target(spec: ClutteredTableSpec, objects: list[Cylinder], rng: np.ra
 
 
 def check_instance(instance: ClutteredTableInstance) -> None:
-    """Refuse fixed instances whose objects overlap or stand off the table."""
-    t = instance.table
-    for o in instance.objects:
-        if (
-            abs(o.x - t.center[0]) > t.size[0] / 2 - o.radius
-            or abs(o.y - t.center[1]) > t.size[1] / 2 - o.radius
-        ):
-            raise ConfigError(f"object `{o.name}` at ({o.x}, {o.y}) is not on the table")
-    for i, a in enumerate(instance.objects):
-        for b in instance.objects[i + 1 :]:
-            if math.hypot(a.x - b.x, a.y - b.y) < a.radius + b.radius + FIXED_GAP:
-                raise ConfigError(
-                    f"objects `{a.name}` and `{b.name}` overlap (fixed objects must stand at least "
-                    f"{FIXED_GAP * 1000:.0f} mm apart, surface to surface)"
-                )
+    """Refuse instances whose objects overlap or stand off the table (a problem file's fixed
+    objects are refused, with their key, when it is read)."""
+    for _, problem in _fixed_problems(instance.table, instance.objects):
+        raise ConfigError(problem)
 
 
 def instance_from_dict(data: Any) -> ClutteredTableInstance:

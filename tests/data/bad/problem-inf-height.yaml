@@ -1,0 +1,3 @@
+# expect: table -> height
+domain: cluttered-table-v0
+table: {height: .inf}

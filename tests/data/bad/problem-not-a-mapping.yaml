@@ -1,0 +1,2 @@
+# expect: expected a mapping
+[1, 2, 3]

@@ -1,0 +1,2 @@
+# expect: problem: file not found
+problem: ../no_such_table.yaml

@@ -1,0 +1,3 @@
+# expect: instance_seeds: seeds must be distinct
+problem: ../blocked_table.yaml
+instance_seeds: [0, 0]
