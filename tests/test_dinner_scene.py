@@ -118,7 +118,7 @@ def test_the_validator_notices_the_right_hand_slipping_on_the_carried_tray() -> 
 
 
 def test_hand_costs_come_from_the_geometry_and_far_reaches_only_where_the_other_hand_gets() -> None:
-    from tampbench.domains.dinner_layout.domain import initial_problem
+    from tampbench.domains.dinner_layout.problem import initial_problem
 
     inst = instance({"pieces": {"fixed": [{"cup": [0.3, 0.3], "bowl": [0.55, -0.55]}]}})
     cup, bowl = (p.name for p in inst.pieces)

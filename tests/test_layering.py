@@ -56,3 +56,37 @@ def test_shared_layers_import_no_domain() -> None:
     for layer in ("manipulation", "interface", "world", "motion", "taskplan"):
         for path in sorted((PACKAGE / layer).rglob("*.py")):
             assert not any(m.startswith("tampbench.domains") for m in imported_modules(path)), path
+
+
+def module_name(path: Path) -> str:
+    parts = path.relative_to(PACKAGE.parent).with_suffix("").parts
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
+def import_graph() -> dict[str, set[str]]:
+    """Module -> the tampbench modules it imports, at any depth of its code (lazy imports too)."""
+    paths = {module_name(p): p for p in PACKAGE.rglob("*.py")}
+    graph: dict[str, set[str]] = {}
+    for name, path in paths.items():
+        graph[name] = {m for m in imported_modules(path) if m in paths and m != name}
+    return graph
+
+
+def test_no_import_cycles() -> None:
+    graph = import_graph()
+    cycles: list[str] = []
+    state: dict[str, int] = {}  # 1: on the current path, 2: done
+
+    def visit(node: str, path: list[str]) -> None:
+        state[node] = 1
+        for nxt in sorted(graph[node]):
+            if state.get(nxt) == 1:
+                cycles.append(" -> ".join([*path[path.index(nxt) :], nxt]))
+            elif nxt not in state:
+                visit(nxt, [*path, nxt])
+        state[node] = 2
+
+    for start in sorted(graph):
+        if start not in state:
+            visit(start, [start])
+    assert not cycles, "\n".join(cycles)

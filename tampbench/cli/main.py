@@ -1,37 +1,10 @@
-"""`tampbench`: the command group, error handling and `--debug`."""
+"""`tampbench`: the command group and `--debug` (errors: `tampbench.cli.errors`)."""
 
 from __future__ import annotations
-
-import sys
-from collections.abc import Callable
-from functools import wraps
-from typing import Any, TypeVar
 
 import click
 
 from tampbench import __version__
-
-F = TypeVar("F", bound=Callable[..., Any])
-USAGE_ERROR = 2
-
-
-def reports_errors(command: F) -> F:
-    """Turn tampbench's own errors into a one-line message and exit code 2 (traceback: --debug)."""
-
-    @wraps(command)
-    def wrapper(*args: Any, **kwargs: Any) -> Any:
-        from tampbench.errors import TampbenchError
-
-        debug = click.get_current_context().find_root().params.get("debug", False)
-        try:
-            return command(*args, **kwargs)
-        except TampbenchError as error:
-            if debug:
-                raise
-            click.echo(f"error: {error}", err=True)
-            sys.exit(USAGE_ERROR)
-
-    return wrapper  # type: ignore[return-value]
 
 
 @click.group(context_settings={"help_option_names": ["-h", "--help"]})

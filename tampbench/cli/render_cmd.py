@@ -6,7 +6,7 @@ from pathlib import Path
 
 import click
 
-from tampbench.cli.main import reports_errors
+from tampbench.cli.errors import reports_errors
 
 
 @click.command()

@@ -3,13 +3,12 @@
 from __future__ import annotations
 
 import statistics
-import sys
 from pathlib import Path
 from typing import Any
 
 import click
 
-from tampbench.cli.main import reports_errors
+from tampbench.cli.errors import exit_for_failures, reports_errors
 
 
 @click.command()
@@ -61,16 +60,6 @@ def run(
         prepare_experiment(folder, run_config, resume_other_version)
         records = _run_all(requests, folder, run_config)
     exit_for_failures(records)
-
-
-def exit_for_failures(records: list) -> None:  # type: ignore[type-arg]
-    """Exit with code 3 (after saying so) when any run crashed or ended unexplained."""
-    bad = [r for r in records if r.outcome in ("crash", "unexplained")]
-    if bad:
-        click.echo(
-            f"{len(bad)} of {len(records)} runs ended `crash` or `unexplained` (exit code 3)", err=True
-        )
-        sys.exit(3)
 
 
 def _run_all(requests: list, folder: Path, run_config: Any) -> list:  # type: ignore[type-arg]

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import click
 
-from tampbench.cli.main import reports_errors
+from tampbench.cli.errors import exit_for_failures, reports_errors
 
 
 @click.command()
@@ -57,7 +57,6 @@ def sweep(
     """Run every combination in SWEEP_FILE; finished runs are skipped, so running again resumes.
 
     Exit code 0 when no run crashed or ended unexplained, 3 when some did, 2 for bad input."""
-    from tampbench.cli.run_cmd import exit_for_failures
     from tampbench.config.sweep_config import load_sweep
     from tampbench.errors import ConfigError
     from tampbench.execution.request import sweep_requests

@@ -50,11 +50,16 @@ def check_task_planners(
         planner = make_task_planner(name)
         if not domain.features <= planner.features:
             continue
-        answer = planner.solve(task, folder / name, PlannerLimits(time_s=time_s, memory_mb=2048))
+        # the planner reads the domain's task view; its plan, and the plan the interface layer
+        # refines of it (the plan view), must reach the goal of the whole problem
+        view = domain.task_view(task)
+        answer = planner.solve(view, folder / name, PlannerLimits(time_s=time_s, memory_mb=2048))
         if answer.status is not TaskStatus.SOLVED or answer.plan is None:
             problems.append(f"{name}: {answer.status.value} ({answer.message})")
         elif not reaches_goal(task, answer.plan):
             problems.append(f"{name}: its plan does not reach the goal in the model")
+        elif not reaches_goal(task, domain.plan_view(answer.plan)):
+            problems.append(f"{name}: the plan view of its plan does not reach the goal in the model")
     return problems
 
 

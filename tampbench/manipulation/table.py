@@ -7,13 +7,16 @@ Shared by every domain whose objects stand on tables (a domain's instance has a 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from tampbench.world.collision import CollisionChecker
-from tampbench.world.ik import ArmIK
-from tampbench.world.robot import Robot
-from tampbench.world.transforms import IDENTITY_QUAT, Pose
-from tampbench.world.world import World
+if TYPE_CHECKING:  # pybullet loads only where a scene is built (not for reading a problem file)
+    from tampbench.world.collision import CollisionChecker
+    from tampbench.world.ik import ArmIK
+    from tampbench.world.robot import Robot
+    from tampbench.world.transforms import Pose
+    from tampbench.world.world import World
+
+IDENTITY_QUAT = (0.0, 0.0, 0.0, 1.0)  # as `tampbench.world.transforms.IDENTITY_QUAT`
 
 BASE_MARGIN = 1.6  # metres around the table within which the robot's base may move
 REST_GAP = 0.002  # objects rest this far above the table top, so resting is not touching

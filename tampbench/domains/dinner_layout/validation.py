@@ -44,7 +44,7 @@ GRIP_SLIP = 0.01  # how far the right hand may move on the tray's rim while both
 def validate(
     instance: DinnerInstance, plan: Sequence[GroundAction], segments: Sequence[Segment]
 ) -> ValidationReport:
-    from tampbench.domains.dinner_layout.domain import initial_problem
+    from tampbench.domains.dinner_layout.problem import initial_problem
 
     watch = TrayWatch()
 

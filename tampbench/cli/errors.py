@@ -1,0 +1,43 @@
+"""What every command shares: tampbench's errors as one line and exit code 2, and the exit code 3
+of runs that crashed."""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Callable
+from functools import wraps
+from typing import Any, TypeVar
+
+import click
+
+F = TypeVar("F", bound=Callable[..., Any])
+USAGE_ERROR = 2
+
+
+def reports_errors(command: F) -> F:
+    """Turn tampbench's own errors into a one-line message and exit code 2 (traceback: --debug)."""
+
+    @wraps(command)
+    def wrapper(*args: Any, **kwargs: Any) -> Any:
+        from tampbench.errors import TampbenchError
+
+        debug = click.get_current_context().find_root().params.get("debug", False)
+        try:
+            return command(*args, **kwargs)
+        except TampbenchError as error:
+            if debug:
+                raise
+            click.echo(f"error: {error}", err=True)
+            sys.exit(USAGE_ERROR)
+
+    return wrapper  # type: ignore[return-value]
+
+
+def exit_for_failures(records: list) -> None:  # type: ignore[type-arg]
+    """Exit with code 3 (after saying so) when any run crashed or ended unexplained."""
+    bad = [r for r in records if r.outcome in ("crash", "unexplained")]
+    if bad:
+        click.echo(
+            f"{len(bad)} of {len(records)} runs ended `crash` or `unexplained` (exit code 3)", err=True
+        )
+        sys.exit(3)
