@@ -12,6 +12,7 @@ from tampbench import __version__
     "--debug",
     is_flag=True,
     envvar="TAMPBENCH_DEBUG",
+    show_envvar=True,
     help="Show tracebacks instead of one-line errors.",
 )
 @click.version_option(__version__, prog_name="tampbench")

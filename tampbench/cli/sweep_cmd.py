@@ -18,6 +18,7 @@ from tampbench.cli.errors import exit_for_failures, reports_errors
     type=int,
     default=None,
     envvar="TAMPBENCH_WORKERS",
+    show_envvar=True,
     help="Runs at once (default: the number of cores).",
 )
 @click.option(
@@ -30,6 +31,7 @@ from tampbench.cli.errors import exit_for_failures, reports_errors
 @click.option(
     "--scheduler",
     envvar="TAMPBENCH_DASK_SCHEDULER",
+    show_envvar=True,
     default=None,
     help="Address of the Dask scheduler for --executor dask, e.g. tcp://HOST:8786.",
 )
