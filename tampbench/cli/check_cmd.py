@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import click
@@ -11,29 +12,49 @@ from tampbench.cli.errors import reports_errors
 
 @click.command()
 @click.argument("config", type=click.Path(path_type=Path))
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON document (for scripts).")
 @reports_errors
-def check(config: Path) -> None:
+def check(config: Path, as_json: bool) -> None:
     """Check CONFIG, a run config or a sweep file (keys, planners, feature support, instances),
     and print what would run, without running it."""
     from tampbench.config.reader import load_yaml
     from tampbench.config.run_config import load_run_config
+    from tampbench.domains.registry import make_domain
     from tampbench.execution.request import requests_for, sweep_requests
 
     data = load_yaml(config)
+    variants = None
     if isinstance(data, dict) and "problems" in data and "problem" not in data:
         from tampbench.config.sweep_config import load_sweep
 
         sweep = load_sweep(config)
         requests = sweep_requests(sweep)
-        click.echo(f"{config}: ok, a sweep of {len(sweep.variants)} problem variants, {len(requests)} runs")
+        variants = len(sweep.variants)
     else:
         requests = requests_for(load_run_config(config))
-        click.echo(f"{config}: ok, {len(requests)} runs")
-    from tampbench.domains.registry import make_domain
-
     domains = {name: make_domain(name) for name in {r.domain for r in requests}}
+    runs = []
     for request in requests:
         domain = domains[request.domain]
         objects = domain.n_objects(domain.instance_from_dict(request.instance))
-        target = request.instance.get("target")
-        click.echo(f"  {request.run_id}  objects {objects}" + (f"  target {target}" if target else ""))
+        runs.append(
+            {
+                "run_id": request.run_id,
+                "domain": request.domain,
+                "objects": objects,
+                "target": request.instance.get("target"),
+            }
+        )
+    if as_json:
+        kind = "run" if variants is None else "sweep"
+        click.echo(
+            json.dumps({"config": str(config), "kind": kind, "variants": variants, "runs": runs}, indent=2)
+        )
+        return
+    if variants is None:
+        click.echo(f"{config}: ok, {len(requests)} runs")
+    else:
+        click.echo(f"{config}: ok, a sweep of {variants} problem variants, {len(requests)} runs")
+    for run in runs:
+        target = f"  target {run['target']}" if run["target"] else ""
+        click.echo(f"  {run['run_id']}  objects {run['objects']}{target}")
