@@ -198,3 +198,16 @@ def test_a_tampbench_folder_in_the_working_directory_does_not_shadow_the_package
     assert "solved" in output, output
     record = RunRecord.from_dict(json.loads(next(Path("results/exp/runs").glob("*/result.json")).read_text()))
     assert record.solved, record.reason
+
+
+def test_quiet_says_only_the_summary_and_verbose_adds_each_runs_reason(blocked: Path, tmp_path: Path) -> None:
+    config = Path(__file__).parent / "data" / "blocked_run.yaml"
+    quiet = CliRunner().invoke(cli, ["-q", "run", str(config), "--output", str(blocked.parent)])
+    assert quiet.exit_code == 0, quiet.output
+    assert "(already done)" not in quiet.output and "[1/1]" not in quiet.output
+    assert "results:" in quiet.output and "solved rate" in quiet.output
+    open_config = Path(__file__).parent / "data" / "open_run.yaml"
+    verbose = CliRunner().invoke(cli, ["-v", "run", str(open_config), "--output", str(tmp_path)])
+    assert verbose.exit_code == 0, verbose.output
+    assert "every state collision-free and the goal reached;" in verbose.output
+    assert str(tmp_path) in verbose.output.split("[1/1]")[1]  # the run's folder

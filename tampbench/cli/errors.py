@@ -1,5 +1,5 @@
-"""What every command shares: tampbench's errors as one line and exit code 2, and the exit code 3
-of runs that crashed."""
+"""What every command shares: tampbench's errors as one line and exit code 2, the exit code 3
+of runs that crashed, and how much to say (`-q`, `-v`)."""
 
 from __future__ import annotations
 
@@ -41,3 +41,12 @@ def exit_for_failures(records: list) -> None:  # type: ignore[type-arg]
             f"{len(bad)} of {len(records)} runs ended `crash` or `unexplained` (exit code 3)", err=True
         )
         sys.exit(3)
+
+
+def say(message: str, level: int = 1) -> None:
+    """Print `message` when the verbosity (0 with -q, 1 by default, 2 with -v) is `level` or more."""
+    context = click.get_current_context(silent=True)
+    settings = context.find_root().obj if context is not None else None
+    verbosity = settings.get("verbosity", 1) if isinstance(settings, dict) else 1
+    if verbosity >= level:
+        click.echo(message)

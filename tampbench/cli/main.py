@@ -15,9 +15,13 @@ from tampbench import __version__
     show_envvar=True,
     help="Show tracebacks instead of one-line errors.",
 )
+@click.option("-v", "--verbose", count=True, help="Say more: each run's reason and folder (run, sweep).")
+@click.option("-q", "--quiet", is_flag=True, help="Say less: no line per run, only summaries and errors.")
 @click.version_option(__version__, prog_name="tampbench")
-def cli(debug: bool) -> None:
+@click.pass_context
+def cli(context: click.Context, debug: bool, verbose: int, quiet: bool) -> None:
     """Benchmark task and motion planners with the Srivastava et al. (2014) interface layer."""
+    context.obj = {"verbosity": 0 if quiet else 1 + verbose}
 
 
 def _register() -> None:

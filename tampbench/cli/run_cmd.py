@@ -8,7 +8,7 @@ from typing import Any
 
 import click
 
-from tampbench.cli.errors import exit_for_failures, reports_errors
+from tampbench.cli.errors import exit_for_failures, reports_errors, say
 
 
 @click.command()
@@ -69,7 +69,7 @@ def _run_all(requests: list, folder: Path, run_config: Any) -> list:  # type: ig
     from tampbench.results.store import ResultStore
 
     store = ResultStore(folder)
-    click.echo(
+    say(
         f"{run_config.experiment}: {len(requests)} runs of {run_config.problem.name} with "
         f"{run_config.task_planner} + {run_config.motion_planner} -> {folder}"
     )
@@ -79,11 +79,11 @@ def _run_all(requests: list, folder: Path, run_config: Any) -> list:  # type: ig
         prefix = f"[{number}/{len(requests)}] seed {request.instance_seed:>3}"
         if done is not None:
             records.append(done)
-            click.echo(f"{prefix}  {done.outcome:<20} (already done)")
+            say(f"{prefix}  {done.outcome:<20} (already done)")
             continue
         earlier = store.stored(request.run_id)
         if earlier is not None:
-            click.echo(f"{prefix}  ran before and ended `{earlier.outcome}`: running it again")
+            say(f"{prefix}  ran before and ended `{earlier.outcome}`: running it again")
         record = execute_in_process(request, store.run_folder(request.run_id))
         store.record(record)
         records.append(record)
@@ -92,10 +92,11 @@ def _run_all(requests: list, folder: Path, run_config: Any) -> list:  # type: ig
             for name in RunRecord.domain_columns()
             if getattr(record, name) is not None
         )
-        click.echo(
+        say(
             f"{prefix}  {record.outcome:<20} {record.wall_time_s:7.1f} s  "
             f"replans {record.state_updates:>3}  objects {record.n_objects:>3}{extra}"
         )
+        say(f"{' ' * len(prefix)}  {record.reason}; {store.run_folder(request.run_id)}", level=2)
     store.reconcile()  # one row per run, also for the runs that ran again
     click.echo(summary_table(records))
     click.echo(f"results: {folder / 'runs.csv'}")

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import click
 
-from tampbench.cli.errors import exit_for_failures, reports_errors
+from tampbench.cli.errors import exit_for_failures, reports_errors, say
 
 
 @click.command()
@@ -123,7 +123,8 @@ def _run_sweep(  # type: ignore[no-untyped-def]
                 bar.set_postfix(solved=solved, failed=failed, refresh=False)
                 bar.update(1)
             else:
-                click.echo(f"  {record.run_id}: {record.outcome} {record.wall_time_s:.1f} s")
+                say(f"  {record.run_id}: {record.outcome} {record.wall_time_s:.1f} s")
+            say(f"    {record.reason}; {store.run_folder(record.run_id)}", level=2)
     finally:
         if bar is not None:
             bar.close()
