@@ -7,6 +7,7 @@ from pathlib import Path
 import click
 
 from tampbench.cli.errors import reports_errors
+from tampbench.cli.quiet import load_pybullet_quietly
 
 
 @click.command()
@@ -25,6 +26,7 @@ from tampbench.cli.errors import reports_errors
 def render(source: Path, seed: int | None, out: Path, gif: bool) -> None:
     """Render SOURCE: a run folder (key frames + GIF of its solution), or a problem or run config
     (the instance of --seed, default the first seed)."""
+    load_pybullet_quietly()
     from tampbench.config.problem import load_problem
     from tampbench.config.reader import Section, load_yaml
     from tampbench.errors import ConfigError

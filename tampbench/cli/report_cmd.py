@@ -7,6 +7,7 @@ from pathlib import Path
 import click
 
 from tampbench.cli.errors import reports_errors
+from tampbench.cli.quiet import load_pybullet_quietly
 
 
 @click.command()
@@ -22,6 +23,7 @@ from tampbench.cli.errors import reports_errors
 @reports_errors
 def report(results: tuple[Path, ...], out: Path | None, thumbnails: bool) -> None:
     """Report on one results folder, or compare two (A B). Reads results only; never reruns."""
+    load_pybullet_quietly()
     from tampbench.errors import ConfigError
     from tampbench.report.document import write_comparison, write_report
 

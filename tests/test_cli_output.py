@@ -1,4 +1,4 @@
-"""`--json` on `list` and `check`: one JSON document that scripts can read."""
+"""What commands print: `--json` on `list` and `check` (for scripts), and no pybullet banner."""
 
 from __future__ import annotations
 
@@ -35,3 +35,15 @@ def test_check_json_lists_the_runs_of_a_run_config_and_of_a_sweep() -> None:
     assert sweep.exit_code == 0, sweep.output
     swept = json.loads(sweep.output)
     assert swept["kind"] == "sweep" and swept["variants"] >= 1 and len(swept["runs"]) >= swept["variants"]
+
+
+def test_commands_print_no_pybullet_banner(tmp_path: Path) -> None:
+    """A real process (the banner is written by pybullet's C code to the process's stderr)."""
+    import subprocess
+    import sys
+
+    drawer = ROOT / "configs" / "drawer.yaml"
+    command = [sys.executable, "-m", "tampbench", "check", str(drawer)]
+    done = subprocess.run(command, capture_output=True, text=True, cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    assert "pybullet build time" not in done.stdout + done.stderr
