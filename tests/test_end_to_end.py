@@ -211,3 +211,11 @@ def test_quiet_says_only_the_summary_and_verbose_adds_each_runs_reason(blocked: 
     assert verbose.exit_code == 0, verbose.output
     assert "every state collision-free and the goal reached;" in verbose.output
     assert str(tmp_path) in verbose.output.split("[1/1]")[1]  # the run's folder
+
+
+def test_run_json_prints_only_the_rows(blocked: Path) -> None:
+    config = Path(__file__).parent / "data" / "blocked_run.yaml"
+    result = CliRunner().invoke(cli, ["run", str(config), "--output", str(blocked.parent), "--json"])
+    assert result.exit_code == 0, result.output
+    rows = json.loads(result.output)  # nothing else on standard output
+    assert [row["outcome"] for row in rows] == ["solved"] and rows[0]["state_updates"] >= 1

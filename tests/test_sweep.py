@@ -38,6 +38,8 @@ def test_sweep_on_two_workers_then_again_runs_nothing_new(tmp_path: Path) -> Non
     again = sweep(str(DATA / "sweep_tiny.yaml"), "--output", str(tmp_path), "--workers", "2")
     assert "4 already done, 0 to run" in again
     assert rows(tmp_path / "tiny") == first
+    as_json = json.loads(sweep(str(DATA / "sweep_tiny.yaml"), "--output", str(tmp_path), "--json"))
+    assert sorted(r["run_id"] for r in as_json) == sorted(r["run_id"] for r in first)  # only the rows
 
 
 def test_sweep_killed_with_sigkill_and_resumed_has_every_run_once(tmp_path: Path) -> None:

@@ -50,3 +50,11 @@ def say(message: str, level: int = 1) -> None:
     verbosity = settings.get("verbosity", 1) if isinstance(settings, dict) else 1
     if verbosity >= level:
         click.echo(message)
+
+
+def silence() -> None:
+    """Nothing more from `say`, at any level (a command printing one JSON document)."""
+    context = click.get_current_context(silent=True)
+    if context is not None:
+        root = context.find_root()
+        root.obj = {**(root.obj or {}), "verbosity": -1}

@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
+import json
 import statistics
 from pathlib import Path
 from typing import Any
 
 import click
 
-from tampbench.cli.errors import exit_for_failures, reports_errors, say
+from tampbench.cli.errors import exit_for_failures, reports_errors, say, silence
 from tampbench.cli.quiet import load_pybullet_quietly
 
 
@@ -26,9 +27,15 @@ from tampbench.cli.quiet import load_pybullet_quietly
 @click.option(
     "--resume-other-version", is_flag=True, help="Add runs to results another tampbench version made."
 )
+@click.option("--json", "as_json", is_flag=True, help="Print only one JSON document: every run's row.")
 @reports_errors
 def run(
-    config: Path, output: Path | None, seeds: str | None, overwrite: bool, resume_other_version: bool
+    config: Path,
+    output: Path | None,
+    seeds: str | None,
+    overwrite: bool,
+    resume_other_version: bool,
+    as_json: bool,
 ) -> None:
     """Run the experiment described by CONFIG; results go to RESULTS/<experiment>/.
 
@@ -60,7 +67,11 @@ def run(
         if overwrite:
             remove_results(folder, run_config.output)
         prepare_experiment(folder, run_config, resume_other_version)
+        if as_json:
+            silence()
         records = _run_all(requests, folder, run_config)
+    if as_json:
+        click.echo(json.dumps([record.to_dict() for record in records], indent=2))
     exit_for_failures(records)
 
 
@@ -100,8 +111,8 @@ def _run_all(requests: list, folder: Path, run_config: Any) -> list:  # type: ig
         )
         say(f"{' ' * len(prefix)}  {record.reason}; {store.run_folder(request.run_id)}", level=2)
     store.reconcile()  # one row per run, also for the runs that ran again
-    click.echo(summary_table(records))
-    click.echo(f"results: {folder / 'runs.csv'}")
+    say(summary_table(records), level=0)
+    say(f"results: {folder / 'runs.csv'}", level=0)
     return records
 
 

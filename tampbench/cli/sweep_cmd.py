@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
+import json
 import os
 from pathlib import Path
 
 import click
 
-from tampbench.cli.errors import exit_for_failures, reports_errors, say
+from tampbench.cli.errors import exit_for_failures, reports_errors, say, silence
 from tampbench.cli.quiet import load_pybullet_quietly
 
 
@@ -47,6 +48,7 @@ from tampbench.cli.quiet import load_pybullet_quietly
 @click.option(
     "--resume-other-version", is_flag=True, help="Add runs to results another tampbench version made."
 )
+@click.option("--json", "as_json", is_flag=True, help="Print only one JSON document: every run's row.")
 @reports_errors
 def sweep(
     sweep_file: Path,
@@ -56,6 +58,7 @@ def sweep(
     output: Path | None,
     progress: bool,
     resume_other_version: bool,
+    as_json: bool,
 ) -> None:
     """Run every combination in SWEEP_FILE; finished runs are skipped, so running again resumes.
 
@@ -84,7 +87,12 @@ def sweep(
     claim(folder, "sweep")
     with folder_lock(folder):
         prepare_sweep(folder, config, resume_other_version)
-        records = _run_sweep(requests, folder, config.name, workers, executor, scheduler, progress)
+        if as_json:
+            silence()
+        bar = progress and not as_json
+        records = _run_sweep(requests, folder, config.name, workers, executor, scheduler, bar)
+    if as_json:
+        click.echo(json.dumps([record.to_dict() for record in records], indent=2))
     exit_for_failures(records)
 
 
@@ -101,8 +109,8 @@ def _run_sweep(  # type: ignore[no-untyped-def]
     todo = [r for r in requests if store.finished(r.run_id) is None]
     again = sum(store.stored(r.run_id) is not None for r in todo)
     if again:
-        click.echo(f"{again} runs ended `crash` or `unexplained` before: running them again")
-    click.echo(
+        say(f"{again} runs ended `crash` or `unexplained` before: running them again")
+    say(
         f"{name}: {len(requests)} runs, {len(requests) - len(todo)} already done, "
         f"{len(todo)} to run on {workers} {'worker' if workers == 1 else 'workers'} "
         f"({executor}) -> {folder}"
@@ -132,7 +140,7 @@ def _run_sweep(  # type: ignore[no-untyped-def]
             bar.close()
     store.reconcile()  # one row per run, also for the runs that ran again
     records = store.finished_records()
-    click.echo(f"done: {sum(r.solved for r in records)}/{len(records)} solved; tampbench report {folder}")
+    say(f"done: {sum(r.solved for r in records)}/{len(records)} solved; tampbench report {folder}", level=0)
     return records
 
 
