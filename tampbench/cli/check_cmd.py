@@ -8,7 +8,6 @@ from pathlib import Path
 import click
 
 from tampbench.cli.errors import reports_errors
-from tampbench.cli.quiet import load_pybullet_quietly
 
 
 @click.command()
@@ -18,7 +17,6 @@ from tampbench.cli.quiet import load_pybullet_quietly
 def check(config: Path, as_json: bool) -> None:
     """Check CONFIG, a run config or a sweep file (keys, planners, feature support, instances),
     and print what would run, without running it."""
-    load_pybullet_quietly()
     from tampbench.config.reader import load_yaml
     from tampbench.config.run_config import load_run_config
     from tampbench.domains.registry import make_domain

@@ -34,8 +34,11 @@ def reports_errors(command: F) -> F:
 
 
 def exit_for_failures(records: list) -> None:  # type: ignore[type-arg]
-    """Exit with code 3 (after saying so) when any run crashed or ended unexplained."""
-    bad = [r for r in records if r.outcome in ("crash", "unexplained")]
+    """Exit with code 3 (after saying so) when any run crashed or ended unexplained (the outcomes a
+    resumed experiment runs again)."""
+    from tampbench.results.store import RETRIED
+
+    bad = [r for r in records if r.outcome in RETRIED]
     if bad:
         click.echo(
             f"{len(bad)} of {len(records)} runs ended `crash` or `unexplained` (exit code 3)", err=True

@@ -7,7 +7,6 @@ from pathlib import Path
 import click
 
 from tampbench.cli.errors import reports_errors
-from tampbench.cli.quiet import load_pybullet_quietly
 
 
 @click.command()
@@ -23,7 +22,6 @@ from tampbench.cli.quiet import load_pybullet_quietly
 @reports_errors
 def export(results: Path, kind: str, out: Path) -> None:
     """Export the finished runs of RESULTS for the tools of the field. Reads results only."""
-    load_pybullet_quietly()
     from tampbench.errors import ConfigError
     from tampbench.export.lab_properties import write_lab_properties
     from tampbench.export.ompl_benchmark_log import write_ompl_logs

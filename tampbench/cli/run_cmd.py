@@ -10,7 +10,6 @@ from typing import Any
 import click
 
 from tampbench.cli.errors import exit_for_failures, reports_errors, say, silence
-from tampbench.cli.quiet import load_pybullet_quietly
 
 
 @click.command()
@@ -41,7 +40,6 @@ def run(
 
     Exit code 0 when every run ended with an outcome of the closed list other than `crash` and
     `unexplained`, 3 when some run crashed or ended unexplained, 2 for bad input."""
-    load_pybullet_quietly()
     from dataclasses import replace
 
     from tampbench.config.run_config import load_run_config

@@ -9,7 +9,6 @@ from pathlib import Path
 import click
 
 from tampbench.cli.errors import exit_for_failures, reports_errors, say, silence
-from tampbench.cli.quiet import load_pybullet_quietly
 
 
 @click.command()
@@ -63,7 +62,6 @@ def sweep(
     """Run every combination in SWEEP_FILE; finished runs are skipped, so running again resumes.
 
     Exit code 0 when no run crashed or ended unexplained, 3 when some did, 2 for bad input."""
-    load_pybullet_quietly()
     from tampbench.config.sweep_config import load_sweep
     from tampbench.errors import ConfigError
     from tampbench.execution.request import sweep_requests

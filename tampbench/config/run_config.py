@@ -97,11 +97,13 @@ WEEK_S = 7 * 24 * 3600.0  # the longest time limit accepted (a larger one is a t
 MAX_MEMORY_MB = 1 << 20  # 1 TB
 
 
+def at_most_a_week(value: float) -> str | None:
+    return None if value <= WEEK_S else f"must be at most a week ({WEEK_S:.0f} s), got {value}"
+
+
 def seconds(value: float) -> str | None:
     """A positive time limit of at most a week."""
-    return positive(value) or (
-        None if value <= WEEK_S else f"must be at most a week ({WEEK_S:.0f} s), got {value}"
-    )
+    return positive(value) or at_most_a_week(value)
 
 
 def read_limits(section: Section) -> Limits:
@@ -124,7 +126,7 @@ def read_limits(section: Section) -> Limits:
             lambda v: None if v >= 1 else f"must be >= 1, got {v}",
         ),
         motion_planner_time_s=limits_s.take("motion_planner_time_s", float, d.motion_planner_time_s, seconds),
-        grace_s=limits_s.take("grace_s", float, d.grace_s, lambda v: non_negative(v) or seconds(max(v, 1.0))),
+        grace_s=limits_s.take("grace_s", float, d.grace_s, lambda v: non_negative(v) or at_most_a_week(v)),
     )
     limits_s.finish()
     if limits.task_planner_time_s > limits.time_s:

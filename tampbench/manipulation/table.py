@@ -16,8 +16,6 @@ if TYPE_CHECKING:  # pybullet loads only where a scene is built (not for reading
     from tampbench.world.transforms import Pose
     from tampbench.world.world import World
 
-IDENTITY_QUAT = (0.0, 0.0, 0.0, 1.0)  # as `tampbench.world.transforms.IDENTITY_QUAT`
-
 BASE_MARGIN = 1.6  # metres around the table within which the robot's base may move
 REST_GAP = 0.002  # objects rest this far above the table top, so resting is not touching
 TARGET_RGBA = (0.85, 0.15, 0.15, 1.0)
@@ -77,10 +75,14 @@ def seeds_check(value: Any) -> str | None:
 
 
 def resting_pose(table: TableSpec, obj: Cylinder, x: float, y: float) -> Pose:
+    from tampbench.world.transforms import IDENTITY_QUAT  # here: reading a problem needs no pybullet
+
     return ((x, y, table.height + obj.height / 2 + REST_GAP), IDENTITY_QUAT)
 
 
 def add_table(world: World, table: TableSpec, name: str = "table") -> None:
+    from tampbench.world.transforms import IDENTITY_QUAT
+
     half = (table.size[0] / 2, table.size[1] / 2, table.thickness / 2)
     top = ((table.center[0], table.center[1], table.height - table.thickness / 2), IDENTITY_QUAT)
     world.add_box(name, half, top, movable=False, rgba=(0.72, 0.58, 0.42, 1.0))

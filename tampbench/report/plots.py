@@ -64,7 +64,14 @@ def coverage_plot(frame: pd.DataFrame, path: Path) -> Path:
 
 
 def _lines_over_objects(
-    rows: pd.DataFrame, value: str, low: str, high: str, ylabel: str, title: str, path: Path
+    rows: pd.DataFrame,
+    value: str,
+    low: str,
+    high: str,
+    ylabel: str,
+    title: str,
+    path: Path,
+    ylim: tuple[float, float] | None = None,
 ) -> Path:
     """One line per series over the number of objects, with bars from `low` to `high`."""
     plt = _pyplot()
@@ -75,6 +82,8 @@ def _lines_over_objects(
         axes.errorbar(points["n_objects"], points[value], yerr=errors, marker="o", capsize=3, label=label)
     axes.set_xlabel("objects")
     axes.set_ylabel(ylabel)
+    if ylim is not None:
+        axes.set_ylim(*ylim)
     axes.grid(alpha=0.3)
     if len(rows):
         axes.legend(fontsize=7)
@@ -92,6 +101,7 @@ def solved_rate_plot(rows: pd.DataFrame, path: Path) -> Path:
         "solved rate (95% Wilson interval)",
         "Solved rate vs. number of objects",
         path,
+        ylim=(-0.02, 1.05),
     )
 
 

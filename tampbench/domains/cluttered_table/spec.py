@@ -109,7 +109,7 @@ def read_spec(section: Section, name: str) -> ClutteredTableSpec:
     else:
         room = _room_problem(table, count_pair[1], spacing, edge, radius[1])
         if room:
-            raise obj_s.error("edge_margin" if room.startswith("the table") else "count", room)
+            raise obj_s.error(*room)
 
     target = section.take("target", str, "random")
     if target not in TARGET_RULES and target not in {o.name for o in fixed}:
@@ -194,15 +194,21 @@ def generate(spec: ClutteredTableSpec, seed: int) -> ClutteredTableInstance:
     )
 
 
-def _room_problem(table: TableSpec, count: int, spacing: float, edge: float, radius: float) -> str | None:
-    """Why `count` objects cannot be placed at `spacing` on `table`, or None when they may fit."""
+def _room_problem(
+    table: TableSpec, count: int, spacing: float, edge: float, radius: float
+) -> tuple[str, str] | None:
+    """(the `objects` key at fault, why) when `count` objects cannot be placed at `spacing` on
+    `table`, or None when they may fit."""
     half_x = table.size[0] / 2 - edge - radius
     half_y = table.size[1] / 2 - edge - radius
     if half_x <= 0 or half_y <= 0:
-        return f"the table ({table.size[0]} x {table.size[1]} m) is too small for an edge margin of {edge} m"
+        return (
+            "edge_margin",
+            f"the table ({table.size[0]} x {table.size[1]} m) is too small for an edge margin of {edge} m",
+        )
     capacity = (2 * half_x / spacing + 1) * (2 * half_y / spacing + 1)
     if count > capacity:
-        return (
+        return "count", (
             f"{count} objects with min_spacing {spacing} m cannot fit on a {table.size[0]} x "
             f"{table.size[1]} m table (at most about {int(capacity)}); lower objects.count or "
             "objects.min_spacing"
@@ -230,7 +236,7 @@ def _place(spec: ClutteredTableSpec, count: int, rng: np.random.Generator) -> li
     half_y = t.size[1] / 2 - spec.edge_margin - spec.radius[1]
     room = _room_problem(t, count, spec.min_spacing, spec.edge_margin, spec.radius[1])
     if room:
-        raise InstanceGenerationError(f"{spec.name}: {room}")
+        raise InstanceGenerationError(f"{spec.name}: {room[1]}")
     placed: list[Cylinder] = []
     attempts = 0
     while len(placed) < count:
