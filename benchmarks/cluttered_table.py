@@ -18,18 +18,20 @@ most runs time out, far less when they solve.
 
 from __future__ import annotations
 
-import argparse
 import json
 import statistics
 import sys
 from pathlib import Path
 
-from common import ROOT, quartiles, run_experiment
+from common import ROOT, announce_bound, benchmark_parser, quartiles, run_experiment
 
 
 def main() -> int:
-    defaults = argparse.ArgumentDefaultsHelpFormatter
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], formatter_class=defaults)
+    parser = benchmark_parser(
+        __doc__,
+        "the defaults (4 sizes x 10 seeds, random targets) about 3 min here (most runs solve in 2-5 s); "
+        "the dense 40-object row about 7 min, the dense 60 one at 120 s about 15 min (2026-12-16, 2 cores)",
+    )
     parser.add_argument("--sizes", default="5,10,20,40", help="object counts, or `spec` for the spec's own")
     parser.add_argument("--seeds", type=int, default=10, help="instance seeds 0..N-1 per size")
     parser.add_argument("--time-limit", type=float, default=60.0, help="seconds per run")
@@ -38,8 +40,11 @@ def main() -> int:
     parser.add_argument("--motion-planner", default="ompl-rrtconnect", help="see `tampbench list`")
     parser.add_argument("--target", default=None, help="random | center | farthest (default: the spec's)")
     parser.add_argument("--problem", default="cluttered_table", help="a problem file's stem in problems/")
-    parser.add_argument("--interface", default="", help="extra `interface:` settings as YAML, e.g. "
-                        "'{candidate_order: random}' (for A/B runs)")
+    parser.add_argument(
+        "--interface",
+        default="",
+        help="extra `interface:` settings as YAML, e.g. '{candidate_order: random}' (for A/B runs)",
+    )
     parser.add_argument("--label", default="", help="added to the experiment names (for A/B runs)")
     parser.add_argument("--output", type=Path, default=ROOT / "benchmarks" / "results", help="results root")
     args = parser.parse_args()
@@ -50,6 +55,7 @@ def main() -> int:
         f"{args.task_planner} + {args.motion_planner}, target {args.target or 'as specified'}, "
         f"jobs {args.jobs}"
     )
+    announce_bound(len(sizes) * args.seeds, args.time_limit, args.jobs)
     rows = []
     for size in sizes:
         overrides = {}
@@ -66,8 +72,7 @@ def main() -> int:
             f"problem_overrides: {json.dumps(overrides)}\n"
             f"instance_seeds: {list(range(args.seeds))}\n"
             + (f"interface: {args.interface}\n" if args.interface else "")
-            + 
-            f"task_planner: {args.task_planner}\nmotion_planner: {args.motion_planner}\n"
+            + f"task_planner: {args.task_planner}\nmotion_planner: {args.motion_planner}\n"
             f"limits: {{time_s: {args.time_limit}}}\n"
         )
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import argparse
 import statistics
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
@@ -11,6 +12,25 @@ from typing import Any
 ROOT = Path(__file__).resolve().parents[1]
 
 
+class _HelpFormat(argparse.ArgumentDefaultsHelpFormatter, argparse.RawDescriptionHelpFormatter):
+    """Defaults shown after each option's help, the description and epilog kept as written."""
+
+
+def benchmark_parser(doc: str, duration: str) -> argparse.ArgumentParser:
+    """The command line of a benchmark script: the first paragraph of its docstring, every
+    option's default, and `duration` (how long the defaults take here, measured) as the epilog."""
+    return argparse.ArgumentParser(
+        description=doc.split("\n\n")[0], epilog=f"duration: {duration}", formatter_class=_HelpFormat
+    )
+
+
+def announce_bound(runs: int, time_limit: float, jobs: int) -> None:
+    """Print the longest the benchmark can take: every run at its time limit (plus ~2 s of process
+    start-up each), `jobs` at once."""
+    minutes = runs * (time_limit + 2.0) / max(jobs, 1) / 60.0
+    print(f"{runs} runs; at most about {minutes:.0f} min if every run used its {time_limit:g} s", flush=True)
+
+
 def quartiles(values: list[float]) -> tuple[float, float, float]:
     if len(values) == 1:
         return values[0], values[0], values[0]
@@ -18,8 +38,9 @@ def quartiles(values: list[float]) -> tuple[float, float, float]:
     return q1, q2, q3
 
 
-def run_experiment(config_text: str, config_path: Path, jobs: int,
-                   on_record: Callable[[Any], None]) -> list[Any]:
+def run_experiment(
+    config_text: str, config_path: Path, jobs: int, on_record: Callable[[Any], None]
+) -> list[Any]:
     """Write the run config, run its requests (runs already stored are reused), return the records."""
     from tampbench.config.run_config import load_run_config
     from tampbench.execution.request import requests_for

@@ -12,12 +12,11 @@ shows where optimal task planning becomes the bottleneck. Stored runs are reused
 
 from __future__ import annotations
 
-import argparse
 import statistics
 import sys
 from pathlib import Path
 
-from common import ROOT, quartiles, run_experiment
+from common import ROOT, announce_bound, benchmark_parser, quartiles, run_experiment
 
 
 def optimal_cost_for_learned(run_folder: Path, task_planner: str) -> int | None:
@@ -47,28 +46,51 @@ def optimal_cost_for_learned(run_folder: Path, task_planner: str) -> int | None:
 
 
 def main() -> int:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--pairs", type=int, nargs="+", default=[1, 2, 3, 4])
-    parser.add_argument("--seeds", type=int, default=10)
-    parser.add_argument("--time-limit", type=float, default=120.0)
+    parser = benchmark_parser(
+        __doc__,
+        "the defaults about 25 min here (2026-12-14, 2 cores): 1-3 pairs take 1-20 s a run, "
+        "and with fd-seq-opt-lmcut every 4-pair run uses its whole 120 s",
+    )
+    parser.add_argument(
+        "--pairs", type=int, nargs="+", default=[1, 2, 3, 4], help="cup/bowl pairs, one row each"
+    )
+    parser.add_argument("--seeds", type=int, default=10, help="instance seeds 0..N-1 per row")
+    parser.add_argument(
+        "--time-limit", type=float, default=120.0, help="seconds per run (and per task-planner call)"
+    )
     parser.add_argument("--jobs", type=int, default=1, help="runs at once (1 for clean timings)")
-    parser.add_argument("--task-planner", default="fd-seq-opt-lmcut")
-    parser.add_argument("--after-definite", choices=["continue", "restart"], default="continue",
-                        help="replan from the refused step (Alg. 1) or the whole problem")
-    parser.add_argument("--output", type=Path, default=ROOT / "benchmarks" / "results")
-    parser.add_argument("--check-optimal", action="store_true",
-                        help="after the runs, plan each solved run's problem once more from the initial "
-                        "state with all it learned, and count the plans whose cost is optimal for that")
+    parser.add_argument(
+        "--task-planner", default="fd-seq-opt-lmcut", help="a cost-optimal one, see `tampbench list`"
+    )
+    parser.add_argument(
+        "--after-definite",
+        choices=["continue", "restart"],
+        default="continue",
+        help="replan from the refused step (Alg. 1) or the whole problem",
+    )
+    parser.add_argument("--output", type=Path, default=ROOT / "benchmarks" / "results", help="results root")
+    parser.add_argument(
+        "--check-optimal",
+        action="store_true",
+        help="after the runs, plan each solved run's problem once more from the initial "
+        "state with all it learned, and count the plans whose cost is optimal for that",
+    )
     args = parser.parse_args()
-    print(f"dinner layout: pairs {args.pairs}, {args.seeds} seeds, {args.time_limit:g} s limit, "
-          f"{args.task_planner} + ompl-rrtconnect, after definite failures: {args.after_definite}, "
-          f"jobs {args.jobs}")
+    print(
+        f"dinner layout: pairs {args.pairs}, {args.seeds} seeds, {args.time_limit:g} s limit, "
+        f"{args.task_planner} + ompl-rrtconnect, after definite failures: {args.after_definite}, "
+        f"jobs {args.jobs}"
+    )
+    announce_bound(len(args.pairs) * args.seeds, args.time_limit, args.jobs)
 
     def show(record) -> None:  # type: ignore[no-untyped-def]
-        print(f"  {record.n_objects // 2} pairs seed {record.instance_seed:>2}: {record.outcome:<14} "
-              f"{record.wall_time_s:6.1f} s (task {record.task_plan_time_s:5.1f} s)  "
-              f"updates {record.state_updates}  cost {record.plan_cost}  tray {record.used_tray}  "
-              f"handoffs {record.handoffs}", flush=True)
+        print(
+            f"  {record.n_objects // 2} pairs seed {record.instance_seed:>2}: {record.outcome:<14} "
+            f"{record.wall_time_s:6.1f} s (task {record.task_plan_time_s:5.1f} s)  "
+            f"updates {record.state_updates}  cost {record.plan_cost}  tray {record.used_tray}  "
+            f"handoffs {record.handoffs}",
+            flush=True,
+        )
 
     rows = []
     for pairs in args.pairs:
@@ -84,8 +106,10 @@ def main() -> int:
         rows.append((pairs, run_experiment(config_text, args.output / f"{name}.yaml", args.jobs, show), name))
 
     print()
-    print("pairs  solved   median s  (q1, q3)        tray   cost  first  updates  planner calls  task share"
-          + ("  optimal" if args.check_optimal else ""))
+    print(
+        "pairs  solved   median s  (q1, q3)        tray   cost  first  updates  planner calls  task share"
+        + ("  optimal" if args.check_optimal else "")
+    )
     for pairs, records, name in rows:
         solved = [r for r in records if r.solved]
         times = [r.wall_time_s if r.solved else max(r.wall_time_s, args.time_limit) for r in records]
@@ -100,12 +124,16 @@ def main() -> int:
         first = med([r.first_plan_cost for r in solved if r.first_plan_cost is not None])
         optimal = ""
         if args.check_optimal:
-            best = [optimal_cost_for_learned(args.output / name / "runs" / r.run_id, args.task_planner)
-                    for r in solved]
+            best = [
+                optimal_cost_for_learned(args.output / name / "runs" / r.run_id, args.task_planner)
+                for r in solved
+            ]
             optimal = f"  {sum(b == r.plan_cost for b, r in zip(best, solved, strict=True)):>3}/{len(solved)}"
-        print(f"{pairs:>5}  {len(solved):>2}/{len(records):<3}  {median:8.2f}  ({q1:.2f}, {q3:.2f})"
-              f"  {tray:>6}  {cost:>5}  {first:>5}  {updates:>7}"
-              f"  {med([r.task_planner_calls for r in records]):>13}  {100 * share:9.0f}%{optimal}")
+        print(
+            f"{pairs:>5}  {len(solved):>2}/{len(records):<3}  {median:8.2f}  ({q1:.2f}, {q3:.2f})"
+            f"  {tray:>6}  {cost:>5}  {first:>5}  {updates:>7}"
+            f"  {med([r.task_planner_calls for r in records]):>13}  {100 * share:9.0f}%{optimal}"
+        )
     outcomes = sorted({(pairs, r.outcome) for pairs, records, _ in rows for r in records if not r.solved})
     for pairs, outcome in outcomes:
         count = sum(1 for p, records, _ in rows if p == pairs for r in records if r.outcome == outcome)

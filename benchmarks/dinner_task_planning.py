@@ -10,21 +10,27 @@ limit: where optimal task planning becomes the bottleneck of this domain.
 
 from __future__ import annotations
 
-import argparse
 import statistics
 import sys
 import tempfile
 from pathlib import Path
 
 import numpy as np
+from common import benchmark_parser
 
 
 def main() -> int:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--pairs", default="1,2,3,4")
-    parser.add_argument("--seeds", type=int, default=3)
-    parser.add_argument("--time-limit", type=float, default=120.0)
-    parser.add_argument("--slots", type=int, default=4)
+    parser = benchmark_parser(
+        __doc__,
+        "the defaults about 7 min here (2026-12-14, 2 cores): 3 pairs take about 20 s a call, "
+        "and each 4-pair call uses its whole 120 s",
+    )
+    parser.add_argument(
+        "--pairs", default="1,2,3,4", help="comma-separated numbers of cup/bowl pairs, one row each"
+    )
+    parser.add_argument("--seeds", type=int, default=3, help="random models per row")
+    parser.add_argument("--time-limit", type=float, default=120.0, help="seconds per planner call")
+    parser.add_argument("--slots", type=int, default=4, help="stacks the tray holds")
     args = parser.parse_args()
 
     from tampbench.domains.dinner_layout.model import ARMS, initial_problem
@@ -51,8 +57,11 @@ def main() -> int:
                 trays.append(any(a.name == "lift-tray" for a in result.plan))
         cost = f"{statistics.median(costs):6g}" if costs else "     -"
         tray = f"{sum(trays)}/{len(trays)}" if trays else "-"
-        print(f"{pairs:>5} {solved:>3}/{args.seeds:<3} {statistics.median(times):>9.2f} {max(times):>8.2f} "
-              f"{cost} {tray:>5}", flush=True)
+        print(
+            f"{pairs:>5} {solved:>3}/{args.seeds:<3} {statistics.median(times):>9.2f} {max(times):>8.2f} "
+            f"{cost} {tray:>5}",
+            flush=True,
+        )
     return 0
 
 

@@ -12,14 +12,13 @@ output folder are reused, so an interrupted benchmark resumes.
 
 from __future__ import annotations
 
-import argparse
 import json
 import math
 import statistics
 import sys
 from pathlib import Path
 
-from common import ROOT, quartiles, run_experiment
+from common import ROOT, announce_bound, benchmark_parser, quartiles, run_experiment
 
 
 def blocking(request) -> tuple[bool, float]:  # type: ignore[no-untyped-def]
@@ -41,25 +40,33 @@ def blocking(request) -> tuple[bool, float]:  # type: ignore[no-untyped-def]
 
 
 def main() -> int:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--seeds", type=int, default=20)
-    parser.add_argument("--time-limit", type=float, default=60.0)
+    parser = benchmark_parser(
+        __doc__, "the defaults about 2 min here (2026-12-14, 2 cores: median 2.2 s a run, every run solved)"
+    )
+    parser.add_argument("--seeds", type=int, default=20, help="instance seeds 0..N-1")
+    parser.add_argument("--time-limit", type=float, default=60.0, help="seconds per run")
     parser.add_argument("--jobs", type=int, default=1, help="runs at once (1 for clean timings)")
-    parser.add_argument("--task-planner", default="fd-lama-first")
-    parser.add_argument("--motion-planner", default="ompl-rrtconnect")
-    parser.add_argument("--output", type=Path, default=ROOT / "benchmarks" / "results")
+    parser.add_argument("--task-planner", default="fd-lama-first", help="see `tampbench list`")
+    parser.add_argument("--motion-planner", default="ompl-rrtconnect", help="see `tampbench list`")
+    parser.add_argument("--output", type=Path, default=ROOT / "benchmarks" / "results", help="results root")
     args = parser.parse_args()
 
     from tampbench.execution.request import RunRequest
 
     name = f"drawer-{args.task_planner}-{args.motion_planner}"
-    print(f"drawer: {args.seeds} seeds, {args.time_limit:g} s limit, {args.task_planner} + "
-          f"{args.motion_planner}, jobs {args.jobs}")
+    print(
+        f"drawer: {args.seeds} seeds, {args.time_limit:g} s limit, {args.task_planner} + "
+        f"{args.motion_planner}, jobs {args.jobs}"
+    )
+    announce_bound(args.seeds, args.time_limit, args.jobs)
 
     def show(record) -> None:  # type: ignore[no-untyped-def]
         pull = "-" if record.pull_distance_m is None else f"{record.pull_distance_m:.2f} m"
-        print(f"  seed {record.instance_seed:>2}: {record.outcome:<14} {record.wall_time_s:6.1f} s  "
-              f"updates {record.state_updates}  pull {pull}  outer moved {record.outer_moved}", flush=True)
+        print(
+            f"  seed {record.instance_seed:>2}: {record.outcome:<14} {record.wall_time_s:6.1f} s  "
+            f"updates {record.state_updates}  pull {pull}  outer moved {record.outer_moved}",
+            flush=True,
+        )
 
     config_text = (
         f"experiment: {name}\nproblem: {ROOT / 'problems' / 'drawer.yaml'}\n"

@@ -16,13 +16,12 @@ no-feedback of the solved counts. Runs already in the output folder are reused (
 
 from __future__ import annotations
 
-import argparse
 import json
 import statistics
 import sys
 from pathlib import Path
 
-from common import ROOT, quartiles, run_experiment
+from common import ROOT, announce_bound, benchmark_parser, quartiles, run_experiment
 from drawer import blocking
 
 APPROACHES = ("interface-layer", "no-feedback", "error-free-only")
@@ -49,8 +48,11 @@ def blocking_drawer_seeds(seeds: int) -> list[int]:
 
 
 def main() -> int:
-    defaults = argparse.ArgumentDefaultsHelpFormatter
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], formatter_class=defaults)
+    parser = benchmark_parser(
+        __doc__,
+        "the defaults (3 sizes x 10 seeds and the blocking drawers, 3 approaches) about 60 min here "
+        "(2026-12-16, 2 cores): no-feedback and error-free-only time out on most large tables",
+    )
     parser.add_argument(
         "--sizes", default="10,20,40", help="cluttered-table object counts (target at the centre)"
     )
@@ -75,6 +77,7 @@ def main() -> int:
         if seeds:
             scenarios.append(("drawer-blocking", "drawer.yaml", "{}", seeds))
 
+    announce_bound(sum(len(s[3]) for s in scenarios) * len(approaches), args.time_limit, args.jobs)
     summary = []
     for label, problem, overrides, seeds in scenarios:
         by_approach = {}

@@ -10,7 +10,6 @@ plus the part of each run's process spent outside planning (start-up, scene buil
 
 from __future__ import annotations
 
-import argparse
 import shutil
 import statistics
 import subprocess
@@ -19,13 +18,17 @@ import tempfile
 import time
 from pathlib import Path
 
+from common import benchmark_parser
+
 ROOT = Path(__file__).resolve().parents[1]
 
 
 def main() -> int:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--seeds", type=int, default=8)
-    parser.add_argument("--objects", type=int, default=5)
+    parser = benchmark_parser(
+        __doc__, "the defaults about 1 min here (2026-12-14, 2 cores: 38 runs a minute on 1 worker)"
+    )
+    parser.add_argument("--seeds", type=int, default=8, help="instances in the grid (each one run)")
+    parser.add_argument("--objects", type=int, default=5, help="objects on each table")
     args = parser.parse_args()
     from tampbench.results.store import ResultStore
 
