@@ -66,7 +66,7 @@ def run_experiment(
         return record
 
     with folder_lock(folder):
-        prepare_experiment(folder, config)
+        prepare_experiment(folder, config, {"executor": "threads", "workers": jobs})
         store = ResultStore(folder)
         with ThreadPoolExecutor(max_workers=jobs) as pool:
             records = list(pool.map(one, requests_for(config)))

@@ -98,6 +98,9 @@ def test_result_files_carry_metrics_and_provenance(blocked: Path) -> None:
     config = json.loads((blocked / "config.json").read_text())
     assert config["config"]["task_planner"] == "fd-lama-first"
     assert config["packages"]["pybullet"] and config["git_commit"]
+    machine = config["machine"]
+    assert machine["host"] and machine["cpu_model"] and machine["cpus"] >= 1 and machine["memory_mb"] > 100
+    assert config["date"][:2] == "20" and config["execution"]["workers"] == 1
     assert "Fast Downward" in config["planners"]["task_planner"]
     assert len((blocked / "runs.jsonl").read_text().splitlines()) == 1
 

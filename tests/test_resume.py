@@ -27,6 +27,10 @@ def test_resume_notes_new_seeds_and_refuses_another_version(tmp_path: Path) -> N
     assert result.exit_code == 0, result.output
     stored = json.loads(stored_path.read_text())
     assert stored["config"]["instance_seeds"] == [0, 1] and len(stored["resumed"]) == 1
+    (resumption,) = stored["resumed"]
+    assert resumption["tampbench"] == __version__ and resumption["date"][:2] == "20"
+    assert resumption["execution"] == {"executor": "sequential", "workers": 1}
+    assert resumption["machine"]["host"] and resumption["machine"]["memory_mb"] > 100
     # a folder another version made is not resumed unless asked
     stored["packages"]["tampbench"] = "0.0.1"
     stored_path.write_text(json.dumps(stored))

@@ -38,6 +38,9 @@ def test_sweep_on_two_workers_then_again_runs_nothing_new(tmp_path: Path) -> Non
     again = sweep(str(DATA / "sweep_tiny.yaml"), "--output", str(tmp_path), "--workers", "2")
     assert "4 already done, 0 to run" in again
     assert rows(tmp_path / "tiny") == first
+    stored = json.loads((tmp_path / "tiny" / "config.json").read_text())
+    assert stored["execution"] == {"executor": "local", "workers": 2, "scheduler": None}
+    assert stored["machine"]["cpu_model"] and stored["resumed"][0]["execution"]["workers"] == 2
     as_json = json.loads(sweep(str(DATA / "sweep_tiny.yaml"), "--output", str(tmp_path), "--json"))
     assert sorted(r["run_id"] for r in as_json) == sorted(r["run_id"] for r in first)  # only the rows
 

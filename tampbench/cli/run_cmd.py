@@ -64,7 +64,7 @@ def run(
     with folder_lock(folder):
         if overwrite:
             remove_results(folder, run_config.output)
-        prepare_experiment(folder, run_config, resume_other_version)
+        prepare_experiment(folder, run_config, {"executor": "sequential", "workers": 1}, resume_other_version)
         if as_json:
             silence()
         records = _run_all(requests, folder, run_config)

@@ -84,7 +84,8 @@ def sweep(
     folder = results_folder(config.output, config.name, source=str(sweep_file), key="sweep")
     claim(folder, "sweep")
     with folder_lock(folder):
-        prepare_sweep(folder, config, resume_other_version)
+        execution = {"executor": executor, "workers": workers, "scheduler": scheduler}
+        prepare_sweep(folder, config, execution, resume_other_version)
         if as_json:
             silence()
         bar = progress and not as_json

@@ -3,13 +3,12 @@
 from __future__ import annotations
 
 import json
-import time
 from pathlib import Path
 from typing import Any
 
 from tampbench.errors import ConfigError
 from tampbench.results.folder import claim
-from tampbench.results.metadata import git_commit, machine, package_versions
+from tampbench.results.metadata import package_versions, provenance
 from tampbench.results.store import write_json
 
 
@@ -35,22 +34,34 @@ def check_version(folder: Path, stored: dict[str, Any], allow_other_version: boo
         )
 
 
-def _note_resume(path: Path, stored: dict[str, Any], seeds: list[int] | None) -> None:
-    """Record in config.json who resumed the folder, and the instance seeds it now holds."""
-    from tampbench import __version__
-
+def _note_resume(
+    path: Path, stored: dict[str, Any], seeds: list[int] | None, execution: dict[str, Any]
+) -> None:
+    """Record in config.json who resumed the folder (version, commit, date, machine, workers), and
+    the instance seeds it now holds."""
     if seeds is not None:
         before = stored.get("config", {}).get("instance_seeds", [])
         stored["config"]["instance_seeds"] = sorted(set(before) | set(seeds))
-    stored.setdefault("resumed", []).append(
-        {"tampbench": __version__, "git_commit": git_commit(), "date": time.strftime("%Y-%m-%d %H:%M:%S")}
-    )
+    stored.setdefault("resumed", []).append(provenance(execution))
     write_json(path, stored)
 
 
-def prepare_experiment(folder: Path, run_config: Any, allow_other_version: bool = False) -> None:
+def _first_write(
+    path: Path, resolved: dict[str, Any], planners: dict[str, str], execution: dict[str, Any]
+) -> None:
+    """config.json of a new folder: the resolved config, package and planner versions, and where,
+    when and how it ran."""
+    origin = provenance(execution)
+    del origin["tampbench"]  # among the packages
+    write_json(path, {"config": resolved, "packages": package_versions(), "planners": planners, **origin})
+
+
+def prepare_experiment(
+    folder: Path, run_config: Any, execution: dict[str, Any], allow_other_version: bool = False
+) -> None:
     """Create the folder and its config.json, or check that an earlier one ran the same config
-    (with the same tampbench version) and note the resumption and any new seeds in it."""
+    (with the same tampbench version) and note the resumption and any new seeds in it.
+    `execution`: how the runs are executed (executor, workers), recorded with the machine."""
     resolved = json.loads(json.dumps(run_config.resolved(), default=str))  # as it is stored
     claim(folder, "experiment")
     path = folder / "config.json"
@@ -68,22 +79,16 @@ def prepare_experiment(folder: Path, run_config: Any, allow_other_version: bool 
                 "replace them, or another experiment name / --output"
             )
         check_version(folder, stored, allow_other_version)
-        _note_resume(path, stored, list(run_config.instance_seeds))
+        _note_resume(path, stored, list(run_config.instance_seeds), execution)
         return
-    write_json(
-        path,
-        {
-            "config": resolved,
-            "packages": package_versions(),
-            "planners": planner_versions(run_config.task_planner),
-            "git_commit": git_commit(),
-            "machine": machine(),
-        },
-    )
+    _first_write(path, resolved, planner_versions(run_config.task_planner), execution)
 
 
-def prepare_sweep(folder: Path, sweep: Any, allow_other_version: bool = False) -> None:
-    """config.json of a sweep: the sweep file as read, its grid, and provenance."""
+def prepare_sweep(
+    folder: Path, sweep: Any, execution: dict[str, Any], allow_other_version: bool = False
+) -> None:
+    """config.json of a sweep: the sweep file as read, its grid, and provenance (`execution`:
+    executor, workers, scheduler)."""
     path = folder / "config.json"
     resolved = json.loads(
         json.dumps(
@@ -118,15 +123,7 @@ def prepare_sweep(folder: Path, sweep: Any, allow_other_version: bool = False) -
             stored = {}
         check_version(folder, stored, allow_other_version)
         if stored:
-            _note_resume(path, stored, None)
+            _note_resume(path, stored, None, execution)
         return
-    write_json(
-        path,
-        {
-            "config": resolved,
-            "packages": package_versions(),
-            "planners": {name: planner_versions(name)["task_planner"] for name in sweep.task_planners},
-            "git_commit": git_commit(),
-            "machine": machine(),
-        },
-    )
+    planners = {name: planner_versions(name)["task_planner"] for name in sweep.task_planners}
+    _first_write(path, resolved, planners, execution)

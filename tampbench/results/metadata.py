@@ -1,4 +1,4 @@
-"""Provenance of an experiment: package and planner versions, git commit, machine."""
+"""Provenance of an experiment: package and planner versions, git commit, date, machine, workers."""
 
 from __future__ import annotations
 
@@ -6,6 +6,7 @@ import os
 import platform
 import subprocess
 import sys
+import time
 from importlib import metadata
 from pathlib import Path
 from typing import Any
@@ -58,10 +59,41 @@ def git_commit(start: Path | None = None) -> str:
     return "unknown"
 
 
+def cpu_model() -> str:
+    """The CPU's model name as the kernel reports it (Linux), else the platform's processor string."""
+    try:
+        for line in Path("/proc/cpuinfo").read_text(encoding="utf-8", errors="replace").splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown"
+
+
 def machine() -> dict[str, Any]:
+    """Where the results come from: host, CPU, memory, operating system and Python."""
+    import psutil
+
     return {
+        "host": platform.node(),
         "platform": platform.platform(),
         "python": sys.version.split()[0],
         "processor": platform.machine(),
+        "cpu_model": cpu_model(),
         "cpus": os.cpu_count(),
+        "memory_mb": round(psutil.virtual_memory().total / 2**20),
+    }
+
+
+def provenance(execution: dict[str, Any]) -> dict[str, Any]:
+    """What config.json records of one start of `run` or `sweep`: version, commit, date, machine,
+    and how the runs were executed (`execution`: executor, workers, scheduler)."""
+    from tampbench import __version__
+
+    return {
+        "tampbench": __version__,
+        "git_commit": git_commit(),
+        "date": time.strftime("%Y-%m-%d %H:%M:%S %z"),
+        "machine": machine(),
+        "execution": execution,
     }
