@@ -156,6 +156,14 @@ def test_dask_executor_needs_a_scheduler(tmp_path: Path) -> None:
     assert os.environ.get("TAMPBENCH_DASK_SCHEDULER") is None
 
 
+@pytest.mark.parametrize("address", ["not a url", "tcp://localhost:99999", "http://head:8786", "tcp://head"])
+def test_a_scheduler_address_that_is_none_is_refused_before_any_run(tmp_path: Path, address: str) -> None:
+    args = ["sweep", str(DATA / "sweep_tiny.yaml"), "--executor", "dask", "--scheduler", address]
+    result = CliRunner().invoke(cli, [*args, "--output", str(tmp_path)])
+    assert result.exit_code == 2 and "--scheduler: expected a Dask scheduler address" in result.output
+    assert "Traceback" not in result.output and not (tmp_path / "tiny" / "runs").exists()
+
+
 def test_a_run_killed_from_outside_is_a_crash_not_a_memout(tmp_path: Path) -> None:
     """SIGKILL far below the memory limit is somebody's kill, recorded with its signal."""
     import psutil

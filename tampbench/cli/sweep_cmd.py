@@ -64,6 +64,7 @@ def sweep(
     Exit code 0 when no run crashed or ended unexplained, 3 when some did, 2 for bad input."""
     from tampbench.config.sweep_config import load_sweep
     from tampbench.errors import ConfigError
+    from tampbench.execution.executors import check_scheduler_address
     from tampbench.execution.request import sweep_requests
     from tampbench.results.experiment import prepare_sweep
     from tampbench.results.folder import claim, results_folder
@@ -72,6 +73,8 @@ def sweep(
     config = load_sweep(sweep_file, output)
     if executor == "dask" and not scheduler:
         raise ConfigError("--executor dask needs --scheduler tcp://HOST:PORT (or TAMPBENCH_DASK_SCHEDULER)")
+    if executor == "dask" and scheduler:
+        scheduler = check_scheduler_address(scheduler)
     if workers is not None and workers < 1:
         raise ConfigError(f"--workers must be >= 1, got {workers}")
     workers = workers or os.cpu_count() or 1

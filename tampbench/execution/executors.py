@@ -8,15 +8,30 @@ filesystem on a cluster).
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterator, Sequence
 from concurrent.futures import ThreadPoolExecutor, as_completed
 from pathlib import Path
 from typing import Any
 
-from tampbench.errors import TampbenchError
+from tampbench.errors import ConfigError, TampbenchError
 from tampbench.execution.request import RunRequest
 from tampbench.execution.runner import execute_in_process
 from tampbench.results.record import RunRecord
+
+SCHEDULER_ADDRESS = re.compile(r"(tcp|tls|ws|wss|ucx)://\[?[A-Za-z0-9_.:-]+\]?:(\d{1,5})")
+
+
+def check_scheduler_address(address: str) -> str:
+    """`address` if it names a Dask scheduler as PROTOCOL://HOST:PORT, else a ConfigError that
+    says what is expected (checked before any run starts)."""
+    match = SCHEDULER_ADDRESS.fullmatch(address.strip())
+    if match is None or not 0 < int(match.group(2)) < 65536:
+        raise ConfigError(
+            f"--scheduler: expected a Dask scheduler address like tcp://HOST:8786 (protocol tcp, tls, ws, "
+            f"wss or ucx, a host and a port), got {address[:100]!r}"
+        )
+    return address.strip()
 
 
 def run_locally(requests: Sequence[RunRequest], folders: Sequence[Path], workers: int) -> Iterator[RunRecord]:
@@ -54,7 +69,7 @@ def run_on_dask(
                 n_workers=max(1, workers), threads_per_worker=1, processes=True, dashboard_address=None
             )
             client = Client(cluster)
-    except OSError as error:
+    except (OSError, ValueError) as error:
         raise TampbenchError(f"cannot reach the Dask scheduler {scheduler}: {error}") from None
     try:
         futures = [
