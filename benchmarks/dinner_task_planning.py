@@ -3,7 +3,9 @@
     python benchmarks/dinner_task_planning.py [--pairs 1,2,3,4] [--seeds 3] [--time-limit 120]
 
 For each number of cup/bowl pairs and seed: random object names, random sides (OnLeft / OnRight)
-for objects and settings, four tray slots; one `fd-seq-opt-lmcut` call on the initial state. Prints
+for objects and settings, cups and bowls of random sizes within problems/dinner_layout.yaml's
+ranges (for the stack heights of the model), four tray slots; one `fd-seq-opt-lmcut` call on the
+initial state. Prints
 the median planner time, plan cost, whether the tray is used, and how many runs finished in the
 limit: where optimal task planning becomes the bottleneck of this domain.
 """
@@ -34,6 +36,8 @@ def main() -> int:
     args = parser.parse_args()
 
     from tampbench.domains.dinner_layout.model import ARMS, initial_problem
+    from tampbench.domains.dinner_layout.spec import BOWL, CUP, Piece
+    from tampbench.domains.dinner_layout.stack_height import height_facts
     from tampbench.taskplan.base import PlannerLimits, TaskStatus
     from tampbench.taskplan.pddl import plan_cost
     from tampbench.taskplan.registry import make_task_planner
@@ -47,7 +51,16 @@ def main() -> int:
             names = [f"o{int(v)}" for v in rng.choice(10_000, size=2 * pairs, replace=False)]
             side = {o: ARMS[int(rng.integers(2))] for o in names}
             setting = {o: ARMS[int(rng.integers(2))] for o in names}
-            problem = initial_problem(f"dinner-{pairs}-{seed}", names, side, setting, args.slots)
+            sizes = {CUP: ((0.056, 0.062), (0.08, 0.09)), BOWL: ((0.115, 0.125), (0.05, 0.06))}
+            pieces = []
+            for k, name in enumerate(names):
+                kind = (CUP, BOWL)[k % 2]
+                (d0, d1), (h0, h1) = sizes[kind]
+                diameter, height = float(rng.uniform(d0, d1)), float(rng.uniform(h0, h1))
+                pieces.append(Piece(name, kind, diameter, height, 0.0, 0.0, (0.0, 0.0), k // 2))
+            problem = initial_problem(
+                f"dinner-{pairs}-{seed}", names, side, setting, args.slots, heights=height_facts(pieces)
+            )
             with tempfile.TemporaryDirectory() as folder:
                 result = planner.solve(problem, Path(folder), PlannerLimits(time_s=args.time_limit))
             times.append(result.time_s)

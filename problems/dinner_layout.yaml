@@ -3,10 +3,10 @@
 # (forward, lateral) in metres from where the robot stands at a table, lateral positive to its left.
 domain: dinner-layout-v0
 name: dinner_layout
-pairs: 2                   # cup/bowl pairs; or [min, max] drawn per seed (at most one per setting)
+pairs: 2                   # cup/bowl pairs (1-6); or [min, max] drawn per seed (at most one per setting)
 room_distance: 3.0         # metres between the two tables' centres
 move_cost: 20              # cost of a move between the rooms (picking or placing costs 1, across 3)
-tables: {size: [0.6, 1.4], height: 0.55}   # both tables: (forward, lateral) extent, top height
+tables: {size: [0.6, 1.6], height: 0.55}   # both tables: (forward, lateral) extent, top height
 tray:
   size: [0.30, 0.46]       # (forward, lateral); it lies in the middle of the kitchen table
   forward: 0.52            # its centre, from the robot's stance
@@ -22,6 +22,8 @@ settings:                  # bowl positions at the dining table, one per pair; e
   - [0.34, -0.36]
   - [0.34, 0.54]
   - [0.34, -0.54]
+  - [0.30, 0.68]           # a fifth and sixth pair at the table's ends
+  - [0.30, -0.68]
 cup_offset: 0.17           # how far behind its bowl a cup is set
 random_names: true         # so that the task planner cannot favour a stacking order by name
 seeds: [0, 1, 2, 3, 4]

@@ -1,6 +1,6 @@
 """The dinner-layout PDDL model (groundwork for the domain), planned for real by fd-seq-opt-lmcut:
 cost-optimal plans carry one pair by hand and more on the tray, avoid learned unstackable pairs,
-and prefer the hand on an object's side."""
+keep the tray's stacks within its height, and prefer the hand on an object's side."""
 
 from __future__ import annotations
 
@@ -8,7 +8,10 @@ from pathlib import Path
 
 import pytest
 
-from tampbench.domains.dinner_layout.model import DINING, DOMAIN, initial_problem
+from tampbench.domains.dinner_layout.model import DINING, DOMAIN
+from tampbench.domains.dinner_layout.model import initial_problem as model_problem
+from tampbench.domains.dinner_layout.spec import CUP, Piece
+from tampbench.domains.dinner_layout.stack_height import height_facts
 from tampbench.features import Feature
 from tampbench.taskplan.base import PlannerLimits, TaskStatus
 from tampbench.taskplan.pddl import GroundAction, Problem, plan_cost, reaches_goal
@@ -24,9 +27,24 @@ def solve(problem: Problem, folder: Path) -> list[GroundAction]:
     return list(result.plan)
 
 
-def layout(n: int, side: str = "left", slots: int = 4) -> Problem:
+def initial_problem(
+    name: str,
+    objects: list[str],
+    sides: dict[str, str],
+    settings: dict[str, str],
+    slots: int,
+    *,
+    height: float = 0.05,
+) -> Problem:
+    """The model's problem with every object a cup of `height` (its stack heights from geometry)."""
+    cups = [Piece(o, CUP, 0.06, height, 0.0, 0.0, (0.0, 0.0), 0) for o in objects]
+    return model_problem(name, objects, sides, settings, slots, heights=height_facts(cups))
+
+
+def layout(n: int, side: str = "left", slots: int = 4, height: float = 0.05) -> Problem:
     objects = [f"o{i}" for i in range(n)]
-    return initial_problem("t", objects, {o: side for o in objects}, {o: side for o in objects}, slots)
+    sides = {o: side for o in objects}
+    return initial_problem("t", objects, sides, dict(sides), slots, height=height)
 
 
 def test_the_model_needs_no_axioms_and_no_quantifiers() -> None:
@@ -57,6 +75,16 @@ def test_a_learned_unstackable_pair_is_avoided(tmp_path: Path) -> None:
     learned = problem.with_init(problem.init | {("unstackable", top, bottom)})
     second = solve(learned, tmp_path / "second")
     assert all(a.args[:2] != (top, bottom) for a in second if a.name == "stack-on-tray")
+
+
+def test_no_stack_stands_taller_than_the_tray_allows(tmp_path: Path) -> None:
+    # 9 cm cups, one stack position: two cups stack (18 cm), a third would stand 27 cm tall
+    problem = layout(3, slots=1, height=0.09)
+    plan = solve(problem, tmp_path)
+    assert [a.name for a in plan].count("stack-on-tray") <= 1  # not all three on the tray at once
+    assert plan_cost(problem, plan) > plan_cost(
+        layout(3, slots=1, height=0.05), solve(layout(3, slots=1), tmp_path / "low")
+    )
 
 
 def test_an_object_on_the_right_is_taken_with_the_right_hand(tmp_path: Path) -> None:

@@ -8,15 +8,9 @@ from pathlib import Path
 import pytest
 
 from tampbench.config.problem import load_problem
-from tampbench.domains.dinner_layout.scene import (
-    TRAY,
-    build_scene,
-    nests,
-    stacked_base,
-    tray_handles,
-    tray_spots,
-)
+from tampbench.domains.dinner_layout.scene import TRAY, build_scene, tray_handles, tray_spots
 from tampbench.domains.dinner_layout.spec import BOWL, CUP, Piece, reach
+from tampbench.domains.dinner_layout.stack_height import nests, stacked_base
 from tampbench.domains.dinner_layout.validation import goal_problem, let_go, take
 from tampbench.domains.registry import make_domain
 from tampbench.world.robot import RobotConf
@@ -137,3 +131,33 @@ def test_an_instance_travels_as_json_unchanged() -> None:
     assert instance_from_dict(json.loads(json.dumps(inst.to_dict()))) == inst
     random_one = instance({"pairs": [1, 3]}, 7)
     assert instance_from_dict(json.loads(json.dumps(random_one.to_dict()))) == random_one
+
+
+def test_the_validator_refuses_a_stack_taller_than_the_tray_allows() -> None:
+    from tampbench.manipulation.table import REST_GAP
+    from tampbench.world.collision import Attachment
+    from tampbench.world.transforms import invert, multiply
+
+    inst = instance({"pairs": 3, "pieces": {"cup": {"diameter": [0.058, 0.06], "height": [0.089, 0.09]}}})
+    scene = build_scene(inst)
+    try:
+        poses, held = scene.initial_object_poses(), {}
+        a, b, c = (p for p in inst.pieces if p.kind == CUP)
+        (tx, ty, tz), _ = poses[TRAY]
+        underside = tz + inst.tray.floor + REST_GAP
+        poses[a.name] = ((tx, ty, underside + a.height / 2), (0.0, 0.0, 0.0, 1.0))
+        tucked = RobotConf.tucked(inst.robot_start)
+        scene.robot.set_conf(tucked)
+        tool = scene.robot.tool_pose("left")
+        for top, below in ((b, a), (c, b)):
+            underside += below.height + REST_GAP
+            held[top.name] = Attachment(
+                "left", top.name, multiply(invert(tool), ((tx, ty, underside + top.height / 2), (0, 0, 0, 1)))
+            )
+            problem = let_go(scene, inst, tucked, "left", top.name, poses, held)
+            if top is b:
+                assert problem is None  # two cups: 18 cm
+            else:
+                assert "tops a stack" in (problem or "") and "at most 0.25 m" in (problem or "")
+    finally:
+        scene.close()

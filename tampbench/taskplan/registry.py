@@ -28,8 +28,9 @@ TASK_PLANNERS.register(
 TASK_PLANNERS.register(
     "fd-seq-opt-ipdb",
     _FD,
-    "Fast Downward A* + iPDB pattern databases (cost-optimal; sizes bounded, no time limit: reproducible)",
-    search="astar(ipdb(pdb_max_size=200000, collection_max_size=2000000))",
+    "Fast Downward A* + iPDB pattern databases (cost-optimal; sizes and samples bounded, no time "
+    "limit: reproducible)",
+    search="astar(ipdb(pdb_max_size=200000, collection_max_size=2000000, num_samples=300))",
     features_from=_NO_AXIOMS,
 )
 TASK_PLANNERS.register(

@@ -9,6 +9,10 @@ unless the interface layer's stackability module has learned `(unstackable a b)`
 conditional costs, modelled as in the paper with the relative-position facts `(near o g)` (o is on
 g's side of the robot: cheap) and `(far o g)` (it is not: `FAR_COST`), and `(setting-near o g)` /
 `(setting-far o g)` for o's place setting; `handoff` passes an object from one hand to the other.
+The tray's stacks stand at most `stack_height.MAX_STACK_HEIGHT` tall: each object on the tray has
+its top at a height `(top-at o h)` (in `stack_height.HEIGHT_STEP` units, rounded up), from the
+static `(base-top o h)` and `(rise o b h k)` facts of the pieces' geometry, which only name heights
+within that limit; so the model states the tray's height limit as it states its number of stacks.
 
 No axioms and no quantified preconditions, so that `fd-seq-opt-lmcut` accepts it: "nothing is on
 o" is the positive `(clear o)`, and the free hands and tray slots are facts maintained by effects;
@@ -19,7 +23,8 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Mapping, Sequence
 
-from tampbench.taskplan.pddl import ActionSchema, Domain, Problem
+from tampbench.domains.dinner_layout.stack_height import height_objects
+from tampbench.taskplan.pddl import ActionSchema, Atom, Domain, Problem, Quantified
 
 KITCHEN, DINING = "kitchen", "dining"
 ARMS = ("left", "right")
@@ -29,6 +34,8 @@ HANDOFF_COST = 1
 TRAY_COST = 1  # each tray action and each object onto or off the tray
 
 _o, _o2, _g, _g2, _r = ("?o", "obj"), ("?b", "obj"), ("?g", "gripper"), ("?h", "gripper"), ("?r", "room")
+_top, _up = ("?t", "height"), ("?u", "height")  # a stack's top before and after
+_NO_TOP = Quantified((_top,), ("top-at", "?o", "?t"))  # an object off the tray has no height
 
 
 def _reach_variants(name: str, near: str, base: ActionSchema) -> tuple[ActionSchema, ...]:
@@ -88,7 +95,7 @@ def build_domain(move_cost: int = MOVE_COST) -> Domain:
 
 DOMAIN = Domain(
     name="dinner-layout",
-    types=("obj", "gripper", "room", "count"),
+    types=("obj", "gripper", "room", "count", "height"),
     predicates=(
         ("robot-in", (_r,)),
         ("on-table", (_o, _r)),
@@ -111,6 +118,9 @@ DOMAIN = Domain(
         ("next", (("?n", "count"), ("?m", "count"))),
         ("on", (_o, _o2)),
         ("unstackable", (_o, _o2)),
+        ("top-at", (_o, _top)),
+        ("base-top", (_o, _top)),
+        ("rise", (_o, _o2, _top, _up)),
     ),
     actions=(
         ActionSchema(
@@ -141,7 +151,7 @@ DOMAIN = Domain(
         ),
         ActionSchema(
             name="put-on-tray",
-            parameters=(_o, _g, _r, ("?n", "count"), ("?m", "count")),
+            parameters=(_o, _g, _r, ("?n", "count"), ("?m", "count"), _top),
             pre=(
                 ("holding", "?o", "?g"),
                 ("robot-in", "?r"),
@@ -149,14 +159,21 @@ DOMAIN = Domain(
                 ("tray-down",),
                 ("tray-stacks", "?n"),
                 ("next", "?n", "?m"),
+                ("base-top", "?o", "?t"),
             ),
-            add=(("on-tray", "?o"), ("on-tray-base", "?o"), ("empty", "?g"), ("tray-stacks", "?m")),
+            add=(
+                ("on-tray", "?o"),
+                ("on-tray-base", "?o"),
+                ("empty", "?g"),
+                ("tray-stacks", "?m"),
+                ("top-at", "?o", "?t"),
+            ),
             delete=(("holding", "?o", "?g"), ("tray-stacks", "?n")),
             cost=TRAY_COST,
         ),
         ActionSchema(
             name="stack-on-tray",
-            parameters=(_o, _o2, _g, _r),
+            parameters=(_o, _o2, _g, _r, _top, _up),
             pre=(
                 ("holding", "?o", "?g"),
                 ("robot-in", "?r"),
@@ -164,9 +181,11 @@ DOMAIN = Domain(
                 ("tray-down",),
                 ("on-tray", "?b"),
                 ("clear", "?b"),
+                ("top-at", "?b", "?t"),
+                ("rise", "?o", "?b", "?t", "?u"),
             ),
             pre_not=(("unstackable", "?o", "?b"),),
-            add=(("on-tray", "?o"), ("on", "?o", "?b"), ("empty", "?g")),
+            add=(("on-tray", "?o"), ("on", "?o", "?b"), ("empty", "?g"), ("top-at", "?o", "?u")),
             delete=(("holding", "?o", "?g"), ("clear", "?b")),
             cost=TRAY_COST,
         ),
@@ -184,7 +203,13 @@ DOMAIN = Domain(
                 ("next", "?n", "?m"),
             ),
             add=(("holding", "?o", "?g"), ("tray-stacks", "?n")),
-            delete=(("on-tray-base", "?o"), ("on-tray", "?o"), ("empty", "?g"), ("tray-stacks", "?m")),
+            delete=(
+                ("on-tray-base", "?o"),
+                ("on-tray", "?o"),
+                ("empty", "?g"),
+                ("tray-stacks", "?m"),
+            ),
+            delete_forall=(_NO_TOP,),
             cost=TRAY_COST,
         ),
         ActionSchema(
@@ -200,6 +225,7 @@ DOMAIN = Domain(
             ),
             add=(("holding", "?o", "?g"), ("clear", "?b")),
             delete=(("on", "?o", "?b"), ("on-tray", "?o"), ("empty", "?g")),
+            delete_forall=(_NO_TOP,),
             cost=TRAY_COST,
         ),
         ActionSchema(
@@ -236,14 +262,17 @@ def initial_problem(
     setting_side: Mapping[str, str],
     tray_slots: int,
     *,
+    heights: Iterable[Atom],
     move_cost: int = MOVE_COST,
     out_of_reach: Iterable[tuple[str, str, str]] = (),
 ) -> Problem:
     """Every object on the kitchen table, the robot and the tray in the kitchen; the goal: every
     object placed at its setting. `object_side[o]` / `setting_side[o]`: "left" or "right" of the
-    robot as it stands at the table (the paper's OnLeft / OnRight). `out_of_reach`: (fact, o, g)
-    triples dropped because hand g cannot reach across that far, e.g. ("setting-far", o, "left")."""
+    robot as it stands at the table (the paper's OnLeft / OnRight). `heights`: the `base-top` and
+    `rise` facts of `stack_height.height_facts`. `out_of_reach`: (fact, o, g) triples dropped
+    because hand g cannot reach across that far, e.g. ("setting-far", o, "left")."""
     names: dict[str, str] = {KITCHEN: "room", DINING: "room", **{g: "gripper" for g in ARMS}}
+    names.update({h: "height" for h in height_objects()})
     init: set[tuple[str, ...]] = {
         ("robot-in", KITCHEN),
         ("tray-in", KITCHEN),
@@ -264,6 +293,7 @@ def initial_problem(
         for g in ARMS:
             init.add(("near" if object_side[o] == g else "far", o, g))
             init.add(("setting-near" if setting_side[o] == g else "setting-far", o, g))
+    init |= set(heights)
     init -= set(out_of_reach)
     return Problem(
         name=name,

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from tampbench.domains.dinner_layout import model, spec
 from tampbench.domains.dinner_layout.geometry_facts import side_of
+from tampbench.domains.dinner_layout.stack_height import height_facts
 from tampbench.taskplan.pddl import Problem
 
 FAR_REACH = 0.70  # a hand reaches across to a point within this distance of its shoulder (spec.reach)
@@ -12,7 +13,8 @@ FAR_REACH = 0.70  # a hand reaches across to a point within this distance of its
 
 def initial_problem(instance: spec.DinnerInstance) -> Problem:
     """The task model with its geometric facts: OnLeft / OnRight of each piece and of its setting
-    from the room's nominal stance, and no reaching across where the other hand cannot get."""
+    from the room's nominal stance, no reaching across where the other hand cannot get, and how
+    high each piece stands on the tray and over each other piece (`stack_height`)."""
     sides: dict[str, str] = {}
     setting_sides: dict[str, str] = {}
     out_of_reach: list[tuple[str, str, str]] = []
@@ -37,6 +39,7 @@ def initial_problem(instance: spec.DinnerInstance) -> Problem:
         sides,
         setting_sides,
         instance.tray.slots,
+        heights=height_facts(instance.pieces),
         move_cost=instance.move_cost,
         out_of_reach=out_of_reach,
     )

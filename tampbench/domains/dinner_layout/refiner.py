@@ -11,8 +11,8 @@ of the actions (each starts and ends with the arms tucked, except while the tray
   lift-tray       each hand to the tray's front rim (OMPL + straight), then both arms lift it
                   together (one straight 14-joint segment); the pieces on the tray move with it
   set-tray-down   both arms lower it, then each hand lets go and tucks
-Stackability is the interface layer's module (geometry_facts.can_stack): a `stack-on-tray` it
-refuses fails with the fact `(unstackable top bottom)`. Collisions with other pieces are checked by
+Stackability is the interface layer's module (`stackability`): a `stack-on-tray` it refuses fails
+with `(unstackable a b)` for every pair it refuses. Collisions with other pieces are checked by
 the pose generators themselves: this domain has no obstruction facts.
 """
 
@@ -26,19 +26,17 @@ from typing import Any
 
 import numpy as np
 
-from tampbench.domains.dinner_layout.geometry_facts import Tableware, can_stack, refused_stackings
 from tampbench.domains.dinner_layout.scene import (
-    BOWL_WALL,
     TRAY,
     DinnerScene,
-    nests,
     piece_pose,
     pieces_on_tray,
-    stacked_base,
     tray_handles,
     tray_spots,
 )
-from tampbench.domains.dinner_layout.spec import BOWL, DinnerInstance, Piece
+from tampbench.domains.dinner_layout.spec import BOWL, DinnerInstance
+from tampbench.domains.dinner_layout.stack_height import BOWL_WALL, MAX_STACK_HEIGHT, stacked_base
+from tampbench.domains.dinner_layout.stackability import CUP_GRASP_DEPTH, refusal_reason, refused_stackings
 from tampbench.interface.refinement import Candidate, GeoState, StepFailure, StepSuccess
 from tampbench.interface.trajectory import BOTH, Segment
 from tampbench.manipulation import grasps
@@ -55,7 +53,6 @@ from tampbench.world.collision import Attachment
 from tampbench.world.robot import ArmConf, RobotConf
 from tampbench.world.transforms import Pose, invert, multiply, planar_pose
 
-CUP_GRASP_DEPTH = 0.012  # the tool point this far below a cup's top
 RIM_GRASP_DEPTH = 0.015  # and below a bowl's rim
 RELEASE_LIFT = 0.08  # the hand rises this far after letting go
 TRAY_LIFT = 0.06  # both hands raise the tray this much to carry it
@@ -63,15 +60,7 @@ STANCE_JITTER = (0.04, 0.03, 0.06)  # forward, lateral (m) and yaw (rad) around 
 HANDOFF_SPOT = (0.29, 0.0)  # where a handed-off piece is set down, from the stance
 HANDOFF_JITTER = (0.02, 0.05)
 SPOT_TOLERANCE = 0.03  # a tray spot is taken when a piece's axis stands this close to it
-# a piece nested in a bowl must stand out of it this far for the fingers to take it from above
-FINGER_REACH = CUP_GRASP_DEPTH + 0.011 + 0.004  # tool point below the top, fingertips below it, clearance
-MAX_STACK_HEIGHT = 0.25  # a stack on the tray stands at most this tall (m): reach, and stability
-
-
-def sinks(top: Piece, bottom: Piece) -> bool:
-    """Whether `top`, nested in the bowl `bottom`, would stand out of it less than the fingers need
-    to take it out again: a property of the two pieces only (wherever the bowl stands)."""
-    return nests(top, bottom) and stacked_base(top, bottom) + top.height - bottom.height < FINGER_REACH
+HEIGHT_TOLERANCE = 1e-6  # m: poses carried with the tray may drift this much
 
 
 @dataclass(frozen=True)
@@ -105,10 +94,6 @@ class HandoffData:
 
 def explain_nothing() -> list[Atom]:
     return []  # no obstruction facts in this domain
-
-
-def tableware(piece: Piece) -> Tableware:
-    return Tableware(piece.name, piece.kind, piece.diameter, piece.height)
 
 
 class DinnerRefiner(PickPlaceRefiner):
@@ -342,37 +327,27 @@ class DinnerRefiner(PickPlaceRefiner):
     def _stack_placements(
         self, obj: str, below: str, arm: str, state: GeoState, rng: np.random.Generator
     ) -> Iterator[Candidate]:
-        """The stackability module first: a refused stacking is one candidate that fails with facts,
-        by diameter (`refused_stackings`), because a nested piece would not stand out of its bowl
-        enough to be taken out again, or because the stack would stand taller than
-        `MAX_STACK_HEIGHT` above the tray's floor."""
+        """The stackability module first: a refused stacking is one candidate that fails with facts
+        (`refusal_reason`), and the module answers with every stacking of the instance it refuses,
+        for either reason: both are properties of two pieces alone, wherever they stand, so the
+        facts are true everywhere and one refusal does the work of all. The stack's height needs
+        no refusal: the task model only
+        offers stackings within `MAX_STACK_HEIGHT` (`stack_height`), whose rises are rounded up;
+        one the geometry finds taller is a fault of that model, not a fact to learn."""
         top, bottom = self.instance.piece(obj), self.instance.piece(below)
-        if not can_stack(tableware(top), tableware(bottom)):
-            pieces = [tableware(p) for p in self.instance.pieces]
-            facts = tuple(refused_stackings(pieces))
-            yield Candidate(
-                {}, Refusal(f"{obj} cannot stand on {below}", facts), f"{obj} on {below}: refused"
-            )
+        reason = refusal_reason(top, bottom)
+        if reason is not None:
+            refusal = Refusal(f"{obj} {reason} {below}", tuple(refused_stackings(self.instance.pieces)))
+            yield Candidate({}, refusal, f"{obj} on {below}: refused")
             return
         (x, y, z), _ = state.object_poses[below]
         support = z - bottom.height / 2 + stacked_base(top, bottom)
         floor = state.object_poses[TRAY][0][2] + self.instance.tray.floor
-        if sinks(top, bottom):  # a property of the pair: so is every other pair that would sink
-            pieces = self.instance.pieces
-            every = [(a.name, b.name) for a in pieces for b in pieces if sinks(a, b)]
-            refusal = Refusal(
-                f"{obj} would sink into {below} below the fingers' reach",
-                tuple(("unstackable", a, b) for a, b in every),
+        if support + top.height - floor > MAX_STACK_HEIGHT + HEIGHT_TOLERANCE:
+            raise ValueError(
+                f"the task model let {obj} stand on {below} {support + top.height - floor:.4f} m tall, "
+                f"above the tray's {MAX_STACK_HEIGHT} m: its stack heights disagree with the geometry"
             )
-            yield Candidate({}, refusal, f"{obj} in {below}: could not be taken out")
-            return
-        if support + top.height - floor > MAX_STACK_HEIGHT:
-            refusal = Refusal(
-                f"{obj} on {below} would stand {support + top.height - floor:.2f} m tall",
-                (("unstackable", obj, below),),
-            )
-            yield Candidate({}, refusal, f"{obj} on {below}: too tall")
-            return
         yield from self._placements(obj, arm, (x, y), support, state, rng)
 
     def _handoffs(

@@ -12,6 +12,7 @@ from collections.abc import Collection, Mapping
 from dataclasses import dataclass
 
 from tampbench.domains.dinner_layout.spec import BOWL, DinnerInstance, Piece, TraySpec
+from tampbench.domains.dinner_layout.stack_height import BOWL_FLOOR, BOWL_WALL
 from tampbench.manipulation.grasps import top_grasp_tool_pose
 from tampbench.manipulation.table import REST_GAP, Scene, add_table
 from tampbench.world.collision import CollisionChecker
@@ -21,21 +22,10 @@ from tampbench.world.transforms import IDENTITY_QUAT, Pose, invert, multiply, ya
 from tampbench.world.world import World
 
 TRAY = "tray"
-BOWL_WALL, BOWL_FLOOR = 0.005, 0.006
 BOWL_SEGMENTS = 16
 HANDLE_DEPTH = 0.015  # the tool point this far below the tray's rim
 HANDLE_INSET = 0.035  # the hands take the front rim this far in from the tray's sides
-NEST_CLEARANCE = 0.01  # a piece nests inside a bowl when it is this much narrower than the bowl's inside
 CUP_RGBA, BOWL_RGBA, TRAY_RGBA = (0.9, 0.9, 0.95, 1.0), (0.95, 0.8, 0.3, 1.0), (0.45, 0.3, 0.2, 1.0)
-
-
-def nests(top: Piece, bottom: Piece) -> bool:
-    return bottom.kind == BOWL and top.diameter <= bottom.diameter - 2 * BOWL_WALL - NEST_CLEARANCE
-
-
-def stacked_base(top: Piece, bottom: Piece) -> float:
-    """How far above the bottom piece's underside the top piece's underside rests."""
-    return BOWL_FLOOR if nests(top, bottom) else bottom.height
 
 
 def piece_pose(piece: Piece, x: float, y: float, support_z: float, yaw: float = 0.0) -> Pose:

@@ -14,18 +14,16 @@ import math
 from collections.abc import Sequence
 from typing import Any
 
-from tampbench.domains.dinner_layout.geometry_facts import can_stack
-from tampbench.domains.dinner_layout.refiner import tableware
 from tampbench.domains.dinner_layout.scene import (
-    BOWL_WALL,
     TRAY,
     build_scene,
     pieces_on_tray,
-    stacked_base,
     tray_handles,
     within_tray,
 )
 from tampbench.domains.dinner_layout.spec import BOWL, DinnerInstance, Piece
+from tampbench.domains.dinner_layout.stack_height import BOWL_WALL, MAX_STACK_HEIGHT, stacked_base
+from tampbench.domains.dinner_layout.stackability import can_stack
 from tampbench.interface.trajectory import BOTH, Segment
 from tampbench.manipulation.replay import ReplayError, ValidationReport
 from tampbench.manipulation.replay import validate as validate_replay
@@ -36,6 +34,7 @@ from tampbench.world.robot import RobotConf
 from tampbench.world.transforms import Pose, invert, multiply
 
 FINGER_TOLERANCE = 0.015  # metres between the tool point and where the fingers must close
+STACK_TOLERANCE = 1e-4  # m: poses carried with the tray drift this much
 REST_TOLERANCE = 0.01
 SETTING_TOLERANCE = 0.02
 GRIP_SLIP = 0.01  # how far the right hand may move on the tray's rim while both carry it
@@ -239,7 +238,7 @@ def _supports(
         if other.name in (piece.name, *held):
             continue
         (ox, oy, oz), _ = poses[other.name]
-        if math.hypot(ox - x, oy - y) < other.radius and can_stack(tableware(piece), tableware(other)):
+        if math.hypot(ox - x, oy - y) < other.radius and can_stack(piece, other):
             found.append((oz - other.height / 2 + stacked_base(piece, other), f"`{other.name}`"))
     return found
 
@@ -276,6 +275,10 @@ def let_go(
             f"`{obj}` let go {'' if supports else 'over nothing, '}resting on none of "
             f"{[n for _, n in supports] or 'no support'}"
         )
+    if obj != TRAY and TRAY not in held and within_tray(instance.tray, poses[TRAY], (x, y, z)):
+        tall = z + instance.piece(obj).height / 2 - (poses[TRAY][0][2] + instance.tray.floor)
+        if tall > MAX_STACK_HEIGHT + STACK_TOLERANCE:
+            return f"`{obj}` tops a stack {tall:.3f} m tall on the tray (at most {MAX_STACK_HEIGHT} m)"
     for a in carried:
         del held[a.obj]
         poses[a.obj] = placed[a.obj]

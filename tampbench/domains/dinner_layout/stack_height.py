@@ -1,0 +1,74 @@
+"""How tall the stacks on the tray stand, in the dinner layout's task model.
+
+The tray holds stacks up to `MAX_STACK_HEIGHT` above its floor (reach, and stability): a capacity of
+the tray, like its number of stack positions, so the task model states it instead of learning it
+one stacking at a time. The model counts a stack's height in `HEIGHT_STEP` units: `(base-top o h)`
+says where o's top stands when o stands on the tray's floor, `(rise o b h k)` that o put on or into
+b, whose top stands at h, has its top at k. Each piece's rise is rounded *up*, so a stack the model
+allows is never taller than the geometry allows (the refiner still measures every stacking).
+
+A piece's rise over the one below it is a property of the two pieces alone: its height when it
+stands on the other's top, less the bowl's depth when it nests in a bowl (`stacked_base`).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+from tampbench.domains.dinner_layout.spec import BOWL, Piece
+from tampbench.manipulation.table import REST_GAP
+from tampbench.taskplan.pddl import Atom
+
+MAX_STACK_HEIGHT = 0.25  # m above the tray's floor
+HEIGHT_STEP = 0.005  # m: the task model's unit of stack height (docs/design.md: why 5 mm)
+LIMIT_STEPS = round(MAX_STACK_HEIGHT / HEIGHT_STEP)
+_FLOAT_SLACK = 1e-9  # 0.08 / 0.01 is 8.000000000000002 in floating point: still 8 steps
+BOWL_WALL, BOWL_FLOOR = 0.005, 0.006
+NEST_CLEARANCE = 0.01  # a piece nests inside a bowl when it is this much narrower than the bowl's inside
+
+
+def nests(top: Piece, bottom: Piece) -> bool:
+    return bottom.kind == BOWL and top.diameter <= bottom.diameter - 2 * BOWL_WALL - NEST_CLEARANCE
+
+
+def stacked_base(top: Piece, bottom: Piece) -> float:
+    """How far above the bottom piece's underside the top piece's underside rests."""
+    return BOWL_FLOOR if nests(top, bottom) else bottom.height
+
+
+def height_name(steps: int) -> str:
+    """The task model's object for a height of `steps` units (`h24`: 24 x 5 mm, 12 cm)."""
+    return f"h{steps}"
+
+
+def steps_up(length: float) -> int:
+    """`length` in model units, rounded up (never below the length itself)."""
+    return max(0, math.ceil(length / HEIGHT_STEP - _FLOAT_SLACK))
+
+
+def rise(top: Piece, bottom: Piece) -> float:
+    """How much higher `top`'s top stands than `bottom`'s when it rests on or in `bottom`."""
+    return REST_GAP + stacked_base(top, bottom) + top.height - bottom.height
+
+
+def height_objects() -> list[str]:
+    return [height_name(k) for k in range(LIMIT_STEPS + 1)]
+
+
+def height_facts(pieces: Sequence[Piece]) -> set[Atom]:
+    """The static facts of the pieces' heights within the tray's limit: `base-top` of each piece
+    that fits on the floor, `rise` of each ordered pair from every height its top can end within
+    the limit. The model names every pair, stackable or not: stackability stays the module's."""
+    facts: set[Atom] = set()
+    for piece in pieces:
+        if steps_up(piece.height) <= LIMIT_STEPS:
+            facts.add(("base-top", piece.name, height_name(steps_up(piece.height))))
+    for top in pieces:
+        for bottom in pieces:
+            if top.name == bottom.name:
+                continue
+            up = steps_up(rise(top, bottom))
+            for h in range(LIMIT_STEPS + 1 - up):
+                facts.add(("rise", top.name, bottom.name, height_name(h), height_name(h + up)))
+    return facts

@@ -1,0 +1,66 @@
+"""The tray's stack heights in the dinner layout's task model: rounded up, so that every stack the
+model allows stands within the tray's limit in the geometry."""
+
+from __future__ import annotations
+
+import itertools
+from pathlib import Path
+
+from tampbench.config.problem import load_problem
+from tampbench.domains.dinner_layout.spec import BOWL, CUP, Piece
+from tampbench.domains.dinner_layout.stack_height import (
+    HEIGHT_STEP,
+    LIMIT_STEPS,
+    MAX_STACK_HEIGHT,
+    height_facts,
+    height_name,
+    rise,
+    steps_up,
+)
+
+PROBLEM = Path(__file__).resolve().parents[1] / "problems" / "dinner_layout.yaml"
+
+
+def piece(name: str, kind: str, diameter: float, height: float) -> Piece:
+    return Piece(name, kind, diameter, height, 0.0, 0.0, (0.0, 0.0), 0)
+
+
+def test_lengths_are_rounded_up_but_not_past_a_whole_step() -> None:
+    whole = 16 * HEIGHT_STEP
+    assert steps_up(whole) == 16 and steps_up(whole + 1e-4) == 17 and steps_up(0.0) == 0
+    for length in (0.0123, 0.05, 0.0899999, 0.25):
+        assert length - 1e-12 <= steps_up(length) * HEIGHT_STEP < length + HEIGHT_STEP
+
+
+def test_a_cup_nested_in_a_bowl_rises_less_than_on_a_cup() -> None:
+    cup, other, bowl = (
+        piece("c", CUP, 0.06, 0.085),
+        piece("d", CUP, 0.06, 0.08),
+        piece("b", BOWL, 0.12, 0.055),
+    )
+    assert rise(cup, bowl) < rise(cup, other) and rise(cup, other) > cup.height
+    facts = height_facts([cup, other, bowl])
+    assert ("base-top", "c", height_name(steps_up(0.085))) in facts
+    up = steps_up(rise(cup, bowl))
+    assert ("rise", "c", "b", height_name(6), height_name(6 + up)) in facts
+    tops = {f[4] for f in facts if f[0] == "rise"}
+    assert height_name(LIMIT_STEPS) in tops and height_name(LIMIT_STEPS + 1) not in tops
+
+
+def test_every_stack_the_model_allows_fits_the_tray_in_the_geometry() -> None:
+    problem = load_problem(PROBLEM, {"pairs": 4})
+    for seed in range(5):
+        pieces = problem.domain.generate(problem.spec, seed).pieces
+        facts = height_facts(pieces)
+        for depth in range(1, 5):
+            for chain in itertools.permutations(pieces, depth):
+                nominal = steps_up(chain[0].height) + sum(
+                    steps_up(rise(top, bottom)) for bottom, top in itertools.pairwise(chain)
+                )
+                true = chain[0].height + sum(rise(top, bottom) for bottom, top in itertools.pairwise(chain))
+                if nominal <= LIMIT_STEPS:
+                    assert true <= MAX_STACK_HEIGHT + 1e-9, (seed, [p.name for p in chain])
+                    top = chain[-1].name
+                    assert depth == 1 or any(
+                        f[0] == "rise" and f[1] == top and f[4] == height_name(nominal) for f in facts
+                    )
