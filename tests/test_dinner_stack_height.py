@@ -41,10 +41,12 @@ def test_a_cup_nested_in_a_bowl_rises_less_than_on_a_cup() -> None:
     assert rise(cup, bowl) < rise(cup, other) and rise(cup, other) > cup.height
     facts = height_facts([cup, other, bowl])
     assert ("base-top", "c", height_name(steps_up(0.085))) in facts
-    up = steps_up(rise(cup, bowl))
-    assert ("rise", "c", "b", height_name(6), height_name(6 + up)) in facts
-    tops = {f[4] for f in facts if f[0] == "rise"}
-    assert height_name(LIMIT_STEPS) in tops and height_name(LIMIT_STEPS + 1) not in tops
+    floor, up = steps_up(bowl.height), steps_up(rise(cup, bowl))
+    assert ("rise", "c", "b", height_name(floor), height_name(floor + up)) in facts  # the bowl on the tray
+    # only from heights the bowl's top reaches in a stack of distinct pieces: not from 1 step
+    assert not any(f[:4] == ("rise", "c", "b", height_name(1)) for f in facts)
+    tops = {int(f[4][1:]) for f in facts if f[0] == "rise"}
+    assert max(tops) <= LIMIT_STEPS
 
 
 def test_every_stack_the_model_allows_fits_the_tray_in_the_geometry() -> None:

@@ -56,19 +56,38 @@ def height_objects() -> list[str]:
     return [height_name(k) for k in range(LIMIT_STEPS + 1)]
 
 
+def reachable_tops(pieces: Sequence[Piece]) -> set[tuple[str, int]]:
+    """(piece, height) for every height within the limit the piece's top reaches in some stack of
+    distinct pieces (each on or in the one below; stackability is not the model's to know)."""
+    tops: set[tuple[str, int]] = set()
+    stacks = [((p.name,), p, steps_up(p.height)) for p in pieces if steps_up(p.height) <= LIMIT_STEPS]
+    while stacks:
+        names, top, height = stacks.pop()
+        tops.add((top.name, height))
+        for other in pieces:
+            if other.name not in names:
+                above = height + steps_up(rise(other, top))
+                if above <= LIMIT_STEPS:
+                    stacks.append(((*names, other.name), other, above))
+    return tops
+
+
 def height_facts(pieces: Sequence[Piece]) -> set[Atom]:
     """The static facts of the pieces' heights within the tray's limit: `base-top` of each piece
-    that fits on the floor, `rise` of each ordered pair from every height its top can end within
-    the limit. The model names every pair, stackable or not: stackability stays the module's."""
+    that fits on the floor, `rise` of each ordered pair from every height the lower piece's top
+    reaches in a stack of distinct pieces (`reachable_tops`: the planner's grounding would also
+    reach heights of stacks that repeat a piece), to heights within the limit. The model names
+    every pair, stackable or not: stackability stays the module's."""
     facts: set[Atom] = set()
     for piece in pieces:
         if steps_up(piece.height) <= LIMIT_STEPS:
             facts.add(("base-top", piece.name, height_name(steps_up(piece.height))))
-    for top in pieces:
-        for bottom in pieces:
-            if top.name == bottom.name:
-                continue
-            up = steps_up(rise(top, bottom))
-            for h in range(LIMIT_STEPS + 1 - up):
-                facts.add(("rise", top.name, bottom.name, height_name(h), height_name(h + up)))
+    by_name = {p.name: p for p in pieces}
+    for name, height in reachable_tops(pieces):
+        bottom = by_name[name]
+        for top in pieces:
+            if top.name != name:
+                above = height + steps_up(rise(top, bottom))
+                if above <= LIMIT_STEPS:
+                    facts.add(("rise", top.name, name, height_name(height), height_name(above)))
     return facts
