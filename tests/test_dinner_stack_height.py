@@ -12,6 +12,7 @@ from tampbench.domains.dinner_layout.stack_height import (
     HEIGHT_STEP,
     LIMIT_STEPS,
     MAX_STACK_HEIGHT,
+    base_top,
     height_facts,
     height_name,
     rise,
@@ -40,8 +41,8 @@ def test_a_cup_nested_in_a_bowl_rises_less_than_on_a_cup() -> None:
     )
     assert rise(cup, bowl) < rise(cup, other) and rise(cup, other) > cup.height
     facts = height_facts([cup, other, bowl])
-    assert ("base-top", "c", height_name(steps_up(0.085))) in facts
-    floor, up = steps_up(bowl.height), steps_up(rise(cup, bowl))
+    assert ("base-top", "c", height_name(steps_up(base_top(cup)))) in facts and base_top(cup) > 0.085
+    floor, up = steps_up(base_top(bowl)), steps_up(rise(cup, bowl))
     assert ("rise", "c", "b", height_name(floor), height_name(floor + up)) in facts  # the bowl on the tray
     # only from heights the bowl's top reaches in a stack of distinct pieces: not from 1 step
     assert not any(f[:4] == ("rise", "c", "b", height_name(1)) for f in facts)
@@ -56,10 +57,12 @@ def test_every_stack_the_model_allows_fits_the_tray_in_the_geometry() -> None:
         facts = height_facts(pieces)
         for depth in range(1, 5):
             for chain in itertools.permutations(pieces, depth):
-                nominal = steps_up(chain[0].height) + sum(
+                nominal = steps_up(base_top(chain[0])) + sum(
                     steps_up(rise(top, bottom)) for bottom, top in itertools.pairwise(chain)
                 )
-                true = chain[0].height + sum(rise(top, bottom) for bottom, top in itertools.pairwise(chain))
+                true = base_top(chain[0]) + sum(
+                    rise(top, bottom) for bottom, top in itertools.pairwise(chain)
+                )
                 if nominal <= LIMIT_STEPS:
                     assert true <= MAX_STACK_HEIGHT + 1e-9, (seed, [p.name for p in chain])
                     top = chain[-1].name

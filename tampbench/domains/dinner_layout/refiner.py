@@ -47,6 +47,7 @@ from tampbench.manipulation.refiner import (
     PutdownData,
     RefinerSettings,
 )
+from tampbench.manipulation.table import REST_GAP
 from tampbench.motion.query import SpaceKind, first_invalid
 from tampbench.taskplan.pddl import Atom, GroundAction
 from tampbench.world.collision import Attachment
@@ -331,9 +332,9 @@ class DinnerRefiner(PickPlaceRefiner):
         (`refusal_reason`), and the module answers with every stacking of the instance it refuses,
         for either reason: both are properties of two pieces alone, wherever they stand, so the
         facts are true everywhere and one refusal does the work of all. The stack's height needs
-        no refusal: the task model only
-        offers stackings within `MAX_STACK_HEIGHT` (`stack_height`), whose rises are rounded up;
-        one the geometry finds taller is a fault of that model, not a fact to learn."""
+        no refusal: the task model only offers stackings within `MAX_STACK_HEIGHT` (`stack_height`),
+        whose rises are rounded up; one the geometry finds taller is a fault of that model, not a
+        fact to learn."""
         top, bottom = self.instance.piece(obj), self.instance.piece(below)
         reason = refusal_reason(top, bottom)
         if reason is not None:
@@ -343,9 +344,10 @@ class DinnerRefiner(PickPlaceRefiner):
         (x, y, z), _ = state.object_poses[below]
         support = z - bottom.height / 2 + stacked_base(top, bottom)
         floor = state.object_poses[TRAY][0][2] + self.instance.tray.floor
-        if support + top.height - floor > MAX_STACK_HEIGHT + HEIGHT_TOLERANCE:
+        tall = support + REST_GAP + top.height - floor  # its top: it rests REST_GAP above `support`
+        if tall > MAX_STACK_HEIGHT + HEIGHT_TOLERANCE:
             raise ValueError(
-                f"the task model let {obj} stand on {below} {support + top.height - floor:.4f} m tall, "
+                f"the task model let {obj} stand on {below} {tall:.4f} m tall, "
                 f"above the tray's {MAX_STACK_HEIGHT} m: its stack heights disagree with the geometry"
             )
         yield from self._placements(obj, arm, (x, y), support, state, rng)

@@ -52,6 +52,12 @@ def rise(top: Piece, bottom: Piece) -> float:
     return REST_GAP + stacked_base(top, bottom) + top.height - bottom.height
 
 
+def base_top(piece: Piece) -> float:
+    """How high `piece`'s top stands above the tray's floor when it stands on the floor (it rests
+    `REST_GAP` above it, as on any support)."""
+    return REST_GAP + piece.height
+
+
 def height_objects() -> list[str]:
     return [height_name(k) for k in range(LIMIT_STEPS + 1)]
 
@@ -60,7 +66,7 @@ def reachable_tops(pieces: Sequence[Piece]) -> set[tuple[str, int]]:
     """(piece, height) for every height within the limit the piece's top reaches in some stack of
     distinct pieces (each on or in the one below; stackability is not the model's to know)."""
     tops: set[tuple[str, int]] = set()
-    stacks = [((p.name,), p, steps_up(p.height)) for p in pieces if steps_up(p.height) <= LIMIT_STEPS]
+    stacks = [((p.name,), p, steps_up(base_top(p))) for p in pieces if steps_up(base_top(p)) <= LIMIT_STEPS]
     while stacks:
         names, top, height = stacks.pop()
         tops.add((top.name, height))
@@ -80,8 +86,8 @@ def height_facts(pieces: Sequence[Piece]) -> set[Atom]:
     every pair, stackable or not: stackability stays the module's."""
     facts: set[Atom] = set()
     for piece in pieces:
-        if steps_up(piece.height) <= LIMIT_STEPS:
-            facts.add(("base-top", piece.name, height_name(steps_up(piece.height))))
+        if steps_up(base_top(piece)) <= LIMIT_STEPS:
+            facts.add(("base-top", piece.name, height_name(steps_up(base_top(piece)))))
     by_name = {p.name: p for p in pieces}
     for name, height in reachable_tops(pieces):
         bottom = by_name[name]

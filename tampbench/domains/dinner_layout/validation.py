@@ -34,7 +34,7 @@ from tampbench.world.robot import RobotConf
 from tampbench.world.transforms import Pose, invert, multiply
 
 FINGER_TOLERANCE = 0.015  # metres between the tool point and where the fingers must close
-STACK_TOLERANCE = 1e-4  # m: poses carried with the tray drift this much
+STACK_TOLERANCE = 1e-4  # m: how far a replayed piece's top may stand above the planned one
 REST_TOLERANCE = 0.01
 SETTING_TOLERANCE = 0.02
 GRIP_SLIP = 0.01  # how far the right hand may move on the tray's rim while both carry it
