@@ -50,6 +50,7 @@ from tampbench.motion.query import (
 )
 from tampbench.taskplan.pddl import Atom, GroundAction
 from tampbench.world.collision import Attachment
+from tampbench.world.planar_clearance import PlanarClearance
 from tampbench.world.robot import ArmConf, RobotConf
 from tampbench.world.transforms import Pose, invert, multiply, planar_pose, yaw_quat
 
@@ -57,6 +58,9 @@ APPROACH_HALF_WIDTH = 0.09  # metres either side of a pending approach that put-
 BASE_CHUNK = 30  # raw base-pose draws whose nominal grasps are solved in one IK batch
 FAILED_CORRIDOR = 0.35  # metres behind an object, along its failed grasp's approach, kept clear
 BEHIND = (0.12, 0.32)  # metres behind a side grasp where wrist and forearm pass low over the table
+# metres between a put-down location and an object still to be picked (or the goal's) that a put-down
+# keeps when it can: the hand (20 cm wide) comes at those from a side not yet known
+PENDING_CLEARANCE = 0.40
 
 # IK seeds that reach forward at table height (the arm's own frame); random seeds follow them.
 # IK seeds for grasps from above (the arm's own frame): Panda's "ready" pose and a longer reach
@@ -254,7 +258,8 @@ class PickPlaceRefiner:
         if obj is not None and (obj not in state.object_poses or any(h.obj == obj for h in state.held)):
             return  # a base pose for grasping an object that is in a hand means nothing
         keep_clear = self._pending_approaches(plan[index + 1 :], state)
-        samples = self._base_samples(state, obj, placing, target_ref, user, rng, keep_clear, later)
+        avoid = self._pending_objects(plan[index + 1 :], state) if placing is not None else ()
+        samples = self._base_samples(state, obj, placing, target_ref, user, rng, keep_clear, later, avoid)
         yield from self._ranked(samples)
 
     def _free_later(self, rest: Sequence[GroundAction], state: GeoState) -> frozenset[str]:
@@ -292,6 +297,18 @@ class PickPlaceRefiner:
             corridors.append(((pose[0][0], pose[0][1]), (arm_xy[0], arm_xy[1])))
         return tuple(corridors)
 
+    def _pending_objects(
+        self, rest: Sequence[GroundAction], state: GeoState
+    ) -> tuple[tuple[float, float], ...]:
+        """Where the objects that the rest of the plan picks, and the goal's object, stand now."""
+        names = {a.args[0] for a in rest if a.name == "pick"} | {self.scene.instance.target}
+        held = {h.obj for h in state.held}
+        return tuple(
+            (pose[0][0], pose[0][1])
+            for name, pose in sorted(state.object_poses.items())
+            if name in names and name not in held
+        )
+
     def _base_samples(
         self,
         state: GeoState,
@@ -302,6 +319,7 @@ class PickPlaceRefiner:
         rng: np.random.Generator,
         keep_clear: Sequence[tuple[tuple[float, float], tuple[float, float]]] = (),
         later: frozenset[str] = frozenset(),
+        avoid: Sequence[tuple[float, float]] = (),
     ) -> Iterator[tuple[tuple[int, int], Candidate]]:
         """Base poses, each with its rank: the movables its nominal grasp (and, for a grasp, the
         stretch behind it) runs into, those the plan does not pick later first. Raw samples are
@@ -325,7 +343,7 @@ class PickPlaceRefiner:
                     assert placing is not None
                     loc = putdown_ref(placing)
                     focus_xy = self._bound_location(state, placing, loc)
-                    focus_xy = focus_xy or self._sample_location(state, placing, rng, keep_clear)
+                    focus_xy = focus_xy or self._sample_location(state, placing, rng, keep_clear, avoid)
                     if focus_xy is None:
                         continue
                     bindings[loc] = focus_xy
@@ -523,15 +541,18 @@ class PickPlaceRefiner:
         obj: str,
         rng: np.random.Generator,
         keep_clear: Sequence[tuple[tuple[float, float], tuple[float, float]]] = (),
+        avoid: Sequence[tuple[float, float]] = (),
     ) -> tuple[float, float] | None:
         """A put-down location for `obj` on the table, clear of the objects resting there now and
-        of the approaches `keep_clear` (segments the hand will sweep later): of 20 draws, the one
-        with the widest gap to its nearest neighbour (the 20 cm hand needs room around it)."""
+        of the approaches `keep_clear` (segments the hand will sweep later): of 20 draws, one at
+        least PENDING_CLEARANCE from the points `avoid` (objects still to be picked) if any is,
+        and of those the one with the widest gap to its nearest neighbour (the 20 cm hand needs
+        room around it)."""
         me = self.scene.instance.obj(obj)
         base = state.conf.base
         resting = self._resting(state, obj)
         x_min, x_max, y_min, y_max = self._location_box(obj)
-        best: tuple[float, tuple[float, float]] | None = None
+        best: tuple[bool, float, tuple[float, float]] | None = None
         for _ in range(20):
             x = float(rng.uniform(x_min, x_max))
             y = float(rng.uniform(y_min, y_max))
@@ -542,9 +563,10 @@ class PickPlaceRefiner:
                 continue
             if any(_segment_distance((x, y), a, b) < me.radius + APPROACH_HALF_WIDTH for a, b in keep_clear):
                 continue
-            if best is None or gap > best[0]:
-                best = (gap, (round(x, 4), round(y, 4)))
-        return None if best is None else best[1]
+            apart = all(math.hypot(x - px, y - py) >= PENDING_CLEARANCE for px, py in avoid)
+            if best is None or (apart, gap) > best[:2]:
+                best = (apart, gap, (round(x, 4), round(y, 4)))
+        return None if best is None else best[2]
 
     def _approach_yaws(
         self, arm_base: Pose, focus: tuple[float, float, float], rng: np.random.Generator
@@ -819,13 +841,11 @@ class PickPlaceRefiner:
     ) -> StepSuccess | StepFailure:
         self._load(state)
         goal = tuple(candidate.data)
-        checker = self.scene.checker
         conf = state.conf
-
-        def valid(base: Vector) -> bool:
-            return checker.is_free(conf.with_base(base))  # type: ignore[arg-type]
-
-        path = self._plan(SpaceKind.SE2, self.base_lower, self.base_upper, conf.base, goal, valid)
+        clearance = PlanarClearance(self.scene.checker, conf)
+        path = self._plan(
+            SpaceKind.SE2, self.base_lower, self.base_upper, conf.base, goal, clearance.validity()
+        )
         if path is None:
             return StepFailure(f"no base path to {candidate.description} ({self.last_motion_failure})")
         segment = Segment(index, str(action), "drive", BASE, path)

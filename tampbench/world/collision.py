@@ -89,6 +89,9 @@ class CollisionChecker:
                 self._touching[name] = frozenset().union(*(self.robot.hand_links[arm] for arm in hands))
             self._held[name] = attachment
 
+    def held_names(self) -> tuple[str, ...]:
+        return tuple(self._held)
+
     def place_held_objects(self) -> None:
         for attachment in self._held.values():
             tool = self.robot.tool_pose(attachment.arm)
