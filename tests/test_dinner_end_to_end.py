@@ -1,5 +1,6 @@
-"""The dinner layout end to end with the real planners (Fast Downward's seq-opt-lmcut, OMPL, pybullet):
-the behaviours the paper's section V.C describes, on seeded instances of problems/dinner_layout.yaml."""
+"""The dinner layout end to end with the real planners (Fast Downward's seq-opt-lmcut, or seq-opt-ipdb
+where LM-cut is slow, OMPL, pybullet): the behaviours the paper's section V.C describes, on seeded
+instances of problems/dinner_layout.yaml."""
 
 from __future__ import annotations
 
@@ -18,11 +19,13 @@ pytestmark = pytest.mark.slow
 PROBLEM = Path(__file__).resolve().parents[1] / "problems" / "dinner_layout.yaml"
 
 
-def solve(tmp_path: Path, name: str, seed: int, overrides: str) -> tuple[dict, dict, list, dict]:  # type: ignore[type-arg]
+def solve(
+    tmp_path: Path, name: str, seed: int, overrides: str, planner: str = "fd-seq-opt-lmcut"
+) -> tuple[dict, dict, list, dict]:  # type: ignore[type-arg]
     config = tmp_path / f"{name}.yaml"
     config.write_text(
         f"experiment: {name}\nproblem: {PROBLEM}\nproblem_overrides: {overrides}\n"
-        f"instance_seeds: [{seed}]\ntask_planner: fd-seq-opt-lmcut\n"
+        f"instance_seeds: [{seed}]\ntask_planner: {planner}\n"
         "limits: {time_s: 120, task_planner_time_s: 60}\n"
         "interface: {max_refine_attempts: 200, samples_per_reference: 3}\n"
     )
@@ -52,7 +55,9 @@ def test_one_pair_is_carried_by_hand(tmp_path: Path) -> None:
 
 
 def test_three_pairs_go_on_the_tray(tmp_path: Path) -> None:
-    record, _, plan, _ = solve(tmp_path, "three", 3, "{pairs: 3}")
+    # iPDB, also cost-optimal: LM-cut needs about 43 s of its 60 s on this instance since the stack
+    # height is in the model (iPDB 6 s, the same cost 46; measured side by side)
+    record, _, plan, _ = solve(tmp_path, "three", 3, "{pairs: 3}", "fd-seq-opt-ipdb")
     names = [a.name for a in plan]
     assert record["used_tray"] and "lift-tray" in names and "set-tray-down" in names
     assert names.count("place-near") + names.count("place-far") == 6
