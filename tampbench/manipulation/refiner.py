@@ -58,6 +58,8 @@ APPROACH_HALF_WIDTH = 0.09  # metres either side of a pending approach that put-
 BASE_CHUNK = 30  # raw base-pose draws whose nominal grasps are solved in one IK batch
 FAILED_CORRIDOR = 0.35  # metres behind an object, along its failed grasp's approach, kept clear
 BEHIND = (0.12, 0.32)  # metres behind a side grasp where wrist and forearm pass low over the table
+# which of a Panda arm's seven joints fold it (shoulder, elbow, wrist pitch) rather than turn it
+FOLD_JOINTS_OF = (False, True, False, True, False, True, False)
 # metres between a put-down location and an object still to be picked (or the goal's) that a put-down
 # keeps when it can: the hand (20 cm wide) comes at those from a side not yet known
 PENDING_CLEARANCE = 0.40
@@ -744,21 +746,28 @@ class PickPlaceRefiner:
         arm_base = self._arm_base(state.conf.base, arm)
         center = resting_pose(instance.table, instance.obj(obj), *location)[0]
         others = self.movables - {obj}
-        for approach, _roll in self._approach_yaws(arm_base, center, rng):
+        # rotate the held object about its axis so that the gripper approaches along each approach
+        held_approach = _approach_of(invert(held.tool_to_object))
+        approaches = [approach for approach, _roll in self._approach_yaws(arm_base, center, rng)]
+        tools = [
+            multiply((center, yaw_quat(approach - held_approach)), invert(held.tool_to_object))
+            for approach in approaches
+        ]
+        q_places = self._ik_many([arm_base], tools, [REACH_SEEDS] * len(tools), rng)
+        reached = [i for i, q in enumerate(q_places) if q is not None]
+        waypoints = [
+            pose
+            for i in reached
+            for pose in (grasps.raised(tools[i]), grasps.backed_off(tools[i], _approach_of(tools[i])))
+        ]
+        q_ways = self._ik_many([arm_base], waypoints, [[q_places[i]] for i in reached for _ in (0, 1)], rng)
+        for k, i in enumerate(reached):
             if time.perf_counter() > self.deadline:
                 return
-            # rotate the held object about its axis so that the gripper approaches along `approach`
-            spin = approach - _approach_of(invert(held.tool_to_object))
-            object_pose = (center, yaw_quat(spin))
-            tool = multiply(object_pose, invert(held.tool_to_object))
-            q_place = self._ik(arm_base, tool, REACH_SEEDS, rng)
-            if q_place is None:
+            q_place, q_above, q_retreat = q_places[i], q_ways[2 * k], q_ways[2 * k + 1]
+            if q_place is None or q_above is None or q_retreat is None:
                 continue
-            tool_dir = _approach_of(tool)
-            q_above = self._ik(arm_base, grasps.raised(tool), [q_place], rng)
-            q_retreat = self._ik(arm_base, grasps.backed_off(tool, tool_dir), [q_place], rng)
-            if q_above is None or q_retreat is None:
-                continue
+            approach = approaches[i]
             self._load(state)
             if not (
                 self._free(state.conf.with_arm(arm, q_above), others)
@@ -807,6 +816,10 @@ class PickPlaceRefiner:
         check = self.settings.check_resolution
         if first_invalid(kind, (start, goal), valid, check) is None:
             return (start, goal)  # the straight line is free: no planner call needed
+        if kind is SpaceKind.JOINTS:
+            for via in fold_first(start, goal):
+                if first_invalid(kind, (start, via, goal), valid, check) is None:
+                    return (start, via, goal)  # turn folded, then reach out (or fold, then turn)
         # a path that fails the re-check at the validation resolution is no path: plan once more,
         # checking edges as finely as the re-check does
         for resolution in (self.settings.resolution, check / 2):
@@ -1096,6 +1109,20 @@ def in_the_way(touched: set[str], later: frozenset[str], goal: str) -> tuple[int
     pick up later anyway, then those it does (a pose in the way of removals the plan makes
     already costs no new one)."""
     return int(goal in touched), len(touched - later - {goal}), len(touched & later)
+
+
+def fold_first(start: Vector, goal: Vector) -> tuple[Vector, ...]:
+    """Two-leg detours between arm configurations, tried before a planner call: via the
+    configuration with one end's fold (shoulder, elbow and wrist pitch: how far and how low the
+    arm reaches) and the other end's turn (the other joints). From the tucked arm that is "turn
+    while folded, then unfold", towards it "fold, then turn": the hand stays high while it turns."""
+    if len(start) != len(FOLD_JOINTS_OF) or start == goal:
+        return ()
+
+    def mix(fold: Vector, turn: Vector) -> Vector:
+        return tuple(f if folding else t for f, t, folding in zip(fold, turn, FOLD_JOINTS_OF, strict=True))
+
+    return (mix(start, goal), mix(goal, start))
 
 
 def _segment_distance(point: tuple[float, float], a: tuple[float, float], b: tuple[float, float]) -> float:
