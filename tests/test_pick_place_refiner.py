@@ -1,4 +1,5 @@
-"""Where the pick-and-place pose generators put objects down: away from what the plan still picks."""
+"""The pick-and-place pose generators and transits: put-downs away from what the plan still picks,
+arm detours tried before a planner call."""
 
 from __future__ import annotations
 
@@ -8,7 +9,8 @@ import numpy as np
 import pytest
 
 from tampbench.domains.cluttered_table.domain import ClutteredTable
-from tampbench.manipulation.refiner import PENDING_CLEARANCE, PickPlaceRefiner, RefinerSettings
+from tampbench.manipulation.refiner import PENDING_CLEARANCE, PickPlaceRefiner, RefinerSettings, fold_first
+from tampbench.motion.query import SpaceKind
 from tampbench.motion.registry import MOTION_PLANNERS
 from tampbench.taskplan.pddl import GroundAction
 
@@ -60,3 +62,22 @@ def test_put_downs_keep_away_from_pending_objects_where_the_table_has_room(refin
     # a sixth of this table lies far enough from both: nearly always one of the twenty draws does,
     # while the widest gap alone lies next to them far more often
     assert near_with <= 4 < 8 <= near_without, (near_with, near_without)  # 2 and 11 here
+
+
+def test_an_arm_transit_takes_the_fold_first_detour_before_calling_the_planner(
+    refiner: PickPlaceRefiner,
+) -> None:
+    tucked = (0.0, -1.25, 0.0, -2.9, 0.0, 1.75, 0.785)
+    reach = (0.6, 0.4, -0.3, -1.9, 0.2, 2.3, 0.4)
+    turn_first, fold_last = fold_first(tucked, reach)
+    assert turn_first == (0.6, -1.25, -0.3, -2.9, 0.2, 1.75, 0.4)  # the turn joints move, folded
+    assert fold_last == (0.0, 0.4, 0.0, -1.9, 0.0, 2.3, 0.785)
+    middle = tuple((a + b) / 2 for a, b in zip(tucked, reach, strict=True))
+
+    def valid(q: tuple[float, ...]) -> bool:  # blocked only around the straight line's middle
+        return max(abs(a - b) for a, b in zip(q, middle, strict=True)) > 0.05
+
+    lower, upper = refiner._arm_bounds("left")
+    path = refiner._plan(SpaceKind.JOINTS, lower, upper, tucked, reach, valid)
+    assert path == (tucked, turn_first, reach)
+    assert refiner.counters.motion_planner_calls == 0
