@@ -8,9 +8,12 @@ Each action is refined into segments that start and end with both arms tucked:
            grasp -> raise (straight), raise -> tucked (OMPL)
   putdown  tucked -> above (OMPL), above -> place (straight), detach,
            place -> retreat (straight), retreat -> tucked (OMPL)
-Pose generators check only plan-independent conditions (IK, no collision with the static scene and
-the object itself); collisions with other movables are found by refinement and explained as
-`obstructs` / `pdobstructs` facts by planning the same motion with the movables ignored.
+A planned segment is the straight line when it is free, for an arm then one of two two-leg
+detours (`fold_first`), else OMPL's path; base poses far from everything are certified free
+without pybullet (`world.planar_clearance`). Pose generators check only plan-independent
+conditions (IK, no collision with the static scene and the object itself); collisions with other
+movables are found by refinement and explained as `obstructs` / `pdobstructs` facts by planning
+the same motion with the movables ignored.
 """
 
 from __future__ import annotations
@@ -741,6 +744,9 @@ class PickPlaceRefiner:
         location: tuple[float, float],
         rng: np.random.Generator,
     ) -> Iterator[tuple[int, Candidate]]:
+        """Put-downs of the held `obj` at `location` from approaches around the arm-to-location
+        direction; IK of all raw samples in two batches (places, then the raises and retreats of
+        those that have one), then checked in order, as `_grasp_samples` does."""
         robot = self.scene.robot
         instance = self.scene.instance
         arm_base = self._arm_base(state.conf.base, arm)
