@@ -128,6 +128,26 @@ def test_unblocked_target_is_solved_without_state_update(tmp_path: Path) -> None
     assert record.solved and record.state_updates == 0 and record.plan_length == 2
 
 
+def test_one_config_repeats_an_instance_with_several_planner_seeds(tmp_path: Path) -> None:
+    data = Path(__file__).parent / "data"
+    config = tmp_path / "repeat.yaml"
+    config.write_text(
+        f"experiment: repeat\nproblem: {data / 'open_table.yaml'}\ninstance_seeds: [0]\n"
+        "planner_seeds: [0, 3]\nlimits: {time_s: 60}\n",
+        encoding="utf-8",
+    )
+    run_config(config, tmp_path)
+    rows = list(csv.DictReader((tmp_path / "repeat" / "runs.csv").open()))
+    assert sorted(r["planner_seed"] for r in rows) == ["0", "3"]
+    assert all(r["solved"] == "True" and r["instance_seed"] == "0" for r in rows)
+    # one seed written either way names the same run (so earlier results resume)
+    single = tmp_path / "single.yaml"
+    single.write_text(config.read_text().replace("planner_seeds: [0, 3]", "planner_seed: 3"))
+    run_config(single, tmp_path / "again")
+    (again,) = (tmp_path / "again" / "repeat" / "runs").iterdir()
+    assert again.name in {p.name for p in (tmp_path / "repeat" / "runs").iterdir()}
+
+
 def test_same_seed_twice_gives_the_same_instance_and_plan(tmp_path: Path) -> None:
     config = Path(__file__).parent / "data" / "blocked_run.yaml"
     run_config(config, tmp_path / "a")

@@ -46,7 +46,7 @@ class RunConfig:
     experiment: str
     problem: ProblemFile
     instance_seeds: tuple[int, ...]
-    planner_seed: int
+    planner_seeds: tuple[int, ...]  # each instance runs once per planner seed
     task_planner: str
     motion_planner: str
     limits: Limits
@@ -66,7 +66,12 @@ class RunConfig:
                 "spec": self.problem.spec.to_dict(),
             },
             "instance_seeds": list(self.instance_seeds),
-            "planner_seed": self.planner_seed,
+            # one seed is stored as before, so that earlier results of the same config resume
+            **(
+                {"planner_seed": self.planner_seeds[0]}
+                if len(self.planner_seeds) == 1
+                else {"planner_seeds": list(self.planner_seeds)}
+            ),
             "approach": self.approach,
             "task_planner": self.task_planner,
             "motion_planner": self.motion_planner,
@@ -198,7 +203,14 @@ def load_run_config(path: str | Path, output: str | Path | None = None) -> RunCo
         raise section.error("problem", f"file not found: {resolved_problem}")
     problem = load_problem(resolved_problem, overrides, override_source=str(path))
     seeds = section.take("instance_seeds", list, list(problem.spec.seeds), seed_list)
-    planner_seed = section.take("planner_seed", int, 0, non_negative)
+    if section.has("planner_seed") and section.has("planner_seeds"):
+        raise section.error(
+            "planner_seeds", "give `planner_seed` (one) or `planner_seeds` (a list), not both"
+        )
+    if section.has("planner_seeds"):
+        planner_seeds = tuple(section.take("planner_seeds", list, [0], seed_list))
+    else:
+        planner_seeds = (section.take("planner_seed", int, 0, non_negative),)
     approach = section.take("approach", str, DEFAULT_APPROACH, check_name(APPROACHES))
     task_planner = section.take("task_planner", str, "fd-lama-first", check_name(TASK_PLANNERS))
     motion_planner = section.take("motion_planner", str, "ompl-rrtconnect", check_name(MOTION_PLANNERS))
@@ -214,7 +226,7 @@ def load_run_config(path: str | Path, output: str | Path | None = None) -> RunCo
         experiment=experiment,
         problem=problem,
         instance_seeds=tuple(seeds),
-        planner_seed=planner_seed,
+        planner_seeds=planner_seeds,
         task_planner=task_planner,
         motion_planner=motion_planner,
         limits=limits,

@@ -75,12 +75,13 @@ def run_id_for(
 
 
 def requests_for(config: RunConfig) -> list[RunRequest]:
-    """One request per instance seed; instances are generated here (a pure function of the seed)."""
+    """One request per instance seed and planner seed; instances are generated here (a pure
+    function of the seed)."""
     return build_requests(
         config.problem,
         "",
         config.instance_seeds,
-        [config.planner_seed],
+        config.planner_seeds,
         [config.task_planner],
         [config.motion_planner],
         config.limits,
