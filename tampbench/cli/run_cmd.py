@@ -100,7 +100,7 @@ def _run_all(requests: list, folder: Path, run_config: Any) -> list:  # type: ig
         records.append(record)
         extra = "".join(
             f"  {name} {getattr(record, name)}"
-            for name in RunRecord.domain_columns()
+            for name in RunRecord.optional_columns()
             if getattr(record, name) is not None
         )
         say(

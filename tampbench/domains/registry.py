@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+from functools import lru_cache
 from typing import Any
 
 from tampbench.registry import Registry
+from tampbench.results.columns import ResultColumn
 
 DOMAINS: Registry[Any] = Registry("domain")
 DOMAINS.register(
@@ -27,3 +29,14 @@ DOMAINS.register(
 def make_domain(name: str, *, source: str | None = None, key: str | None = None) -> Any:
     entry = DOMAINS.entry(name, source=source, key=key)
     return entry.load()(name=name, **entry.kwargs)
+
+
+@lru_cache(maxsize=1)
+def result_columns() -> tuple[ResultColumn, ...]:
+    """Every registered domain's result columns, by domain id; the row of any run has them all."""
+    columns: dict[str, ResultColumn] = {}
+    for name in DOMAINS:
+        for column in DOMAINS.entry(name).load().result_columns:
+            if columns.setdefault(column.name, column) != column:
+                raise ValueError(f"result column `{column.name}` is declared twice, differently")
+    return tuple(columns.values())

@@ -13,6 +13,7 @@ import time
 from pathlib import Path
 from typing import Any
 
+from tampbench.domains.registry import result_columns
 from tampbench.execution.request import RunRequest
 from tampbench.outcomes import Outcome
 from tampbench.results.record import RunRecord
@@ -163,5 +164,7 @@ def _record(request: RunRequest, data: dict[str, Any], elapsed: float) -> RunRec
         approach=request.approach,
         process_wall_s=elapsed,
         **metrics,
-        **{name: data.get(name) for name in RunRecord.domain_columns()},  # a domain's `solution_metrics`
+        first_plan_cost=data.get("first_plan_cost"),
+        # a domain's `solution_metrics`: its result columns
+        domain_values={c.name: data[c.name] for c in result_columns() if data.get(c.name) is not None},
     )

@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 import math
-from dataclasses import MISSING, asdict, dataclass, fields
+from collections.abc import Mapping
+from dataclasses import MISSING, Field, dataclass, field, fields
 from typing import Any
 
+from tampbench.domains.registry import result_columns
 from tampbench.outcomes import Outcome
 
 
@@ -45,13 +47,8 @@ class RunRecord:
     validation_time_s: float = 0.0  # re-checking the solution (after wall_time_s, inside process_wall_s)
     motion_time_stops: int = 0  # motion-planner calls ended by the time backstop, not their iterations
     first_plan_cost: int | None = None  # the first task plan's cost (None: no first plan)
-    # domain columns: empty (None) where the domain has no such notion or the run found no plan
-    pull_distance_m: float | None = None  # drawer: how far the solution pulls the drawer
-    outer_moved: bool | None = None  # drawer: whether the solution moves the outer object
-    plan_cost: int | None = None  # dinner layout: the task plan's cost (action costs of the model)
-    used_tray: bool | None = None  # dinner layout: whether the plan carries pieces on the tray
-    handoffs: int | None = None  # dinner layout: how many times a piece passes from hand to hand
-    objects_moved: int | None = None  # cluttered table: distinct objects other than the target picked
+    # the columns the run's domain adds (its `result_columns`), by name; absent ones are empty
+    domain_values: Mapping[str, Any] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         valid_outcomes = {o.value for o in Outcome}
@@ -65,23 +62,40 @@ class RunRecord:
             value = getattr(self, f.name)
             if isinstance(value, float) and (math.isnan(value) or value < 0):
                 raise ValueError(f"{f.name} must be a non-negative number, got {value}")
+        known = {c.name: c for c in result_columns()}
+        for name, value in self.domain_values.items():
+            if name not in known:
+                raise ValueError(f"`{name}` is no domain's result column (known: {', '.join(known)})")
+            problem = known[name].check(value)
+            if problem:
+                raise ValueError(problem)
+
+    def __getattr__(self, name: str) -> Any:
+        """A domain's result column as an attribute: None where the run has none."""
+        if not name.startswith("_") and name in {c.name for c in result_columns()}:
+            return self.__dict__.get("domain_values", {}).get(name)
+        raise AttributeError(f"{type(self).__name__} has no attribute `{name}`")
 
     def to_dict(self) -> dict[str, Any]:
-        return asdict(self)
+        """The row: every column of `columns()`, domain columns flat (None where empty)."""
+        row = {f.name: getattr(self, f.name) for f in _base_fields()}
+        row.update({c.name: self.domain_values.get(c.name) for c in result_columns()})
+        return row
 
     @staticmethod
     def columns() -> list[str]:
-        return [f.name for f in fields(RunRecord)]
+        return [f.name for f in _base_fields()] + [c.name for c in result_columns()]
 
     @staticmethod
-    def domain_columns() -> list[str]:
-        """The optional columns, empty where a run has no such value (most are a domain's own)."""
-        return [f.name for f in fields(RunRecord) if f.default is None]
+    def optional_columns() -> list[str]:
+        """The columns that are empty where a run has no such value: `first_plan_cost` and the
+        domains' result columns."""
+        return ["first_plan_cost", *(c.name for c in result_columns())]
 
     @staticmethod
-    def from_dict(data: dict[str, Any]) -> RunRecord:
-        kwargs = {}
-        for f in fields(RunRecord):
+    def from_dict(data: Mapping[str, Any]) -> RunRecord:
+        kwargs: dict[str, Any] = {}
+        for f in _base_fields():
             if f.name not in data and f.default is not MISSING:
                 continue
             value = data[f.name]
@@ -98,4 +112,10 @@ class RunRecord:
             elif kind == "bool":
                 value = value if isinstance(value, bool) else str(value).lower() == "true"
             kwargs[f.name] = value
-        return RunRecord(**kwargs)
+        values = {c.name: c.parse(data.get(c.name)) for c in result_columns()}
+        return RunRecord(**kwargs, domain_values={k: v for k, v in values.items() if v is not None})
+
+
+def _base_fields() -> list[Field[Any]]:
+    """The record's own fields, without the domain values' mapping."""
+    return [f for f in fields(RunRecord) if f.name != "domain_values"]

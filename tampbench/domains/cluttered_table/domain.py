@@ -11,12 +11,22 @@ from tampbench.domains.cluttered_table import model, spec
 from tampbench.features import Feature
 from tampbench.manipulation.direct_moves import direct_moves
 from tampbench.manipulation.relevance import relevant_part
+from tampbench.results.columns import ResultColumn
 from tampbench.taskplan.pddl import GroundAction, Problem
+
+RESULT_COLUMNS = (
+    ResultColumn(
+        "objects_moved",
+        int,
+        "solved runs: how many distinct objects other than the target the solution picks up",
+    ),
+)
 
 
 @dataclass(frozen=True)
 class ClutteredTable:
     name: str = "cluttered-table-v0"
+    result_columns: tuple[ResultColumn, ...] = RESULT_COLUMNS
 
     @property
     def features(self) -> frozenset[Feature]:

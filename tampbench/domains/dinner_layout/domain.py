@@ -10,12 +10,20 @@ from tampbench.config.reader import Section
 from tampbench.domains.dinner_layout import model, spec
 from tampbench.domains.dinner_layout.problem import initial_problem
 from tampbench.features import Feature
+from tampbench.results.columns import ResultColumn
 from tampbench.taskplan.pddl import GroundAction, Problem, plan_cost
+
+RESULT_COLUMNS = (
+    ResultColumn("plan_cost", int, "solved runs: the task plan's cost (the action costs of the model)"),
+    ResultColumn("used_tray", bool, "solved runs: whether the plan carries pieces on the tray"),
+    ResultColumn("handoffs", int, "solved runs: how many times a piece passes from hand to hand"),
+)
 
 
 @dataclass(frozen=True)
 class DinnerLayout:
     name: str = "dinner-layout-v0"
+    result_columns: tuple[ResultColumn, ...] = RESULT_COLUMNS
 
     @property
     def features(self) -> frozenset[Feature]:

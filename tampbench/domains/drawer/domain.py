@@ -9,12 +9,19 @@ from typing import Any
 from tampbench.config.reader import Section
 from tampbench.domains.drawer import model, spec
 from tampbench.features import Feature
+from tampbench.results.columns import ResultColumn
 from tampbench.taskplan.pddl import GroundAction, Problem
+
+RESULT_COLUMNS = (
+    ResultColumn("pull_distance_m", float, "solved runs: how far the solution pulls the drawer open (m)"),
+    ResultColumn("outer_moved", bool, "solved runs: whether the solution moves the outer object"),
+)
 
 
 @dataclass(frozen=True)
 class Drawer:
     name: str = "drawer-v0"
+    result_columns: tuple[ResultColumn, ...] = RESULT_COLUMNS
 
     @property
     def features(self) -> frozenset[Feature]:
@@ -50,13 +57,17 @@ class Drawer:
 
         return build_scene(instance)
 
-    def make_refiner(self, scene: Any, motion_planner: Any, interface: Any, motion_time_s: float,
-                     deadline: float) -> Any:
+    def make_refiner(
+        self, scene: Any, motion_planner: Any, interface: Any, motion_time_s: float, deadline: float
+    ) -> Any:
         from tampbench.domains.drawer.refiner import DrawerRefiner
         from tampbench.manipulation.refiner import RefinerSettings
 
-        settings = RefinerSettings(samples_per_reference=interface.samples_per_reference,
-                                   candidate_order=interface.candidate_order, motion_time_s=motion_time_s)
+        settings = RefinerSettings(
+            samples_per_reference=interface.samples_per_reference,
+            candidate_order=interface.candidate_order,
+            motion_time_s=motion_time_s,
+        )
         return DrawerRefiner(scene, motion_planner, settings, deadline)
 
     def validate(self, instance: spec.DrawerInstance, plan: Any, segments: Any) -> Any:
