@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from tampbench.domains.cluttered_table.domain import ClutteredTable
+from tampbench.domains.cluttered_table.domain import DOMAIN
 from tampbench.manipulation.refiner import PENDING_CLEARANCE, PickPlaceRefiner, RefinerSettings, fold_first
 from tampbench.motion.query import SpaceKind
 from tampbench.motion.registry import MOTION_PLANNERS
@@ -32,7 +32,7 @@ INSTANCE = {
 
 @pytest.fixture
 def refiner():  # type: ignore[no-untyped-def]
-    domain = ClutteredTable()
+    domain = DOMAIN
     scene = domain.build_scene(domain.instance_from_dict(INSTANCE))
     try:
         yield PickPlaceRefiner(scene, MOTION_PLANNERS.make("ompl-rrtconnect"), RefinerSettings(), math.inf)

@@ -1,4 +1,5 @@
-"""Result columns a domain declares: every row has them all, typed; RunRecord names no domain."""
+"""Domain declarations (`DomainSpec`): their result columns are in every row, typed, and RunRecord
+names no domain; their run-time parts exist."""
 
 from __future__ import annotations
 
@@ -76,3 +77,16 @@ def test_domain_values_read_back_from_csv_text_and_as_attributes() -> None:
 def test_a_record_refuses_undeclared_or_mistyped_domain_values(values: dict, message: str) -> None:  # type: ignore[type-arg]
     with pytest.raises(ValueError, match=message):
         RunRecord(**BASE, domain_values=values)
+
+
+def test_every_declaration_names_run_time_parts_that_exist() -> None:
+    import importlib
+
+    for name in DOMAINS:
+        domain = make_domain(name)
+        assert domain.name == name
+        for reference in (domain.scene, domain.refiner, domain.validator, domain.replay):
+            if reference is None:
+                continue
+            module, _, attribute = reference.partition(":")
+            assert callable(getattr(importlib.import_module(module), attribute)), (name, reference)

@@ -16,7 +16,7 @@ from tampbench.domains.registry import DOMAINS, make_domain
 class ProblemFile:
     path: Path
     name: str
-    domain: Any  # a DomainDefinition
+    domain: Any  # its `DomainSpec` (domains.base)
     spec: Any  # the domain's typed spec
     raw: dict[str, Any]  # the mapping after overrides (what the spec was read from)
 

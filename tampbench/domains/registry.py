@@ -3,32 +3,35 @@
 from __future__ import annotations
 
 from functools import lru_cache
-from typing import Any
 
+from tampbench.domains.base import DomainSpec
 from tampbench.registry import Registry
 from tampbench.results.columns import ResultColumn
 
-DOMAINS: Registry[Any] = Registry("domain")
+DOMAINS: Registry[DomainSpec] = Registry("domain")
 DOMAINS.register(
     "drawer-v0",
-    "tampbench.domains.drawer.domain:Drawer",
+    "tampbench.domains.drawer.domain:DOMAIN",
     "get an object out of a drawer that another object may block",
 )
 DOMAINS.register(
     "dinner-layout-v0",
-    "tampbench.domains.dinner_layout.domain:DinnerLayout",
+    "tampbench.domains.dinner_layout.domain:DOMAIN",
     "lay cups and bowls out on a table in another room (tray, stacking, hand costs, handoff)",
 )
 DOMAINS.register(
     "cluttered-table-v0",
-    "tampbench.domains.cluttered_table.domain:ClutteredTable",
+    "tampbench.domains.cluttered_table.domain:DOMAIN",
     "pick a target from a table crowded with cylinders (side grasps only)",
 )
 
 
-def make_domain(name: str, *, source: str | None = None, key: str | None = None) -> Any:
-    entry = DOMAINS.entry(name, source=source, key=key)
-    return entry.load()(name=name, **entry.kwargs)
+def make_domain(name: str, *, source: str | None = None, key: str | None = None) -> DomainSpec:
+    """The declaration of the domain registered as `name` (an unknown name: a located error)."""
+    domain: DomainSpec = DOMAINS.entry(name, source=source, key=key).load()
+    if domain.name != name:
+        raise ValueError(f"the domain registered as `{name}` declares itself `{domain.name}`")
+    return domain
 
 
 @lru_cache(maxsize=1)
@@ -36,7 +39,7 @@ def result_columns() -> tuple[ResultColumn, ...]:
     """Every registered domain's result columns, by domain id; the row of any run has them all."""
     columns: dict[str, ResultColumn] = {}
     for name in DOMAINS:
-        for column in DOMAINS.entry(name).load().result_columns:
+        for column in make_domain(name).result_columns:
             if columns.setdefault(column.name, column) != column:
                 raise ValueError(f"result column `{column.name}` is declared twice, differently")
     return tuple(columns.values())

@@ -99,6 +99,15 @@ class RefinerSettings:
     candidate_order: str = "fewest-collisions"
     pool_factor: int = 3
 
+    @staticmethod
+    def from_interface(interface: Any, motion_time_s: float) -> RefinerSettings:
+        """The settings a run config's `interface:` section (`InterfaceConfig`) gives a refiner."""
+        return RefinerSettings(
+            samples_per_reference=interface.samples_per_reference,
+            candidate_order=interface.candidate_order,
+            motion_time_s=motion_time_s,
+        )
+
 
 @dataclass(frozen=True)
 class PickData:

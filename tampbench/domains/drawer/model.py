@@ -50,8 +50,14 @@ DOMAIN = Domain(
         ActionSchema(
             name="open-drawer",
             parameters=(("?g", "gripper"), ("?p", "bpose"), ("?c", "pull"), ("?d", "pull")),
-            pre=(("empty", "?g"), ("robot-at", "?p"), ("is-bpfo", "?p"), ("drawer-at", "?c"),
-                 ("is-closed-pull", "?c"), ("is-open-pull", "?d")),
+            pre=(
+                ("empty", "?g"),
+                ("robot-at", "?p"),
+                ("is-bpfo", "?p"),
+                ("drawer-at", "?c"),
+                ("is-closed-pull", "?c"),
+                ("is-open-pull", "?d"),
+            ),
             pre_forall_not=(Quantified((("?b", "obj"),), ("drawer-blocked", "?b", "?d")),),
             add=(("drawer-at", "?d"),),
             delete=(("drawer-at", "?c"),),
@@ -59,8 +65,15 @@ DOMAIN = Domain(
         ActionSchema(
             name="pick-from-drawer",
             parameters=(("?o", "obj"), ("?g", "gripper"), ("?p", "bpose"), ("?q", "gpose"), ("?d", "pull")),
-            pre=(("empty", "?g"), ("robot-at", "?p"), ("in-drawer", "?o"), ("is-bpfg", "?p", "?o"),
-                 ("is-gpfg", "?q", "?o"), ("drawer-at", "?d"), ("is-open-pull", "?d")),
+            pre=(
+                ("empty", "?g"),
+                ("robot-at", "?p"),
+                ("in-drawer", "?o"),
+                ("is-bpfg", "?p", "?o"),
+                ("is-gpfg", "?q", "?o"),
+                ("drawer-at", "?d"),
+                ("is-open-pull", "?d"),
+            ),
             pre_not=(("unreachable-at", "?o", "?d"),),
             pre_forall_not=(Quantified((("?b", "obj"),), ("obstructs", "?b", "?q")),),
             add=(("in", "?o", "?g"), ("holding", "?o")),
@@ -73,10 +86,19 @@ DOMAIN = Domain(
 def initial_problem(instance: DrawerInstance) -> Problem:
     objects, init = table_model.robot_and_object_references(instance.arms, instance.object_names)
     objects |= {OPEN_BASE: "bpose", PULL_CLOSED: "pull", PULL_OPEN: "pull"}
-    init |= {("is-bpfo", OPEN_BASE), ("drawer-at", PULL_CLOSED), ("is-closed-pull", PULL_CLOSED),
-             ("is-open-pull", PULL_OPEN)}
+    init |= {
+        ("is-bpfo", OPEN_BASE),
+        ("drawer-at", PULL_CLOSED),
+        ("is-closed-pull", PULL_CLOSED),
+        ("is-open-pull", PULL_OPEN),
+    }
     init |= {("in-drawer", name) if name == INNER else ("on-table", name) for name in instance.object_names}
     # with a goal region, the target's put-down location reference `pdp_inner` is drawn from it
     goal = ("holding", instance.target) if instance.goal_region is None else ("on-table", instance.target)
-    return Problem(name=f"{instance.problem}-seed{instance.seed}", domain=DOMAIN, objects=objects,
-                   init=frozenset(init), goal=(goal,))
+    return Problem(
+        name=f"{instance.problem}-seed{instance.seed}",
+        domain=DOMAIN,
+        objects=objects,
+        init=frozenset(init),
+        goal=(goal,),
+    )

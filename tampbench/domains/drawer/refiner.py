@@ -62,8 +62,9 @@ class DrawerRefiner(PickPlaceRefiner):
     def __init__(self, *args, **kwargs) -> None:  # type: ignore[no-untyped-def]
         super().__init__(*args, **kwargs)
         # the counter is small and the cabinet large: most random base poses collide (cheaply)
-        self.settings = replace(self.settings, base_samples=max(self.settings.base_samples, 400),
-                                base_radius=(0.30, 0.75))
+        self.settings = replace(
+            self.settings, base_samples=max(self.settings.base_samples, 400), base_radius=(0.30, 0.75)
+        )
 
     @property
     def cabinet(self):  # type: ignore[no-untyped-def]
@@ -71,8 +72,12 @@ class DrawerRefiner(PickPlaceRefiner):
 
     def initial_state(self) -> GeoState:
         state = super().initial_state()
-        return GeoState(conf=state.conf, object_poses={**state.object_poses, DRAWER: drawer_pose(0.0)},
-                        held=state.held, bindings={**state.bindings, PULL_CLOSED: 0.0})
+        return GeoState(
+            conf=state.conf,
+            object_poses={**state.object_poses, DRAWER: drawer_pose(0.0)},
+            held=state.held,
+            bindings={**state.bindings, PULL_CLOSED: 0.0},
+        )
 
     @staticmethod
     def pull_of(state: GeoState) -> float:
@@ -98,8 +103,9 @@ class DrawerRefiner(PickPlaceRefiner):
             return (x, y, top - 0.02)  # above the drawer's low walls
         return (x, y, z)
 
-    def _reach_tool(self, focus: tuple[float, float, float], approach: float, obj: str | None,
-                    state: GeoState) -> Pose:
+    def _reach_tool(
+        self, focus: tuple[float, float, float], approach: float, obj: str | None, state: GeoState
+    ) -> Pose:
         if obj is not None and self._in_drawer(state, obj):
             return grasps.top_grasp_tool_pose(focus, approach)  # the hand's thin side to the drawer front
         return super()._reach_tool(focus, approach, obj, state)
@@ -110,12 +116,17 @@ class DrawerRefiner(PickPlaceRefiner):
             return super()._location_box(obj)
         margin = self.scene.instance.obj(obj).radius
         x_min, x_max, y_min, y_max = region
-        return (x_min + margin, max(x_min + margin, x_max - margin),
-                y_min + margin, max(y_min + margin, y_max - margin))
+        return (
+            x_min + margin,
+            max(x_min + margin, x_max - margin),
+            y_min + margin,
+            max(y_min + margin, y_max - margin),
+        )
 
     # pose generators ---------------------------------------------------------------------
-    def candidates(self, plan: Sequence[GroundAction], index: int, state: GeoState,
-                   seed: int) -> Iterator[Candidate]:
+    def candidates(
+        self, plan: Sequence[GroundAction], index: int, state: GeoState, seed: int
+    ) -> Iterator[Candidate]:
         action = plan[index]
         rng = np.random.default_rng(seed)
         self._load(state)
@@ -127,15 +138,17 @@ class DrawerRefiner(PickPlaceRefiner):
             return self._drawer_pick_candidates(action, state, rng)
         return super().candidates(plan, index, state, seed)
 
-    def _drawer_pick_candidates(self, action: GroundAction, state: GeoState,
-                                rng: np.random.Generator) -> Iterator[Candidate]:
+    def _drawer_pick_candidates(
+        self, action: GroundAction, state: GeoState, rng: np.random.Generator
+    ) -> Iterator[Candidate]:
         obj, arm, _, grasp_ref, _ = action.args
         if state.holding(arm) is not None or not self._in_drawer(state, obj):
             return
         yield from self._ranked(self._top_grasp_samples(state, obj, arm, grasp_ref, rng))
 
-    def _top_grasp_samples(self, state: GeoState, obj: str, arm: str, grasp_ref: str,
-                           rng: np.random.Generator) -> Iterator[tuple[int, Candidate]]:
+    def _top_grasp_samples(
+        self, state: GeoState, obj: str, arm: str, grasp_ref: str, rng: np.random.Generator
+    ) -> Iterator[tuple[int, Candidate]]:
         """Grasps from above (the drawer's front panel stands higher than its contents, so no side
         grasp gets past it): fingers closing across the arm's direction, give or take
         `approach_spread`; pregrasp above, lift straight up."""
@@ -154,11 +167,16 @@ class DrawerRefiner(PickPlaceRefiner):
             if checked is None:
                 continue
             touched, data = checked
-            yield touched, Candidate({grasp_ref: ("top", round(yaw, 4))}, data,
-                                     f"{grasp_ref}: from above, yaw {yaw:.2f} rad")
+            yield (
+                touched,
+                Candidate(
+                    {grasp_ref: ("top", round(yaw, 4))}, data, f"{grasp_ref}: from above, yaw {yaw:.2f} rad"
+                ),
+            )
 
-    def _open_base_candidates(self, action: GroundAction, state: GeoState,
-                              rng: np.random.Generator) -> Iterator[Candidate]:
+    def _open_base_candidates(
+        self, action: GroundAction, state: GeoState, rng: np.random.Generator
+    ) -> Iterator[Candidate]:
         bound = state.bindings.get(OPEN_BASE)
         if bound is not None:
             yield Candidate({OPEN_BASE: bound}, tuple(bound), f"{OPEN_BASE} (bound)")
@@ -177,8 +195,12 @@ class DrawerRefiner(PickPlaceRefiner):
                 if sample is None or not self._can_pull_from(sample[0], arm, rng):
                     continue
                 base, touched = sample
-                yield len(touched), Candidate({OPEN_BASE: base}, base, f"{OPEN_BASE}=({base[0]:.2f}, "
-                                                                      f"{base[1]:.2f}, {base[2]:.2f})")
+                yield (
+                    len(touched),
+                    Candidate(
+                        {OPEN_BASE: base}, base, f"{OPEN_BASE}=({base[0]:.2f}, {base[1]:.2f}, {base[2]:.2f})"
+                    ),
+                )
 
         yield from self._ranked(samples())
 
@@ -196,8 +218,9 @@ class DrawerRefiner(PickPlaceRefiner):
         hx, hy, hz = self.cabinet.spec.handle_position
         return grasps.side_grasp_tool_pose((hx - pull, hy, hz), 0.0, roll)
 
-    def _open_candidates(self, action: GroundAction, state: GeoState,
-                         rng: np.random.Generator) -> Iterator[Candidate]:
+    def _open_candidates(
+        self, action: GroundAction, state: GeoState, rng: np.random.Generator
+    ) -> Iterator[Candidate]:
         arm, _, _, pull_ref = action.args
         if state.holding(arm) is not None or self.pull_of(state) > 0.0:
             return
@@ -225,8 +248,9 @@ class DrawerRefiner(PickPlaceRefiner):
         clear_at = self.cabinet.spec.front_x - self.scene.instance.obj(INNER).radius - FINGER_CLEARANCE
         return max(MIN_PULL, x - clear_at)
 
-    def _open_motion(self, state: GeoState, arm: str, arm_base: Pose, pull: float,
-                     rng: np.random.Generator) -> OpenData | None:
+    def _open_motion(
+        self, state: GeoState, arm: str, arm_base: Pose, pull: float, rng: np.random.Generator
+    ) -> OpenData | None:
         """IK for the whole opening; plan-independent checks only (movables ignored)."""
         ignore = self.movables
         for roll in grasps.ROLLS:
@@ -248,8 +272,10 @@ class DrawerRefiner(PickPlaceRefiner):
                 last = q
             if len(path) < steps:
                 continue
-            if not (self._free(state.conf.with_arm(arm, q_pre), ignore)
-                    and self._free(state.conf.with_arm(arm, q_handle), ignore)):
+            if not (
+                self._free(state.conf.with_arm(arm, q_pre), ignore)
+                and self._free(state.conf.with_arm(arm, q_handle), ignore)
+            ):
                 continue
             provisional = OpenData(arm, pull, q_pre, q_handle, tuple(path), q_handle)
             if self._pull_hits(state, provisional, ignore):
@@ -262,8 +288,16 @@ class DrawerRefiner(PickPlaceRefiner):
             return data
         return None
 
-    def _release(self, conf: RobotConf, arm: str, arm_base: Pose, handle: Pose, q_held: ArmConf,
-                 ignore: frozenset[str], rng: np.random.Generator) -> ArmConf | None:
+    def _release(
+        self,
+        conf: RobotConf,
+        arm: str,
+        arm_base: Pose,
+        handle: Pose,
+        q_held: ArmConf,
+        ignore: frozenset[str],
+        rng: np.random.Generator,
+    ) -> ArmConf | None:
         """Let go of the handle: back off towards the robot or, when the arm is folded, lift the
         fingers over the bar (scene loaded with the drawer opened)."""
         for away in (grasps.backed_off(handle, 0.0, RELEASE_BACKOFF), grasps.raised(handle, RELEASE_LIFT)):
@@ -273,8 +307,9 @@ class DrawerRefiner(PickPlaceRefiner):
         return None
 
     # refinement --------------------------------------------------------------------------
-    def refine(self, action: GroundAction, candidate: Candidate, state: GeoState,
-               index: int) -> StepSuccess | StepFailure:
+    def refine(
+        self, action: GroundAction, candidate: Candidate, state: GeoState, index: int
+    ) -> StepSuccess | StepFailure:
         if action.name == "open-drawer":
             return self._refine_open(action, candidate, state, index)
         if action.name == "pick-from-drawer":
@@ -301,15 +336,20 @@ class DrawerRefiner(PickPlaceRefiner):
             hits |= self.scene.checker.colliding(conf.with_arm(data.arm, q), ignore, stop_at_first=False)
         return hits
 
-    def _refine_open(self, action: GroundAction, candidate: Candidate, state: GeoState,
-                     index: int) -> StepSuccess | StepFailure:
+    def _refine_open(
+        self, action: GroundAction, candidate: Candidate, state: GeoState, index: int
+    ) -> StepSuccess | StepFailure:
         arm, _, _, pull_ref = action.args
         data: OpenData = candidate.data
         conf = state.conf
         lower, upper = self._arm_bounds(arm)
         tucked = conf.arm(arm)
-        after = GeoState(conf=conf, object_poses=self._opened(state, data.pull), held=state.held,
-                         bindings={**state.bindings, **candidate.bindings})
+        after = GeoState(
+            conf=conf,
+            object_poses=self._opened(state, data.pull),
+            held=state.held,
+            bindings={**state.bindings, **candidate.bindings},
+        )
 
         def explain() -> list[Atom]:
             hits = self._pull_hits(state, data, frozenset())
@@ -345,15 +385,18 @@ class DrawerRefiner(PickPlaceRefiner):
         if reach is None:
             return fail(f"no arm path to the handle ({self.last_motion_failure})")
         label = str(action)
-        segments = (Segment(index, label, "reach", arm, reach),
-                    Segment(index, label, "approach", arm, (data.q_pre, data.q_handle), attach=DRAWER),
-                    Segment(index, label, "pull", arm, (data.q_handle, *data.pull_path), detach=DRAWER),
-                    Segment(index, label, "release", arm, path),
-                    Segment(index, label, "tuck", arm, back))
+        segments = (
+            Segment(index, label, "reach", arm, reach),
+            Segment(index, label, "approach", arm, (data.q_pre, data.q_handle), attach=DRAWER),
+            Segment(index, label, "pull", arm, (data.q_handle, *data.pull_path), detach=DRAWER),
+            Segment(index, label, "release", arm, path),
+            Segment(index, label, "tuck", arm, back),
+        )
         return StepSuccess(segments, after)
 
-    def _refine_base_move(self, action: GroundAction, candidate: Candidate, state: GeoState,
-                          index: int) -> StepSuccess | StepFailure:
+    def _refine_base_move(
+        self, action: GroundAction, candidate: Candidate, state: GeoState, index: int
+    ) -> StepSuccess | StepFailure:
         result = super()._refine_move(action, candidate, state, index)
         if isinstance(result, StepSuccess):
             return result
@@ -364,8 +407,9 @@ class DrawerRefiner(PickPlaceRefiner):
         facts: list[Atom] = [("base-blocked", target, drawer_state)] if DRAWER in hits else []
         return StepFailure(result.message, lambda: facts)
 
-    def _pick_facts(self, action: GroundAction, blockers: set[str], state: GeoState,
-                    data: PickData) -> list[Atom]:
+    def _pick_facts(
+        self, action: GroundAction, blockers: set[str], state: GeoState, data: PickData
+    ) -> list[Atom]:
         facts = super()._pick_facts(action, blockers, state, data)
         if action.name != "pick-from-drawer":
             return facts
@@ -373,11 +417,15 @@ class DrawerRefiner(PickPlaceRefiner):
         self._load(state)
         held = Attachment(arm, obj, data.tool_to_object)
         static: set[str] = set()
-        for q, carried in ((data.q_pre, state.held), (data.q_grasp, state.held),
-                           (data.q_raise, (*state.held, held))):
+        for q, carried in (
+            (data.q_pre, state.held),
+            (data.q_grasp, state.held),
+            (data.q_raise, (*state.held, held)),
+        ):
             self._load(state, carried)
-            static |= self.scene.checker.colliding(state.conf.with_arm(arm, q), self.movables,
-                                                   stop_at_first=False)
+            static |= self.scene.checker.colliding(
+                state.conf.with_arm(arm, q), self.movables, stop_at_first=False
+            )
         if static & {DRAWER, CARCASS}:
             facts.append(("unreachable-at", obj, pull_ref))
         return facts

@@ -23,7 +23,7 @@ class DrawerScene(Scene):
     def initial_object_poses(self) -> dict[str, Pose]:
         poses = {}
         for o in self.instance.objects:
-            base = (self.instance.cabinet.drawer_floor_z if o.name == INNER else self.instance.table.height)
+            base = self.instance.cabinet.drawer_floor_z if o.name == INNER else self.instance.table.height
             poses[o.name] = ((o.x, o.y, base + o.height / 2 + REST_GAP), IDENTITY_QUAT)
         return poses
 
@@ -41,8 +41,9 @@ def build_scene(instance: DrawerInstance, margin: float = 0.004) -> DrawerScene:
         world.register(DRAWER, cabinet.drawer)
         for o in instance.objects:
             rgba = TARGET_RGBA if o.name == instance.target else OBJECT_RGBA
-            world.add_cylinder(o.name, o.radius, o.height, ((o.x, o.y, 1.0), IDENTITY_QUAT), movable=True,
-                               rgba=rgba)
+            world.add_cylinder(
+                o.name, o.radius, o.height, ((o.x, o.y, 1.0), IDENTITY_QUAT), movable=True, rgba=rgba
+            )
         robot = Robot(world)
         ik = ArmIK(world)
         checker = CollisionChecker(world, robot, margin=margin, articulated=frozenset({DRAWER}))

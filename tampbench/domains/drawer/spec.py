@@ -71,19 +71,23 @@ class DrawerInstance(CylinderObjects):
 
 def read_spec(section: Section, name: str) -> DrawerSpec:
     counter = section.section("counter", required=False)
-    table = TableSpec(center=tuple(counter.take("center", list, [1.05, 0.0], numbers(2))),  # type: ignore[arg-type]
-                      size=tuple(counter.take("size", list, [0.8, 1.0], numbers(2))),  # type: ignore[arg-type]
-                      height=counter.take("height", float, 0.55, positive))
+    table = TableSpec(
+        center=tuple(counter.take("center", list, [1.05, 0.0], numbers(2))),  # type: ignore[arg-type]
+        size=tuple(counter.take("size", list, [0.8, 1.0], numbers(2))),  # type: ignore[arg-type]
+        height=counter.take("height", float, 0.55, positive),
+    )
     counter.finish()
     cab = section.section("cabinet", required=False)
     d = CabinetSpec(front_x=0.0, center_y=0.0, base_z=0.0)
-    cabinet = CabinetSpec(front_x=cab.take("front_x", float, table.center[0]),
-                          center_y=cab.take("center_y", float, table.center[1]),
-                          base_z=table.height,
-                          width=cab.take("width", float, d.width, positive),
-                          depth=cab.take("depth", float, d.depth, positive),
-                          height=cab.take("height", float, d.height, positive),
-                          travel=cab.take("travel", float, d.travel, positive))
+    cabinet = CabinetSpec(
+        front_x=cab.take("front_x", float, table.center[0]),
+        center_y=cab.take("center_y", float, table.center[1]),
+        base_z=table.height,
+        width=cab.take("width", float, d.width, positive),
+        depth=cab.take("depth", float, d.depth, positive),
+        height=cab.take("height", float, d.height, positive),
+        travel=cab.take("travel", float, d.travel, positive),
+    )
     cab.finish()
     if cabinet.travel > cabinet.depth - 2 * cabinet.wall:
         raise cab.error("travel", f"must be less than the depth less its walls ({cabinet.depth - 0.04:.2f})")
@@ -95,13 +99,16 @@ def read_spec(section: Section, name: str) -> DrawerSpec:
     inner.finish()
     inside = cabinet.depth - 2 * cabinet.wall - 0.01
     if inner_depth[0] < inner_radius + 0.01 or inner_depth[1] > inside - inner_radius:
-        raise section.error("inner -> depth", f"must lie within [{inner_radius + 0.01:.3f}, "
-                                              f"{inside - inner_radius:.3f}] (inside the drawer)")
+        raise section.error(
+            "inner -> depth",
+            f"must lie within [{inner_radius + 0.01:.3f}, {inside - inner_radius:.3f}] (inside the drawer)",
+        )
     if max(abs(v) for v in inner_lateral) > cabinet.width / 2 - 0.04 - inner_radius:
         raise section.error("inner -> lateral", "the object would not fit in the drawer")
     if inner_height > cabinet.height - 0.06:
-        raise section.error("inner -> height",
-                            f"must be below {cabinet.height - 0.06:.2f} to fit in the drawer")
+        raise section.error(
+            "inner -> height", f"must be below {cabinet.height - 0.06:.2f} to fit in the drawer"
+        )
     outer = section.section("outer", required=False)
     outer_radius = outer.take("radius", float, 0.03, positive)
     outer_height = outer.take("height", float, 0.15, positive)
@@ -110,18 +117,32 @@ def read_spec(section: Section, name: str) -> DrawerSpec:
     outer.finish()
     room = cabinet.front_x - (table.center[0] - table.size[0] / 2)
     if outer_distance[0] < outer_radius or outer_distance[1] > room - outer_radius:
-        raise section.error("outer -> distance", f"must lie within [{outer_radius:.3f}, "
-                                                 f"{room - outer_radius:.3f}] (on the counter in front)")
+        raise section.error(
+            "outer -> distance",
+            f"must lie within [{outer_radius:.3f}, {room - outer_radius:.3f}] (on the counter in front)",
+        )
     goal_region = _read_goal(section, table, cabinet)
     start = tuple(section.take("robot_start", list, [0.1, -0.6, 0.0], numbers(3)))
     arms = tuple(section.take("arms", list, ["right"], arms_check))
     seeds = tuple(section.take("seeds", list, list(range(5)), seeds_check))
     section.finish()
-    return DrawerSpec(name=name, table=table, cabinet=cabinet, inner_radius=inner_radius,
-                      inner_height=inner_height, inner_depth=inner_depth, inner_lateral=inner_lateral,
-                      outer_radius=outer_radius, outer_height=outer_height, outer_distance=outer_distance,
-                      outer_lateral=outer_lateral, robot_start=start, arms=arms,  # type: ignore[arg-type]
-                      seeds=seeds, goal_region=goal_region)
+    return DrawerSpec(
+        name=name,
+        table=table,
+        cabinet=cabinet,
+        inner_radius=inner_radius,
+        inner_height=inner_height,
+        inner_depth=inner_depth,
+        inner_lateral=inner_lateral,
+        outer_radius=outer_radius,
+        outer_height=outer_height,
+        outer_distance=outer_distance,
+        outer_lateral=outer_lateral,
+        robot_start=start,
+        arms=arms,  # type: ignore[arg-type]
+        seeds=seeds,
+        goal_region=goal_region,
+    )
 
 
 def _read_goal(section: Section, table: TableSpec, cabinet: CabinetSpec) -> tuple[float, ...] | None:
@@ -141,10 +162,19 @@ def _read_goal(section: Section, table: TableSpec, cabinet: CabinetSpec) -> tupl
     box = (cx - w / 2, cx + w / 2, cy - h / 2, cy + h / 2)
     tx, ty = table.center
     tw, th = table.size
-    if w <= 0 or h <= 0 or box[0] < tx - tw / 2 or box[2] < ty - th / 2 or box[3] > ty + th / 2 \
-            or box[1] > cabinet.front_x:
-        raise section.error("goal -> region", "must be a box of positive size on the counter, in front "
-                                              f"of the cabinet (x below {cabinet.front_x})")
+    if (
+        w <= 0
+        or h <= 0
+        or box[0] < tx - tw / 2
+        or box[2] < ty - th / 2
+        or box[3] > ty + th / 2
+        or box[1] > cabinet.front_x
+    ):
+        raise section.error(
+            "goal -> region",
+            "must be a box of positive size on the counter, in front "
+            f"of the cabinet (x below {cabinet.front_x})",
+        )
     return box
 
 
@@ -156,26 +186,46 @@ def generate(spec: DrawerSpec, seed: int) -> DrawerInstance:
     distance = round(float(rng.uniform(*spec.outer_distance)), 4)
     outer_y = round(cabinet.center_y + float(rng.uniform(*spec.outer_lateral)), 4)
     inner_x = cabinet.front_x + cabinet.wall + 0.005 + cabinet.wall + depth
-    inner = Cylinder(INNER, round(inner_x, 4), round(cabinet.center_y + lateral, 4), spec.inner_radius,
-                     spec.inner_height)
-    outer = Cylinder(OUTER, round(cabinet.front_x - distance, 4), outer_y, spec.outer_radius,
-                     spec.outer_height)
-    return DrawerInstance(problem=spec.name, seed=seed, table=spec.table, cabinet=cabinet,
-                          objects=(outer, inner), inner_depth=depth, robot_start=spec.robot_start,
-                          arms=spec.arms, goal_region=spec.goal_region)
+    inner = Cylinder(
+        INNER, round(inner_x, 4), round(cabinet.center_y + lateral, 4), spec.inner_radius, spec.inner_height
+    )
+    outer = Cylinder(
+        OUTER, round(cabinet.front_x - distance, 4), outer_y, spec.outer_radius, spec.outer_height
+    )
+    return DrawerInstance(
+        problem=spec.name,
+        seed=seed,
+        table=spec.table,
+        cabinet=cabinet,
+        objects=(outer, inner),
+        inner_depth=depth,
+        robot_start=spec.robot_start,
+        arms=spec.arms,
+        goal_region=spec.goal_region,
+    )
 
 
 def instance_from_dict(data: Any) -> DrawerInstance:
     table, cabinet = data["table"], data["cabinet"]
     return DrawerInstance(
-        problem=data["problem"], seed=int(data["seed"]),
-        table=TableSpec(center=tuple(table["center"]), size=tuple(table["size"]),  # type: ignore[arg-type]
-                        height=float(table["height"]), thickness=float(table["thickness"])),
-        cabinet=CabinetSpec(**cabinet), objects=tuple(Cylinder(**o) for o in data["objects"]),
-        inner_depth=float(data["inner_depth"]), robot_start=tuple(data["robot_start"]),  # type: ignore[arg-type]
-        arms=tuple(data["arms"]), target=data.get("target", INNER), domain=data.get("domain", "drawer-v0"),
+        problem=data["problem"],
+        seed=int(data["seed"]),
+        table=TableSpec(
+            center=tuple(table["center"]),
+            size=tuple(table["size"]),  # type: ignore[arg-type]
+            height=float(table["height"]),
+            thickness=float(table["thickness"]),
+        ),
+        cabinet=CabinetSpec(**cabinet),
+        objects=tuple(Cylinder(**o) for o in data["objects"]),
+        inner_depth=float(data["inner_depth"]),
+        robot_start=tuple(data["robot_start"]),  # type: ignore[arg-type]
+        arms=tuple(data["arms"]),
+        target=data.get("target", INNER),
+        domain=data.get("domain", "drawer-v0"),
         extra=dict(data.get("extra", {})),
-        goal_region=tuple(data["goal_region"]) if data.get("goal_region") else None)  # type: ignore[arg-type]
+        goal_region=tuple(data["goal_region"]) if data.get("goal_region") else None,
+    )  # type: ignore[arg-type]
 
 
 def check_instance(instance: DrawerInstance) -> None:

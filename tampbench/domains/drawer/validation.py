@@ -59,9 +59,15 @@ class DrawerArticulation:
 def validate(
     instance: DrawerInstance, plan: Sequence[GroundAction], segments: Sequence[Segment]
 ) -> ValidationReport:
-    return replay_validate(instance, plan, segments, problem_of=initial_problem,  # type: ignore[arg-type]
-                           scene_of=build_scene, articulation_of=DrawerArticulation,
-                           goal_check=lambda poses, held: goal_problem(instance, poses, held))
+    return replay_validate(
+        instance,
+        plan,
+        segments,
+        problem_of=initial_problem,  # type: ignore[arg-type]
+        scene_of=build_scene,
+        articulation_of=DrawerArticulation,
+        goal_check=lambda poses, held: goal_problem(instance, poses, held),
+    )
 
 
 def goal_problem(instance: DrawerInstance, poses: dict[str, Pose], held: dict[str, object]) -> str | None:
@@ -78,3 +84,6 @@ def goal_problem(instance: DrawerInstance, poses: dict[str, Pose], held: dict[st
     return None
 
 
+def replay_hooks(scene: DrawerScene) -> dict[str, DrawerArticulation]:
+    """The drawer's moving part for `replay`: it follows the hand that holds its handle."""
+    return {"articulation": DrawerArticulation(scene)}
