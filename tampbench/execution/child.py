@@ -89,12 +89,7 @@ def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
             MemoizingRefiner(refiner),
             refiner.initial_state(),
             plan_task,
-            settings=InterfaceSettings(
-                max_traj_count=interface.max_traj_count,
-                max_refine_attempts=interface.max_refine_attempts,
-                max_resets=interface.max_resets,
-                after_definite=interface.after_definite,
-            ),
+            settings=InterfaceSettings.from_config(interface),
             seed=request.planner_seed,
             deadline=deadline,
             task_time_limit_s=limits.task_planner_time_s,

@@ -33,6 +33,16 @@ class InterfaceSettings:
     # False only for the `error-free-only` ablation: a failed error-free search resets at once
     partial_trajectories: bool = True
 
+    @staticmethod
+    def from_config(interface: Any) -> InterfaceSettings:
+        """The loop's settings of a run config's `interface:` section (`InterfaceConfig`)."""
+        return InterfaceSettings(
+            max_traj_count=interface.max_traj_count,
+            max_refine_attempts=interface.max_refine_attempts,
+            max_resets=interface.max_resets,
+            after_definite=interface.after_definite,
+        )
+
 
 @dataclass
 class LoopResult:
