@@ -22,3 +22,13 @@ class Outcome(str, Enum):
     @property
     def explained(self) -> bool:
         return self is not Outcome.UNEXPLAINED
+
+    # an outcome is its name in files and messages, and equal to it as a string (in sets and keys too)
+    def __str__(self) -> str:
+        return self.value
+
+    def __format__(self, spec: str) -> str:
+        return format(self.value, spec)
+
+    def __hash__(self) -> int:
+        return hash(self.value)

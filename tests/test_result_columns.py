@@ -1,5 +1,5 @@
-"""Domain declarations (`DomainSpec`): their result columns are in every row, typed, and RunRecord
-names no domain; their run-time parts exist."""
+"""Run records: the domains' result columns (`DomainSpec`) are in every row, typed, and RunRecord
+names no domain; declarations name run-time parts that exist; the outcome travels as `Outcome`."""
 
 from __future__ import annotations
 
@@ -90,3 +90,15 @@ def test_every_declaration_names_run_time_parts_that_exist() -> None:
                 continue
             module, _, attribute = reference.partition(":")
             assert callable(getattr(importlib.import_module(module), attribute)), (name, reference)
+
+
+def test_the_outcome_travels_as_the_enum_and_is_stored_as_its_name() -> None:
+    from tampbench.outcomes import Outcome
+
+    record = RunRecord(**{**BASE, "outcome": "timeout", "solved": False})
+    assert record.outcome is Outcome.TIMEOUT
+    assert record.to_dict()["outcome"] == "timeout" and type(record.to_dict()["outcome"]) is str
+    assert RunRecord.from_dict(record.to_dict()).outcome is Outcome.TIMEOUT
+    assert f"{record.outcome:<8}|" == "timeout |" and record.outcome in {"timeout"}
+    with pytest.raises(ValueError, match="unknown outcome"):
+        RunRecord(**{**BASE, "outcome": "tired", "solved": False})

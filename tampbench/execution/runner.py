@@ -144,9 +144,8 @@ def _death_reason(code: int | None, timed_out: bool, folder: Path, peak_mb: floa
 
 def _record(request: RunRequest, data: dict[str, Any], elapsed: float) -> RunRecord:
     metrics = {**ZERO_METRICS, **{k: v for k, v in data.items() if k in ZERO_METRICS}}
-    outcome = data.get("outcome", Outcome.UNEXPLAINED.value)
-    if outcome not in {o.value for o in Outcome}:
-        outcome = Outcome.UNEXPLAINED.value
+    known = {o.value for o in Outcome}
+    outcome = Outcome(data["outcome"]) if data.get("outcome") in known else Outcome.UNEXPLAINED
     return RunRecord(
         run_id=request.run_id,
         problem=request.problem,
@@ -157,7 +156,7 @@ def _record(request: RunRequest, data: dict[str, Any], elapsed: float) -> RunRec
         motion_planner=request.motion_planner,
         n_objects=int(data.get("n_objects", len(request.instance.get("objects", ())))),
         outcome=outcome,
-        solved=outcome == Outcome.SOLVED.value,
+        solved=outcome is Outcome.SOLVED,
         reason=str(data.get("reason", "")),
         time_limit_s=request.limits.time_s,
         variant=request.variant,

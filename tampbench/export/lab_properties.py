@@ -54,8 +54,8 @@ def lab_run(record: RunRecord) -> dict[str, Any]:
         "problem": problem,
         "run_id": record.run_id,
         "coverage": int(record.solved),
-        "error": LAB_ERRORS.get(record.outcome, record.outcome),
-        "unexplained_errors": [record.reason or "unexplained"] if record.outcome == "unexplained" else [],
+        "error": LAB_ERRORS.get(record.outcome.value, record.outcome.value),
+        "unexplained_errors": [record.reason or "unexplained"] if not record.outcome.explained else [],
         "memory": int(record.peak_rss_mb * 1024),  # KiB, as Lab's memory attribute
         "wall_time_limit": record.time_limit_s,
         **{name: getattr(record, name) for name in COUNTERS},

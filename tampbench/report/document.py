@@ -12,6 +12,7 @@ from typing import Any
 import pandas as pd
 
 from tampbench.errors import TampbenchError
+from tampbench.outcomes import Outcome
 from tampbench.report import plots
 from tampbench.report.aggregate import aggregate, outcome_counts, records_frame
 from tampbench.report.paired import Paired, between, within
@@ -178,7 +179,7 @@ def write_report(folder: Path, out: Path, thumbnails: bool = True) -> Path:
     thumbs = _thumbnails(folder, records, out) if thumbnails else {}
     lines = [f"# tampbench report: {folder.name}", "", f"Results folder: `{folder}`", ""]
     lines += _provenance(folder)
-    unexplained = [r for r in records if r.outcome == "unexplained"]
+    unexplained = [r for r in records if r.outcome is Outcome.UNEXPLAINED]
     if unexplained:
         lines += ["## Unexplained outcomes", ""]
         lines += [f"- `{r.run_id}`: {r.reason}" for r in unexplained]

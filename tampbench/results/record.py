@@ -21,7 +21,7 @@ class RunRecord:
     task_planner: str
     motion_planner: str
     n_objects: int
-    outcome: str
+    outcome: Outcome  # given as an Outcome or its name; stored as its name
     solved: bool
     reason: str
     wall_time_s: float
@@ -51,10 +51,11 @@ class RunRecord:
     domain_values: Mapping[str, Any] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
-        valid_outcomes = {o.value for o in Outcome}
-        if self.outcome not in valid_outcomes:
-            raise ValueError(f"unknown outcome `{self.outcome}`")
-        if self.solved != (self.outcome == Outcome.SOLVED.value):
+        if not isinstance(self.outcome, Outcome):
+            if self.outcome not in {o.value for o in Outcome}:
+                raise ValueError(f"unknown outcome `{self.outcome}`")
+            object.__setattr__(self, "outcome", Outcome(self.outcome))
+        if self.solved != (self.outcome is Outcome.SOLVED):
             raise ValueError("`solved` is true exactly for the outcome `solved`")
         if self.solved and self.plan_length <= 0:
             raise ValueError("a solved run has a plan")
@@ -79,6 +80,7 @@ class RunRecord:
     def to_dict(self) -> dict[str, Any]:
         """The row: every column of `columns()`, domain columns flat (None where empty)."""
         row = {f.name: getattr(self, f.name) for f in _base_fields()}
+        row["outcome"] = self.outcome.value
         row.update({c.name: self.domain_values.get(c.name) for c in result_columns()})
         return row
 

@@ -16,6 +16,7 @@ from typing import Any
 
 from tampbench.config.names import path_name_problem
 from tampbench.errors import ConfigError
+from tampbench.outcomes import Outcome
 from tampbench.results.folder import inside
 from tampbench.results.record import RunRecord
 
@@ -41,7 +42,7 @@ def _append_line(path: Path, line: str) -> None:
         os.fsync(handle.fileno())
 
 
-RETRIED = ("crash", "unexplained")  # outcomes a resumed experiment runs again
+RETRIED = (Outcome.CRASH, Outcome.UNEXPLAINED)  # outcomes a resumed experiment runs again
 
 
 class ResultStore:
