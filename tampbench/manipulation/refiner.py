@@ -871,9 +871,7 @@ class PickPlaceRefiner:
         goal = tuple(candidate.data)
         conf = state.conf
         clearance = PlanarClearance(self.scene.checker, conf)
-        path = self._plan(
-            SpaceKind.SE2, self.base_lower, self.base_upper, conf.base, goal, clearance.validity()
-        )
+        path = self._plan(SpaceKind.SE2, self.base_lower, self.base_upper, conf.base, goal, clearance.is_free)
         if path is None:
             return StepFailure(f"no base path to {candidate.description} ({self.last_motion_failure})")
         segment = Segment(index, str(action), "drive", BASE, path)

@@ -35,8 +35,11 @@ class ResultColumn:
 
     def parse(self, text: Any) -> Any:
         """A stored value (JSON or a CSV cell) as this column's kind; "" and None are empty."""
-        if text is None or text == "":
-            return None
-        if self.kind is bool:
-            return text if isinstance(text, bool) else str(text).lower() == "true"
-        return self.kind(text)
+        return None if text is None or text == "" else parse_value(self.kind, text)
+
+
+def parse_value(kind: type, text: Any) -> Any:
+    """A stored bool, int or float (a JSON value, or a CSV cell's text) as `kind`."""
+    if kind is bool:
+        return text if isinstance(text, bool) else str(text).lower() == "true"
+    return kind(text)

@@ -5,10 +5,14 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from dataclasses import MISSING, Field, dataclass, field, fields
+from functools import lru_cache
 from typing import Any
 
 from tampbench.domains.registry import result_columns
 from tampbench.outcomes import Outcome
+from tampbench.results.columns import ResultColumn, parse_value
+
+KIND_NAMES = {"int": int, "float": float, "bool": bool}  # the record's own typed fields, by annotation
 
 
 @dataclass(frozen=True)
@@ -63,7 +67,7 @@ class RunRecord:
             value = getattr(self, f.name)
             if isinstance(value, float) and (math.isnan(value) or value < 0):
                 raise ValueError(f"{f.name} must be a non-negative number, got {value}")
-        known = {c.name: c for c in result_columns()}
+        known = _domain_columns()
         for name, value in self.domain_values.items():
             if name not in known:
                 raise ValueError(f"`{name}` is no domain's result column (known: {', '.join(known)})")
@@ -73,7 +77,7 @@ class RunRecord:
 
     def __getattr__(self, name: str) -> Any:
         """A domain's result column as an attribute: None where the run has none."""
-        if not name.startswith("_") and name in {c.name for c in result_columns()}:
+        if not name.startswith("_") and name in _domain_columns():
             return self.__dict__.get("domain_values", {}).get(name)
         raise AttributeError(f"{type(self).__name__} has no attribute `{name}`")
 
@@ -90,9 +94,9 @@ class RunRecord:
 
     @staticmethod
     def optional_columns() -> list[str]:
-        """The columns that are empty where a run has no such value: `first_plan_cost` and the
-        domains' result columns."""
-        return ["first_plan_cost", *(c.name for c in result_columns())]
+        """The columns that are empty where a run has no such value: the record's own that default
+        to None (`first_plan_cost`) and the domains' result columns."""
+        return [f.name for f in _base_fields() if f.default is None] + [c.name for c in result_columns()]
 
     @staticmethod
     def from_dict(data: Mapping[str, Any]) -> RunRecord:
@@ -107,15 +111,17 @@ class RunRecord:
                     kwargs[f.name] = None
                     continue
                 kind = kind.removesuffix(" | None")
-            if kind == "int":
-                value = int(value)
-            elif kind == "float":
-                value = float(value)
-            elif kind == "bool":
-                value = value if isinstance(value, bool) else str(value).lower() == "true"
+            if kind in KIND_NAMES:
+                value = parse_value(KIND_NAMES[kind], value)
             kwargs[f.name] = value
         values = {c.name: c.parse(data.get(c.name)) for c in result_columns()}
         return RunRecord(**kwargs, domain_values={k: v for k, v in values.items() if v is not None})
+
+
+@lru_cache(maxsize=1)
+def _domain_columns() -> dict[str, ResultColumn]:
+    """The domains' result columns by name (`domains.registry.result_columns`)."""
+    return {c.name: c for c in result_columns()}
 
 
 def _base_fields() -> list[Field[Any]]:

@@ -12,7 +12,7 @@ a pose is certified only after one full check of the same configuration found it
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Sequence
 
 import numpy as np
 import pybullet as p
@@ -39,11 +39,8 @@ class PlanarClearance:
         checker, robot, client = self.checker, self.checker.robot, self.checker.world.client
         checker.robot.set_conf(self.conf.with_base((0.0, 0.0, 0.0)))
         checker.place_held_objects()
-        moving = [
-            (robot.body, link) for link in range(-1, p.getNumJoints(robot.body, physicsClientId=client))
-        ]
         held = {self.checker.world.bodies[name].body_id for name in checker.held_names()}
-        moving += [(body, link) for body in held for link in _links(body, client)]
+        moving = [(body, link) for body in (robot.body, *held) for link in _links(body, client)]
         circles = []
         for body, link in moving:
             lo, hi = p.getAABB(body, link, physicsClientId=client)
@@ -91,17 +88,15 @@ class PlanarClearance:
         near = dx * dx + dy * dy <= (c[:, 2] ** 2)[:, None]
         return not bool((near & self._pairs).any())
 
-    def is_free(self, base: Base) -> bool:
-        """The checker's answer for `conf` at `base`, without asking it where a certificate holds."""
-        if self._trusted and self.clear(base):
+    def is_free(self, base: Sequence[float]) -> bool:
+        """The checker's answer for `conf` at `base` (x, y, yaw), without asking it where a
+        certificate holds: the validity of a base motion."""
+        if self._trusted and self.clear(base):  # type: ignore[arg-type]
             self.certified += 1
             return True
-        free = self.checker.is_free(self.conf.with_base(base))
+        free = self.checker.is_free(self.conf.with_base(base))  # type: ignore[arg-type]
         self._trusted = self._trusted or free
         return free
-
-    def validity(self) -> Callable[[tuple[float, ...]], bool]:
-        return lambda base: self.is_free(base)  # type: ignore[arg-type]
 
 
 def _links(body: int, client: int) -> range:

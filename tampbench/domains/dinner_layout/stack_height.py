@@ -62,11 +62,17 @@ def height_objects() -> list[str]:
     return [height_name(k) for k in range(LIMIT_STEPS + 1)]
 
 
+def floor_tops(pieces: Sequence[Piece]) -> list[tuple[Piece, int]]:
+    """Each piece that fits on the tray's floor, with its top's height there in model units."""
+    tops = [(p, steps_up(base_top(p))) for p in pieces]
+    return [(p, height) for p, height in tops if height <= LIMIT_STEPS]
+
+
 def reachable_tops(pieces: Sequence[Piece]) -> set[tuple[str, int]]:
     """(piece, height) for every height within the limit the piece's top reaches in some stack of
     distinct pieces (each on or in the one below; stackability is not the model's to know)."""
     tops: set[tuple[str, int]] = set()
-    stacks = [((p.name,), p, steps_up(base_top(p))) for p in pieces if steps_up(base_top(p)) <= LIMIT_STEPS]
+    stacks = [((p.name,), p, height) for p, height in floor_tops(pieces)]
     while stacks:
         names, top, height = stacks.pop()
         tops.add((top.name, height))
@@ -84,10 +90,7 @@ def height_facts(pieces: Sequence[Piece]) -> set[Atom]:
     reaches in a stack of distinct pieces (`reachable_tops`: the planner's grounding would also
     reach heights of stacks that repeat a piece), to heights within the limit. The model names
     every pair, stackable or not: stackability stays the module's."""
-    facts: set[Atom] = set()
-    for piece in pieces:
-        if steps_up(base_top(piece)) <= LIMIT_STEPS:
-            facts.add(("base-top", piece.name, height_name(steps_up(base_top(piece)))))
+    facts: set[Atom] = {("base-top", p.name, height_name(height)) for p, height in floor_tops(pieces)}
     by_name = {p.name: p for p in pieces}
     for name, height in reachable_tops(pieces):
         bottom = by_name[name]
