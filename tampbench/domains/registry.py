@@ -24,6 +24,11 @@ DOMAINS.register(
     "tampbench.domains.cluttered_table.domain:DOMAIN",
     "pick a target from a table crowded with cylinders (side grasps only)",
 )
+DOMAINS.register(
+    "rearrangement-v0",
+    "tampbench.domains.rearrangement.domain:DOMAIN",
+    "objects to their goals past others that must leave theirs and come back (non-monotonic)",
+)
 
 
 def make_domain(name: str, *, source: str | None = None, key: str | None = None) -> DomainSpec:

@@ -29,7 +29,7 @@ import numpy as np
 from tampbench.interface.pose_references import (
     INIT_BASE,
     grasp_ref,
-    putdown_ref,
+    placement_location,
     reference_subject,
 )
 from tampbench.interface.refinement import (
@@ -133,8 +133,20 @@ class RefinerCounters:
     motion_time_s: float = 0.0
 
 
+PutdownFacts = Callable[[GeoState, set[str], str], list[Atom]]
+
+
 class PickPlaceRefiner:
-    """The domain's `Refiner`: pose generators and motion refinement over one `Scene`."""
+    """The domain's `Refiner`: pose generators and motion refinement over one `Scene`.
+
+    What differs between domains that use it as it is comes in as arguments:
+    `goal_objects` the objects the goal names (default: the instance's `target`), whose own
+    removal no other pick can serve; `fixed_locations` location references bound from the start
+    and never drawn again (goal places); `reserved` points of the table that put-downs elsewhere keep
+    clear of (goal places still to be filled); `base_bounds` where the base may go (default: the
+    table with BASE_MARGIN around it); `putdown_facts` what a failed put-down teaches, from its
+    state, the movables in its way and its location (default: `(pdobstructs b loc)` for each).
+    """
 
     def __init__(
         self,
@@ -142,6 +154,12 @@ class PickPlaceRefiner:
         motion_planner: MotionPlanner,
         settings: RefinerSettings,
         deadline: float,
+        *,
+        goal_objects: frozenset[str] | None = None,
+        fixed_locations: Mapping[str, tuple[float, float]] | None = None,
+        reserved: Sequence[tuple[float, float]] = (),
+        base_bounds: tuple[Vector, Vector] | None = None,
+        putdown_facts: PutdownFacts | None = None,
     ) -> None:
         self.scene = scene
         self.planner = motion_planner
@@ -150,7 +168,14 @@ class PickPlaceRefiner:
         self.counters = RefinerCounters()
         self.last_motion_failure = ""
         self.movables = self._movable_names()
-        self.base_lower, self.base_upper = self._base_bounds()
+        self.base_lower, self.base_upper = self._base_bounds() if base_bounds is None else base_bounds
+        target = getattr(scene.instance, "target", None)
+        self.goal_objects = (
+            frozenset(() if target is None else (target,)) if goal_objects is None else goal_objects
+        )
+        self.fixed_locations = dict(fixed_locations or {})
+        self.reserved = tuple(reserved)
+        self.putdown_facts = putdown_facts or obstruction_facts
 
     def _movable_names(self) -> frozenset[str]:
         return frozenset(o.name for o in self.scene.instance.objects)
@@ -169,7 +194,7 @@ class PickPlaceRefiner:
         return GeoState(
             conf=RobotConf.tucked(start),  # type: ignore[arg-type]
             object_poses=self.scene.initial_object_poses(),
-            bindings={INIT_BASE: start},
+            bindings={INIT_BASE: start, **self.fixed_locations},
         )
 
     def _load(self, state: GeoState, held: Sequence[Attachment] | None = None) -> None:
@@ -280,11 +305,12 @@ class PickPlaceRefiner:
         """Objects the rest of the plan picks up that may stand in a pose's way at no new cost: not
         the goal's object, and none whose own pick has failed already (the plan may pick those
         late because they wait for this one: in their way, this pose would make a cycle)."""
-        goal = self.scene.instance.target
         return frozenset(
             a.args[0]
             for a in rest
-            if a.name == "pick" and a.args[0] != goal and state.failed(grasp_ref(a.args[0])) is None
+            if a.name == "pick"
+            and a.args[0] not in self.goal_objects
+            and state.failed(grasp_ref(a.args[0])) is None
         )
 
     def _pending_approaches(
@@ -315,7 +341,7 @@ class PickPlaceRefiner:
         self, rest: Sequence[GroundAction], state: GeoState
     ) -> tuple[tuple[float, float], ...]:
         """Where the objects that the rest of the plan picks, and the goal's object, stand now."""
-        names = {a.args[0] for a in rest if a.name == "pick"} | {self.scene.instance.target}
+        names = {a.args[0] for a in rest if a.name == "pick"} | self.goal_objects
         held = {h.obj for h in state.held}
         return tuple(
             (pose[0][0], pose[0][1])
@@ -354,8 +380,8 @@ class PickPlaceRefiner:
                     bindings[f"_for_{target_ref}"] = state.object_poses[obj]
                     bindings[f"_arm_{target_ref}"] = arm
                 else:
-                    assert placing is not None
-                    loc = putdown_ref(placing)
+                    loc = placement_location(target_ref)
+                    assert placing is not None and loc is not None
                     focus_xy = self._bound_location(state, placing, loc)
                     focus_xy = focus_xy or self._sample_location(state, placing, rng, keep_clear, avoid)
                     if focus_xy is None:
@@ -386,15 +412,16 @@ class PickPlaceRefiner:
                     direction = math.atan2(focus[1] - arm_xy[1], focus[0] - arm_xy[0])
                     touched |= self._behind_grasp(state, obj, direction)
                 yield (
-                    in_the_way(touched, later, self.scene.instance.target),
+                    in_the_way(touched, later, self.goal_objects),
                     Candidate(bindings, base, f"{target_ref}=({base[0]:.2f}, {base[1]:.2f}, {base[2]:.2f})"),
                 )
 
-    @staticmethod
-    def _bound_location(state: GeoState, obj: str, loc: str) -> tuple[float, float] | None:
-        """The put-down location `loc` already stands for, unless `obj` was put down there before
-        and picked up again: the plan moves it once more because that spot did not serve (it
-        stood in the way of a later pick), so the generator draws another."""
+    def _bound_location(self, state: GeoState, obj: str, loc: str) -> tuple[float, float] | None:
+        """The put-down location `loc` already stands for (a fixed one always), unless `obj` was
+        put down there before and picked up again: the plan moves it once more because that spot
+        did not serve (it stood in the way of a later pick), so the generator draws another."""
+        if loc in self.fixed_locations:
+            return self.fixed_locations[loc]
         bound = state.bindings.get(loc)
         last = state.object_poses.get(obj)
         if bound is None or last is None:
@@ -577,6 +604,8 @@ class PickPlaceRefiner:
                 continue
             if any(_segment_distance((x, y), a, b) < me.radius + APPROACH_HALF_WIDTH for a, b in keep_clear):
                 continue
+            if any(math.hypot(x - rx, y - ry) < me.radius + APPROACH_HALF_WIDTH for rx, ry in self.reserved):
+                continue
             apart = all(math.hypot(x - px, y - py) >= PENDING_CLEARANCE for px, py in avoid)
             if best is None or (apart, gap) > best[:2]:
                 best = (apart, gap, (round(x, 4), round(y, 4)))
@@ -677,9 +706,7 @@ class PickPlaceRefiner:
             touched, data = checked
             approach, roll = approaches[i]
             yield (
-                in_the_way(
-                    touched | self._behind_grasp(state, obj, approach), later, self.scene.instance.target
-                ),
+                in_the_way(touched | self._behind_grasp(state, obj, approach), later, self.goal_objects),
                 Candidate(
                     {grasp_ref: (round(approach, 4), roll), f"_for_{grasp_ref}": context},
                     data,
@@ -961,7 +988,7 @@ class PickPlaceRefiner:
 
         def explain() -> list[Atom]:
             blockers = self._putdown_blockers(state, after, data, tucked)
-            return [("pdobstructs", b, loc) for b in sorted(blockers - {obj})]
+            return self.putdown_facts(state, blockers - {obj}, loc)
 
         what = f"putdown {obj} at {loc}"
         return self._putdown_motion(str(action), index, what, obj, data, state, after, explain)
@@ -1116,12 +1143,17 @@ class PickPlaceRefiner:
         return blockers
 
 
-def in_the_way(touched: set[str], later: frozenset[str], goal: str) -> tuple[int, int, int]:
-    """A candidate's rank: whether the goal's object is in its way (every other pick is there to
+def obstruction_facts(state: GeoState, blockers: set[str], loc: str) -> list[Atom]:
+    """What a put-down at `loc` that `blockers` stand in the way of teaches: `(pdobstructs b loc)`."""
+    return [("pdobstructs", b, loc) for b in sorted(blockers)]
+
+
+def in_the_way(touched: set[str], later: frozenset[str], goals: frozenset[str]) -> tuple[int, int, int]:
+    """A candidate's rank: whether a goal's object is in its way (every other pick is there to
     clear the goal's way, so that is a cycle), then the movables in its way that the plan does not
     pick up later anyway, then those it does (a pose in the way of removals the plan makes
     already costs no new one)."""
-    return int(goal in touched), len(touched - later - {goal}), len(touched & later)
+    return int(bool(touched & goals)), len(touched - later - goals), len(touched & later)
 
 
 def fold_first(start: Vector, goal: Vector) -> tuple[Vector, ...]:

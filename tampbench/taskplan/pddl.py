@@ -1,4 +1,5 @@
-"""A small typed STRIPS model with negative and universally quantified literals.
+"""A small typed STRIPS model with negative and universally quantified literals, and universally
+quantified conditional additions.
 
 One description serves three jobs: rendering the PDDL files that planners read, applying a plan's
 actions to a symbolic state (the interface layer's state update), and checking that a plan reaches its
@@ -26,6 +27,16 @@ class Quantified:
 
 
 @dataclass(frozen=True)
+class WhenAdd:
+    """`(forall (?v - type ...) (when condition atom))` in an effect: adds each grounding of `atom`
+    whose `condition` holds before the action."""
+
+    variables: tuple[tuple[str, str], ...]
+    condition: Atom
+    atom: Atom
+
+
+@dataclass(frozen=True)
 class ActionSchema:
     name: str
     parameters: tuple[tuple[str, str], ...]
@@ -35,6 +46,7 @@ class ActionSchema:
     add: tuple[Atom, ...] = ()
     delete: tuple[Atom, ...] = ()
     delete_forall: tuple[Quantified, ...] = ()
+    add_forall_when: tuple[WhenAdd, ...] = ()
     cost: int | None = None
 
 
@@ -70,6 +82,8 @@ class Domain:
                 needed |= {Feature.QUANTIFIED_PRECONDITIONS, Feature.NEGATIVE_PRECONDITIONS}
             if a.delete_forall:
                 needed.add(Feature.UNIVERSAL_EFFECTS)
+            if a.add_forall_when:
+                needed |= {Feature.UNIVERSAL_EFFECTS, Feature.CONDITIONAL_EFFECTS}
             if a.cost is not None:
                 needed.add(Feature.ACTION_COSTS)
         return frozenset(needed)
@@ -107,7 +121,7 @@ def render_domain(domain: Domain) -> str:
         requirements.append(":negative-preconditions")
     if Feature.QUANTIFIED_PRECONDITIONS in features:
         requirements.append(":universal-preconditions")
-    if Feature.UNIVERSAL_EFFECTS in features:
+    if Feature.UNIVERSAL_EFFECTS in features or Feature.CONDITIONAL_EFFECTS in features:
         requirements.append(":conditional-effects")
     if Feature.ACTION_COSTS in features:
         requirements.append(":action-costs")
@@ -127,6 +141,10 @@ def render_domain(domain: Domain) -> str:
         pre += [f"(forall ({_vars(q.variables)}) (not {_atom(q.atom)}))" for q in a.pre_forall_not]
         eff = [_atom(x) for x in a.add] + [f"(not {_atom(x)})" for x in a.delete]
         eff += [f"(forall ({_vars(q.variables)}) (not {_atom(q.atom)}))" for q in a.delete_forall]
+        eff += [
+            f"(forall ({_vars(w.variables)}) (when {_atom(w.condition)} {_atom(w.atom)}))"
+            for w in a.add_forall_when
+        ]
         if a.cost is not None:
             eff.append(f"(increase (total-cost) {a.cost})")
         lines += [
@@ -171,11 +189,18 @@ def _bind(atom: Atom, binding: Mapping[str, str]) -> Atom:
     return tuple(binding.get(term, term) for term in atom)
 
 
-def _groundings(q: Quantified, problem: Problem, binding: Mapping[str, str]) -> Iterable[Atom]:
-    pools = [problem.objects_of(kind) for _, kind in q.variables]
+def _bindings(
+    variables: Sequence[tuple[str, str]], problem: Problem, binding: Mapping[str, str]
+) -> Iterable[dict[str, str]]:
+    pools = [problem.objects_of(kind) for _, kind in variables]
     for values in itertools.product(*pools):
         inner = dict(binding)
-        inner.update({v: value for (v, _), value in zip(q.variables, values, strict=False)})
+        inner.update({v: value for (v, _), value in zip(variables, values, strict=False)})
+        yield inner
+
+
+def _groundings(q: Quantified, problem: Problem, binding: Mapping[str, str]) -> Iterable[Atom]:
+    for inner in _bindings(q.variables, problem, binding):
         yield _bind(q.atom, inner)
 
 
@@ -214,7 +239,14 @@ def apply(problem: Problem, state: State, action: GroundAction) -> State:
     removed = {_bind(a, binding) for a in schema.delete}
     for q in schema.delete_forall:
         removed.update(_groundings(q, problem, binding))
-    return frozenset((state - removed) | {_bind(a, binding) for a in schema.add})
+    added = {_bind(a, binding) for a in schema.add}
+    for w in schema.add_forall_when:
+        added.update(
+            _bind(w.atom, inner)
+            for inner in _bindings(w.variables, problem, binding)
+            if _bind(w.condition, inner) in state
+        )
+    return frozenset((state - removed) | added)
 
 
 def simulate(problem: Problem, plan: Sequence[GroundAction], state: State | None = None) -> State:

@@ -1,0 +1,45 @@
+"""The rearrangement domain as the harness sees it: one declaration."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from tampbench.domains.base import DomainSpec
+from tampbench.domains.rearrangement import model, spec
+from tampbench.manipulation.direct_moves import direct_moves
+from tampbench.results.columns import ResultColumn
+
+
+def generate(problem_spec: spec.RearrangementSpec, seed: int) -> spec.RearrangementInstance:
+    instance = spec.generate(problem_spec, seed)
+    spec.check_instance(instance)
+    return instance
+
+
+def solution_metrics(instance: spec.RearrangementInstance, steps: Any) -> dict[str, Any]:
+    """How many objects that start at their goal the solution moves (and brings back)."""
+    picked = {s.action.args[0] for s in steps if s.action.name == "pick"}
+    return {"returned": len(picked & set(instance.staying))}
+
+
+DOMAIN = DomainSpec(
+    name="rearrangement-v0",
+    features=model.DOMAIN.features,
+    read_spec=spec.read_spec,
+    generate=generate,
+    instance_from_dict=spec.instance_from_dict,
+    initial_problem=model.initial_problem,
+    n_objects=lambda instance: len(instance.objects),
+    scene="tampbench.domains.rearrangement.scene:build_scene",
+    refiner="tampbench.domains.rearrangement.refiner:make_refiner",
+    validator="tampbench.domains.rearrangement.validation:validate",
+    plan_view=direct_moves,  # runs of moves are refined as one
+    solution_metrics=solution_metrics,
+    result_columns=(
+        ResultColumn(
+            "returned",
+            int,
+            "solved runs (rearrangement): objects starting at their goal that the plan moves and brings back",
+        ),
+    ),
+)

@@ -1,0 +1,68 @@
+"""The rearrangement's refiner: the shared pick-and-place refiner with the goal places as fixed
+put-down locations that put-downs elsewhere keep clear of, the base in the aisle in front of the
+table, and put-down failures that also teach what stands at a goal (`loc-obstructs`)."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+
+from tampbench.domains.rearrangement.spec import AISLE, RearrangementInstance
+from tampbench.interface.pose_references import goal_ref
+from tampbench.interface.refinement import GeoState
+from tampbench.manipulation.refiner import PickPlaceRefiner, RefinerSettings, obstruction_facts
+from tampbench.manipulation.table import Scene
+from tampbench.motion.query import MotionPlanner, Vector
+from tampbench.taskplan.pddl import Atom
+
+__all__ = ["RefinerSettings", "make_refiner"]
+
+
+def make_refiner(
+    scene: Scene, motion_planner: MotionPlanner, settings: RefinerSettings, deadline: float
+) -> PickPlaceRefiner:
+    instance: RearrangementInstance = scene.instance
+    goals = {goal_ref(g.name): (g.x, g.y) for g in instance.goals}
+
+    def putdown_facts(state: GeoState, blockers: set[str], loc: str) -> list[Atom]:
+        return obstruction_facts(state, blockers, loc) + standing_facts(instance, goals, state, blockers, loc)
+
+    return PickPlaceRefiner(
+        scene,
+        motion_planner,
+        settings,
+        deadline,
+        goal_objects=frozenset(),
+        fixed_locations=goals,
+        reserved=tuple(goals.values()),
+        base_bounds=aisle(instance),
+        putdown_facts=putdown_facts,
+    )
+
+
+def standing_facts(
+    instance: RearrangementInstance,
+    goals: Mapping[str, tuple[float, float]],
+    state: GeoState,
+    blockers: set[str],
+    loc: str,
+) -> list[Atom]:
+    """`(loc-obstructs gl_b loc)` for each blocker b standing at its goal, when `loc` is a goal too
+    (a drawn put-down location is drawn again later: a fact about it would not stay true)."""
+    if loc not in goals:
+        return []
+    facts = []
+    for b in sorted(blockers):
+        pose = state.object_poses.get(b)
+        if pose is not None and instance.at_goal(b, pose[0][0], pose[0][1]):
+            facts.append(("loc-obstructs", goal_ref(b), loc))
+    return facts
+
+
+def aisle(instance: RearrangementInstance) -> tuple[Vector, Vector]:
+    """Where the base may go: up to AISLE in front of the table's near edge, along its length."""
+    t = instance.table
+    near = t.center[0] - t.size[0] / 2
+    lower = (near - AISLE, t.center[1] - t.size[1] / 2, -math.pi)
+    upper = (near, t.center[1] + t.size[1] / 2, math.pi)
+    return lower, upper
