@@ -11,7 +11,7 @@ from tampbench.domains.cluttered_table.spec import generate
 from tampbench.features import Feature
 from tampbench.taskplan.base import PlannerLimits, TaskStatus
 from tampbench.taskplan.fast_downward import EXIT_CODES, FastDownward
-from tampbench.taskplan.pddl import ActionSchema, Domain, Problem, reaches_goal
+from tampbench.taskplan.pddl import ActionSchema, Domain, Problem, WhenAdd, reaches_goal
 from tampbench.taskplan.registry import make_task_planner
 from tests.helpers import spec_from
 
@@ -73,6 +73,54 @@ def test_lmcut_refuses_axioms_with_exit_code_34(tmp_path: Path) -> None:
         problem_with(blockers=True), tmp_path, PlannerLimits(time_s=60)
     )
     assert result.exit_code == 34 and result.status is TaskStatus.UNSUPPORTED
+
+
+def conditional_problem() -> Problem:
+    """A task whose one way to the goal has a conditional effect on a fluent condition."""
+    thing = (("?t", "thing"),)
+    domain = Domain(
+        "conditional",
+        ("thing",),
+        (("ready", thing), ("marked", thing), ("done", thing)),
+        (
+            ActionSchema("mark", thing, pre=(("ready", "?t"),), add=(("marked", "?t"),)),
+            ActionSchema(
+                "finish",
+                thing,
+                pre=(("ready", "?t"),),
+                add_forall_when=(WhenAdd((("?u", "thing"),), ("marked", "?u"), ("done", "?u")),),
+            ),
+        ),
+    )
+    init = frozenset({("ready", "x"), ("ready", "y")})
+    return Problem("conditional-1", domain, {"x": "thing", "y": "thing"}, init, (("done", "y"),))
+
+
+@pytest.mark.parametrize(
+    ("name", "supported"),
+    [
+        ("fd-seq-opt-lmcut", False),
+        ("fd-seq-opt-ipdb", False),
+        ("fd-seq-opt-blind", True),
+        ("fd-lama-first", True),
+    ],
+)
+def test_conditional_effects_are_claimed_by_the_planners_that_take_them(
+    name: str, supported: bool, tmp_path: Path
+) -> None:
+    planner = make_task_planner(name)
+    problem = conditional_problem()
+    assert Feature.CONDITIONAL_EFFECTS in problem.domain.features
+    assert (Feature.CONDITIONAL_EFFECTS in planner.features) is supported
+    result = FastDownward(
+        name=name, alias=getattr(planner, "alias", None), search=getattr(planner, "search", None)
+    )
+    answer = result.solve(problem, tmp_path, PlannerLimits(time_s=60))
+    if supported:
+        assert answer.status is TaskStatus.SOLVED and answer.plan is not None
+        assert reaches_goal(problem, answer.plan)
+    else:
+        assert answer.exit_code == 34 and answer.status is TaskStatus.UNSUPPORTED
 
 
 def strips_problem() -> Problem:

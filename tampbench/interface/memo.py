@@ -21,12 +21,6 @@ def state_key(state: GeoState) -> tuple[Any, ...]:
 
 
 @dataclass
-class MemoStats:
-    candidate_hits: int = 0
-    refine_hits: int = 0
-
-
-@dataclass
 class _Draws:
     """A pose generator's candidates drawn so far, and the generator while it has more: a search
     that asks again (the partial-trajectory search after the error-free one, or a backtrack) gets
@@ -39,7 +33,6 @@ class _Draws:
 @dataclass
 class MemoizingRefiner:
     inner: Refiner
-    stats: MemoStats = field(default_factory=MemoStats)
     _candidates: dict[Any, _Draws] = field(default_factory=dict)
     _results: dict[Any, StepSuccess | StepFailure] = field(default_factory=dict)
 
@@ -58,8 +51,6 @@ class MemoizingRefiner:
         draws = self._candidates.get(key)
         if draws is None:
             draws = self._candidates[key] = _Draws([], self.inner.candidates(plan, index, state, seed))
-        else:
-            self.stats.candidate_hits += 1
         position = 0
         while True:
             if position < len(draws.drawn):
@@ -85,7 +76,6 @@ class MemoizingRefiner:
         )
         cached = self._results.get(key)
         if cached is not None:
-            self.stats.refine_hits += 1
             return _reindexed(cached, index)
         result = self.inner.refine(action, candidate, state, index)
         if isinstance(result, StepFailure):

@@ -16,7 +16,3 @@ def state_at(
 
 def updated_state(state: State, facts: Iterable[Atom]) -> State:
     return frozenset(state | set(facts))
-
-
-def clear_learned(state: State, learned: Iterable[Atom]) -> State:
-    return frozenset(state - set(learned))

@@ -53,6 +53,9 @@ NO_AXIOM_FEATURES = ALL_STRIPS_FEATURES - {
     Feature.QUANTIFIED_PRECONDITIONS,
     Feature.DERIVED_PREDICATES,
 }
+# lmcut and ipdb refuse conditional effects as well (exit 34, "does not support conditional
+# effects"); blind search takes them. Universal deletions are no conditional effects once grounded.
+NO_AXIOM_NO_CONDITIONAL_FEATURES = NO_AXIOM_FEATURES - {Feature.CONDITIONAL_EFFECTS}
 
 
 def driver_path() -> Path:

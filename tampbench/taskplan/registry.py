@@ -10,6 +10,7 @@ from tampbench.taskplan.base import TaskPlanner
 TASK_PLANNERS: Registry[TaskPlanner] = Registry("task planner")
 _FD = "tampbench.taskplan.fast_downward:FastDownward"
 _NO_AXIOMS = "tampbench.taskplan.fast_downward:NO_AXIOM_FEATURES"
+_NO_AXIOMS_NO_CONDITIONALS = "tampbench.taskplan.fast_downward:NO_AXIOM_NO_CONDITIONAL_FEATURES"
 
 TASK_PLANNERS.register("fd-lama-first", _FD, "Fast Downward LAMA, first plan", alias="lama-first")
 TASK_PLANNERS.register(
@@ -23,7 +24,7 @@ TASK_PLANNERS.register(
     _FD,
     "Fast Downward A* + LM-cut (cost-optimal)",
     search="astar(lmcut())",
-    features_from=_NO_AXIOMS,
+    features_from=_NO_AXIOMS_NO_CONDITIONALS,
 )
 TASK_PLANNERS.register(
     "fd-seq-opt-ipdb",
@@ -31,7 +32,7 @@ TASK_PLANNERS.register(
     "Fast Downward A* + iPDB pattern databases (cost-optimal; sizes and samples bounded, no time "
     "limit: reproducible)",
     search="astar(ipdb(pdb_max_size=200000, collection_max_size=2000000, num_samples=300))",
-    features_from=_NO_AXIOMS,
+    features_from=_NO_AXIOMS_NO_CONDITIONALS,
 )
 TASK_PLANNERS.register(
     "fd-seq-opt-blind",

@@ -32,6 +32,7 @@ GRIPPER_OPENING = 0.08  # metres; objects must be thinner than this, less 1 cm, 
 PLACEMENT_ATTEMPTS = 20000
 FIXED_GAP = 0.005  # metres fixed objects (and goals) keep between their surfaces
 AISLE = 1.6  # metres in front of the table where the robot's base may go
+IN_FRONT = 0.2  # metres: an object at its goal this near in front of another's goal blocks it
 
 
 @dataclass(frozen=True)
@@ -99,15 +100,21 @@ class RearrangementInstance(CylinderObjects):
         return tuple(o.name for o in self.objects if self.at_goal(o.name, o.x, o.y))
 
     def blockers(self) -> tuple[str, ...]:
-        """The objects at their goals that stand right in front of another object's goal (within a
-        hand's half-width of the line from it to the aisle): each must leave and come back."""
+        """The objects at their goals that stand right in front of another object's goal (less than
+        IN_FRONT nearer the aisle, within 5 cm of its line to the aisle): each must leave and come
+        back."""
         staying = set(self.staying)
         found = []
         for o in self.objects:
             if o.name not in staying:
                 continue
             for g in self.goals:
-                if g.name != o.name and g.name not in staying and g.x > o.x and abs(g.y - o.y) < 0.05:
+                if (
+                    g.name != o.name
+                    and g.name not in staying
+                    and 0 < g.x - o.x < IN_FRONT
+                    and abs(g.y - o.y) < 0.05
+                ):
                     found.append(o.name)
                     break
         return tuple(found)
