@@ -144,8 +144,10 @@ class PickPlaceRefiner:
     removal no other pick can serve; `fixed_locations` location references bound from the start
     and never drawn again (goal places); `reserved` points of the table that put-downs elsewhere keep
     clear of (goal places still to be filled); `base_bounds` where the base may go (default: the
-    table with BASE_MARGIN around it); `putdown_facts` what a failed put-down teaches, from its
-    state, the movables in its way and its location (default: `(pdobstructs b loc)` for each).
+    table with BASE_MARGIN around it); `base_redraws` how many draws a base-pose proposal makes
+    until one lies within those bounds (a narrow region such as an aisle wants many; they cost
+    arithmetic only); `putdown_facts` what a failed put-down teaches, from its state, the movables
+    in its way and its location (default: `(pdobstructs b loc)` for each).
     """
 
     def __init__(
@@ -159,6 +161,7 @@ class PickPlaceRefiner:
         fixed_locations: Mapping[str, tuple[float, float]] | None = None,
         reserved: Sequence[tuple[float, float]] = (),
         base_bounds: tuple[Vector, Vector] | None = None,
+        base_redraws: int = 1,
         putdown_facts: PutdownFacts | None = None,
     ) -> None:
         self.scene = scene
@@ -175,6 +178,7 @@ class PickPlaceRefiner:
         )
         self.fixed_locations = dict(fixed_locations or {})
         self.reserved = tuple(reserved)
+        self.base_redraws = base_redraws
         self.putdown_facts = putdown_facts or obstruction_facts
 
     def _movable_names(self) -> frozenset[str]:
@@ -505,25 +509,29 @@ class PickPlaceRefiner:
     ) -> tuple[tuple[float, float, float], Pose] | None:
         """A base pose facing `focus` within bounds and free of the scene, with the nominal grasp
         its arm must reach (a side grasp facing the arm); None when the draw fails. `facing`: an
-        approach direction the arm should lie behind (within 0.2 rad)."""
+        approach direction the arm should lie behind (within 0.2 rad). A draw outside the bounds
+        costs nothing but arithmetic: up to `base_redraws` are drawn until one lies inside."""
         lo, hi = self.settings.base_radius
-        distance = float(rng.uniform(lo, hi))
-        angle = float(rng.uniform(-math.pi, math.pi))
-        if facing is not None:
-            angle = facing + math.pi + float(rng.uniform(-0.2, 0.2))
-        arm_xy = (focus[0] + distance * math.cos(angle), focus[1] + distance * math.sin(angle))
-        yaw = math.atan2(focus[1] - arm_xy[1], focus[0] - arm_xy[0]) + float(rng.uniform(-0.3, 0.3))
         g = self.scene.robot.geometry
         side = 1.0 if arm == "left" else -1.0
         ox, oy = g.arm_forward_offset, side * g.arm_lateral_offset
-        base = (
-            arm_xy[0] - (ox * math.cos(yaw) - oy * math.sin(yaw)),
-            arm_xy[1] - (ox * math.sin(yaw) + oy * math.cos(yaw)),
-            yaw,
-        )
-        if not all(
-            lo_ <= v <= hi_ for v, lo_, hi_ in zip(base, self.base_lower, self.base_upper, strict=False)
-        ):
+        for _ in range(self.base_redraws):
+            distance = float(rng.uniform(lo, hi))
+            angle = float(rng.uniform(-math.pi, math.pi))
+            if facing is not None:
+                angle = facing + math.pi + float(rng.uniform(-0.2, 0.2))
+            arm_xy = (focus[0] + distance * math.cos(angle), focus[1] + distance * math.sin(angle))
+            yaw = math.atan2(focus[1] - arm_xy[1], focus[0] - arm_xy[0]) + float(rng.uniform(-0.3, 0.3))
+            base = (
+                arm_xy[0] - (ox * math.cos(yaw) - oy * math.sin(yaw)),
+                arm_xy[1] - (ox * math.sin(yaw) + oy * math.cos(yaw)),
+                yaw,
+            )
+            if all(
+                lo_ <= v <= hi_ for v, lo_, hi_ in zip(base, self.base_lower, self.base_upper, strict=False)
+            ):
+                break
+        else:
             return None
         if not self._free(state.conf.with_base(base)):
             return None

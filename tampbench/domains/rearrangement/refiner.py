@@ -17,6 +17,10 @@ from tampbench.taskplan.pddl import Atom
 
 __all__ = ["RefinerSettings", "make_refiner"]
 
+# base-pose draws per proposal until one lies in the aisle: about one draw in fifteen around an
+# object of the back row does (the rest face the wall)
+AISLE_REDRAWS = 40
+
 
 def make_refiner(
     scene: Scene, motion_planner: MotionPlanner, settings: RefinerSettings, deadline: float
@@ -36,6 +40,7 @@ def make_refiner(
         fixed_locations=goals,
         reserved=tuple(goals.values()),
         base_bounds=aisle(instance),
+        base_redraws=AISLE_REDRAWS,
         putdown_facts=putdown_facts,
     )
 
