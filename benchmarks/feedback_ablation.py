@@ -30,8 +30,9 @@ APPROACHES = ("interface-layer", "no-feedback", "error-free-only")
 def blocking_drawer_seeds(seeds: int) -> list[int]:
     """The drawer seeds among 0..seeds-1 whose outer object blocks the drawer."""
     from tampbench.config.problem import load_problem
-    from tampbench.config.run_config import InterfaceConfig, Limits
+    from tampbench.config.run_config import Limits
     from tampbench.execution.request import build_requests
+    from tampbench.interface.settings import InterfaceSettings
 
     problem = load_problem(ROOT / "problems" / "drawer.yaml", {})
     requests = build_requests(
@@ -42,7 +43,7 @@ def blocking_drawer_seeds(seeds: int) -> list[int]:
         ["fd-lama-first"],
         ["ompl-rrtconnect"],
         Limits(),
-        InterfaceConfig(),
+        InterfaceSettings(),
     )
     return [r.instance_seed for r in requests if blocking(r)[0]]
 

@@ -11,7 +11,7 @@ from click.testing import CliRunner
 
 from tampbench.approaches.registry import APPROACHES, approach_function
 from tampbench.cli.main import cli
-from tampbench.interface.loop import InterfaceSettings
+from tampbench.interface.settings import InterfaceSettings
 from tampbench.outcomes import Outcome
 from tampbench.results.record import RunRecord
 from tampbench.taskplan.base import TaskPlanResult, TaskStatus

@@ -6,8 +6,9 @@ import time
 from collections.abc import Iterator, Sequence
 from pathlib import Path
 
-from tampbench.interface.loop import InterfaceSettings, interface_loop
+from tampbench.interface.loop import interface_loop
 from tampbench.interface.refinement import Candidate, GeoState, StepFailure, StepSuccess
+from tampbench.interface.settings import InterfaceSettings
 from tampbench.interface.tryrefine import (
     Mode,
     PartialRefinement,

@@ -7,12 +7,12 @@ state again. It isolates what the failure facts contribute, everything else bein
 
 from __future__ import annotations
 
-from dataclasses import replace
 from typing import Any
 
-from tampbench.interface.loop import InterfaceSettings, LoopResult, interface_loop
+from tampbench.interface.loop import LoopResult, interface_loop
+from tampbench.interface.settings import InterfaceSettings
 
 
 def error_free_only_loop(*args: Any, settings: InterfaceSettings, **kwargs: Any) -> LoopResult:
-    """`interface_loop` with `settings.partial_trajectories` off (same arguments otherwise)."""
-    return interface_loop(*args, settings=replace(settings, partial_trajectories=False), **kwargs)
+    """`interface_loop` with its partial trajectories off (same arguments otherwise)."""
+    return interface_loop(*args, settings=settings, partial_trajectories=False, **kwargs)

@@ -10,8 +10,9 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 
-from tampbench.interface.loop import InterfaceSettings, LoopResult, TaskPlanFn
+from tampbench.interface.loop import LoopResult, TaskPlanFn
 from tampbench.interface.refinement import GeoState, Refiner
+from tampbench.interface.settings import InterfaceSettings
 from tampbench.interface.tryrefine import Mode, RefinementFound, SearchLimits, SearchStats, try_refine
 from tampbench.taskplan.pddl import Problem
 

@@ -10,6 +10,7 @@ from tampbench.approaches.registry import APPROACHES, DEFAULT_APPROACH
 from tampbench.config.names import path_name_problem
 from tampbench.config.problem import ProblemFile, load_problem, name_from_file
 from tampbench.config.reader import Section, load_yaml, non_negative, one_of, positive
+from tampbench.interface.settings import InterfaceSettings
 from tampbench.motion.registry import MOTION_PLANNERS
 from tampbench.taskplan.registry import TASK_PLANNERS, check_support, make_task_planner
 
@@ -26,21 +27,6 @@ class Limits:
 
 
 @dataclass(frozen=True)
-class InterfaceConfig:
-    max_traj_count: int = 5
-    max_refine_attempts: int = 60
-    max_resets: int | None = None
-    samples_per_reference: int = 4
-    candidate_order: str = "fewest-collisions"  # or "random": the order pose generators yield in
-    after_definite: str = "continue"  # or "restart": see `InterfaceSettings.after_definite`
-    # "relevant": the task planner reads the objects that can matter (the domain's `task_view`);
-    # "all": every object, as the domain's model states it
-    task_objects: str = "relevant"
-    # True: a task plan's runs of consecutive moves are refined as one move (the domain's `plan_view`)
-    merge_moves: bool = True
-
-
-@dataclass(frozen=True)
 class RunConfig:
     source: Path
     experiment: str
@@ -50,7 +36,7 @@ class RunConfig:
     task_planner: str
     motion_planner: str
     limits: Limits
-    interface: InterfaceConfig
+    interface: InterfaceSettings
     output: Path
     approach: str = DEFAULT_APPROACH
 
@@ -139,14 +125,14 @@ def read_limits(section: Section) -> Limits:
     return limits
 
 
-def read_interface(section: Section) -> InterfaceConfig:
+def read_interface(section: Section) -> InterfaceSettings:
     interface_s = section.section("interface", required=False)
-    d = InterfaceConfig()
+    d = InterfaceSettings()
 
     def at_least_one(v: int) -> str | None:
         return None if v >= 1 else f"must be >= 1, got {v}"
 
-    interface = InterfaceConfig(
+    interface = InterfaceSettings(
         max_traj_count=interface_s.take("max_traj_count", int, d.max_traj_count, at_least_one),
         max_refine_attempts=interface_s.take("max_refine_attempts", int, d.max_refine_attempts, at_least_one),
         max_resets=interface_s.take(

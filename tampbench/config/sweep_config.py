@@ -29,7 +29,6 @@ from tampbench.config.names import path_name_problem
 from tampbench.config.problem import ProblemFile, load_problem, merge, name_from_file
 from tampbench.config.reader import Section, load_yaml
 from tampbench.config.run_config import (
-    InterfaceConfig,
     Limits,
     check_iterations_fit,
     check_name,
@@ -38,6 +37,7 @@ from tampbench.config.run_config import (
     read_limits,
     seed_list,
 )
+from tampbench.interface.settings import InterfaceSettings
 from tampbench.motion.registry import MOTION_PLANNERS
 from tampbench.taskplan.registry import TASK_PLANNERS
 
@@ -60,7 +60,7 @@ class SweepConfig:
     motion_planners: tuple[str, ...]
     planner_seeds: tuple[int, ...]
     limits: Limits
-    interface: InterfaceConfig
+    interface: InterfaceSettings
     output: Path
     raw: dict[str, Any]
     approaches: tuple[str, ...] = (DEFAULT_APPROACH,)

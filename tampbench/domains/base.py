@@ -41,7 +41,8 @@ class DomainSpec:
     initial_problem: Callable[[Any], Problem]  # the PDDL problem of an instance
     n_objects: Callable[[Any], int]  # the movable objects of an instance (a column of every row)
     scene: str  # "module:function": build_scene(instance) -> the pybullet scene
-    refiner: str  # "module:class": cls(scene, motion_planner, RefinerSettings, deadline)
+    # "module:class" or "module:function": called (scene, motion_planner, RefinerSettings, deadline)
+    refiner: str
     validator: str  # "module:function": validate(instance, plan, segments) -> verdict
     # "module:function": replay_hooks(scene) -> keyword arguments of `manipulation.replay` for
     # moving parts or other objects than upright cylinders; None: none needed

@@ -67,14 +67,15 @@ def check_run(
     problem_file: Path, seed: int, folder: Path, overrides: Overrides = None, time_s: float = 60.0
 ) -> list[str]:
     """One full run with the default planners in its own process; it must be `solved`."""
-    from tampbench.config.run_config import InterfaceConfig, Limits
+    from tampbench.config.run_config import Limits
     from tampbench.execution.request import build_requests
     from tampbench.execution.runner import execute_in_process
+    from tampbench.interface.settings import InterfaceSettings
 
     problem = load_problem(problem_file, overrides)
     limits = Limits(time_s=time_s, task_planner_time_s=min(10.0, time_s))
     (request,) = build_requests(
-        problem, "", [seed], [0], ["fd-lama-first"], ["ompl-rrtconnect"], limits, InterfaceConfig()
+        problem, "", [seed], [0], ["fd-lama-first"], ["ompl-rrtconnect"], limits, InterfaceSettings()
     )
     folder.mkdir(parents=True, exist_ok=True)
     record = execute_in_process(request, folder)

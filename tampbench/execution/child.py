@@ -39,7 +39,6 @@ def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
     """Run one request; returns the outcome mapping that becomes the run's row."""
     from tampbench.approaches.registry import approach_function
     from tampbench.domains.registry import make_domain
-    from tampbench.interface.loop import InterfaceSettings
     from tampbench.interface.memo import MemoizingRefiner
     from tampbench.interface.trajectory import path_length
     from tampbench.motion.ompl_planner import configure_ompl
@@ -89,7 +88,7 @@ def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
             MemoizingRefiner(refiner),
             refiner.initial_state(),
             plan_task,
-            settings=InterfaceSettings.from_config(interface),
+            settings=interface,
             seed=request.planner_seed,
             deadline=deadline,
             task_time_limit_s=limits.task_planner_time_s,

@@ -11,7 +11,8 @@ from typing import Any
 
 from tampbench.approaches.registry import DEFAULT_APPROACH
 from tampbench.config.problem import ProblemFile
-from tampbench.config.run_config import InterfaceConfig, Limits, RunConfig
+from tampbench.config.run_config import Limits, RunConfig
+from tampbench.interface.settings import InterfaceSettings
 
 
 @dataclass(frozen=True)
@@ -25,7 +26,7 @@ class RunRequest:
     task_planner: str
     motion_planner: str
     limits: Limits
-    interface: InterfaceConfig
+    interface: InterfaceSettings
     variant: str = ""
     approach: str = DEFAULT_APPROACH
 
@@ -38,7 +39,7 @@ class RunRequest:
             **{
                 **data,
                 "limits": Limits(**data["limits"]),
-                "interface": InterfaceConfig(**data["interface"]),
+                "interface": InterfaceSettings(**data["interface"]),
             }
         )
 
@@ -51,7 +52,7 @@ def run_id_for(
     task_planner: str,
     motion_planner: str,
     limits: Limits,
-    interface: InterfaceConfig,
+    interface: InterfaceSettings,
     approach: str = DEFAULT_APPROACH,
 ) -> str:
     """A readable, stable id: the same problem, seeds and planner settings give the same id."""
@@ -98,7 +99,7 @@ def build_requests(
     task_planners: Sequence[str],
     motion_planners: Sequence[str],
     limits: Limits,
-    interface: InterfaceConfig,
+    interface: InterfaceSettings,
     approaches: Sequence[str] = (DEFAULT_APPROACH,),
 ) -> list[RunRequest]:
     """The grid of runs of one problem (variant); each instance is generated once per seed."""

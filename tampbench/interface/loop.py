@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from tampbench.interface.refinement import GeoState, RefinedStep, Refiner
+from tampbench.interface.settings import InterfaceSettings
 from tampbench.interface.state_update import state_at, updated_state
 from tampbench.interface.tryrefine import (
     Mode,
@@ -19,29 +20,6 @@ from tampbench.interface.tryrefine import (
 from tampbench.outcomes import Outcome
 from tampbench.taskplan.base import TaskPlanResult, TaskStatus
 from tampbench.taskplan.pddl import Atom, GroundAction, Problem, State
-
-
-@dataclass(frozen=True)
-class InterfaceSettings:
-    max_traj_count: int = 5  # partial trajectories tried per plan before a reset (MaxTrajCount)
-    max_refine_attempts: int = 60  # refine() calls per TryRefine invocation
-    max_resets: int | None = None  # None: keep going until the time limit
-    # after a definite failure's facts: "continue" replans from the failed step, keeping the refined
-    # prefix (Alg. 1); "restart" replans the whole problem with every definite fact learned so far
-    # (they hold whatever the poses), so the plan's cost is optimal for all that is known
-    after_definite: str = "continue"
-    # False only for the `error-free-only` ablation: a failed error-free search resets at once
-    partial_trajectories: bool = True
-
-    @staticmethod
-    def from_config(interface: Any) -> InterfaceSettings:
-        """The loop's settings of a run config's `interface:` section (`InterfaceConfig`)."""
-        return InterfaceSettings(
-            max_traj_count=interface.max_traj_count,
-            max_refine_attempts=interface.max_refine_attempts,
-            max_resets=interface.max_resets,
-            after_definite=interface.after_definite,
-        )
 
 
 @dataclass
@@ -98,10 +76,13 @@ def interface_loop(
     deadline: float,
     task_time_limit_s: float,
     motion_time: Callable[[], float] = lambda: 0.0,
+    partial_trajectories: bool = True,
 ) -> LoopResult:
     """Run Alg. 1 until a refinement is found or a limit is reached.
 
-    `motion_time` reports the motion-planning time spent so far (for the per-iteration trace).
+    `motion_time` reports the motion-planning time spent so far (for the per-iteration trace);
+    `partial_trajectories` False only for the `error-free-only` ablation: a failed error-free search
+    resets at once.
     """
     result = LoopResult()
     initial_state: State = problem.init
@@ -167,7 +148,7 @@ def interface_loop(
             break
         new_plan_found = False
         # the ablation `error-free-only` skips this: a failed error-free search resets at once
-        if settings.partial_trajectories:
+        if partial_trajectories:
             partial_stats = SearchStats()
             updates: list[dict[str, Any]] = []
             record["updates"] = updates

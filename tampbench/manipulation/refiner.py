@@ -101,7 +101,7 @@ class RefinerSettings:
 
     @staticmethod
     def from_interface(interface: Any, motion_time_s: float) -> RefinerSettings:
-        """The settings a run config's `interface:` section (`InterfaceConfig`) gives a refiner."""
+        """The pose generators' settings of a run config's `interface:` section (`InterfaceSettings`)."""
         return RefinerSettings(
             samples_per_reference=interface.samples_per_reference,
             candidate_order=interface.candidate_order,
