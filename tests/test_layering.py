@@ -90,3 +90,24 @@ def test_no_import_cycles() -> None:
         if start not in state:
             visit(start, [start])
     assert not cycles, "\n".join(cycles)
+
+
+def test_domains_use_the_shared_refiner_through_its_public_methods() -> None:
+    """A domain's refiner is the shared pick-and-place refiner built with keyword arguments, or
+    holds one as `shared`: it neither subclasses it nor calls its private methods."""
+    offences = []
+    for path in sorted(DOMAINS.rglob("*.py")):
+        where = path.relative_to(PACKAGE)
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if isinstance(node, ast.ClassDef) and any(
+                isinstance(b, ast.Name) and b.id == "PickPlaceRefiner" for b in node.bases
+            ):
+                offences.append(f"{where}:{node.lineno} subclasses PickPlaceRefiner")
+            if not (isinstance(node, ast.Attribute) and node.attr.startswith("_")):
+                continue
+            owner = node.value
+            if isinstance(owner, ast.Call) and isinstance(owner.func, ast.Name) and owner.func.id == "super":
+                offences.append(f"{where}:{node.lineno} super().{node.attr}")
+            if isinstance(owner, ast.Attribute) and owner.attr == "shared":
+                offences.append(f"{where}:{node.lineno} shared.{node.attr}")
+    assert not offences, "\n".join(offences)

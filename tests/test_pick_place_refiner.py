@@ -77,7 +77,7 @@ def test_an_arm_transit_takes_the_fold_first_detour_before_calling_the_planner(
     def valid(q: tuple[float, ...]) -> bool:  # blocked only around the straight line's middle
         return max(abs(a - b) for a, b in zip(q, middle, strict=True)) > 0.05
 
-    lower, upper = refiner._arm_bounds("left")
-    path = refiner._plan(SpaceKind.JOINTS, lower, upper, tucked, reach, valid)
+    lower, upper = refiner.arm_bounds("left")
+    path = refiner.plan_motion(SpaceKind.JOINTS, lower, upper, tucked, reach, valid)
     assert path == (tucked, turn_first, reach)
     assert refiner.counters.motion_planner_calls == 0

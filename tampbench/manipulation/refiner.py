@@ -134,13 +134,26 @@ class RefinerCounters:
 
 
 PutdownFacts = Callable[[GeoState, set[str], str], list[Atom]]
+PickFacts = Callable[[GroundAction, set[str], GeoState, "PickData"], list[Atom]]
+Point = tuple[float, float, float]
+Box = tuple[float, float, float, float]
 
 
 class PickPlaceRefiner:
     """The domain's `Refiner`: pose generators and motion refinement over one `Scene`.
 
-    What differs between domains that use it as it is comes in as arguments:
-    `goal_objects` the objects the goal names (default: the instance's `target`), whose own
+    What differs between domains comes in as arguments (domains with actions of their own hold
+    one and build on its public methods):
+    `movables` the names of the scene's movable bodies (default: the instance's objects);
+    `scene_parts` sets the scene's moving parts (a drawer) from a state and returns the poses of
+    the bodies to place (default: the state's object poses); `initial_poses` and
+    `initial_bindings` what the first state adds to the instance's objects and to `base_init`;
+    `grasp_point` where the fingers close on an object (default: its centre); `reach_tool` the
+    nominal grasp a base-pose generator checks (default: a side grasp facing the arm);
+    `location_box` where an object's axis may be put down (default: the whole table top);
+    `generator_ignore` what a grasp's pose generator may ignore (default: every other movable);
+    `pick_facts` what a failed pick teaches (default: `(obstructs b gp_o)` for each movable b in
+    its way); `goal_objects` the objects the goal names (default: the instance's `target`), whose own
     removal no other pick can serve; `fixed_locations` location references bound from the start
     and never drawn again (goal places); `reserved` points of the table that put-downs elsewhere keep
     clear of (goal places still to be filled); `base_bounds` where the base may go (default: the
@@ -163,6 +176,15 @@ class PickPlaceRefiner:
         base_bounds: tuple[Vector, Vector] | None = None,
         base_redraws: int = 1,
         putdown_facts: PutdownFacts | None = None,
+        movables: frozenset[str] | None = None,
+        scene_parts: Callable[[GeoState], Mapping[str, Pose]] | None = None,
+        initial_poses: Mapping[str, Pose] | None = None,
+        initial_bindings: Mapping[str, Any] | None = None,
+        grasp_point: Callable[[GeoState, str], Point] | None = None,
+        reach_tool: Callable[[Point, float, str | None, GeoState], Pose] | None = None,
+        location_box: Callable[[str], Box] | None = None,
+        generator_ignore: Callable[[str], frozenset[str]] | None = None,
+        pick_facts: PickFacts | None = None,
     ) -> None:
         self.scene = scene
         self.planner = motion_planner
@@ -170,8 +192,19 @@ class PickPlaceRefiner:
         self.deadline = deadline
         self.counters = RefinerCounters()
         self.last_motion_failure = ""
-        self.movables = self._movable_names()
-        self.base_lower, self.base_upper = self._base_bounds() if base_bounds is None else base_bounds
+        instance = scene.instance
+        self.movables = frozenset(o.name for o in instance.objects) if movables is None else movables
+        self.base_lower, self.base_upper = (
+            table_bounds(instance.table) if base_bounds is None else base_bounds
+        )
+        self.scene_parts = scene_parts or (lambda state: state.object_poses)
+        self.initial_poses = dict(initial_poses or {})
+        self.initial_bindings = {INIT_BASE: tuple(instance.robot_start), **(initial_bindings or {})}
+        self.grasp_point = grasp_point or centre_point
+        self.reach_tool = reach_tool or side_reach
+        self.location_box = location_box or (lambda obj: table_top_box(instance.table, instance.obj(obj)))
+        self.generator_ignore = generator_ignore or (lambda obj: self.movables - {obj})
+        self.pick_facts = pick_facts or obstructions_of_grasp
         target = getattr(scene.instance, "target", None)
         self.goal_objects = (
             frozenset(() if target is None else (target,)) if goal_objects is None else goal_objects
@@ -181,48 +214,31 @@ class PickPlaceRefiner:
         self.base_redraws = base_redraws
         self.putdown_facts = putdown_facts or obstruction_facts
 
-    def _movable_names(self) -> frozenset[str]:
-        return frozenset(o.name for o in self.scene.instance.objects)
-
-    def _base_bounds(self) -> tuple[Vector, Vector]:
-        """Where the base may go: the table with a margin of 1.6 m around it."""
-        t = self.scene.instance.table
-        margin = BASE_MARGIN
-        lower = (t.center[0] - t.size[0] / 2 - margin, t.center[1] - t.size[1] / 2 - margin, -math.pi)
-        upper = (t.center[0] + t.size[0] / 2 + margin, t.center[1] + t.size[1] / 2 + margin, math.pi)
-        return lower, upper
-
     # state of the pybullet scene -----------------------------------------------------------
     def initial_state(self) -> GeoState:
         start = tuple(self.scene.instance.robot_start)
         return GeoState(
             conf=RobotConf.tucked(start),  # type: ignore[arg-type]
-            object_poses=self.scene.initial_object_poses(),
-            bindings={INIT_BASE: start, **self.fixed_locations},
+            object_poses={**self.scene.initial_object_poses(), **self.initial_poses},
+            bindings={**self.initial_bindings, **self.fixed_locations},
         )
 
-    def _load(self, state: GeoState, held: Sequence[Attachment] | None = None) -> None:
+    def load(self, state: GeoState, held: Sequence[Attachment] | None = None) -> None:
+        """Put the scene in `state` (its moving parts, its objects), with `held` (default: the
+        state's) in the hands."""
+        poses = self.scene_parts(state)
         checker = self.scene.checker
         checker.set_attachments(state.held if held is None else held)
-        checker.set_scene(state.object_poses)
+        checker.set_scene(poses)
 
-    def _free(self, conf: RobotConf, ignore: frozenset[str] = frozenset()) -> bool:
+    def free(self, conf: RobotConf, ignore: frozenset[str] = frozenset()) -> bool:
         return self.scene.checker.is_free(conf, ignore)
-
-    # hooks for domains that build on this one ----------------------------------------------
-    def _grasp_point(self, state: GeoState, obj: str) -> tuple[float, float, float]:
-        """Where the fingers close on `obj`: its centre (a drawer's objects are taken higher)."""
-        return state.object_poses[obj][0]  # type: ignore[return-value]
-
-    def _generator_ignore(self, obj: str) -> frozenset[str]:
-        """What a grasp's pose generator may ignore: every movable but the object itself."""
-        return self.movables - {obj}
 
     def _reach_ignore(self, obj: str | None) -> frozenset[str]:
         """What a base-pose generator's reachability check may ignore (about `obj`, if any)."""
         return self.movables
 
-    def _arm_base(self, base: tuple[float, float, float], arm: str) -> Pose:
+    def arm_base(self, base: tuple[float, float, float], arm: str) -> Pose:
         g = self.scene.robot.geometry
         side = 1.0 if arm == "left" else -1.0
         mount = (
@@ -231,7 +247,7 @@ class PickPlaceRefiner:
         )
         return multiply(planar_pose(*base), mount)
 
-    def _ik(
+    def ik(
         self,
         arm_base: Pose,
         tool: Pose,
@@ -239,9 +255,9 @@ class PickPlaceRefiner:
         rng: np.random.Generator,
         random_seeds: int = 2,
     ) -> ArmConf | None:
-        return self._ik_many([arm_base], [tool], [seeds], rng, random_seeds)[0]
+        return self.ik_many([arm_base], [tool], [seeds], rng, random_seeds)[0]
 
-    def _ik_many(
+    def ik_many(
         self,
         arm_bases: Sequence[Pose],
         tools: Sequence[Pose],
@@ -249,7 +265,7 @@ class PickPlaceRefiner:
         rng: np.random.Generator,
         random_seeds: int = 2,
     ) -> list[ArmConf | None]:
-        """`_ik` for many tool poses at once, each with its seeds and `random_seeds` more; one arm
+        """`ik` for many tool poses at once, each with its seeds and `random_seeds` more; one arm
         base for all of them, or one per tool."""
         bases = list(arm_bases) * len(tools) if len(arm_bases) == 1 else list(arm_bases)
         ik = self.scene.ik
@@ -263,7 +279,7 @@ class PickPlaceRefiner:
     ) -> Iterator[Candidate]:
         action = plan[index]
         rng = np.random.default_rng(seed)
-        self._load(state)
+        self.load(state)
         later = self._free_later(plan[index + 1 :], state)
         if action.name == "move":
             return self._move_candidates(plan, index, state, rng, later)
@@ -303,7 +319,7 @@ class PickPlaceRefiner:
         keep_clear = self._pending_approaches(plan[index + 1 :], state)
         avoid = self._pending_objects(plan[index + 1 :], state) if placing is not None else ()
         samples = self._base_samples(state, obj, placing, target_ref, user, rng, keep_clear, later, avoid)
-        yield from self._ranked(samples)
+        yield from self.ranked(samples)
 
     def _free_later(self, rest: Sequence[GroundAction], state: GeoState) -> frozenset[str]:
         """Objects the rest of the plan picks up that may stand in a pose's way at no new cost: not
@@ -337,7 +353,7 @@ class PickPlaceRefiner:
                 corridors.append(((x, y), back))
             if base is None or pose is None or state.bindings.get(f"_for_{base_ref}") != pose:
                 continue
-            arm_xy = self._arm_base(tuple(base), arm)[0]  # type: ignore[arg-type]
+            arm_xy = self.arm_base(tuple(base), arm)[0]  # type: ignore[arg-type]
             corridors.append(((pose[0][0], pose[0][1]), (arm_xy[0], arm_xy[1])))
         return tuple(corridors)
 
@@ -373,14 +389,14 @@ class PickPlaceRefiner:
         failed = None if obj is None else self._failed_approach(state, obj)
         for _ in range(0, self.settings.base_samples, BASE_CHUNK):
             proposals = []
-            self._load(state)  # generators are lazy: refinement may have loaded another state
+            self.load(state)  # generators are lazy: refinement may have loaded another state
             for _ in range(BASE_CHUNK):
                 if time.perf_counter() > self.deadline:
                     return
                 arm = user.args[1] if user is not None else arms[int(rng.integers(len(arms)))]
                 bindings: dict[str, object] = {}
                 if obj is not None:
-                    focus = self._grasp_point(state, obj)
+                    focus = self.grasp_point(state, obj)
                     bindings[f"_for_{target_ref}"] = state.object_poses[obj]
                     bindings[f"_arm_{target_ref}"] = arm
                 else:
@@ -399,8 +415,8 @@ class PickPlaceRefiner:
                 proposal = self._propose_base(focus, arm, state, rng, obj, facing)
                 if proposal is not None:
                     proposals.append((arm, focus, bindings, *proposal))
-            answers = self._ik_many(
-                [self._arm_base(base, arm) for arm, _, _, base, _ in proposals],
+            answers = self.ik_many(
+                [self.arm_base(base, arm) for arm, _, _, base, _ in proposals],
                 [tool for *_, tool in proposals],
                 [REACH_SEEDS] * len(proposals),
                 rng,
@@ -412,7 +428,7 @@ class PickPlaceRefiner:
                     continue
                 bindings[target_ref] = base
                 if obj is not None:
-                    arm_xy = self._arm_base(base, arm)[0]
+                    arm_xy = self.arm_base(base, arm)[0]
                     direction = math.atan2(focus[1] - arm_xy[1], focus[0] - arm_xy[0])
                     touched |= self._behind_grasp(state, obj, direction)
                 yield (
@@ -434,7 +450,7 @@ class PickPlaceRefiner:
             return None
         return bound
 
-    def _ranked(self, samples: Iterator[tuple[Any, Candidate]]) -> Iterator[Candidate]:
+    def ranked(self, samples: Iterator[tuple[Any, Candidate]]) -> Iterator[Candidate]:
         """The pose generator's finite sample, in the configured order (by rank: a count of
         movables in the way, or a tuple of such counts, smallest first)."""
         wanted = self.settings.samples_per_reference
@@ -480,7 +496,7 @@ class PickPlaceRefiner:
         hits = self.scene.checker.colliding(conf, stop_at_first=False)
         return (hits & self.movables) - {obj}
 
-    def _sample_base_near(
+    def sample_base_near(
         self,
         focus: tuple[float, float, float],
         arm: str,
@@ -494,7 +510,7 @@ class PickPlaceRefiner:
         if proposal is None:
             return None
         base, tool = proposal
-        q = self._ik(self._arm_base(base, arm), tool, REACH_SEEDS, rng, random_seeds=1)
+        q = self.ik(self.arm_base(base, arm), tool, REACH_SEEDS, rng, random_seeds=1)
         touched = self._settled_base(state, base, arm, q, reach_ignore)
         return None if touched is None else (base, touched)
 
@@ -533,10 +549,10 @@ class PickPlaceRefiner:
                 break
         else:
             return None
-        if not self._free(state.conf.with_base(base)):
+        if not self.free(state.conf.with_base(base)):
             return None
         approach = math.atan2(focus[1] - arm_xy[1], focus[0] - arm_xy[0])
-        return base, self._reach_tool(focus, approach, obj, state)
+        return base, self.reach_tool(focus, approach, obj, state)
 
     def _settled_base(
         self,
@@ -555,34 +571,17 @@ class PickPlaceRefiner:
             return None
         held = state.holding(arm)
         if grasping and held is not None:
-            self._load(state, [h for h in state.held if h.arm != arm])
+            self.load(state, [h for h in state.held if h.arm != arm])
             held = None
         else:
-            self._load(state)
+            self.load(state)
         conf = state.conf.with_base(base)
         ignore = self.movables if reach_ignore is None else reach_ignore
         if held is not None:
             ignore = ignore - {held.obj}
-        if not self._free(conf.with_arm(arm, q), ignore):
+        if not self.free(conf.with_arm(arm, q), ignore):
             return None
         return self._touched(conf.with_arm(arm, q))
-
-    def _reach_tool(
-        self, focus: tuple[float, float, float], approach: float, obj: str | None, state: GeoState
-    ) -> Pose:
-        """The nominal grasp a base-pose generator checks for reachability: a side grasp facing the arm."""
-        return grasps.side_grasp_tool_pose(focus, approach, 0.0)
-
-    def _location_box(self, obj: str) -> tuple[float, float, float, float]:
-        """Where `obj`'s axis may be put down: (x_min, x_max, y_min, y_max), the whole table top."""
-        t = self.scene.instance.table
-        margin = self.scene.instance.obj(obj).radius + 0.02
-        return (
-            t.center[0] - t.size[0] / 2 + margin,
-            t.center[0] + t.size[0] / 2 - margin,
-            t.center[1] - t.size[1] / 2 + margin,
-            t.center[1] + t.size[1] / 2 - margin,
-        )
 
     def _sample_location(
         self,
@@ -600,7 +599,7 @@ class PickPlaceRefiner:
         me = self.scene.instance.obj(obj)
         base = state.conf.base
         resting = self._resting(state, obj)
-        x_min, x_max, y_min, y_max = self._location_box(obj)
+        x_min, x_max, y_min, y_max = self.location_box(obj)
         best: tuple[bool, float, tuple[float, float]] | None = None
         for _ in range(20):
             x = float(rng.uniform(x_min, x_max))
@@ -644,7 +643,7 @@ class PickPlaceRefiner:
         again = self._failed_grasp(state, obj, arm, grasp_ref, rng)
         if again is not None:
             yield again
-        yield from self._ranked(self._grasp_samples(state, obj, arm, grasp_ref, rng, later))
+        yield from self.ranked(self._grasp_samples(state, obj, arm, grasp_ref, rng, later))
 
     def _failed_grasp(
         self, state: GeoState, obj: str, arm: str, grasp_ref: str, rng: np.random.Generator
@@ -658,10 +657,10 @@ class PickPlaceRefiner:
             return None
         context = (arm, state.conf.base, state.object_poses[obj])
         approach, roll = value
-        point = self._grasp_point(state, obj)
+        point = self.grasp_point(state, obj)
         tool = grasps.side_grasp_tool_pose(point, approach, roll)
         pregrasp = grasps.backed_off(tool, approach)
-        checked = self._checked_grasp(state, obj, arm, tool, pregrasp, REACH_SEEDS, rng)
+        checked = self.checked_grasp(state, obj, arm, tool, pregrasp, REACH_SEEDS, rng)
         if checked is None:
             return None
         return Candidate(
@@ -689,18 +688,18 @@ class PickPlaceRefiner:
     ) -> Iterator[tuple[tuple[int, int], Candidate]]:
         """Side grasps around the arm-to-object direction; IK of all raw samples in two batches
         (grasps, then the pregrasps and raises of those that have one), then checked in order."""
-        arm_base = self._arm_base(state.conf.base, arm)
-        point = self._grasp_point(state, obj)
+        arm_base = self.arm_base(state.conf.base, arm)
+        point = self.grasp_point(state, obj)
         approaches = list(self._approach_yaws(arm_base, point, rng))
         tools = [grasps.side_grasp_tool_pose(point, approach, roll) for approach, roll in approaches]
-        q_grasps = self._ik_many([arm_base], tools, [REACH_SEEDS] * len(tools), rng)
+        q_grasps = self.ik_many([arm_base], tools, [REACH_SEEDS] * len(tools), rng)
         reached = [i for i, q in enumerate(q_grasps) if q is not None]
         waypoints = [
             pose
             for i in reached
             for pose in (grasps.backed_off(tools[i], approaches[i][0]), grasps.raised(tools[i]))
         ]
-        q_ways = self._ik_many([arm_base], waypoints, [[q_grasps[i]] for i in reached for _ in (0, 1)], rng)
+        q_ways = self.ik_many([arm_base], waypoints, [[q_grasps[i]] for i in reached for _ in (0, 1)], rng)
         context = (arm, state.conf.base, state.object_poses[obj])
         for k, i in enumerate(reached):
             if time.perf_counter() > self.deadline:
@@ -722,7 +721,7 @@ class PickPlaceRefiner:
                 ),
             )
 
-    def _checked_grasp(
+    def checked_grasp(
         self,
         state: GeoState,
         obj: str,
@@ -734,11 +733,11 @@ class PickPlaceRefiner:
     ) -> tuple[int, PickData] | None:
         """IK for a grasp at `tool`, its pregrasp and its raise, checked against everything but the
         other movables; with how many movables its poses touch. None when any check fails."""
-        arm_base = self._arm_base(state.conf.base, arm)
-        q_grasp = self._ik(arm_base, tool, seeds, rng)
+        arm_base = self.arm_base(state.conf.base, arm)
+        q_grasp = self.ik(arm_base, tool, seeds, rng)
         if q_grasp is None:
             return None
-        q_pre, q_raise = self._ik_many([arm_base], [pregrasp, grasps.raised(tool)], [[q_grasp]] * 2, rng)
+        q_pre, q_raise = self.ik_many([arm_base], [pregrasp, grasps.raised(tool)], [[q_grasp]] * 2, rng)
         if q_pre is None or q_raise is None:
             return None
         checked = self._grasp_checks(state, obj, arm, q_pre, q_grasp, q_raise)
@@ -750,20 +749,20 @@ class PickPlaceRefiner:
         """A grasp's poses checked against everything but the other movables, with the movables
         they touch; None when a check fails."""
         robot = self.scene.robot
-        others = self._generator_ignore(obj)
-        self._load(state)
+        others = self.generator_ignore(obj)
+        self.load(state)
         if not (
-            self._free(state.conf.with_arm(arm, q_pre), others)
-            and self._free(state.conf.with_arm(arm, q_grasp), others)
+            self.free(state.conf.with_arm(arm, q_pre), others)
+            and self.free(state.conf.with_arm(arm, q_grasp), others)
         ):
             return None
         robot.set_conf(state.conf.with_arm(arm, q_grasp))
         tool_to_object = multiply(invert(robot.tool_pose(arm)), state.object_poses[obj])
-        self._load(state, (*state.held, Attachment(arm, obj, tool_to_object)))
-        if not self._free(state.conf.with_arm(arm, q_raise), others):
+        self.load(state, (*state.held, Attachment(arm, obj, tool_to_object)))
+        if not self.free(state.conf.with_arm(arm, q_raise), others):
             return None
         touched = self._touched(state.conf.with_arm(arm, q_raise), obj)
-        self._load(state)
+        self.load(state)
         touched |= self._touched(state.conf.with_arm(arm, q_pre), obj)
         touched |= self._touched(state.conf.with_arm(arm, q_grasp), obj)
         return touched, PickData(arm, q_pre, q_grasp, q_raise, tool_to_object)
@@ -776,7 +775,7 @@ class PickPlaceRefiner:
         location = state.bindings.get(loc)
         if held is None or held.obj != obj or location is None:
             return
-        yield from self._ranked(self._placement_samples(state, obj, arm, held, loc, location, rng))
+        yield from self.ranked(self._placement_samples(state, obj, arm, held, loc, location, rng))
 
     def _placement_samples(
         self,
@@ -793,7 +792,7 @@ class PickPlaceRefiner:
         those that have one), then checked in order, as `_grasp_samples` does."""
         robot = self.scene.robot
         instance = self.scene.instance
-        arm_base = self._arm_base(state.conf.base, arm)
+        arm_base = self.arm_base(state.conf.base, arm)
         center = resting_pose(instance.table, instance.obj(obj), *location)[0]
         others = self.movables - {obj}
         # rotate the held object about its axis so that the gripper approaches along each approach
@@ -803,14 +802,14 @@ class PickPlaceRefiner:
             multiply((center, yaw_quat(approach - held_approach)), invert(held.tool_to_object))
             for approach in approaches
         ]
-        q_places = self._ik_many([arm_base], tools, [REACH_SEEDS] * len(tools), rng)
+        q_places = self.ik_many([arm_base], tools, [REACH_SEEDS] * len(tools), rng)
         reached = [i for i, q in enumerate(q_places) if q is not None]
         waypoints = [
             pose
             for i in reached
             for pose in (grasps.raised(tools[i]), grasps.backed_off(tools[i], _approach_of(tools[i])))
         ]
-        q_ways = self._ik_many([arm_base], waypoints, [[q_places[i]] for i in reached for _ in (0, 1)], rng)
+        q_ways = self.ik_many([arm_base], waypoints, [[q_places[i]] for i in reached for _ in (0, 1)], rng)
         for k, i in enumerate(reached):
             if time.perf_counter() > self.deadline:
                 return
@@ -818,21 +817,21 @@ class PickPlaceRefiner:
             if q_place is None or q_above is None or q_retreat is None:
                 continue
             approach = approaches[i]
-            self._load(state)
+            self.load(state)
             if not (
-                self._free(state.conf.with_arm(arm, q_above), others)
-                and self._free(state.conf.with_arm(arm, q_place), others)
+                self.free(state.conf.with_arm(arm, q_above), others)
+                and self.free(state.conf.with_arm(arm, q_place), others)
             ):
                 continue
             robot.set_conf(state.conf.with_arm(arm, q_place))
             placed = multiply(robot.tool_pose(arm), held.tool_to_object)
             rest = [h for h in state.held if h.arm != arm]
-            self._load(state, rest)
+            self.load(state, rest)
             self.scene.world.set_pose(obj, placed)
-            if not self._free(state.conf.with_arm(arm, q_retreat), others):
+            if not self.free(state.conf.with_arm(arm, q_retreat), others):
                 continue
             touched = self._touched(state.conf.with_arm(arm, q_retreat), obj)
-            self._load(state)
+            self.load(state)
             touched |= self._touched(state.conf.with_arm(arm, q_above), obj)
             touched |= self._touched(state.conf.with_arm(arm, q_place), obj)
             yield (
@@ -849,12 +848,12 @@ class PickPlaceRefiner:
         self, action: GroundAction, candidate: Candidate, state: GeoState, index: int
     ) -> StepSuccess | StepFailure:
         if action.name == "move":
-            return self._refine_move(action, candidate, state, index)
+            return self.refine_move(action, candidate, state, index)
         if action.name == "pick":
-            return self._refine_pick(action, candidate, state, index)
+            return self.refine_pick(action, candidate, state, index)
         return self._refine_putdown(action, candidate, state, index)
 
-    def _plan(
+    def plan_motion(
         self,
         kind: SpaceKind,
         lower: Vector,
@@ -889,24 +888,26 @@ class PickPlaceRefiner:
             self.last_motion_failure = "path failed the fine re-check"
         return None
 
-    def _arm_valid(
+    def arm_valid(
         self, conf: RobotConf, arm: str, ignore: frozenset[str] = frozenset()
     ) -> Callable[[Vector], bool]:
         checker = self.scene.checker
         return lambda q: checker.is_free(conf.with_arm(arm, q), ignore)
 
-    def _arm_bounds(self, arm: str) -> tuple[Vector, Vector]:
+    def arm_bounds(self, arm: str) -> tuple[Vector, Vector]:
         limits = self.scene.robot.arm_limits[arm]
         return tuple(lo for lo, _ in limits), tuple(hi for _, hi in limits)
 
-    def _refine_move(
+    def refine_move(
         self, action: GroundAction, candidate: Candidate, state: GeoState, index: int
     ) -> StepSuccess | StepFailure:
-        self._load(state)
+        self.load(state)
         goal = tuple(candidate.data)
         conf = state.conf
         clearance = PlanarClearance(self.scene.checker, conf)
-        path = self._plan(SpaceKind.SE2, self.base_lower, self.base_upper, conf.base, goal, clearance.is_free)
+        path = self.plan_motion(
+            SpaceKind.SE2, self.base_lower, self.base_upper, conf.base, goal, clearance.is_free
+        )
         if path is None:
             return StepFailure(f"no base path to {candidate.description} ({self.last_motion_failure})")
         segment = Segment(index, str(action), "drive", BASE, path)
@@ -918,7 +919,7 @@ class PickPlaceRefiner:
         )
         return StepSuccess((segment,), end)
 
-    def _refine_pick(
+    def refine_pick(
         self, action: GroundAction, candidate: Candidate, state: GeoState, index: int
     ) -> StepSuccess | StepFailure:
         obj = action.args[0]
@@ -928,11 +929,11 @@ class PickPlaceRefiner:
 
         def explain() -> list[Atom]:
             blockers = self._pick_blockers(state, data, held, tucked)
-            return self._pick_facts(action, blockers - {obj}, state, data)
+            return self.pick_facts(action, blockers - {obj}, state, data)
 
-        return self._pick_motion(str(action), index, obj, data, state, candidate.bindings, explain)
+        return self.pick_motion(str(action), index, obj, data, state, candidate.bindings, explain)
 
-    def _pick_motion(
+    def pick_motion(
         self,
         label: str,
         index: int,
@@ -944,7 +945,7 @@ class PickPlaceRefiner:
     ) -> StepSuccess | StepFailure:
         """tucked -> pregrasp (planned), -> grasp (straight), take `obj`, -> raise (straight), -> tucked."""
         arm = data.arm
-        lower, upper = self._arm_bounds(arm)
+        lower, upper = self.arm_bounds(arm)
         conf = state.conf
         held = Attachment(arm, obj, data.tool_to_object)
         res = self.settings.check_resolution
@@ -953,23 +954,23 @@ class PickPlaceRefiner:
         def fail(message: str) -> StepFailure:
             return StepFailure(f"pick {obj}: {message}", explain)
 
-        self._load(state)
-        free_empty = self._arm_valid(conf, arm)
+        self.load(state)
+        free_empty = self.arm_valid(conf, arm)
         for name, q in (("pregrasp", data.q_pre), ("grasp", data.q_grasp)):
             if not free_empty(q):
                 return fail(f"{name} pose in collision")
         if first_invalid(SpaceKind.JOINTS, (data.q_pre, data.q_grasp), free_empty, res) is not None:
             return fail("approach blocked")
-        self._load(state, (*state.held, held))
-        free_held = self._arm_valid(conf, arm)
+        self.load(state, (*state.held, held))
+        free_held = self.arm_valid(conf, arm)
         if first_invalid(SpaceKind.JOINTS, (data.q_grasp, data.q_raise), free_held, res) is not None:
             return fail("lift blocked")
-        self._load(state)
-        reach = self._plan(SpaceKind.JOINTS, lower, upper, tucked, data.q_pre, free_empty)
+        self.load(state)
+        reach = self.plan_motion(SpaceKind.JOINTS, lower, upper, tucked, data.q_pre, free_empty)
         if reach is None:
             return fail(f"no arm path to the pregrasp pose ({self.last_motion_failure})")
-        self._load(state, (*state.held, held))
-        retract = self._plan(SpaceKind.JOINTS, lower, upper, data.q_raise, tucked, free_held)
+        self.load(state, (*state.held, held))
+        retract = self.plan_motion(SpaceKind.JOINTS, lower, upper, data.q_raise, tucked, free_held)
         if retract is None:
             return fail(f"no arm path back to the tucked pose with the object ({self.last_motion_failure})")
         segments = (
@@ -991,7 +992,7 @@ class PickPlaceRefiner:
     ) -> StepSuccess | StepFailure:
         obj, arm, _, loc = action.args
         data: PutdownData = candidate.data
-        after = self._after_putdown(state, obj, data, candidate.bindings)
+        after = self.after_putdown(state, obj, data, candidate.bindings)
         tucked = state.conf.arm(arm)
 
         def explain() -> list[Atom]:
@@ -999,10 +1000,10 @@ class PickPlaceRefiner:
             return self.putdown_facts(state, blockers - {obj}, loc)
 
         what = f"putdown {obj} at {loc}"
-        return self._putdown_motion(str(action), index, what, obj, data, state, after, explain)
+        return self.putdown_motion(str(action), index, what, obj, data, state, after, explain)
 
     @staticmethod
-    def _after_putdown(
+    def after_putdown(
         state: GeoState, obj: str, data: PutdownData, bindings: Mapping[str, object]
     ) -> GeoState:
         return GeoState(
@@ -1012,7 +1013,7 @@ class PickPlaceRefiner:
             bindings={**state.bindings, **bindings},
         )
 
-    def _putdown_motion(
+    def putdown_motion(
         self,
         label: str,
         index: int,
@@ -1025,7 +1026,7 @@ class PickPlaceRefiner:
     ) -> StepSuccess | StepFailure:
         """tucked -> above (planned), -> place (straight), let go, -> retreat (straight), -> tucked."""
         arm = data.arm
-        lower, upper = self._arm_bounds(arm)
+        lower, upper = self.arm_bounds(arm)
         conf = state.conf
         res = self.settings.check_resolution
         tucked = conf.arm(arm)
@@ -1033,23 +1034,23 @@ class PickPlaceRefiner:
         def fail(message: str) -> StepFailure:
             return StepFailure(f"{what}: {message}", explain)
 
-        self._load(state)
-        free_held = self._arm_valid(conf, arm)
+        self.load(state)
+        free_held = self.arm_valid(conf, arm)
         for name, q in (("above", data.q_above), ("place", data.q_place)):
             if not free_held(q):
                 return fail(f"{name} pose in collision")
         if first_invalid(SpaceKind.JOINTS, (data.q_above, data.q_place), free_held, res) is not None:
             return fail("descent blocked")
-        self._load(after)
-        free_empty = self._arm_valid(conf, arm)
+        self.load(after)
+        free_empty = self.arm_valid(conf, arm)
         if first_invalid(SpaceKind.JOINTS, (data.q_place, data.q_retreat), free_empty, res) is not None:
             return fail("retreat blocked")
-        self._load(state)
-        carry = self._plan(SpaceKind.JOINTS, lower, upper, tucked, data.q_above, free_held)
+        self.load(state)
+        carry = self.plan_motion(SpaceKind.JOINTS, lower, upper, tucked, data.q_above, free_held)
         if carry is None:
             return fail(f"no arm path to above the location ({self.last_motion_failure})")
-        self._load(after)
-        back = self._plan(SpaceKind.JOINTS, lower, upper, data.q_retreat, tucked, free_empty)
+        self.load(after)
+        back = self.plan_motion(SpaceKind.JOINTS, lower, upper, data.q_retreat, tucked, free_empty)
         if back is None:
             return fail(f"no arm path back to the tucked pose ({self.last_motion_failure})")
         segments = (
@@ -1061,7 +1062,7 @@ class PickPlaceRefiner:
         return StepSuccess(segments, after)
 
     # failure explanation (GetMPErrors) ---------------------------------------------------
-    def _blockers_along(
+    def blockers_along(
         self,
         state: GeoState,
         held: Sequence[Attachment],
@@ -1072,19 +1073,21 @@ class PickPlaceRefiner:
         plan_around: bool,
     ) -> set[str]:
         """Movables that a motion collides with when it is planned with every movable ignored."""
-        self._load(state, held)
+        self.load(state, held)
         carried = {h.obj for h in held}
         ignore = self.movables - carried
         path: tuple[Vector, ...] | None = (start, goal)
         if plan_around:
-            lower, upper = self._arm_bounds(arm)
-            path = self._plan(SpaceKind.JOINTS, lower, upper, start, goal, self._arm_valid(conf, arm, ignore))
+            lower, upper = self.arm_bounds(arm)
+            path = self.plan_motion(
+                SpaceKind.JOINTS, lower, upper, start, goal, self.arm_valid(conf, arm, ignore)
+            )
         if path is None:
             return set()
-        blockers = self._path_hits(conf, arm, path, resolution=self.settings.resolution)
+        blockers = self.path_hits(conf, arm, path, resolution=self.settings.resolution)
         return (blockers & self.movables) - carried
 
-    def _path_hits(
+    def path_hits(
         self,
         conf: RobotConf,
         arm: str,
@@ -1101,12 +1104,6 @@ class PickPlaceRefiner:
                 hits |= self.scene.checker.colliding(conf.with_arm(arm, q), ignore, stop_at_first=False)
         return hits
 
-    def _pick_facts(
-        self, action: GroundAction, blockers: set[str], state: GeoState, data: PickData
-    ) -> list[Atom]:
-        obj, _, _, grasp_ref = action.args[:4]
-        return [("obstructs", b, grasp_ref) for b in sorted(blockers)]
-
     def _transit_blockers(
         self,
         state: GeoState,
@@ -1120,21 +1117,21 @@ class PickPlaceRefiner:
         """What else a planned (transit) motion must have removed, given that `known` goes anyway:
         nothing if a path exists around every other movable, else the movables along a path that
         ignores them all. So a failure teaches only obstructions no path could avoid, where it can."""
-        self._load(state, held)
+        self.load(state, held)
         carried = {h.obj for h in held}
-        lower, upper = self._arm_bounds(arm)
-        around = self._arm_valid(conf, arm, frozenset(known - carried))
-        if self._plan(SpaceKind.JOINTS, lower, upper, start, goal, around) is not None:
+        lower, upper = self.arm_bounds(arm)
+        around = self.arm_valid(conf, arm, frozenset(known - carried))
+        if self.plan_motion(SpaceKind.JOINTS, lower, upper, start, goal, around) is not None:
             return set()
-        return self._blockers_along(state, held, conf, arm, start, goal, True)
+        return self.blockers_along(state, held, conf, arm, start, goal, True)
 
     def _pick_blockers(self, state: GeoState, data: PickData, held: Attachment, tucked: ArmConf) -> set[str]:
         """Movables in the way of a pick: those the fixed approach and lift run into, then those
         no path between the tucked arm and the approach can avoid."""
         conf, arm = state.conf, data.arm
         with_object = (*state.held, held)
-        blockers = self._blockers_along(state, state.held, conf, arm, data.q_pre, data.q_grasp, False)
-        blockers |= self._blockers_along(state, with_object, conf, arm, data.q_grasp, data.q_raise, False)
+        blockers = self.blockers_along(state, state.held, conf, arm, data.q_pre, data.q_grasp, False)
+        blockers |= self.blockers_along(state, with_object, conf, arm, data.q_grasp, data.q_raise, False)
         blockers |= self._transit_blockers(state, state.held, conf, arm, tucked, data.q_pre, blockers)
         blockers |= self._transit_blockers(state, with_object, conf, arm, data.q_raise, tucked, blockers)
         return blockers
@@ -1144,11 +1141,47 @@ class PickPlaceRefiner:
     ) -> set[str]:
         """Movables in the way of a put-down, in the same order as for a pick."""
         conf, arm = state.conf, data.arm
-        blockers = self._blockers_along(state, state.held, conf, arm, data.q_above, data.q_place, False)
-        blockers |= self._blockers_along(after, after.held, conf, arm, data.q_place, data.q_retreat, False)
+        blockers = self.blockers_along(state, state.held, conf, arm, data.q_above, data.q_place, False)
+        blockers |= self.blockers_along(after, after.held, conf, arm, data.q_place, data.q_retreat, False)
         blockers |= self._transit_blockers(state, state.held, conf, arm, tucked, data.q_above, blockers)
         blockers |= self._transit_blockers(after, after.held, conf, arm, data.q_retreat, tucked, blockers)
         return blockers
+
+
+def table_bounds(table: Any) -> tuple[Vector, Vector]:
+    """Where the base may go by default: the table with BASE_MARGIN around it, any heading."""
+    t, margin = table, BASE_MARGIN
+    lower = (t.center[0] - t.size[0] / 2 - margin, t.center[1] - t.size[1] / 2 - margin, -math.pi)
+    upper = (t.center[0] + t.size[0] / 2 + margin, t.center[1] + t.size[1] / 2 + margin, math.pi)
+    return lower, upper
+
+
+def table_top_box(table: Any, obj: Any) -> Box:
+    """Where `obj`'s axis may be put down by default: (x_min, x_max, y_min, y_max), the whole table
+    top less the object's radius and 2 cm."""
+    t, margin = table, obj.radius + 0.02
+    return (
+        t.center[0] - t.size[0] / 2 + margin,
+        t.center[0] + t.size[0] / 2 - margin,
+        t.center[1] - t.size[1] / 2 + margin,
+        t.center[1] + t.size[1] / 2 - margin,
+    )
+
+
+def centre_point(state: GeoState, obj: str) -> Point:
+    """Where the fingers close on `obj` by default: its centre."""
+    return state.object_poses[obj][0]  # type: ignore[return-value]
+
+
+def side_reach(focus: Point, approach: float, obj: str | None, state: GeoState) -> Pose:
+    """The nominal grasp a base-pose generator checks by default: a side grasp facing the arm."""
+    return grasps.side_grasp_tool_pose(focus, approach, 0.0)
+
+
+def obstructions_of_grasp(action: GroundAction, blockers: set[str], state: GeoState, data: Any) -> list[Atom]:
+    """What a failed pick teaches by default: `(obstructs b gp_o)` for each blocker b."""
+    grasp = action.args[3]
+    return [("obstructs", b, grasp) for b in sorted(blockers)]
 
 
 def obstruction_facts(state: GeoState, blockers: set[str], loc: str) -> list[Atom]:

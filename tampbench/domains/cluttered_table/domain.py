@@ -32,7 +32,7 @@ DOMAIN = DomainSpec(
     initial_problem=model.initial_problem,
     n_objects=lambda instance: len(instance.objects),
     scene="tampbench.domains.cluttered_table.scene:build_scene",
-    refiner="tampbench.domains.cluttered_table.refiner:ClutteredTableRefiner",
+    refiner="tampbench.manipulation.refiner:PickPlaceRefiner",  # the shared refiner as it is
     validator="tampbench.domains.cluttered_table.validation:validate",
     # the task planner reads the objects that can matter; runs of moves are refined as one
     task_view=relevant_part,

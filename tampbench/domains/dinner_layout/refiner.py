@@ -21,7 +21,7 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Iterator, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -97,22 +97,31 @@ def explain_nothing() -> list[Atom]:
     return []  # no obstruction facts in this domain
 
 
-class DinnerRefiner(PickPlaceRefiner):
-    """Refiner of the dinner layout; builds on the shared pick-and-place refiner's grasp checks and
-    arm motions."""
+class DinnerRefiner:
+    """Refiner of the dinner layout: its own actions (stances in the rooms, grasps from above and by
+    the rim, place settings, the tray, stacking, handoffs) on top of the shared pick-and-place
+    refiner's grasp checks and arm motions, which it holds with the dinner's movables (the pieces
+    and the tray), both rooms as the base's bounds, and grasps that must be free of everything."""
 
     def __init__(
         self, scene: DinnerScene, motion_planner: Any, settings: RefinerSettings, deadline: float
     ) -> None:
         self.instance: DinnerInstance = scene.instance  # type: ignore[assignment]
-        super().__init__(scene, motion_planner, settings, deadline)  # type: ignore[arg-type]
-
-    def _movable_names(self) -> frozenset[str]:
-        return frozenset(self.instance.object_names) | {TRAY}
-
-    def _base_bounds(self) -> tuple[tuple[float, ...], tuple[float, ...]]:
-        """Both rooms: from behind the kitchen stance to past the dining table."""
-        return (-1.2, -1.4, -math.pi), (1.0, self.instance.room_distance + 1.4, math.pi)
+        # nothing here to rank samples by: pose generators yield them as drawn
+        self.settings = replace(settings, candidate_order="random")
+        self.scene = scene
+        self.deadline = deadline
+        rooms = (-1.2, -1.4, -math.pi), (1.0, self.instance.room_distance + 1.4, math.pi)
+        self.shared = PickPlaceRefiner(
+            scene,  # type: ignore[arg-type]
+            motion_planner,
+            self.settings,
+            deadline,
+            movables=frozenset(self.instance.object_names) | {TRAY},
+            base_bounds=rooms,  # both rooms: from behind the kitchen stance to past the dining table
+            generator_ignore=lambda obj: frozenset(),  # no obstruction facts here: free of everything
+        )
+        self.counters = self.shared.counters
 
     def initial_state(self) -> GeoState:
         start = tuple(self.instance.robot_start)
@@ -121,16 +130,6 @@ class DinnerRefiner(PickPlaceRefiner):
             object_poses=self.scene.initial_object_poses(),  # type: ignore[arg-type]
             bindings={},
         )
-
-    def _ranked(self, samples: Iterator[tuple[int, Candidate]]) -> Iterator[Candidate]:
-        """The first `samples_per_reference` samples as drawn (nothing here to rank them by)."""
-        for count, (_, candidate) in enumerate(samples, start=1):
-            yield candidate
-            if count >= self.settings.samples_per_reference:
-                return
-
-    def _generator_ignore(self, obj: str) -> frozenset[str]:
-        return frozenset()  # no obstruction facts here: a grasp must be free of everything
 
     # where things are ------------------------------------------------------------------------
     def _table_height(self) -> float:
@@ -145,7 +144,7 @@ class DinnerRefiner(PickPlaceRefiner):
     ) -> Iterator[Candidate]:
         action = plan[index]
         rng = np.random.default_rng(seed)
-        self._load(state)
+        self.shared.load(state)
         name, args = action.name, action.args
         if name in ("move", "move-with-tray"):
             return self._stance_candidates(args[1], state, rng)
@@ -183,7 +182,7 @@ class DinnerRefiner(PickPlaceRefiner):
                 round(nominal[1] + jitter[1], 4),
                 round(nominal[2] + jitter[2], 4),
             )
-            if not self._free(state.conf.with_base(base)) or not self._tray_lands(state, base):
+            if not self.shared.free(state.conf.with_base(base)) or not self._tray_lands(state, base):
                 continue
             found += 1
             yield Candidate(
@@ -224,7 +223,7 @@ class DinnerRefiner(PickPlaceRefiner):
     ) -> Iterator[Candidate]:
         if state.holding(arm) is not None or any(h.obj == obj for h in state.held):
             return
-        yield from self._ranked(self._grasp_samples_of(state, obj, arm, rng))
+        yield from self.shared.ranked(self._grasp_samples_of(state, obj, arm, rng))
 
     def _grasp_samples_of(
         self, state: GeoState, obj: str, arm: str, rng: np.random.Generator
@@ -232,7 +231,7 @@ class DinnerRefiner(PickPlaceRefiner):
         """Cups across the top, fingers closing across the arm's direction give or take
         `approach_spread`; bowls by the rim on the arm's side, fingers closing across the rim."""
         piece = self.instance.piece(obj)
-        arm_base = self._arm_base(state.conf.base, arm)
+        arm_base = self.shared.arm_base(state.conf.base, arm)
         (x, y, z), _ = state.object_poses[obj]
         top = z + piece.height / 2
         facing = math.atan2(y - arm_base[0][1], x - arm_base[0][0])
@@ -249,7 +248,7 @@ class DinnerRefiner(PickPlaceRefiner):
                 yaw = facing + float(rng.uniform(-spread, spread))
                 point, what = (x, y, top - CUP_GRASP_DEPTH), f"from above, yaw {yaw:.2f} rad"
             tool = grasps.top_grasp_tool_pose(point, yaw)
-            checked = self._checked_grasp(
+            checked = self.shared.checked_grasp(
                 state, obj, arm, tool, grasps.raised(tool, grasps.APPROACH_DISTANCE), TOP_SEEDS, rng
             )
             if checked is not None:
@@ -267,7 +266,7 @@ class DinnerRefiner(PickPlaceRefiner):
         held = state.holding(arm)
         if held is None or held.obj != obj:
             return
-        yield from self._ranked(self._placement_samples_at(state, obj, arm, held, xy, support_z, rng))
+        yield from self.shared.ranked(self._placement_samples_at(state, obj, arm, held, xy, support_z, rng))
 
     def _placement_samples_at(
         self,
@@ -282,28 +281,28 @@ class DinnerRefiner(PickPlaceRefiner):
         """The piece upright at `xy` on a surface at `support_z`, turned about its axis so that the
         hand comes from above on the arm's side; the hand rises straight up after letting go."""
         piece = self.instance.piece(obj)
-        arm_base = self._arm_base(state.conf.base, arm)
+        arm_base = self.shared.arm_base(state.conf.base, arm)
         rest = tuple(h for h in state.held if h.arm != arm)
         for _ in range(self.settings.raw_samples):
             if time.perf_counter() > self.deadline:
                 return
             placed = piece_pose(piece, xy[0], xy[1], support_z, float(rng.uniform(-math.pi, math.pi)))
             tool = multiply(placed, invert(held.tool_to_object))
-            q_place = self._ik(arm_base, tool, TOP_SEEDS, rng)
+            q_place = self.shared.ik(arm_base, tool, TOP_SEEDS, rng)
             if q_place is None:
                 continue
-            q_above = self._ik(arm_base, grasps.raised(tool), [q_place], rng)
-            q_retreat = self._ik(arm_base, grasps.raised(tool, RELEASE_LIFT), [q_place], rng)
+            q_above = self.shared.ik(arm_base, grasps.raised(tool), [q_place], rng)
+            q_retreat = self.shared.ik(arm_base, grasps.raised(tool, RELEASE_LIFT), [q_place], rng)
             if q_above is None or q_retreat is None:
                 continue
-            self._load(state)
+            self.shared.load(state)
             if not (
-                self._free(state.conf.with_arm(arm, q_above))
-                and self._free(state.conf.with_arm(arm, q_place))
+                self.shared.free(state.conf.with_arm(arm, q_above))
+                and self.shared.free(state.conf.with_arm(arm, q_place))
             ):
                 continue
-            self._load(GeoState(state.conf, {**state.object_poses, obj: placed}, rest))
-            if not self._free(state.conf.with_arm(arm, q_retreat)):
+            self.shared.load(GeoState(state.conf, {**state.object_poses, obj: placed}, rest))
+            if not self.shared.free(state.conf.with_arm(arm, q_retreat)):
                 continue
             yield (
                 0,
@@ -372,7 +371,7 @@ class DinnerRefiner(PickPlaceRefiner):
             for _, give in self._placement_samples_at(
                 state, obj, giver, held, (spot[0], spot[1]), self._table_height(), rng
             ):
-                after = self._after_putdown(state, obj, give.data, {})
+                after = self.shared.after_putdown(state, obj, give.data, {})
                 take = next(self._grasp_samples_of(after, obj, taker, rng), None)
                 if take is not None:
                     found += 1
@@ -410,24 +409,24 @@ class DinnerRefiner(PickPlaceRefiner):
                 return
             confs = []
             for arm, tool in zip(("left", "right"), tools, strict=True):
-                arm_base = self._arm_base(state.conf.base, arm)
-                q = self._ik(arm_base, tool, TOP_SEEDS, rng)
+                arm_base = self.shared.arm_base(state.conf.base, arm)
+                q = self.shared.ik(arm_base, tool, TOP_SEEDS, rng)
                 if q is None:
                     break
-                pre = self._ik(arm_base, grasps.raised(tool, grasps.APPROACH_DISTANCE), [q], rng)
-                up = self._ik(arm_base, grasps.raised(tool, TRAY_LIFT), [q], rng)
+                pre = self.shared.ik(arm_base, grasps.raised(tool, grasps.APPROACH_DISTANCE), [q], rng)
+                up = self.shared.ik(arm_base, grasps.raised(tool, TRAY_LIFT), [q], rng)
                 if pre is None or up is None:
                     break
                 confs.append((pre, q, up))
             if len(confs) < 2:
                 continue
             (pre_l, q_l, up_l), (pre_r, q_r, up_r) = confs
-            self._load(state)
+            self.shared.load(state)
             grasping = state.conf.with_arm("left", q_l).with_arm("right", q_r)
             if not (
-                self._free(state.conf.with_arm("left", pre_l))
-                and self._free(grasping.with_arm("right", pre_r))
-                and self._free(grasping)
+                self.shared.free(state.conf.with_arm("left", pre_l))
+                and self.shared.free(grasping.with_arm("right", pre_r))
+                and self.shared.free(grasping)
             ):
                 continue
             robot = self.scene.robot
@@ -442,8 +441,8 @@ class DinnerRefiner(PickPlaceRefiner):
                 )
                 for name in (TRAY, *self._on_tray(state))
             )
-            self._load(state, (*state.held, *carried))
-            if not self._free(state.conf.with_arm("left", up_l).with_arm("right", up_r)):
+            self.shared.load(state, (*state.held, *carried))
+            if not self.shared.free(state.conf.with_arm("left", up_l).with_arm("right", up_r)):
                 continue
             found += 1
             yield Candidate(
@@ -462,13 +461,13 @@ class DinnerRefiner(PickPlaceRefiner):
         robot.set_conf(state.conf)
         downs, releases = [], []
         for arm in ("left", "right"):
-            arm_base = self._arm_base(state.conf.base, arm)
+            arm_base = self.shared.arm_base(state.conf.base, arm)
             tool = robot.tool_pose(arm)
             lowered = grasps.raised(tool, -TRAY_LIFT)
-            q_down = self._ik(arm_base, lowered, [state.conf.arm(arm)], rng)
+            q_down = self.shared.ik(arm_base, lowered, [state.conf.arm(arm)], rng)
             if q_down is None:
                 return
-            q_release = self._ik(arm_base, grasps.raised(lowered, RELEASE_LIFT), [q_down], rng)
+            q_release = self.shared.ik(arm_base, grasps.raised(lowered, RELEASE_LIFT), [q_down], rng)
             if q_release is None:
                 return
             downs.append(q_down)
@@ -489,17 +488,17 @@ class DinnerRefiner(PickPlaceRefiner):
     ) -> StepSuccess | StepFailure:
         name, args = action.name, action.args
         if name in ("move", "move-with-tray"):
-            return self._refine_move(action, candidate, state, index)
+            return self.shared.refine_move(action, candidate, state, index)
         if name in ("pick-near", "pick-far", "take-from-tray", "unstack-from-tray"):
-            return self._pick_motion(
+            return self.shared.pick_motion(
                 str(action), index, args[0], candidate.data, state, candidate.bindings, explain_nothing
             )
         if name in ("place-near", "place-far", "put-on-tray", "stack-on-tray"):
             if isinstance(candidate.data, Refusal):  # by the stackability module: no pose helps
                 refusal: Refusal = candidate.data
                 return StepFailure(refusal.message, lambda: list(refusal.facts), definite=True)
-            after = self._after_putdown(state, args[0], candidate.data, candidate.bindings)
-            return self._putdown_motion(
+            after = self.shared.after_putdown(state, args[0], candidate.data, candidate.bindings)
+            return self.shared.putdown_motion(
                 str(action),
                 index,
                 f"{name} {args[0]}",
@@ -520,13 +519,13 @@ class DinnerRefiner(PickPlaceRefiner):
     ) -> StepSuccess | StepFailure:
         data: HandoffData = candidate.data
         obj = action.args[0]
-        after = self._after_putdown(state, obj, data.give, {})
-        given = self._putdown_motion(
+        after = self.shared.after_putdown(state, obj, data.give, {})
+        given = self.shared.putdown_motion(
             str(action), index, f"handoff {obj}", obj, data.give, state, after, explain_nothing
         )
         if isinstance(given, StepFailure):
             return given
-        taken = self._pick_motion(
+        taken = self.shared.pick_motion(
             str(action), index, obj, data.take, given.end, candidate.bindings, explain_nothing
         )
         if isinstance(taken, StepFailure):
@@ -554,15 +553,15 @@ class DinnerRefiner(PickPlaceRefiner):
         label = str(action)
         conf = state.conf
         segments: list[Segment] = []
-        self._load(state)
+        self.shared.load(state)
         for k, arm in enumerate(("left", "right")):
-            lower, upper = self._arm_bounds(arm)
-            reach = self._plan(
-                SpaceKind.JOINTS, lower, upper, conf.arm(arm), data.pre[k], self._arm_valid(conf, arm)
+            lower, upper = self.shared.arm_bounds(arm)
+            reach = self.shared.plan_motion(
+                SpaceKind.JOINTS, lower, upper, conf.arm(arm), data.pre[k], self.shared.arm_valid(conf, arm)
             )
             if reach is None:
                 return StepFailure(
-                    f"lift-tray: no {arm} arm path to the tray ({self.last_motion_failure})",
+                    f"lift-tray: no {arm} arm path to the tray ({self.shared.last_motion_failure})",
                     segments=tuple(segments),
                 )
             if not self._straight(conf, arm, data.pre[k], data.grasp[k]):
@@ -581,7 +580,7 @@ class DinnerRefiner(PickPlaceRefiner):
                 ),
             ]
             conf = conf.with_arm(arm, data.grasp[k])
-        self._load(state, (*state.held, *data.carried))
+        self.shared.load(state, (*state.held, *data.carried))
         both = (conf.part(BOTH), (*data.lift[0], *data.lift[1]))
         if not self._straight(conf, BOTH, *both):
             return StepFailure("lift-tray: the lift is blocked", segments=tuple(segments))
@@ -600,7 +599,7 @@ class DinnerRefiner(PickPlaceRefiner):
         data: TrayDownData = candidate.data
         label = str(action)
         conf = state.conf
-        self._load(state)
+        self.shared.load(state)
         lowered = (*data.down[0], *data.down[1])
         if not self._straight(conf, BOTH, conf.part(BOTH), lowered):
             return StepFailure("set-tray-down: the lowering is blocked")
@@ -613,25 +612,26 @@ class DinnerRefiner(PickPlaceRefiner):
             tuple(h for h in state.held if h.obj not in carried),
             {**state.bindings, **candidate.bindings},
         )
-        self._load(after)
+        self.shared.load(after)
         for k, arm in enumerate(("left", "right")):
             if not self._straight(conf, arm, data.down[k], data.release[k]):
                 return StepFailure(
                     f"set-tray-down: the {arm} hand cannot rise off the rim", segments=tuple(segments)
                 )
             conf = conf.with_arm(arm, data.release[k])
-            lower, upper = self._arm_bounds(arm)
-            tuck = self._plan(
+            lower, upper = self.shared.arm_bounds(arm)
+            tuck = self.shared.plan_motion(
                 SpaceKind.JOINTS,
                 lower,
                 upper,
                 data.release[k],
                 RobotConf.tucked(conf.base).arm(arm),
-                self._arm_valid(conf, arm),
+                self.shared.arm_valid(conf, arm),
             )
             if tuck is None:
                 return StepFailure(
-                    f"set-tray-down: no {arm} arm path back to the tucked pose ({self.last_motion_failure})",
+                    f"set-tray-down: no {arm} arm path back to the tucked pose "
+                    f"({self.shared.last_motion_failure})",
                     segments=tuple(segments),
                 )
             segments += [

@@ -26,8 +26,17 @@ from tampbench.domains.drawer.spec import INNER
 from tampbench.interface.refinement import Candidate, GeoState, StepFailure, StepSuccess
 from tampbench.interface.trajectory import Segment
 from tampbench.manipulation import grasps
-from tampbench.manipulation.refiner import REACH_SEEDS, TOP_SEEDS, PickData, PickPlaceRefiner
-from tampbench.motion.query import SpaceKind, first_invalid
+from tampbench.manipulation.refiner import (
+    REACH_SEEDS,
+    TOP_SEEDS,
+    PickData,
+    PickPlaceRefiner,
+    RefinerSettings,
+    obstructions_of_grasp,
+    side_reach,
+    table_top_box,
+)
+from tampbench.motion.query import MotionPlanner, SpaceKind, first_invalid
 from tampbench.taskplan.pddl import Atom, GroundAction
 from tampbench.world.collision import Attachment
 from tampbench.world.robot import ArmConf, RobotConf
@@ -56,38 +65,51 @@ def drawer_pose(pull: float) -> Pose:
     return ((pull, 0.0, 0.0), IDENTITY_QUAT)
 
 
-class DrawerRefiner(PickPlaceRefiner):
-    scene: DrawerScene
+class DrawerRefiner:
+    """The drawer's `Refiner`: its own actions (open-drawer, pick-from-drawer, moves that may run
+    into the drawer) on top of the shared pick-and-place refiner, which it holds with the drawer's
+    hooks (the drawer's opening kept among the object poses, objects in the drawer taken from
+    above and higher up, put-downs in the goal region)."""
 
-    def __init__(self, *args, **kwargs) -> None:  # type: ignore[no-untyped-def]
-        super().__init__(*args, **kwargs)
+    def __init__(
+        self, scene: DrawerScene, motion_planner: MotionPlanner, settings: RefinerSettings, deadline: float
+    ) -> None:
         # the counter is small and the cabinet large: most random base poses collide (cheaply)
         self.settings = replace(
-            self.settings, base_samples=max(self.settings.base_samples, 400), base_radius=(0.30, 0.75)
+            settings, base_samples=max(settings.base_samples, 400), base_radius=(0.30, 0.75)
         )
+        self.scene = scene
+        self.deadline = deadline
+        self.shared = PickPlaceRefiner(
+            scene,  # type: ignore[arg-type]
+            motion_planner,
+            self.settings,
+            deadline,
+            scene_parts=self._parts,
+            initial_poses={DRAWER: drawer_pose(0.0)},
+            initial_bindings={PULL_CLOSED: 0.0},
+            grasp_point=self._grasp_point,
+            reach_tool=self._reach_tool,
+            location_box=self._location_box,
+            pick_facts=self._pick_facts,
+        )
+        self.counters = self.shared.counters
 
     @property
     def cabinet(self):  # type: ignore[no-untyped-def]
         return self.scene.cabinet
 
     def initial_state(self) -> GeoState:
-        state = super().initial_state()
-        return GeoState(
-            conf=state.conf,
-            object_poses={**state.object_poses, DRAWER: drawer_pose(0.0)},
-            held=state.held,
-            bindings={**state.bindings, PULL_CLOSED: 0.0},
-        )
+        return self.shared.initial_state()
 
     @staticmethod
     def pull_of(state: GeoState) -> float:
         return float(state.object_poses[DRAWER][0][0])
 
-    def _load(self, state: GeoState, held: Sequence[Attachment] | None = None) -> None:
+    def _parts(self, state: GeoState) -> dict[str, Pose]:
+        """The drawer opened as far as `state` says; the poses of the other bodies."""
         self.cabinet.set_pull(self.pull_of(state))
-        checker = self.scene.checker
-        checker.set_attachments(state.held if held is None else held)
-        checker.set_scene({k: v for k, v in state.object_poses.items() if k != DRAWER})
+        return {k: v for k, v in state.object_poses.items() if k != DRAWER}
 
     def _in_drawer(self, state: GeoState, obj: str) -> bool:
         """Whether `obj` stands on the drawer's floor (not held, not on the counter)."""
@@ -108,12 +130,12 @@ class DrawerRefiner(PickPlaceRefiner):
     ) -> Pose:
         if obj is not None and self._in_drawer(state, obj):
             return grasps.top_grasp_tool_pose(focus, approach)  # the hand's thin side to the drawer front
-        return super()._reach_tool(focus, approach, obj, state)
+        return side_reach(focus, approach, obj, state)
 
     def _location_box(self, obj: str) -> tuple[float, float, float, float]:
         region = self.scene.instance.goal_region
         if obj != INNER or region is None:
-            return super()._location_box(obj)
+            return table_top_box(self.scene.instance.table, self.scene.instance.obj(obj))
         margin = self.scene.instance.obj(obj).radius
         x_min, x_max, y_min, y_max = region
         return (
@@ -129,14 +151,14 @@ class DrawerRefiner(PickPlaceRefiner):
     ) -> Iterator[Candidate]:
         action = plan[index]
         rng = np.random.default_rng(seed)
-        self._load(state)
+        self.shared.load(state)
         if action.name == "move" and action.args[1] == OPEN_BASE:
             return self._open_base_candidates(action, state, rng)
         if action.name == "open-drawer":
             return self._open_candidates(action, state, rng)
         if action.name == "pick-from-drawer":
             return self._drawer_pick_candidates(action, state, rng)
-        return super().candidates(plan, index, state, seed)
+        return self.shared.candidates(plan, index, state, seed)
 
     def _drawer_pick_candidates(
         self, action: GroundAction, state: GeoState, rng: np.random.Generator
@@ -144,7 +166,7 @@ class DrawerRefiner(PickPlaceRefiner):
         obj, arm, _, grasp_ref, _ = action.args
         if state.holding(arm) is not None or not self._in_drawer(state, obj):
             return
-        yield from self._ranked(self._top_grasp_samples(state, obj, arm, grasp_ref, rng))
+        yield from self.shared.ranked(self._top_grasp_samples(state, obj, arm, grasp_ref, rng))
 
     def _top_grasp_samples(
         self, state: GeoState, obj: str, arm: str, grasp_ref: str, rng: np.random.Generator
@@ -152,7 +174,7 @@ class DrawerRefiner(PickPlaceRefiner):
         """Grasps from above (the drawer's front panel stands higher than its contents, so no side
         grasp gets past it): fingers closing across the arm's direction, give or take
         `approach_spread`; pregrasp above, lift straight up."""
-        arm_base = self._arm_base(state.conf.base, arm)
+        arm_base = self.shared.arm_base(state.conf.base, arm)
         point = self._grasp_point(state, obj)
         (ax, ay, _), _ = arm_base
         facing = math.atan2(point[1] - ay, point[0] - ax)  # fingers across it: the hand's thin side out
@@ -163,7 +185,7 @@ class DrawerRefiner(PickPlaceRefiner):
             yaw = facing + float(rng.uniform(-spread, spread))
             tool = grasps.top_grasp_tool_pose(point, yaw)
             pregrasp = grasps.raised(tool, grasps.APPROACH_DISTANCE)
-            checked = self._checked_grasp(state, obj, arm, tool, pregrasp, TOP_SEEDS, rng)
+            checked = self.shared.checked_grasp(state, obj, arm, tool, pregrasp, TOP_SEEDS, rng)
             if checked is None:
                 continue
             touched, data = checked
@@ -190,8 +212,8 @@ class DrawerRefiner(PickPlaceRefiner):
                 if time.perf_counter() > self.deadline:
                     return
                 arm = arms[int(rng.integers(len(arms)))]
-                self._load(state)  # generators are lazy: refinement may have loaded another state
-                sample = self._sample_base_near(middle, arm, state, rng)
+                self.shared.load(state)  # generators are lazy: refinement may have loaded another state
+                sample = self.shared.sample_base_near(middle, arm, state, rng)
                 if sample is None or not self._can_pull_from(sample[0], arm, rng):
                     continue
                 base, touched = sample
@@ -202,15 +224,15 @@ class DrawerRefiner(PickPlaceRefiner):
                     ),
                 )
 
-        yield from self._ranked(samples())
+        yield from self.shared.ranked(samples())
 
     def _can_pull_from(self, base: tuple[float, float, float], arm: str, rng: np.random.Generator) -> bool:
         """Whether the arm reaches the handle both closed and fully pulled out from `base`."""
-        arm_base = self._arm_base(base, arm)
+        arm_base = self.shared.arm_base(base, arm)
         travel = self.cabinet.spec.travel
         return any(
-            self._ik(arm_base, self._handle_tool(0.0, roll), REACH_SEEDS, rng, 1) is not None
-            and self._ik(arm_base, self._handle_tool(travel, roll), REACH_SEEDS, rng, 1) is not None
+            self.shared.ik(arm_base, self._handle_tool(0.0, roll), REACH_SEEDS, rng, 1) is not None
+            and self.shared.ik(arm_base, self._handle_tool(travel, roll), REACH_SEEDS, rng, 1) is not None
             for roll in grasps.ROLLS
         )
 
@@ -229,7 +251,7 @@ class DrawerRefiner(PickPlaceRefiner):
         wanted = self.settings.samples_per_reference + 2
         width = (travel - shortest) / wanted  # one value per stratum of the range, shortest first
         pulls = [shortest + width * (i + float(rng.uniform(0.0, 1.0))) for i in range(wanted)]
-        arm_base = self._arm_base(state.conf.base, arm)
+        arm_base = self.shared.arm_base(state.conf.base, arm)
         found = 0
         for pull in pulls:  # shortest first: open only as far as needed
             if found >= wanted or time.perf_counter() > self.deadline:
@@ -252,20 +274,22 @@ class DrawerRefiner(PickPlaceRefiner):
         self, state: GeoState, arm: str, arm_base: Pose, pull: float, rng: np.random.Generator
     ) -> OpenData | None:
         """IK for the whole opening; plan-independent checks only (movables ignored)."""
-        ignore = self.movables
+        ignore = self.shared.movables
         for roll in grasps.ROLLS:
-            self._load(state)
+            self.shared.load(state)
             handle = self._handle_tool(0.0, roll)
-            q_handle = self._ik(arm_base, handle, REACH_SEEDS, rng)
+            q_handle = self.shared.ik(arm_base, handle, REACH_SEEDS, rng)
             if q_handle is None:
                 continue
-            q_pre = self._ik(arm_base, grasps.backed_off(handle, 0.0, HANDLE_APPROACH), [q_handle], rng, 0)
+            q_pre = self.shared.ik(
+                arm_base, grasps.backed_off(handle, 0.0, HANDLE_APPROACH), [q_handle], rng, 0
+            )
             if q_pre is None:
                 continue
             path, last = [], q_handle
             steps = max(1, math.ceil(pull / PULL_STEP))
             for step in range(1, steps + 1):
-                q = self._ik(arm_base, self._handle_tool(pull * step / steps, roll), [last], rng, 0)
+                q = self.shared.ik(arm_base, self._handle_tool(pull * step / steps, roll), [last], rng, 0)
                 if q is None or max(abs(a - b) for a, b in zip(q, last, strict=True)) > 0.3:
                     break
                 path.append(q)
@@ -273,8 +297,8 @@ class DrawerRefiner(PickPlaceRefiner):
             if len(path) < steps:
                 continue
             if not (
-                self._free(state.conf.with_arm(arm, q_pre), ignore)
-                and self._free(state.conf.with_arm(arm, q_handle), ignore)
+                self.shared.free(state.conf.with_arm(arm, q_pre), ignore)
+                and self.shared.free(state.conf.with_arm(arm, q_handle), ignore)
             ):
                 continue
             provisional = OpenData(arm, pull, q_pre, q_handle, tuple(path), q_handle)
@@ -301,8 +325,8 @@ class DrawerRefiner(PickPlaceRefiner):
         """Let go of the handle: back off towards the robot or, when the arm is folded, lift the
         fingers over the bar (scene loaded with the drawer opened)."""
         for away in (grasps.backed_off(handle, 0.0, RELEASE_BACKOFF), grasps.raised(handle, RELEASE_LIFT)):
-            q = self._ik(arm_base, away, [q_held], rng, 0)
-            if q is not None and not self._path_hits(conf, arm, (q_held, q), ignore):
+            q = self.shared.ik(arm_base, away, [q_held], rng, 0)
+            if q is not None and not self.shared.path_hits(conf, arm, (q_held, q), ignore):
                 return q
         return None
 
@@ -313,10 +337,10 @@ class DrawerRefiner(PickPlaceRefiner):
         if action.name == "open-drawer":
             return self._refine_open(action, candidate, state, index)
         if action.name == "pick-from-drawer":
-            return self._refine_pick(action, candidate, state, index)
+            return self.shared.refine_pick(action, candidate, state, index)
         if action.name == "move":
             return self._refine_base_move(action, candidate, state, index)
-        return super().refine(action, candidate, state, index)
+        return self.shared.refine(action, candidate, state, index)
 
     def _opened(self, state: GeoState, pull: float) -> dict[str, Pose]:
         poses = {**state.object_poses, DRAWER: drawer_pose(pull)}
@@ -342,7 +366,7 @@ class DrawerRefiner(PickPlaceRefiner):
         arm, _, _, pull_ref = action.args
         data: OpenData = candidate.data
         conf = state.conf
-        lower, upper = self._arm_bounds(arm)
+        lower, upper = self.shared.arm_bounds(arm)
         tucked = conf.arm(arm)
         after = GeoState(
             conf=conf,
@@ -353,37 +377,39 @@ class DrawerRefiner(PickPlaceRefiner):
 
         def explain() -> list[Atom]:
             hits = self._pull_hits(state, data, frozenset())
-            self._load(state)
-            blockers = set(hits) & self.movables
-            blockers |= self._blockers_along(state, state.held, conf, arm, tucked, data.q_pre, True)
+            self.shared.load(state)
+            blockers = set(hits) & self.shared.movables
+            blockers |= self.shared.blockers_along(state, state.held, conf, arm, tucked, data.q_pre, True)
             return [("drawer-blocked", b, pull_ref) for b in sorted(blockers - {INNER})]
 
         def fail(message: str) -> StepFailure:
             return StepFailure(f"open the drawer {data.pull:.2f} m: {message}", explain)
 
-        self._load(state)
-        free = self._arm_valid(conf, arm)
+        self.shared.load(state)
+        free = self.shared.arm_valid(conf, arm)
         res = self.settings.check_resolution
         if not (free(data.q_pre) and free(data.q_handle)):
             return fail("the handle is blocked")
         if first_invalid(SpaceKind.JOINTS, (data.q_pre, data.q_handle), free, res) is not None:
-            hits = self._path_hits(conf, arm, (data.q_pre, data.q_handle))
+            hits = self.shared.path_hits(conf, arm, (data.q_pre, data.q_handle))
             return fail(f"the approach to the handle runs into {sorted(hits)}")
         hits = self._pull_hits(state, data, frozenset())
         if hits:
             return fail(f"the pull runs into {sorted(hits)}")
-        self._load(after)
-        free_after = self._arm_valid(conf, arm)
+        self.shared.load(after)
+        free_after = self.shared.arm_valid(conf, arm)
         path = (data.pull_path[-1], data.q_release)
         if first_invalid(SpaceKind.JOINTS, path, free_after, res) is not None:
-            return fail(f"letting go of the handle runs into {sorted(self._path_hits(conf, arm, path))}")
-        back = self._plan(SpaceKind.JOINTS, lower, upper, data.q_release, tucked, free_after)
+            return fail(
+                f"letting go of the handle runs into {sorted(self.shared.path_hits(conf, arm, path))}"
+            )
+        back = self.shared.plan_motion(SpaceKind.JOINTS, lower, upper, data.q_release, tucked, free_after)
         if back is None:
-            return fail(f"no arm path back to the tucked pose ({self.last_motion_failure})")
-        self._load(state)
-        reach = self._plan(SpaceKind.JOINTS, lower, upper, tucked, data.q_pre, free)
+            return fail(f"no arm path back to the tucked pose ({self.shared.last_motion_failure})")
+        self.shared.load(state)
+        reach = self.shared.plan_motion(SpaceKind.JOINTS, lower, upper, tucked, data.q_pre, free)
         if reach is None:
-            return fail(f"no arm path to the handle ({self.last_motion_failure})")
+            return fail(f"no arm path to the handle ({self.shared.last_motion_failure})")
         label = str(action)
         segments = (
             Segment(index, label, "reach", arm, reach),
@@ -397,12 +423,12 @@ class DrawerRefiner(PickPlaceRefiner):
     def _refine_base_move(
         self, action: GroundAction, candidate: Candidate, state: GeoState, index: int
     ) -> StepSuccess | StepFailure:
-        result = super()._refine_move(action, candidate, state, index)
+        result = self.shared.refine_move(action, candidate, state, index)
         if isinstance(result, StepSuccess):
             return result
         target, drawer_state = action.args[1], action.args[2]
         goal = tuple(candidate.data)
-        self._load(state)
+        self.shared.load(state)
         hits = self.scene.checker.colliding(state.conf.with_base(goal), stop_at_first=False)  # type: ignore[arg-type]
         facts: list[Atom] = [("base-blocked", target, drawer_state)] if DRAWER in hits else []
         return StepFailure(result.message, lambda: facts)
@@ -410,11 +436,11 @@ class DrawerRefiner(PickPlaceRefiner):
     def _pick_facts(
         self, action: GroundAction, blockers: set[str], state: GeoState, data: PickData
     ) -> list[Atom]:
-        facts = super()._pick_facts(action, blockers, state, data)
+        facts = obstructions_of_grasp(action, blockers, state, data)
         if action.name != "pick-from-drawer":
             return facts
         obj, arm, _, _, pull_ref = action.args
-        self._load(state)
+        self.shared.load(state)
         held = Attachment(arm, obj, data.tool_to_object)
         static: set[str] = set()
         for q, carried in (
@@ -422,9 +448,9 @@ class DrawerRefiner(PickPlaceRefiner):
             (data.q_grasp, state.held),
             (data.q_raise, (*state.held, held)),
         ):
-            self._load(state, carried)
+            self.shared.load(state, carried)
             static |= self.scene.checker.colliding(
-                state.conf.with_arm(arm, q), self.movables, stop_at_first=False
+                state.conf.with_arm(arm, q), self.shared.movables, stop_at_first=False
             )
         if static & {DRAWER, CARCASS}:
             facts.append(("unreachable-at", obj, pull_ref))
