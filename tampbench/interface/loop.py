@@ -9,7 +9,7 @@ from typing import Any
 
 from tampbench.interface.refinement import GeoState, RefinedStep, Refiner
 from tampbench.interface.settings import InterfaceSettings
-from tampbench.interface.state_update import state_at, updated_state
+from tampbench.interface.state_update import replanning_state
 from tampbench.interface.tryrefine import (
     Mode,
     RefinementFound,
@@ -165,11 +165,17 @@ def interface_loop(
                 updates.append(update)
                 if failure.facts:
                     restart = failure.definite and settings.after_definite == "restart"
-                    if restart:
-                        new_state = updated_state(initial_state, (*definite_facts, *failure.facts))
-                    else:
-                        symbolic = state_at(problem, anchor_state, plan, anchor_step, failure.fail_step)
-                        new_state = updated_state(symbolic, failure.facts)
+                    new_state = replanning_state(
+                        problem,
+                        plan,
+                        failure.fail_step,
+                        failure.facts,
+                        restart=restart,
+                        initial_state=initial_state,
+                        definite_facts=definite_facts,
+                        anchor_state=anchor_state,
+                        anchor_step=anchor_step,
+                    )
                     result.state_updates += new_state not in answers  # a repeat asks nobody
                     answer = call_planner(new_state)
                     update["replan"] = answer.status.value if answer else "no time"

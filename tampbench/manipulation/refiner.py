@@ -40,6 +40,7 @@ from tampbench.interface.refinement import (
 )
 from tampbench.interface.trajectory import BASE, Segment
 from tampbench.manipulation import grasps
+from tampbench.manipulation.failure_facts import grasp_obstructions, putdown_obstructions
 from tampbench.manipulation.table import BASE_MARGIN, Scene, resting_pose
 from tampbench.motion.query import (
     CHECK_RESOLUTION,
@@ -204,7 +205,7 @@ class PickPlaceRefiner:
         self.reach_tool = reach_tool or side_reach
         self.location_box = location_box or (lambda obj: table_top_box(instance.table, instance.obj(obj)))
         self.generator_ignore = generator_ignore or (lambda obj: self.movables - {obj})
-        self.pick_facts = pick_facts or obstructions_of_grasp
+        self.pick_facts = pick_facts or grasp_obstructions
         target = getattr(scene.instance, "target", None)
         self.goal_objects = (
             frozenset(() if target is None else (target,)) if goal_objects is None else goal_objects
@@ -212,7 +213,7 @@ class PickPlaceRefiner:
         self.fixed_locations = dict(fixed_locations or {})
         self.reserved = tuple(reserved)
         self.base_redraws = base_redraws
-        self.putdown_facts = putdown_facts or obstruction_facts
+        self.putdown_facts = putdown_facts or putdown_obstructions
 
     # state of the pybullet scene -----------------------------------------------------------
     def initial_state(self) -> GeoState:
@@ -1176,17 +1177,6 @@ def centre_point(state: GeoState, obj: str) -> Point:
 def side_reach(focus: Point, approach: float, obj: str | None, state: GeoState) -> Pose:
     """The nominal grasp a base-pose generator checks by default: a side grasp facing the arm."""
     return grasps.side_grasp_tool_pose(focus, approach, 0.0)
-
-
-def obstructions_of_grasp(action: GroundAction, blockers: set[str], state: GeoState, data: Any) -> list[Atom]:
-    """What a failed pick teaches by default: `(obstructs b gp_o)` for each blocker b."""
-    grasp = action.args[3]
-    return [("obstructs", b, grasp) for b in sorted(blockers)]
-
-
-def obstruction_facts(state: GeoState, blockers: set[str], loc: str) -> list[Atom]:
-    """What a put-down at `loc` that `blockers` stand in the way of teaches: `(pdobstructs b loc)`."""
-    return [("pdobstructs", b, loc) for b in sorted(blockers)]
 
 
 def in_the_way(touched: set[str], later: frozenset[str], goals: frozenset[str]) -> tuple[int, int, int]:

@@ -26,13 +26,13 @@ from tampbench.domains.drawer.spec import INNER
 from tampbench.interface.refinement import Candidate, GeoState, StepFailure, StepSuccess
 from tampbench.interface.trajectory import Segment
 from tampbench.manipulation import grasps
+from tampbench.manipulation.failure_facts import grasp_obstructions
 from tampbench.manipulation.refiner import (
     REACH_SEEDS,
     TOP_SEEDS,
     PickData,
     PickPlaceRefiner,
     RefinerSettings,
-    obstructions_of_grasp,
     side_reach,
     table_top_box,
 )
@@ -436,7 +436,7 @@ class DrawerRefiner:
     def _pick_facts(
         self, action: GroundAction, blockers: set[str], state: GeoState, data: PickData
     ) -> list[Atom]:
-        facts = obstructions_of_grasp(action, blockers, state, data)
+        facts = grasp_obstructions(action, blockers, state, data)
         if action.name != "pick-from-drawer":
             return facts
         obj, arm, _, _, pull_ref = action.args

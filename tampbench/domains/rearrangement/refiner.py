@@ -10,7 +10,8 @@ from collections.abc import Mapping
 from tampbench.domains.rearrangement.spec import AISLE, RearrangementInstance
 from tampbench.interface.pose_references import goal_ref
 from tampbench.interface.refinement import GeoState
-from tampbench.manipulation.refiner import PickPlaceRefiner, RefinerSettings, obstruction_facts
+from tampbench.manipulation.failure_facts import putdown_obstructions
+from tampbench.manipulation.refiner import PickPlaceRefiner, RefinerSettings
 from tampbench.manipulation.table import Scene
 from tampbench.motion.query import MotionPlanner, Vector
 from tampbench.taskplan.pddl import Atom
@@ -29,7 +30,8 @@ def make_refiner(
     goals = {goal_ref(g.name): (g.x, g.y) for g in instance.goals}
 
     def putdown_facts(state: GeoState, blockers: set[str], loc: str) -> list[Atom]:
-        return obstruction_facts(state, blockers, loc) + standing_facts(instance, goals, state, blockers, loc)
+        standing = standing_facts(instance, goals, state, blockers, loc)
+        return putdown_obstructions(state, blockers, loc) + standing
 
     return PickPlaceRefiner(
         scene,

@@ -1,0 +1,27 @@
+"""The failure-to-fact rules of the paper's Fig. 2 model, shared by the pick-and-place domains.
+
+When a pick or a put-down fails, the refiner plans the same motion with the movables ignored and
+finds what it runs into (GetMPErrors); these rules turn that into facts of the symbolic state:
+`(obstructs b gp_o)` for each movable b in the way of grasping o, `(pdobstructs b l)` for each in
+the way of putting down at l. Picking b up deletes both (it moves), as in the paper. Domains add
+their own rules beside these (the drawer's `drawer-blocked`, the rearrangement's `loc-obstructs`)
+through the refiner's `pick_facts` and `putdown_facts` arguments.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from tampbench.interface.refinement import GeoState
+from tampbench.taskplan.pddl import Atom, GroundAction
+
+
+def grasp_obstructions(action: GroundAction, blockers: set[str], state: GeoState, data: Any) -> list[Atom]:
+    """What a failed pick (`action`: pick o g p gp_o ...) teaches: `(obstructs b gp_o)` for each blocker."""
+    grasp = action.args[3]
+    return [("obstructs", b, grasp) for b in sorted(blockers)]
+
+
+def putdown_obstructions(state: GeoState, blockers: set[str], loc: str) -> list[Atom]:
+    """What a put-down at `loc` that `blockers` stand in the way of teaches: `(pdobstructs b loc)`."""
+    return [("pdobstructs", b, loc) for b in sorted(blockers)]
