@@ -5,7 +5,7 @@ experiment: rearrangement
 problem: ../problems/rearrangement.yaml
 instance_seeds: [0, 1, 2, 3, 4]
 planner_seed: 0
-task_planner: fd-lama-first
+task_planner: lapkt-bfws              # its plans grow less than LAMA's from replan to replan (docs/benchmarks.md)
 motion_planner: ompl-rrtconnect
 limits:
   time_s: 60
