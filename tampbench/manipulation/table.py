@@ -6,6 +6,7 @@ Shared by every domain whose objects stand on tables (a domain's instance has a 
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
@@ -120,3 +121,23 @@ class Scene:
 
     def initial_object_poses(self) -> dict[str, Pose]:
         return {o.name: resting_pose(self.instance.table, o, o.x, o.y) for o in self.instance.objects}
+
+
+def build_table_scene(instance: Any, margin: float, add_bodies: Callable[[World], None]) -> Scene:
+    """A new world with the bodies `add_bodies` puts in it, the robot, its IK and a collision
+    checker (`margin`: how close counts as touching); the world is closed if building fails."""
+    from tampbench.world.collision import CollisionChecker
+    from tampbench.world.ik import ArmIK
+    from tampbench.world.robot import Robot
+    from tampbench.world.world import World
+
+    world = World()
+    try:
+        add_bodies(world)
+        robot = Robot(world)
+        ik = ArmIK(world)
+        checker = CollisionChecker(world, robot, margin=margin)
+    except Exception:
+        world.close()
+        raise
+    return Scene(world, robot, ik, checker, instance)
