@@ -107,3 +107,17 @@ def test_both_red_objects_leave_their_goals_and_come_back(tmp_path: Path) -> Non
     assert record["returned"] == 2
     learned = json.loads((run / "trace.json").read_text())["learned_facts"]
     assert {"(loc-obstructs gl_r1 gl_g1)", "(loc-obstructs gl_r2 gl_g2)"} & set(learned)
+
+
+def test_pictures_look_at_the_table_from_the_aisle(tmp_path: Path) -> None:
+    from tampbench.domains.rearrangement.scene import FROM_THE_AISLE, build_scene
+    from tampbench.report.render import snapshot
+
+    scene = build_scene(spec.generate(spec_of(), 0))
+    try:
+        assert scene.camera_yaw == FROM_THE_AISLE
+        front = snapshot(scene, 160, 120)
+        behind = snapshot(scene, 160, 120, yaw=50.0)  # from behind the wall: the wall fills the view
+        assert front.shape == (120, 160, 3) and (front != behind).any()
+    finally:
+        scene.close()

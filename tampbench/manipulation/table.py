@@ -110,6 +110,7 @@ class Scene:
     ik: ArmIK
     checker: CollisionChecker
     instance: Any  # the domain's instance: its `table` and `objects` (`Cylinder`s) at least
+    camera_yaw: float = 50.0  # degrees: where pictures look from (pybullet's yaw about the target)
 
     def close(self) -> None:
         self.world.close()
@@ -123,7 +124,9 @@ class Scene:
         return {o.name: resting_pose(self.instance.table, o, o.x, o.y) for o in self.instance.objects}
 
 
-def build_table_scene(instance: Any, margin: float, add_bodies: Callable[[World], None]) -> Scene:
+def build_table_scene(
+    instance: Any, margin: float, add_bodies: Callable[[World], None], camera_yaw: float = 50.0
+) -> Scene:
     """A new world with the bodies `add_bodies` puts in it, the robot, its IK and a collision
     checker (`margin`: how close counts as touching); the world is closed if building fails."""
     from tampbench.world.collision import CollisionChecker
@@ -140,4 +143,4 @@ def build_table_scene(instance: Any, margin: float, add_bodies: Callable[[World]
     except Exception:
         world.close()
         raise
-    return Scene(world, robot, ik, checker, instance)
+    return Scene(world, robot, ik, checker, instance, camera_yaw)

@@ -17,12 +17,14 @@ def snapshot(
     scene: Any,
     width: int = 640,
     height: int = 480,
-    yaw: float = 50.0,
+    yaw: float | None = None,
     pitch: float = -45.0,
     distance: float | None = None,
 ) -> np.ndarray:
-    """An RGB image (H, W, 3) of the scene as it is now, looking at the table."""
+    """An RGB image (H, W, 3) of the scene as it is now, looking at the table (from the scene's
+    `camera_yaw` unless `yaw` is given)."""
     target, distance = scene.camera(distance)
+    yaw = scene.camera_yaw if yaw is None else yaw
     view = p.computeViewMatrixFromYawPitchRoll(
         target, distance, yaw, pitch, 0.0, 2, physicsClientId=scene.world.client
     )

@@ -47,7 +47,7 @@ def build_scene(instance: DrawerInstance, margin: float = 0.004) -> DrawerScene:
         robot = Robot(world)
         ik = ArmIK(world)
         checker = CollisionChecker(world, robot, margin=margin, articulated=frozenset({DRAWER}))
-        scene = DrawerScene(world, robot, ik, checker, instance, cabinet)  # type: ignore[arg-type]
+        scene = DrawerScene(world, robot, ik, checker, instance, cabinet=cabinet)  # type: ignore[arg-type]
         checker.set_scene(scene.initial_object_poses())
     except Exception:
         world.close()

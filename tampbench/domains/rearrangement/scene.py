@@ -12,6 +12,7 @@ GREEN = (0.2, 0.65, 0.3, 1.0)
 RED = (0.85, 0.15, 0.15, 1.0)
 WALL_THICKNESS = 0.05
 WALL_HEIGHT = 1.2
+FROM_THE_AISLE = -130.0  # degrees: pictures look at the table from the robot's side, past the wall's front
 
 
 def build_scene(instance: RearrangementInstance, margin: float = 0.004) -> Scene:
@@ -32,4 +33,4 @@ def build_scene(instance: RearrangementInstance, margin: float = 0.004) -> Scene
                 mark = ((goal.x, goal.y, table.height + 0.0005), IDENTITY_QUAT)
                 world.add_visual_box((obj.radius, obj.radius, 0.0005), mark, GREEN[:3] + (0.5,))
 
-    return build_table_scene(instance, margin, add_bodies)
+    return build_table_scene(instance, margin, add_bodies, camera_yaw=FROM_THE_AISLE)
