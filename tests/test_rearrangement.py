@@ -121,3 +121,25 @@ def test_pictures_look_at_the_table_from_the_aisle(tmp_path: Path) -> None:
         assert front.shape == (120, 160, 3) and (front != behind).any()
     finally:
         scene.close()
+
+
+@pytest.mark.slow
+def test_a_typed_in_layout_is_solved_and_its_blocker_comes_back(tmp_path: Path) -> None:
+    config = tmp_path / "fixed.yaml"
+    config.write_text(
+        f"experiment: fixed\nproblem: {PROBLEM}\n"
+        "problem_overrides:\n"
+        "  objects:\n"
+        "    fixed:\n"
+        "      - {name: cup, start: [0.8, 0.25], goal: [1.17, 0.0], radius: 0.022, height: 0.13}\n"
+        "      - {name: box, start: [1.06, 0.0], radius: 0.024, height: 0.15}\n"
+        "instance_seeds: [0]\nlimits: {time_s: 90}\n",
+        encoding="utf-8",
+    )
+    result = CliRunner().invoke(cli, ["run", str(config), "--output", str(tmp_path)])
+    assert result.exit_code == 0, result.output
+    (run,) = sorted((tmp_path / "fixed" / "runs").iterdir())
+    record = json.loads((run / "result.json").read_text())
+    assert record["solved"], record["reason"]
+    assert record["returned"] == 1 and record["n_objects"] == 2
+    assert "(loc-obstructs gl_box gl_cup)" in json.loads((run / "trace.json").read_text())["learned_facts"]
