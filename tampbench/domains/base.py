@@ -28,6 +28,19 @@ def no_metrics(instance: Any, steps: Any) -> dict[str, Any]:
     return {}
 
 
+def checked_generation(spec_module: Any) -> Callable[[Any, int], Any]:
+    """`generate(spec, seed)` of a domain's spec module followed by its `check_instance(instance)`
+    (which raises on an instance whose objects overlap or stand off the table); both are looked up
+    at each call."""
+
+    def generate(problem_spec: Any, seed: int) -> Any:
+        instance = spec_module.generate(problem_spec, seed)
+        spec_module.check_instance(instance)
+        return instance
+
+    return generate
+
+
 @dataclass(frozen=True)
 class DomainSpec:
     """One domain: its versioned id, what its model needs of a task planner, how its problems are

@@ -4,15 +4,9 @@ from __future__ import annotations
 
 from typing import Any
 
-from tampbench.domains.base import DomainSpec
+from tampbench.domains.base import DomainSpec, checked_generation
 from tampbench.domains.drawer import model, spec
 from tampbench.results.columns import ResultColumn
-
-
-def generate(problem_spec: spec.DrawerSpec, seed: int) -> spec.DrawerInstance:
-    instance = spec.generate(problem_spec, seed)
-    spec.check_instance(instance)
-    return instance
 
 
 def solution_metrics(instance: spec.DrawerInstance, steps: Any) -> dict[str, Any]:
@@ -27,7 +21,7 @@ DOMAIN = DomainSpec(
     name="drawer-v0",
     features=model.DOMAIN.features,
     read_spec=spec.read_spec,
-    generate=generate,
+    generate=checked_generation(spec),
     instance_from_dict=spec.instance_from_dict,
     initial_problem=model.initial_problem,
     n_objects=lambda instance: len(instance.objects),

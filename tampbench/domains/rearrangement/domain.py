@@ -4,16 +4,10 @@ from __future__ import annotations
 
 from typing import Any
 
-from tampbench.domains.base import DomainSpec
+from tampbench.domains.base import DomainSpec, checked_generation
 from tampbench.domains.rearrangement import model, spec
 from tampbench.manipulation.direct_moves import direct_moves
 from tampbench.results.columns import ResultColumn
-
-
-def generate(problem_spec: spec.RearrangementSpec, seed: int) -> spec.RearrangementInstance:
-    instance = spec.generate(problem_spec, seed)
-    spec.check_instance(instance)
-    return instance
 
 
 def solution_metrics(instance: spec.RearrangementInstance, steps: Any) -> dict[str, Any]:
@@ -26,7 +20,7 @@ DOMAIN = DomainSpec(
     name="rearrangement-v0",
     features=model.DOMAIN.features,
     read_spec=spec.read_spec,
-    generate=generate,
+    generate=checked_generation(spec),
     instance_from_dict=spec.instance_from_dict,
     initial_problem=model.initial_problem,
     n_objects=lambda instance: len(instance.objects),
