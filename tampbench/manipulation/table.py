@@ -10,6 +10,8 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
+from tampbench.config.reader import Section, numbers, positive
+
 if TYPE_CHECKING:  # pybullet loads only where a scene is built (not for reading a problem file)
     from tampbench.world.collision import CollisionChecker
     from tampbench.world.ik import ArmIK
@@ -18,6 +20,7 @@ if TYPE_CHECKING:  # pybullet loads only where a scene is built (not for reading
     from tampbench.world.world import World
 
 BASE_MARGIN = 1.6  # metres around the table within which the robot's base may move
+GRIPPER_OPENING = 0.08  # metres; objects must be thinner than this (less 1 cm) to be grasped
 REST_GAP = 0.002  # objects rest this far above the table top, so resting is not touching
 TARGET_RGBA = (0.85, 0.15, 0.15, 1.0)
 OBJECT_RGBA = (0.2, 0.45, 0.85, 1.0)
@@ -54,6 +57,50 @@ class CylinderObjects:
             if o.name == name:
                 return o
         raise KeyError(name)
+
+
+def table_from_dict(data: Any) -> TableSpec:
+    """The inverse of `asdict(table)` (instances travel to run processes as JSON)."""
+    return TableSpec(
+        center=tuple(data["center"]),  # type: ignore[arg-type]
+        size=tuple(data["size"]),  # type: ignore[arg-type]
+        height=float(data["height"]),
+        thickness=float(data["thickness"]),
+    )
+
+
+def read_table(section: Section, center: list[float], size: list[float], height: float) -> TableSpec:
+    """A problem file's `table:` mapping (the defaults as given): its centre, size (both sides
+    > 0) and height; other keys are refused."""
+    table = TableSpec(
+        center=tuple(section.take("center", list, center, numbers(2))),  # type: ignore[arg-type]
+        size=tuple(section.take("size", list, size, numbers(2))),  # type: ignore[arg-type]
+        height=section.take("height", float, height, positive),
+    )
+    if min(table.size) <= 0:
+        raise section.error("size", f"both sides must be > 0, got {list(table.size)}")
+    section.finish()
+    return table
+
+
+def off_table(table: TableSpec, x: float, y: float, radius: float) -> bool:
+    """Whether a cylinder of `radius` at (x, y) overhangs the table's edge."""
+    return (
+        abs(x - table.center[0]) > table.size[0] / 2 - radius
+        or abs(y - table.center[1]) > table.size[1] / 2 - radius
+    )
+
+
+def graspable_radius(value: float) -> str | None:
+    """Why a cylinder of this radius cannot be grasped (not > 0, or too wide), or None."""
+    if value <= 0:
+        return f"must be > 0, got {value}"
+    if 2 * value >= GRIPPER_OPENING - 0.01:
+        return (
+            f"objects must be thinner than the gripper's opening ({GRIPPER_OPENING * 100:.0f} cm) "
+            f"less 1 cm: radius {value} is too large (at most 0.034)"
+        )
+    return None
 
 
 def number_pair(value: Any) -> tuple[float, float]:

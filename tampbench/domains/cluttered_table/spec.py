@@ -26,11 +26,14 @@ from tampbench.manipulation.table import (
     CylinderObjects,
     TableSpec,
     arms_check,
+    graspable_radius,
     number_pair,
+    off_table,
+    read_table,
     seeds_check,
+    table_from_dict,
 )
 
-GRIPPER_OPENING = 0.08  # metres; objects must be thinner than this to be grasped
 TARGET_RULES = ("random", "center", "farthest")
 PLACEMENT_ATTEMPTS = 20000
 FIXED_GAP = 0.005  # metres fixed objects keep between their surfaces
@@ -78,15 +81,7 @@ class ClutteredTableInstance(CylinderObjects):
 
 def read_spec(section: Section, name: str) -> ClutteredTableSpec:
     """Validate a cluttered-table problem mapping (already past its `domain` key)."""
-    table_s = section.section("table", required=False)
-    table = TableSpec(
-        center=tuple(table_s.take("center", list, [1.05, 0.0], numbers(2))),  # type: ignore[arg-type]
-        size=tuple(table_s.take("size", list, [0.8, 1.2], numbers(2))),  # type: ignore[arg-type]
-        height=table_s.take("height", float, 0.64, positive),
-    )
-    if min(table.size) <= 0:
-        raise table_s.error("size", f"both sides must be > 0, got {list(table.size)}")
-    table_s.finish()
+    table = read_table(section.section("table", required=False), [1.05, 0.0], [0.8, 1.2], 0.64)
 
     obj_s = section.section("objects", required=False)
     count = obj_s.take("count", (int, list), 5, count_or_range("objects"))
@@ -94,7 +89,7 @@ def read_spec(section: Section, name: str) -> ClutteredTableSpec:
     height = number_pair(obj_s.take("height", (float, list), [0.12, 0.16], number_range))
     if radius[0] <= 0:
         raise obj_s.error("radius", f"must be > 0, got {radius[0]}")
-    radius_problem = _graspable_radius(radius[1])
+    radius_problem = graspable_radius(radius[1])
     if radius_problem:
         raise obj_s.error("radius", radius_problem)
     spacing = obj_s.take("min_spacing", float, 0.09, positive)
@@ -142,17 +137,6 @@ def read_spec(section: Section, name: str) -> ClutteredTableSpec:
     )
 
 
-def _graspable_radius(value: float) -> str | None:
-    if value <= 0:
-        return f"must be > 0, got {value}"
-    if 2 * value >= GRIPPER_OPENING - 0.01:
-        return (
-            f"objects must be thinner than the gripper's opening ({GRIPPER_OPENING * 100:.0f} cm) "
-            f"less 1 cm: radius {value} is too large (at most 0.034)"
-        )
-    return None
-
-
 def _read_fixed(obj_s: Section) -> list[Cylinder]:
     entries = obj_s.take("fixed", list, [])
     result: list[Cylinder] = []
@@ -163,7 +147,7 @@ def _read_fixed(obj_s: Section) -> list[Cylinder]:
                 name=item.take("name", str, f"b{index + 1}", pddl_name_problem),
                 x=item.take("x", float),
                 y=item.take("y", float),
-                radius=item.take("radius", float, 0.024, _graspable_radius),
+                radius=item.take("radius", float, 0.024, graspable_radius),
                 height=item.take("height", float, 0.14, positive),
             )
         )
@@ -219,10 +203,7 @@ def _room_problem(
 def _fixed_problems(table: TableSpec, objects: Sequence[Cylinder]) -> Iterator[tuple[int, str]]:
     """(index, why) for each fixed object off the table or too close to an earlier one."""
     for index, o in enumerate(objects):
-        if (
-            abs(o.x - table.center[0]) > table.size[0] / 2 - o.radius
-            or abs(o.y - table.center[1]) > table.size[1] / 2 - o.radius
-        ):
+        if off_table(table, o.x, o.y, o.radius):
             yield index, f"object `{o.name}` at ({o.x}, {o.y}) is not on the table"
         for other in objects[:index]:
             if math.hypot(o.x - other.x, o.y - other.y) < o.radius + other.radius + FIXED_GAP:
@@ -288,16 +269,10 @@ def check_instance(instance: ClutteredTableInstance) -> None:
 
 def instance_from_dict(data: Any) -> ClutteredTableInstance:
     """The inverse of `ClutteredTableInstance.to_dict` (instances travel to run processes as JSON)."""
-    table = data["table"]
     return ClutteredTableInstance(
         problem=data["problem"],
         seed=int(data["seed"]),
-        table=TableSpec(
-            center=tuple(table["center"]),
-            size=tuple(table["size"]),  # type: ignore[arg-type]
-            height=float(table["height"]),
-            thickness=float(table["thickness"]),
-        ),
+        table=table_from_dict(data["table"]),
         objects=tuple(Cylinder(**o) for o in data["objects"]),
         target=data["target"],
         robot_start=tuple(data["robot_start"]),  # type: ignore[arg-type]

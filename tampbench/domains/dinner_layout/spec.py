@@ -19,7 +19,7 @@ import numpy as np
 
 from tampbench.config.reader import Section, count_or_range, number_range, numbers, positive
 from tampbench.errors import InstanceGenerationError
-from tampbench.manipulation.table import TableSpec, number_pair, seeds_check
+from tampbench.manipulation.table import TableSpec, number_pair, seeds_check, table_from_dict
 
 CUP, BOWL = "cup", "bowl"
 STANDOFF = 0.20  # from the stance to the near edge of a table (the torso's front is at 0.15)
@@ -363,20 +363,12 @@ def _place(
 
 
 def instance_from_dict(data: Any) -> DinnerInstance:
-    def table(t: Any) -> TableSpec:
-        return TableSpec(
-            center=tuple(t["center"]),
-            size=tuple(t["size"]),  # type: ignore[arg-type]
-            height=float(t["height"]),
-            thickness=float(t["thickness"]),
-        )
-
     tray = data["tray"]
     return DinnerInstance(
         problem=data["problem"],
         seed=int(data["seed"]),
-        kitchen=table(data["kitchen"]),
-        dining=table(data["dining"]),
+        kitchen=table_from_dict(data["kitchen"]),
+        dining=table_from_dict(data["dining"]),
         room_distance=float(data["room_distance"]),
         move_cost=int(data["move_cost"]),
         tray=TraySpec(**{**tray, "size": tuple(tray["size"])}),

@@ -22,6 +22,7 @@ from tampbench.manipulation.table import (
     arms_check,
     number_pair,
     seeds_check,
+    table_from_dict,
 )
 
 INNER, OUTER = "inner", "outer"
@@ -210,12 +211,7 @@ def instance_from_dict(data: Any) -> DrawerInstance:
     return DrawerInstance(
         problem=data["problem"],
         seed=int(data["seed"]),
-        table=TableSpec(
-            center=tuple(table["center"]),
-            size=tuple(table["size"]),  # type: ignore[arg-type]
-            height=float(table["height"]),
-            thickness=float(table["thickness"]),
-        ),
+        table=table_from_dict(table),
         cabinet=CabinetSpec(**cabinet),
         objects=tuple(Cylinder(**o) for o in data["objects"]),
         inner_depth=float(data["inner_depth"]),

@@ -17,18 +17,21 @@ from typing import Any
 import numpy as np
 
 from tampbench.config.names import pddl_name_problem
-from tampbench.config.reader import Section, number_range, numbers, positive
+from tampbench.config.reader import Section, non_negative, number_range, numbers, positive
 from tampbench.errors import ConfigError, InstanceGenerationError
 from tampbench.manipulation.table import (
     Cylinder,
     CylinderObjects,
     TableSpec,
     arms_check,
+    graspable_radius,
     number_pair,
+    off_table,
+    read_table,
     seeds_check,
+    table_from_dict,
 )
 
-GRIPPER_OPENING = 0.08  # metres; objects must be thinner than this, less 1 cm, to be grasped
 PLACEMENT_ATTEMPTS = 20000
 FIXED_GAP = 0.005  # metres fixed objects (and goals) keep between their surfaces
 AISLE = 1.6  # metres in front of the table where the robot's base may go
@@ -122,27 +125,22 @@ class RearrangementInstance(CylinderObjects):
 
 def read_spec(section: Section, name: str) -> RearrangementSpec:
     """Validate a rearrangement problem mapping (already past its `domain` key)."""
-    table_s = section.section("table", required=False)
-    table = TableSpec(
-        center=tuple(table_s.take("center", list, [0.95, 0.0], numbers(2))),  # type: ignore[arg-type]
-        size=tuple(table_s.take("size", list, [0.6, 1.2], numbers(2))),  # type: ignore[arg-type]
-        height=table_s.take("height", float, 0.64, positive),
-    )
-    if min(table.size) <= 0:
-        raise table_s.error("size", f"both sides must be > 0, got {list(table.size)}")
-    table_s.finish()
+    table = read_table(section.section("table", required=False), [0.95, 0.0], [0.6, 1.2], 0.64)
 
     obj_s = section.section("objects", required=False)
-    green = obj_s.take("green", int, 2, _count(1))
-    red = obj_s.take("red", int, 2, _count(0))
-    blocked = obj_s.take("blocked", int, min(green, red), _count(0))
+    green = obj_s.take("green", int, 2, positive)
+    red = obj_s.take("red", int, 2, non_negative)
+    blocked = obj_s.take("blocked", int, min(green, red), non_negative)
     if blocked > min(green, red):
         raise obj_s.error(
             "blocked", f"at most min(green, red) = {min(green, red)} goals can be blocked, got {blocked}"
         )
     radius = number_pair(obj_s.take("radius", (float, list), [0.02, 0.026], number_range))
-    if not 0 < radius[0] <= radius[1] < (GRIPPER_OPENING - 0.01) / 2:
-        raise obj_s.error("radius", f"expected radii in (0, 0.034] m, got {list(radius)}")
+    if radius[0] <= 0:
+        raise obj_s.error("radius", f"must be > 0, got {radius[0]}")
+    radius_problem = graspable_radius(radius[1])
+    if radius_problem:
+        raise obj_s.error("radius", radius_problem)
     height = number_pair(obj_s.take("height", (float, list), [0.12, 0.16], number_range))
     if height[0] <= 0:
         raise obj_s.error("height", f"must be > 0, got {height[0]}")
@@ -194,13 +192,6 @@ def read_spec(section: Section, name: str) -> RearrangementSpec:
     )
 
 
-def _count(least: int) -> Any:
-    def check(value: int) -> str | None:
-        return None if value >= least else f"must be >= {least}, got {value}"
-
-    return check
-
-
 def _read_fixed(obj_s: Section) -> list[tuple[Cylinder, Goal]]:
     entries = obj_s.take("fixed", list, [])
     result: list[tuple[Cylinder, Goal]] = []
@@ -209,11 +200,7 @@ def _read_fixed(obj_s: Section) -> list[tuple[Cylinder, Goal]]:
         name = item.take("name", str, f"o{index + 1}", pddl_name_problem)
         start = item.take("start", list, check=numbers(2))
         goal = item.take("goal", list, start, numbers(2))
-        radius = item.take("radius", float, 0.024, positive)
-        if 2 * radius >= GRIPPER_OPENING - 0.01:
-            raise item.error(
-                "radius", f"objects must be thinner than the gripper's opening less 1 cm, got {radius}"
-            )
+        radius = item.take("radius", float, 0.024, graspable_radius)
         cylinder = Cylinder(
             name, float(start[0]), float(start[1]), radius, item.take("height", float, 0.14, positive)
         )
@@ -243,10 +230,7 @@ def _fixed_problems(table: TableSpec, fixed: Sequence[tuple[Cylinder, Goal]]) ->
     """(index, why) for each fixed object or goal off the table, or too close to an earlier one."""
     for index, (o, g) in enumerate(fixed):
         for what, x, y in (("start", o.x, o.y), ("goal", g.x, g.y)):
-            if (
-                abs(x - table.center[0]) > table.size[0] / 2 - o.radius
-                or abs(y - table.center[1]) > table.size[1] / 2 - o.radius
-            ):
+            if off_table(table, x, y, o.radius):
                 yield index, f"the {what} of `{o.name}` at ({x}, {y}) is not on the table"
         for other, other_goal in fixed[:index]:
             least = o.radius + other.radius + FIXED_GAP
@@ -332,16 +316,10 @@ def check_instance(instance: RearrangementInstance) -> None:
 
 def instance_from_dict(data: Any) -> RearrangementInstance:
     """The inverse of `RearrangementInstance.to_dict` (instances travel to run processes as JSON)."""
-    table = data["table"]
     return RearrangementInstance(
         problem=data["problem"],
         seed=int(data["seed"]),
-        table=TableSpec(
-            center=tuple(table["center"]),  # type: ignore[arg-type]
-            size=tuple(table["size"]),  # type: ignore[arg-type]
-            height=float(table["height"]),
-            thickness=float(table["thickness"]),
-        ),
+        table=table_from_dict(data["table"]),
         objects=tuple(Cylinder(**o) for o in data["objects"]),
         goals=tuple(Goal(**g) for g in data["goals"]),
         goal_tolerance=float(data["goal_tolerance"]),
