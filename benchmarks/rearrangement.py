@@ -12,6 +12,7 @@ benchmark resumes.
 
 from __future__ import annotations
 
+import functools
 import json
 import statistics
 import sys
@@ -20,8 +21,10 @@ from pathlib import Path
 from common import ROOT, announce_bound, benchmark_parser, quartiles, run_experiment
 
 
+@functools.cache
 def must_return(folder: Path, run_id: str) -> int:
-    """How many objects of the run's instance stand at their goal in front of another's goal."""
+    """How many objects of the run's instance stand at their goal in front of another's goal (read
+    once per run: printed with the run, then counted in the summary)."""
     from tampbench.domains.registry import make_domain
     from tampbench.execution.request import RunRequest
 
