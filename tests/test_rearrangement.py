@@ -92,20 +92,23 @@ def test_the_base_stays_in_the_aisle_in_front_of_the_table() -> None:
     )
 
 
-@pytest.mark.slow
-def test_both_red_objects_leave_their_goals_and_come_back(tmp_path: Path) -> None:
-    config = tmp_path / "rearrangement.yaml"
-    config.write_text(
-        f"experiment: nonmonotonic\nproblem: {PROBLEM}\ninstance_seeds: [1]\nlimits: {{time_s: 90}}\n",
-        encoding="utf-8",
-    )
+def solved_run(tmp_path: Path, name: str, settings: str) -> tuple[dict[str, Any], list[str]]:
+    """Run one experiment `name` of problems/rearrangement.yaml with the real planners (`settings`:
+    the rest of its run config); its solved record and the facts it learned."""
+    config = tmp_path / f"{name}.yaml"
+    config.write_text(f"experiment: {name}\nproblem: {PROBLEM}\n{settings}", encoding="utf-8")
     result = CliRunner().invoke(cli, ["run", str(config), "--output", str(tmp_path)])
     assert result.exit_code == 0, result.output
-    (run,) = sorted((tmp_path / "nonmonotonic" / "runs").iterdir())
+    (run,) = sorted((tmp_path / name / "runs").iterdir())
     record = json.loads((run / "result.json").read_text())
     assert record["solved"], record["reason"]
+    return record, json.loads((run / "trace.json").read_text())["learned_facts"]
+
+
+@pytest.mark.slow
+def test_both_red_objects_leave_their_goals_and_come_back(tmp_path: Path) -> None:
+    record, learned = solved_run(tmp_path, "nonmonotonic", "instance_seeds: [1]\nlimits: {time_s: 90}\n")
     assert record["returned"] == 2
-    learned = json.loads((run / "trace.json").read_text())["learned_facts"]
     assert {"(loc-obstructs gl_r1 gl_g1)", "(loc-obstructs gl_r2 gl_g2)"} & set(learned)
 
 
@@ -125,21 +128,15 @@ def test_pictures_look_at_the_table_from_the_aisle(tmp_path: Path) -> None:
 
 @pytest.mark.slow
 def test_a_typed_in_layout_is_solved_and_its_blocker_comes_back(tmp_path: Path) -> None:
-    config = tmp_path / "fixed.yaml"
-    config.write_text(
-        f"experiment: fixed\nproblem: {PROBLEM}\n"
+    record, learned = solved_run(
+        tmp_path,
+        "fixed",
         "problem_overrides:\n"
         "  objects:\n"
         "    fixed:\n"
         "      - {name: cup, start: [0.8, 0.25], goal: [1.17, 0.0], radius: 0.022, height: 0.13}\n"
         "      - {name: box, start: [1.06, 0.0], radius: 0.024, height: 0.15}\n"
         "instance_seeds: [0]\nlimits: {time_s: 90}\n",
-        encoding="utf-8",
     )
-    result = CliRunner().invoke(cli, ["run", str(config), "--output", str(tmp_path)])
-    assert result.exit_code == 0, result.output
-    (run,) = sorted((tmp_path / "fixed" / "runs").iterdir())
-    record = json.loads((run / "result.json").read_text())
-    assert record["solved"], record["reason"]
     assert record["returned"] == 1 and record["n_objects"] == 2
-    assert "(loc-obstructs gl_box gl_cup)" in json.loads((run / "trace.json").read_text())["learned_facts"]
+    assert "(loc-obstructs gl_box gl_cup)" in learned
