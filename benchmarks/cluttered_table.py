@@ -21,9 +21,8 @@ from __future__ import annotations
 import json
 import statistics
 import sys
-from pathlib import Path
 
-from common import ROOT, announce_bound, benchmark_parser, quartiles, run_experiment
+from common import ROOT, add_run_options, announce_bound, benchmark_parser, quartiles, run_experiment
 
 
 def main() -> int:
@@ -33,11 +32,7 @@ def main() -> int:
         "the dense 40-object row about 7 min, the dense 60 one at 120 s about 15 min (2026-12-16, 2 cores)",
     )
     parser.add_argument("--sizes", default="5,10,20,40", help="object counts, or `spec` for the spec's own")
-    parser.add_argument("--seeds", type=int, default=10, help="instance seeds 0..N-1 per size")
-    parser.add_argument("--time-limit", type=float, default=60.0, help="seconds per run")
-    parser.add_argument("--jobs", type=int, default=1, help="runs at once (1 for clean timings)")
-    parser.add_argument("--task-planner", default="fd-lama-first", help="see `tampbench list`")
-    parser.add_argument("--motion-planner", default="ompl-rrtconnect", help="see `tampbench list`")
+    add_run_options(parser, seeds=10, per=" per size")
     parser.add_argument("--target", default=None, help="random | center | farthest (default: the spec's)")
     parser.add_argument("--problem", default="cluttered_table", help="a problem file's stem in problems/")
     parser.add_argument(
@@ -46,7 +41,6 @@ def main() -> int:
         help="extra `interface:` settings as YAML, e.g. '{candidate_order: random}' (for A/B runs)",
     )
     parser.add_argument("--label", default="", help="added to the experiment names (for A/B runs)")
-    parser.add_argument("--output", type=Path, default=ROOT / "benchmarks" / "results", help="results root")
     args = parser.parse_args()
 
     sizes: list[int | None] = [None] if args.sizes == "spec" else [int(s) for s in args.sizes.split(",")]

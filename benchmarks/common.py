@@ -24,6 +24,19 @@ def benchmark_parser(doc: str, duration: str) -> argparse.ArgumentParser:
     )
 
 
+def add_run_options(
+    parser: argparse.ArgumentParser, seeds: int, task_planner: str = "fd-lama-first", per: str = ""
+) -> None:
+    """The options every benchmark of random instances shares: --seeds (0..N-1`per`),
+    --time-limit, --jobs, --task-planner, --motion-planner, --output."""
+    parser.add_argument("--seeds", type=int, default=seeds, help=f"instance seeds 0..N-1{per}")
+    parser.add_argument("--time-limit", type=float, default=60.0, help="seconds per run")
+    parser.add_argument("--jobs", type=int, default=1, help="runs at once (1 for clean timings)")
+    parser.add_argument("--task-planner", default=task_planner, help="see `tampbench list`")
+    parser.add_argument("--motion-planner", default="ompl-rrtconnect", help="see `tampbench list`")
+    parser.add_argument("--output", type=Path, default=ROOT / "benchmarks" / "results", help="results root")
+
+
 def announce_bound(runs: int, time_limit: float, jobs: int) -> None:
     """Print the longest the benchmark can take: every run at its time limit (plus ~2 s of process
     start-up each), `jobs` at once."""

@@ -16,9 +16,8 @@ import json
 import math
 import statistics
 import sys
-from pathlib import Path
 
-from common import ROOT, announce_bound, benchmark_parser, quartiles, run_experiment
+from common import ROOT, add_run_options, announce_bound, benchmark_parser, quartiles, run_experiment
 
 
 def blocking(request) -> tuple[bool, float]:  # type: ignore[no-untyped-def]
@@ -43,12 +42,7 @@ def main() -> int:
     parser = benchmark_parser(
         __doc__, "the defaults about 2 min here (2026-12-14, 2 cores: median 2.2 s a run, every run solved)"
     )
-    parser.add_argument("--seeds", type=int, default=20, help="instance seeds 0..N-1")
-    parser.add_argument("--time-limit", type=float, default=60.0, help="seconds per run")
-    parser.add_argument("--jobs", type=int, default=1, help="runs at once (1 for clean timings)")
-    parser.add_argument("--task-planner", default="fd-lama-first", help="see `tampbench list`")
-    parser.add_argument("--motion-planner", default="ompl-rrtconnect", help="see `tampbench list`")
-    parser.add_argument("--output", type=Path, default=ROOT / "benchmarks" / "results", help="results root")
+    add_run_options(parser, seeds=20)
     args = parser.parse_args()
 
     from tampbench.execution.request import RunRequest

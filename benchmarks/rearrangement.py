@@ -18,7 +18,7 @@ import statistics
 import sys
 from pathlib import Path
 
-from common import ROOT, announce_bound, benchmark_parser, quartiles, run_experiment
+from common import ROOT, add_run_options, announce_bound, benchmark_parser, quartiles, run_experiment
 
 
 @functools.cache
@@ -36,15 +36,10 @@ def main() -> int:
     parser = benchmark_parser(
         __doc__, "the defaults about 4 min here (2026-12-17, 2 cores: median 20.5 s a run, two at a time)"
     )
-    parser.add_argument("--seeds", type=int, default=10, help="instance seeds 0..N-1")
-    parser.add_argument("--time-limit", type=float, default=60.0, help="seconds per run")
+    add_run_options(parser, seeds=10, task_planner="lapkt-bfws")
     parser.add_argument("--green", type=int, default=2, help="objects that travel to the back row")
     parser.add_argument("--red", type=int, default=2, help="objects that start at their goals")
     parser.add_argument("--blocked", type=int, default=2, help="red objects in front of a green goal")
-    parser.add_argument("--jobs", type=int, default=1, help="runs at once (1 for clean timings)")
-    parser.add_argument("--task-planner", default="lapkt-bfws", help="see `tampbench list`")
-    parser.add_argument("--motion-planner", default="ompl-rrtconnect", help="see `tampbench list`")
-    parser.add_argument("--output", type=Path, default=ROOT / "benchmarks" / "results", help="results root")
     args = parser.parse_args()
 
     name = (
