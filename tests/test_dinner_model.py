@@ -14,7 +14,7 @@ from tampbench.domains.dinner_layout.spec import CUP, Piece
 from tampbench.domains.dinner_layout.stack_height import height_facts
 from tampbench.features import Feature
 from tampbench.taskplan.base import PlannerLimits, TaskStatus
-from tampbench.taskplan.pddl import GroundAction, Problem, plan_cost, reaches_goal
+from tampbench.taskplan.pddl import GroundAction, Problem, apply, plan_cost, reaches_goal, unmet_preconditions
 from tampbench.taskplan.registry import make_task_planner
 
 pytestmark = pytest.mark.slow
@@ -50,6 +50,27 @@ def layout(n: int, side: str = "left", slots: int = 4, height: float = 0.05) -> 
 def test_the_model_needs_no_axioms_and_no_quantifiers() -> None:
     assert Feature.QUANTIFIED_PRECONDITIONS not in DOMAIN.features
     assert Feature.ACTION_COSTS in DOMAIN.features
+
+
+def test_the_tray_is_loaded_in_the_kitchen_only() -> None:
+    problem = layout(1)
+    height = next(f[2] for f in problem.init if f[0] == "base-top")
+    in_kitchen = apply(problem, problem.init, GroundAction("pick-near", ("o0", "left", "kitchen")))
+    assert not unmet_preconditions(
+        problem, in_kitchen, GroundAction("put-on-tray", ("o0", "left", "kitchen", "n0", "n1", height))
+    )
+    state = problem.init
+    for step in [
+        GroundAction("lift-tray", ("kitchen", "left", "right")),
+        GroundAction("move-with-tray", ("kitchen", "dining")),
+        GroundAction("set-tray-down", ("dining", "left", "right")),
+        GroundAction("move", ("dining", "kitchen")),
+        GroundAction("pick-near", ("o0", "left", "kitchen")),
+        GroundAction("move", ("kitchen", "dining")),
+    ]:
+        state = apply(problem, state, step)
+    onto_tray = GroundAction("put-on-tray", ("o0", "left", "dining", "n0", "n1", height))
+    assert unmet_preconditions(problem, state, onto_tray) == ["needs (kitchen-room dining)"]
 
 
 def test_one_pair_is_carried_by_hand(tmp_path: Path) -> None:

@@ -15,6 +15,7 @@ from tampbench.domains.dinner_layout.stack_height import (
     base_top,
     height_facts,
     height_name,
+    most_on_tray,
     rise,
     steps_up,
 )
@@ -69,3 +70,20 @@ def test_every_stack_the_model_allows_fits_the_tray_in_the_geometry() -> None:
                     assert depth == 1 or any(
                         f[0] == "rise" and f[1] == top and f[4] == height_name(nominal) for f in facts
                     )
+
+
+def test_the_tray_carries_what_fits_in_its_stacks() -> None:
+    # 9 cm cups: two stand on each other (18.4 cm), a third would not fit under 25 cm
+    cups = [piece(f"c{i}", CUP, 0.06, 0.09) for i in range(5)]
+    assert [most_on_tray(cups, slots, lambda top, bottom: True) for slots in (1, 2, 3)] == [2, 4, 5]
+    assert most_on_tray(cups, 2, lambda top, bottom: False) == 2  # nothing on anything: the floor only
+
+
+def test_five_pairs_need_a_second_trip_with_the_problem_file_tray() -> None:
+    from tampbench.domains.dinner_layout.stackability import refusal_reason
+
+    for pairs, fits in ((4, True), (5, False)):
+        problem = load_problem(PROBLEM, {"pairs": pairs})
+        instance = problem.domain.generate(problem.spec, 0)
+        most = most_on_tray(instance.pieces, instance.tray.slots, lambda t, b: refusal_reason(t, b) is None)
+        assert (most == 2 * pairs) is fits, (pairs, most)

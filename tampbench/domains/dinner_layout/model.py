@@ -13,10 +13,15 @@ The tray's stacks stand at most `stack_height.MAX_STACK_HEIGHT` tall: each objec
 its top at a height `(top-at o h)` (in `stack_height.HEIGHT_STEP` units, rounded up), from the
 static `(base-top o h)` and `(rise o b h k)` facts of the pieces' geometry, which only name heights
 within that limit; so the model states the tray's height limit as it states its number of stacks.
+The tray is loaded in the kitchen only (`(kitchen-room r)`): putting a piece onto it in the dining
+room, where every piece has its free place setting, never shortens a plan, and leaving those
+operators out halves the stacking ones (LM-cut 1.3-1.7x faster on 3-pair first calls; see
+docs/benchmarks.md). Pieces come off the tray in either room (in the kitchen, to re-stack after a
+refusal).
 
 No axioms and no quantified preconditions, so that `fd-seq-opt-lmcut` accepts it: "nothing is on
 o" is the positive `(clear o)`, and the free hands and tray slots are facts maintained by effects;
-no constants either (the dining room and the pair of hands are static facts).
+no constants either (the rooms' roles and the pair of hands are static facts).
 """
 
 from __future__ import annotations
@@ -108,6 +113,7 @@ DOMAIN = Domain(
         ("setting-near", (_o, _g)),
         ("setting-far", (_o, _g)),
         ("dining-room", (_r,)),
+        ("kitchen-room", (_r,)),
         ("other-hand", (_g, _g2)),
         ("tray-in", (_r,)),
         ("tray-down", ()),
@@ -155,6 +161,7 @@ DOMAIN = Domain(
             pre=(
                 ("holding", "?o", "?g"),
                 ("robot-in", "?r"),
+                ("kitchen-room", "?r"),
                 ("tray-in", "?r"),
                 ("tray-down",),
                 ("tray-stacks", "?n"),
@@ -177,6 +184,7 @@ DOMAIN = Domain(
             pre=(
                 ("holding", "?o", "?g"),
                 ("robot-in", "?r"),
+                ("kitchen-room", "?r"),
                 ("tray-in", "?r"),
                 ("tray-down",),
                 ("on-tray", "?b"),
@@ -278,6 +286,7 @@ def initial_problem(
         ("tray-in", KITCHEN),
         ("tray-down",),
         ("dining-room", DINING),
+        ("kitchen-room", KITCHEN),
         ("other-hand", "left", "right"),
         ("other-hand", "right", "left"),
     }

@@ -14,7 +14,7 @@ stands on the other's top, less the bowl's depth when it nests in a bowl (`stack
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 from tampbench.domains.dinner_layout.spec import BOWL, Piece
 from tampbench.manipulation.table import REST_GAP
@@ -100,3 +100,30 @@ def height_facts(pieces: Sequence[Piece]) -> set[Atom]:
                 if above <= LIMIT_STEPS:
                     facts.add(("rise", top.name, name, height_name(height), height_name(above)))
     return facts
+
+
+def stack_sets(pieces: Sequence[Piece], allowed: Callable[[Piece, Piece], bool]) -> set[int]:
+    """Every set of pieces (a bit mask over `pieces`) that stands as one stack within the limit,
+    each piece on or in the one below where `allowed(top, bottom)`."""
+    index = {p.name: i for i, p in enumerate(pieces)}
+    found: set[int] = set()
+    stacks = [(1 << index[p.name], p, height) for p, height in floor_tops(pieces)]
+    while stacks:
+        mask, top, height = stacks.pop()
+        found.add(mask)
+        for i, other in enumerate(pieces):
+            if not mask >> i & 1 and allowed(other, top):
+                above = height + steps_up(rise(other, top))
+                if above <= LIMIT_STEPS:
+                    stacks.append((mask | 1 << i, other, above))
+    return found
+
+
+def most_on_tray(pieces: Sequence[Piece], slots: int, allowed: Callable[[Piece, Piece], bool]) -> int:
+    """The most pieces the tray carries at once in `slots` stacks within the limit: where fewer
+    than all travel, every plan makes a second trip (the tray takes both hands)."""
+    stacks = stack_sets(pieces, allowed)
+    loads = {0}
+    for _ in range(slots):
+        loads |= {load | stack for load in loads for stack in stacks if not load & stack}
+    return max(bin(load).count("1") for load in loads)
