@@ -31,9 +31,6 @@ def main() -> int:
     from tampbench.domains.dinner_layout.stack_height import most_on_tray
     from tampbench.domains.dinner_layout.stackability import refusal_reason
 
-    def every(top: Piece, bottom: Piece) -> bool:
-        return True
-
     def module(top: Piece, bottom: Piece) -> bool:
         return refusal_reason(top, bottom) is None
 
@@ -46,7 +43,7 @@ def main() -> int:
         for seed in range(args.seeds):
             instance = problem.domain.generate(problem.spec, seed)
             slots = instance.tray.slots
-            first.append(most_on_tray(instance.pieces, slots, every))
+            first.append(most_on_tray(instance.pieces, slots))  # every stacking allowed
             ruled.append(most_on_tray(instance.pieces, slots, module))
         pieces = 2 * pairs
         print(

@@ -14,7 +14,7 @@ stands on the other's top, less the bowl's depth when it nests in a bowl (`stack
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 
 from tampbench.domains.dinner_layout.spec import BOWL, Piece
 from tampbench.manipulation.table import REST_GAP
@@ -68,20 +68,34 @@ def floor_tops(pieces: Sequence[Piece]) -> list[tuple[Piece, int]]:
     return [(p, height) for p, height in tops if height <= LIMIT_STEPS]
 
 
+Allowed = Callable[[Piece, Piece], bool]  # may the first piece stand on or in the second?
+
+
+def _anything(top: Piece, bottom: Piece) -> bool:
+    return True
+
+
+def stacks(
+    pieces: Sequence[Piece], allowed: Allowed = _anything
+) -> Iterator[tuple[tuple[str, ...], Piece, int]]:
+    """Every stack of distinct pieces within the limit, each on or in the one below where
+    `allowed(top, bottom)`: its pieces' names from the bottom up, its top piece, and the top's
+    height in model units."""
+    todo = [((p.name,), p, height) for p, height in floor_tops(pieces)]
+    while todo:
+        names, top, height = todo.pop()
+        yield names, top, height
+        for other in pieces:
+            if other.name not in names and allowed(other, top):
+                above = height + steps_up(rise(other, top))
+                if above <= LIMIT_STEPS:
+                    todo.append(((*names, other.name), other, above))
+
+
 def reachable_tops(pieces: Sequence[Piece]) -> set[tuple[str, int]]:
     """(piece, height) for every height within the limit the piece's top reaches in some stack of
     distinct pieces (each on or in the one below; stackability is not the model's to know)."""
-    tops: set[tuple[str, int]] = set()
-    stacks = [((p.name,), p, height) for p, height in floor_tops(pieces)]
-    while stacks:
-        names, top, height = stacks.pop()
-        tops.add((top.name, height))
-        for other in pieces:
-            if other.name not in names:
-                above = height + steps_up(rise(other, top))
-                if above <= LIMIT_STEPS:
-                    stacks.append(((*names, other.name), other, above))
-    return tops
+    return {(top.name, height) for _, top, height in stacks(pieces)}
 
 
 def height_facts(pieces: Sequence[Piece]) -> set[Atom]:
@@ -102,28 +116,12 @@ def height_facts(pieces: Sequence[Piece]) -> set[Atom]:
     return facts
 
 
-def stack_sets(pieces: Sequence[Piece], allowed: Callable[[Piece, Piece], bool]) -> set[int]:
-    """Every set of pieces (a bit mask over `pieces`) that stands as one stack within the limit,
-    each piece on or in the one below where `allowed(top, bottom)`."""
-    index = {p.name: i for i, p in enumerate(pieces)}
-    found: set[int] = set()
-    stacks = [(1 << index[p.name], p, height) for p, height in floor_tops(pieces)]
-    while stacks:
-        mask, top, height = stacks.pop()
-        found.add(mask)
-        for i, other in enumerate(pieces):
-            if not mask >> i & 1 and allowed(other, top):
-                above = height + steps_up(rise(other, top))
-                if above <= LIMIT_STEPS:
-                    stacks.append((mask | 1 << i, other, above))
-    return found
-
-
-def most_on_tray(pieces: Sequence[Piece], slots: int, allowed: Callable[[Piece, Piece], bool]) -> int:
+def most_on_tray(pieces: Sequence[Piece], slots: int, allowed: Allowed = _anything) -> int:
     """The most pieces the tray carries at once in `slots` stacks within the limit: where fewer
     than all travel, every plan makes a second trip (the tray takes both hands)."""
-    stacks = stack_sets(pieces, allowed)
+    bit = {p.name: 1 << i for i, p in enumerate(pieces)}
+    sets = {sum(bit[name] for name in names) for names, _, _ in stacks(pieces, allowed)}  # as bit masks
     loads = {0}
     for _ in range(slots):
-        loads |= {load | stack for load in loads for stack in stacks if not load & stack}
+        loads |= {load | stack for load in loads for stack in sets if not load & stack}
     return max(bin(load).count("1") for load in loads)
