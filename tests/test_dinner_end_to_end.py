@@ -60,7 +60,9 @@ def test_three_pairs_go_on_the_tray(tmp_path: Path) -> None:
     record, _, plan, _ = solve(tmp_path, "three", 3, "{pairs: 3}", "fd-seq-opt-ipdb")
     names = [a.name for a in plan]
     assert record["used_tray"] and "lift-tray" in names and "set-tray-down" in names
-    assert names.count("place-near") + names.count("place-far") == 6
+    at_settings = ("place-near", "place-far", "serve-from-tray", "serve-from-stack")
+    assert sum(names.count(name) for name in at_settings) == 6  # each piece set at its place once
+    assert "serve-from-tray" in names
     assert 0 < record["first_plan_cost"] <= record["plan_cost"]  # optimal first, refusals only add
 
 

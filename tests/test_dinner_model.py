@@ -55,10 +55,8 @@ def test_the_model_needs_no_axioms_and_no_quantifiers() -> None:
 def test_the_tray_is_loaded_in_the_kitchen_only() -> None:
     problem = layout(1)
     height = next(f[2] for f in problem.init if f[0] == "base-top")
-    in_kitchen = apply(problem, problem.init, GroundAction("pick-near", ("o0", "left", "kitchen")))
-    assert not unmet_preconditions(
-        problem, in_kitchen, GroundAction("put-on-tray", ("o0", "left", "kitchen", "n0", "n1", height))
-    )
+    onto_tray = GroundAction("put-on-tray", ("o0", "left", "kitchen", "n0", "n1", height))
+    assert not unmet_preconditions(problem, problem.init, onto_tray)  # from the table, in one action
     state = problem.init
     for step in [
         GroundAction("lift-tray", ("kitchen", "left", "right")),
@@ -69,8 +67,28 @@ def test_the_tray_is_loaded_in_the_kitchen_only() -> None:
         GroundAction("move", ("kitchen", "dining")),
     ]:
         state = apply(problem, state, step)
-    onto_tray = GroundAction("put-on-tray", ("o0", "left", "dining", "n0", "n1", height))
-    assert unmet_preconditions(problem, state, onto_tray) == ["needs (kitchen-room dining)"]
+    in_dining = GroundAction("put-on-tray", ("o0", "left", "dining", "n0", "n1", height))
+    assert "needs (kitchen-room dining)" in unmet_preconditions(problem, state, in_dining)
+
+
+def test_a_piece_leaves_the_tray_only_for_its_setting() -> None:
+    problem = layout(1)
+    height = next(f[2] for f in problem.init if f[0] == "base-top")
+    loaded = apply(
+        problem, problem.init, GroundAction("put-on-tray", ("o0", "left", "kitchen", "n0", "n1", height))
+    )
+    assert ("holding", "o0", "left") not in loaded and ("on-tray", "o0") in loaded  # never held between
+    serve = GroundAction("serve-from-tray", ("o0", "left", "kitchen", "n0", "n1"))
+    assert "needs (dining-room kitchen)" in unmet_preconditions(problem, loaded, serve)
+    state = loaded
+    for step in [
+        GroundAction("lift-tray", ("kitchen", "left", "right")),
+        GroundAction("move-with-tray", ("kitchen", "dining")),
+        GroundAction("set-tray-down", ("dining", "left", "right")),
+        GroundAction("serve-from-tray", ("o0", "left", "dining", "n0", "n1")),
+    ]:
+        state = apply(problem, state, step)
+    assert ("placed", "o0") in state and ("on-tray", "o0") not in state and ("tray-stacks", "n0") in state
 
 
 def test_one_pair_is_carried_by_hand(tmp_path: Path) -> None:

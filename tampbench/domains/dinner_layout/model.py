@@ -13,11 +13,18 @@ The tray's stacks stand at most `stack_height.MAX_STACK_HEIGHT` tall: each objec
 its top at a height `(top-at o h)` (in `stack_height.HEIGHT_STEP` units, rounded up), from the
 static `(base-top o h)` and `(rise o b h k)` facts of the pieces' geometry, which only name heights
 within that limit; so the model states the tray's height limit as it states its number of stacks.
-The tray is loaded in the kitchen only (`(kitchen-room r)`): putting a piece onto it in the dining
-room, where every piece has its free place setting, never shortens a plan, and leaving those
-operators out halves the stacking ones (LM-cut 1.3-1.7x faster on 3-pair first calls; see
-docs/benchmarks.md). Pieces come off the tray in either room (in the kitchen, to re-stack after a
-refusal).
+The tray's four actions each take a piece the whole way, as `handoff` does: `put-on-tray` and
+`stack-on-tray` take it from the kitchen table with the hand on its side and set it on the tray's
+floor or on the top of a stack; `serve-from-tray` and `serve-from-stack` take the top of a stack and
+set it at its place setting with the hand on the setting's side. No piece is held between the tray
+and a table, where each one was a state of its own per hand (LM-cut's 3-pair first calls 22.8 and
+27.3 s with separate picks and puts, 3.6 and 4.2 s so; docs/benchmarks.md). No cheaper plan is
+lost: the tray takes both hands, so a piece held in the kitchen goes onto the tray before it is
+lifted or travels in the hand; both hands are free while the tray is loaded and unloaded, and the
+near hand is the cheapest. The tray is loaded in the kitchen only (`(kitchen-room r)`): putting a
+piece onto it in the dining room, where every piece has its free place setting, never shortens a
+plan. A piece leaves the tray only at its setting (there is no re-stacking), so a served piece's
+`top-at` may stay: it never comes back to the tray.
 
 No axioms and no quantified preconditions, so that `fd-seq-opt-lmcut` accepts it: "nothing is on
 o" is the positive `(clear o)`, and the free hands and tray slots are facts maintained by effects;
@@ -29,7 +36,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Mapping, Sequence
 
 from tampbench.domains.dinner_layout.stack_height import height_objects
-from tampbench.taskplan.pddl import ActionSchema, Atom, Domain, Problem, Quantified
+from tampbench.taskplan.pddl import ActionSchema, Atom, Domain, Problem
 
 KITCHEN, DINING = "kitchen", "dining"
 ARMS = ("left", "right")
@@ -40,7 +47,26 @@ TRAY_COST = 1  # each tray action and each object onto or off the tray
 
 _o, _o2, _g, _g2, _r = ("?o", "obj"), ("?b", "obj"), ("?g", "gripper"), ("?h", "gripper"), ("?r", "room")
 _top, _up = ("?t", "height"), ("?u", "height")  # a stack's top before and after
-_NO_TOP = Quantified((_top,), ("top-at", "?o", "?t"))  # an object off the tray has no height
+# a piece goes onto the tray from the kitchen table with its near hand, which must be free ...
+_LOADING = (
+    ("robot-in", "?r"),
+    ("kitchen-room", "?r"),
+    ("on-table", "?o", "?r"),
+    ("near", "?o", "?g"),
+    ("empty", "?g"),
+    ("tray-in", "?r"),
+    ("tray-down",),
+)
+# ... and comes off it, at the top of its stack, onto its setting with the setting's near hand
+_SERVING = (
+    ("clear", "?o"),
+    ("setting-near", "?o", "?g"),
+    ("empty", "?g"),
+    ("robot-in", "?r"),
+    ("dining-room", "?r"),
+    ("tray-in", "?r"),
+    ("tray-down",),
+)
 
 
 def _reach_variants(name: str, near: str, base: ActionSchema) -> tuple[ActionSchema, ...]:
@@ -159,82 +185,45 @@ DOMAIN = Domain(
             name="put-on-tray",
             parameters=(_o, _g, _r, ("?n", "count"), ("?m", "count"), _top),
             pre=(
-                ("holding", "?o", "?g"),
-                ("robot-in", "?r"),
-                ("kitchen-room", "?r"),
-                ("tray-in", "?r"),
-                ("tray-down",),
+                *_LOADING,
                 ("tray-stacks", "?n"),
                 ("next", "?n", "?m"),
                 ("base-top", "?o", "?t"),
             ),
-            add=(
-                ("on-tray", "?o"),
-                ("on-tray-base", "?o"),
-                ("empty", "?g"),
-                ("tray-stacks", "?m"),
-                ("top-at", "?o", "?t"),
-            ),
-            delete=(("holding", "?o", "?g"), ("tray-stacks", "?n")),
-            cost=TRAY_COST,
+            add=(("on-tray", "?o"), ("on-tray-base", "?o"), ("tray-stacks", "?m"), ("top-at", "?o", "?t")),
+            delete=(("on-table", "?o", "?r"), ("tray-stacks", "?n")),
+            cost=NEAR_COST + TRAY_COST,
         ),
         ActionSchema(
             name="stack-on-tray",
             parameters=(_o, _o2, _g, _r, _top, _up),
             pre=(
-                ("holding", "?o", "?g"),
-                ("robot-in", "?r"),
-                ("kitchen-room", "?r"),
-                ("tray-in", "?r"),
-                ("tray-down",),
+                *_LOADING,
                 ("on-tray", "?b"),
                 ("clear", "?b"),
                 ("top-at", "?b", "?t"),
                 ("rise", "?o", "?b", "?t", "?u"),
             ),
             pre_not=(("unstackable", "?o", "?b"),),
-            add=(("on-tray", "?o"), ("on", "?o", "?b"), ("empty", "?g"), ("top-at", "?o", "?u")),
-            delete=(("holding", "?o", "?g"), ("clear", "?b")),
-            cost=TRAY_COST,
+            add=(("on-tray", "?o"), ("on", "?o", "?b"), ("top-at", "?o", "?u")),
+            delete=(("on-table", "?o", "?r"), ("clear", "?b")),
+            cost=NEAR_COST + TRAY_COST,
         ),
         ActionSchema(
-            name="take-from-tray",
+            name="serve-from-tray",
             parameters=(_o, _g, _r, ("?n", "count"), ("?m", "count")),
-            pre=(
-                ("on-tray-base", "?o"),
-                ("clear", "?o"),
-                ("empty", "?g"),
-                ("robot-in", "?r"),
-                ("tray-in", "?r"),
-                ("tray-down",),
-                ("tray-stacks", "?m"),
-                ("next", "?n", "?m"),
-            ),
-            add=(("holding", "?o", "?g"), ("tray-stacks", "?n")),
-            delete=(
-                ("on-tray-base", "?o"),
-                ("on-tray", "?o"),
-                ("empty", "?g"),
-                ("tray-stacks", "?m"),
-            ),
-            delete_forall=(_NO_TOP,),
-            cost=TRAY_COST,
+            pre=(*_SERVING, ("on-tray-base", "?o"), ("tray-stacks", "?m"), ("next", "?n", "?m")),
+            add=(("placed", "?o"), ("tray-stacks", "?n")),
+            delete=(("on-tray-base", "?o"), ("on-tray", "?o"), ("tray-stacks", "?m")),
+            cost=TRAY_COST + NEAR_COST,
         ),
         ActionSchema(
-            name="unstack-from-tray",
+            name="serve-from-stack",
             parameters=(_o, _o2, _g, _r),
-            pre=(
-                ("on", "?o", "?b"),
-                ("clear", "?o"),
-                ("empty", "?g"),
-                ("robot-in", "?r"),
-                ("tray-in", "?r"),
-                ("tray-down",),
-            ),
-            add=(("holding", "?o", "?g"), ("clear", "?b")),
-            delete=(("on", "?o", "?b"), ("on-tray", "?o"), ("empty", "?g")),
-            delete_forall=(_NO_TOP,),
-            cost=TRAY_COST,
+            pre=(*_SERVING, ("on", "?o", "?b")),
+            add=(("placed", "?o"), ("clear", "?b")),
+            delete=(("on", "?o", "?b"), ("on-tray", "?o")),
+            cost=TRAY_COST + NEAR_COST,
         ),
         ActionSchema(
             name="lift-tray",

@@ -4,23 +4,25 @@ The robot works from one stance per room (the pose generator of a move samples i
 nominal stance). Every piece is taken from above: a cup across its top, a bowl by its rim. Segments
 of the actions (each starts and ends with the arms tucked, except while the tray is held):
   move, move-with-tray   base path between the rooms (OMPL), arms as they are
-  pick-*, take-from-tray, unstack-from-tray   tucked -> above (OMPL) -> grasp -> raise -> tucked
-  place-*, put-on-tray, stack-on-tray         tucked -> above (OMPL) -> place, let go -> lift -> tucked
+  pick-*          tucked -> above (OMPL) -> grasp -> raise -> tucked
+  place-*         tucked -> above (OMPL) -> place, let go -> lift -> tucked
+  put-on-tray, stack-on-tray, serve-from-tray, serve-from-stack   a pick, then a place, by one hand
+                  (from the kitchen table onto the tray, or from the tray to the piece's setting)
   handoff         through the table: the giving hand sets the piece down in front of the robot's
                   middle, the other hand takes it (the Panda hands are too wide to meet on a cup)
   lift-tray       each hand to the tray's front rim (OMPL + straight), then both arms lift it
                   together (one straight 14-joint segment); the pieces on the tray move with it
   set-tray-down   both arms lower it, then each hand lets go and tucks
-Stackability is the interface layer's module (`stackability`): a `stack-on-tray` it refuses fails
-with `(unstackable a b)` for every pair it refuses. Collisions with other pieces are checked by
-the pose generators themselves: this domain has no obstruction facts.
+Stackability is the interface layer's module (`stackability`): a `stack-on-tray` it refuses fails,
+before any grasp is sampled, with `(unstackable a b)` for every pair it refuses. Collisions with
+other pieces are checked by the pose generators themselves: this domain has no obstruction facts.
 """
 
 from __future__ import annotations
 
 import math
 import time
-from collections.abc import Iterator, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, replace
 from typing import Any
 
@@ -62,6 +64,7 @@ HANDOFF_SPOT = (0.29, 0.0)  # where a handed-off piece is set down, from the sta
 HANDOFF_JITTER = (0.02, 0.05)
 SPOT_TOLERANCE = 0.03  # a tray spot is taken when a piece's axis stands this close to it
 HEIGHT_TOLERANCE = 1e-6  # m: poses carried with the tray may drift this much
+Placements = Callable[[str, str, GeoState, np.random.Generator], Iterator[Candidate]]  # obj, arm
 
 
 @dataclass(frozen=True)
@@ -93,6 +96,14 @@ class HandoffData:
     take: PickData
 
 
+@dataclass(frozen=True)
+class CarryData:
+    """A piece taken and set down again by one hand, in one action."""
+
+    take: PickData
+    put: PutdownData
+
+
 def explain_nothing() -> list[Atom]:
     return []  # no obstruction facts in this domain
 
@@ -122,6 +133,7 @@ class DinnerRefiner:
             generator_ignore=lambda obj: frozenset(),  # no obstruction facts here: free of everything
         )
         self.counters = self.shared.counters
+        self._last_take: tuple[GeoState, PickData, StepSuccess | StepFailure] | None = None
 
     def initial_state(self) -> GeoState:
         start = tuple(self.instance.robot_start)
@@ -148,17 +160,24 @@ class DinnerRefiner:
         name, args = action.name, action.args
         if name in ("move", "move-with-tray"):
             return self._stance_candidates(args[1], state, rng)
-        if name in ("pick-near", "pick-far", "take-from-tray"):
+        if name in ("pick-near", "pick-far"):
             return self._grasp_candidates(args[0], args[1], state, rng)
-        if name == "unstack-from-tray":
-            return self._grasp_candidates(args[0], args[2], state, rng)
         if name in ("place-near", "place-far"):
-            piece = self.instance.piece(args[0])
-            return self._placements(args[0], args[1], piece.setting, self.instance.dining.height, state, rng)
+            return self._setting_placements(args[0], args[1], state, rng)
         if name == "put-on-tray":
-            return self._tray_placements(args[0], args[1], state, rng)
+            return self._carries(args[0], args[1], state, rng, self._tray_placements)
         if name == "stack-on-tray":
-            return self._stack_placements(args[0], args[1], args[2], state, rng)
+            refusal = self._refusal(args[0], args[1])
+            if refusal is not None:
+                return iter([Candidate({}, refusal, f"{args[0]} on {args[1]}: refused")])
+            below = args[1]
+            return self._carries(
+                args[0], args[2], state, rng, lambda o, g, s, r: self._stack_placements(o, below, g, s, r)
+            )
+        if name == "serve-from-tray":
+            return self._carries(args[0], args[1], state, rng, self._setting_placements)
+        if name == "serve-from-stack":
+            return self._carries(args[0], args[2], state, rng, self._setting_placements)
         if name == "handoff":
             return self._handoffs(args[0], args[1], args[2], state, rng)
         if name == "lift-tray":
@@ -254,6 +273,27 @@ class DinnerRefiner:
             if checked is not None:
                 yield checked[0], Candidate({f"grasp_{obj}": round(yaw, 4)}, checked[1], f"{obj}: {what}")
 
+    def _carries(
+        self, obj: str, arm: str, state: GeoState, rng: np.random.Generator, puts: Placements
+    ) -> Iterator[Candidate]:
+        """Each grasp of `obj` by `arm`, then each way `puts` sets it down from there: the two pose
+        references of a compound action, bound together."""
+        for grasp in self._grasp_candidates(obj, arm, state, rng):
+            held = Attachment(arm, obj, grasp.data.tool_to_object)
+            holding = GeoState(state.conf, state.object_poses, (*state.held, held), state.bindings)
+            for put in puts(obj, arm, holding, rng):
+                yield Candidate(
+                    {**grasp.bindings, **put.bindings},
+                    CarryData(grasp.data, put.data),
+                    f"{grasp.description}; {put.description}",
+                )
+
+    def _setting_placements(
+        self, obj: str, arm: str, state: GeoState, rng: np.random.Generator
+    ) -> Iterator[Candidate]:
+        setting = self.instance.piece(obj).setting
+        return self._placements(obj, arm, setting, self.instance.dining.height, state, rng)
+
     def _placements(
         self,
         obj: str,
@@ -324,22 +364,24 @@ class DinnerRefiner:
                 yield from self._placements(obj, arm, spot, tray[0][2] + self.instance.tray.floor, state, rng)
                 return
 
+    def _refusal(self, obj: str, below: str) -> Refusal | None:
+        """The stackability module's answer to `obj` on `below`: None, or a refusal with every
+        stacking of the instance it refuses, for either reason (both are properties of two pieces
+        alone, wherever they stand, so the facts are true everywhere and one refusal does the work
+        of all)."""
+        reason = refusal_reason(self.instance.piece(obj), self.instance.piece(below))
+        if reason is None:
+            return None
+        return Refusal(f"{obj} {reason} {below}", tuple(refused_stackings(self.instance.pieces)))
+
     def _stack_placements(
         self, obj: str, below: str, arm: str, state: GeoState, rng: np.random.Generator
     ) -> Iterator[Candidate]:
-        """The stackability module first: a refused stacking is one candidate that fails with facts
-        (`refusal_reason`), and the module answers with every stacking of the instance it refuses,
-        for either reason: both are properties of two pieces alone, wherever they stand, so the
-        facts are true everywhere and one refusal does the work of all. The stack's height needs
-        no refusal: the task model only offers stackings within `MAX_STACK_HEIGHT` (`stack_height`),
+        """`obj` on or in `below`, a stacking the module allows. The stack's height needs no
+        refusal: the task model only offers stackings within `MAX_STACK_HEIGHT` (`stack_height`),
         whose rises are rounded up; one the geometry finds taller is a fault of that model, not a
         fact to learn."""
         top, bottom = self.instance.piece(obj), self.instance.piece(below)
-        reason = refusal_reason(top, bottom)
-        if reason is not None:
-            refusal = Refusal(f"{obj} {reason} {below}", tuple(refused_stackings(self.instance.pieces)))
-            yield Candidate({}, refusal, f"{obj} on {below}: refused")
-            return
         (x, y, z), _ = state.object_poses[below]
         support = z - bottom.height / 2 + stacked_base(top, bottom)
         floor = state.object_poses[TRAY][0][2] + self.instance.tray.floor
@@ -489,30 +531,48 @@ class DinnerRefiner:
         name, args = action.name, action.args
         if name in ("move", "move-with-tray"):
             return self.shared.refine_move(action, candidate, state, index)
-        if name in ("pick-near", "pick-far", "take-from-tray", "unstack-from-tray"):
+        if name in ("pick-near", "pick-far"):
             return self.shared.pick_motion(
                 str(action), index, args[0], candidate.data, state, candidate.bindings, explain_nothing
             )
-        if name in ("place-near", "place-far", "put-on-tray", "stack-on-tray"):
-            if isinstance(candidate.data, Refusal):  # by the stackability module: no pose helps
-                refusal: Refusal = candidate.data
-                return StepFailure(refusal.message, lambda: list(refusal.facts), definite=True)
+        if name in ("place-near", "place-far"):
             after = self.shared.after_putdown(state, args[0], candidate.data, candidate.bindings)
+            what = f"{name} {args[0]}"
             return self.shared.putdown_motion(
-                str(action),
-                index,
-                f"{name} {args[0]}",
-                args[0],
-                candidate.data,
-                state,
-                after,
-                explain_nothing,
+                str(action), index, what, args[0], candidate.data, state, after, explain_nothing
             )
+        if isinstance(candidate.data, Refusal):  # by the stackability module: no pose helps
+            refusal: Refusal = candidate.data
+            return StepFailure(refusal.message, lambda: list(refusal.facts), definite=True)
+        if isinstance(candidate.data, CarryData):
+            return self._refine_carry(action, candidate, state, index)
         if name == "handoff":
             return self._refine_handoff(action, candidate, state, index)
         if name == "lift-tray":
             return self._refine_lift(action, candidate, state, index)
         return self._refine_set_down(action, candidate, state, index)
+
+    def _refine_carry(
+        self, action: GroundAction, candidate: Candidate, state: GeoState, index: int
+    ) -> StepSuccess | StepFailure:
+        """The pick, then the place, of a tray action, by the same hand."""
+        data: CarryData = candidate.data
+        obj, label = action.args[0], str(action)
+        last = self._last_take
+        if last is not None and last[0] is state and last[1] is data.take:
+            taken = last[2]  # the same grasp with another place to put the piece: the same pick
+        else:
+            taken = self.shared.pick_motion(label, index, obj, data.take, state, {}, explain_nothing)
+            self._last_take = (state, data.take, taken)
+        if isinstance(taken, StepFailure):
+            return StepFailure(f"{action.name} {obj}: {taken.message}")
+        after = self.shared.after_putdown(taken.end, obj, data.put, candidate.bindings)
+        put = self.shared.putdown_motion(
+            label, index, f"{action.name} {obj}", obj, data.put, taken.end, after, explain_nothing
+        )
+        if isinstance(put, StepFailure):
+            return StepFailure(put.message, segments=taken.segments)
+        return StepSuccess(taken.segments + put.segments, put.end)
 
     def _refine_handoff(
         self, action: GroundAction, candidate: Candidate, state: GeoState, index: int
