@@ -48,7 +48,7 @@ def optimal_cost_for_learned(run_folder: Path, task_planner: str) -> int | None:
 def main() -> int:
     parser = benchmark_parser(
         __doc__,
-        "the defaults about 30 min here (2026-12-16, 2 cores): 1-3 pairs take 3-55 s a run, "
+        "the defaults about 25 min here (2026-12-17, 2 cores): 1-3 pairs take 3-12 s a run, "
         "and with fd-seq-opt-lmcut every 4-pair run uses its whole 120 s",
     )
     parser.add_argument(

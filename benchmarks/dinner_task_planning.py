@@ -24,7 +24,7 @@ from common import benchmark_parser
 def main() -> int:
     parser = benchmark_parser(
         __doc__,
-        "the defaults about 8 min here (2026-12-17, 2 cores): 3 pairs take about 30 s a call, "
+        "the defaults about 7 min here (2026-12-17, 2 cores): 3 pairs take about 5 s a call, "
         "and each 4-pair call uses its whole 120 s",
     )
     parser.add_argument(

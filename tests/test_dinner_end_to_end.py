@@ -1,6 +1,6 @@
-"""The dinner layout end to end with the real planners (Fast Downward's seq-opt-lmcut, or seq-opt-ipdb
-where LM-cut is slow, OMPL, pybullet): the behaviours the paper's section V.C describes, on seeded
-instances of problems/dinner_layout.yaml."""
+"""The dinner layout end to end with the real planners (Fast Downward's seq-opt-lmcut, OMPL,
+pybullet): the behaviours the paper's section V.C describes, on seeded instances of
+problems/dinner_layout.yaml."""
 
 from __future__ import annotations
 
@@ -55,9 +55,9 @@ def test_one_pair_is_carried_by_hand(tmp_path: Path) -> None:
 
 
 def test_three_pairs_go_on_the_tray(tmp_path: Path) -> None:
-    # iPDB, also cost-optimal: LM-cut needs about 43 s of its 60 s on this instance since the stack
-    # height is in the model (iPDB 6 s, the same cost 46; measured side by side)
-    record, _, plan, _ = solve(tmp_path, "three", 3, "{pairs: 3}", "fd-seq-opt-ipdb")
+    # LM-cut, the paper's planner: about 4 s of task planning on this instance (43 s before the
+    # tray's actions carried a piece the whole way)
+    record, _, plan, _ = solve(tmp_path, "three", 3, "{pairs: 3}")
     names = [a.name for a in plan]
     assert record["used_tray"] and "lift-tray" in names and "set-tray-down" in names
     at_settings = ("place-near", "place-far", "serve-from-tray", "serve-from-stack")
