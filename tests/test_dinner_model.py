@@ -4,6 +4,7 @@ keep the tray's stacks within its height, and prefer the hand on an object's sid
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -14,7 +15,17 @@ from tampbench.domains.dinner_layout.spec import CUP, Piece
 from tampbench.domains.dinner_layout.stack_height import height_facts
 from tampbench.features import Feature
 from tampbench.taskplan.base import PlannerLimits, TaskStatus
-from tampbench.taskplan.pddl import GroundAction, Problem, apply, plan_cost, reaches_goal, unmet_preconditions
+from tampbench.taskplan.pddl import (
+    ActionSchema,
+    Domain,
+    GroundAction,
+    Problem,
+    Quantified,
+    apply,
+    plan_cost,
+    reaches_goal,
+    unmet_preconditions,
+)
 from tampbench.taskplan.registry import make_task_planner
 
 pytestmark = pytest.mark.slow
@@ -157,3 +168,109 @@ def test_the_cost_optimal_planners_agree_on_the_cost(tmp_path: Path) -> None:
         assert reaches_goal(problem, result.plan)
         costs[name] = plan_cost(problem, result.plan)
     assert len(set(costs.values())) == 1, costs
+
+
+def _hand_by_hand(problem: Problem) -> Problem:
+    """The same problem in the model as it was until 2026-12-17: a piece goes onto the tray from a
+    hand and comes off it into a hand, in either room, so it can also be re-stacked."""
+    tray = ("tray-in", "?r"), ("tray-down",), ("robot-in", "?r")
+    no_top = Quantified((("?t", "height"),), ("top-at", "?o", "?t"))
+    o, b, g, r, n, m = (
+        ("?o", "obj"),
+        ("?b", "obj"),
+        ("?g", "gripper"),
+        ("?r", "room"),
+        ("?n", "count"),
+        ("?m", "count"),
+    )
+    t, u = ("?t", "height"), ("?u", "height")
+    hand = (
+        ActionSchema(
+            name="put-from-hand",
+            parameters=(o, g, r, n, m, t),
+            pre=(
+                *tray,
+                ("holding", "?o", "?g"),
+                ("kitchen-room", "?r"),
+                ("tray-stacks", "?n"),
+                ("next", "?n", "?m"),
+                ("base-top", "?o", "?t"),
+            ),
+            add=(
+                ("on-tray", "?o"),
+                ("on-tray-base", "?o"),
+                ("empty", "?g"),
+                ("tray-stacks", "?m"),
+                ("top-at", "?o", "?t"),
+            ),
+            delete=(("holding", "?o", "?g"), ("tray-stacks", "?n")),
+            cost=1,
+        ),
+        ActionSchema(
+            name="stack-from-hand",
+            parameters=(o, b, g, r, t, u),
+            pre=(
+                *tray,
+                ("holding", "?o", "?g"),
+                ("kitchen-room", "?r"),
+                ("on-tray", "?b"),
+                ("clear", "?b"),
+                ("top-at", "?b", "?t"),
+                ("rise", "?o", "?b", "?t", "?u"),
+            ),
+            pre_not=(("unstackable", "?o", "?b"),),
+            add=(("on-tray", "?o"), ("on", "?o", "?b"), ("empty", "?g"), ("top-at", "?o", "?u")),
+            delete=(("holding", "?o", "?g"), ("clear", "?b")),
+            cost=1,
+        ),
+        ActionSchema(
+            name="take-into-hand",
+            parameters=(o, g, r, n, m),
+            pre=(
+                *tray,
+                ("on-tray-base", "?o"),
+                ("clear", "?o"),
+                ("empty", "?g"),
+                ("tray-stacks", "?m"),
+                ("next", "?n", "?m"),
+            ),
+            add=(("holding", "?o", "?g"), ("tray-stacks", "?n")),
+            delete=(("on-tray-base", "?o"), ("on-tray", "?o"), ("empty", "?g"), ("tray-stacks", "?m")),
+            delete_forall=(no_top,),
+            cost=1,
+        ),
+        ActionSchema(
+            name="unstack-into-hand",
+            parameters=(o, b, g, r),
+            pre=(*tray, ("on", "?o", "?b"), ("clear", "?o"), ("empty", "?g")),
+            add=(("holding", "?o", "?g"), ("clear", "?b")),
+            delete=(("on", "?o", "?b"), ("on-tray", "?o"), ("empty", "?g")),
+            delete_forall=(no_top,),
+            cost=1,
+        ),
+    )
+    compound = {"put-on-tray", "stack-on-tray", "serve-from-tray", "serve-from-stack"}
+    actions = (*(a for a in DOMAIN.actions if a.name not in compound), *hand)
+    return replace(problem, domain=Domain(DOMAIN.name, DOMAIN.types, DOMAIN.predicates, actions))
+
+
+@pytest.mark.parametrize(
+    ("objects", "slots", "height", "unstackable"),
+    [
+        (3, 2, 0.05, ()),
+        (3, 1, 0.09, ()),  # two fit on the one stack, the third goes by hand
+        (4, 2, 0.05, ()),
+        (3, 1, 0.05, (("o1", "o0"), ("o2", "o0"))),  # learned refusals
+    ],
+)
+def test_the_tray_actions_carrying_a_piece_the_whole_way_lose_no_cheaper_plan(
+    tmp_path: Path, objects: int, slots: int, height: float, unstackable: tuple[tuple[str, str], ...]
+) -> None:
+    names = [f"o{i}" for i in range(objects)]
+    sides = {o: ("left", "right")[i % 2] for i, o in enumerate(names)}
+    settings = {o: ("right", "left", "left", "right")[i % 4] for i, o in enumerate(names)}
+    problem = initial_problem("t", names, sides, settings, slots, height=height)
+    problem = problem.with_init(problem.init | {("unstackable", a, b) for a, b in unstackable})
+    compound = solve(problem, tmp_path / "compound")
+    by_hand = _hand_by_hand(problem)
+    assert plan_cost(problem, compound) == plan_cost(by_hand, solve(by_hand, tmp_path / "by-hand"))
