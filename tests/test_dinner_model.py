@@ -9,10 +9,12 @@ from pathlib import Path
 
 import pytest
 
+from tampbench.config.problem import load_problem
 from tampbench.domains.dinner_layout.model import DINING, DOMAIN
 from tampbench.domains.dinner_layout.model import initial_problem as model_problem
 from tampbench.domains.dinner_layout.spec import CUP, Piece
 from tampbench.domains.dinner_layout.stack_height import height_facts
+from tampbench.domains.dinner_layout.tray_load import count_loads
 from tampbench.features import Feature
 from tampbench.taskplan.base import PlannerLimits, TaskStatus
 from tampbench.taskplan.pddl import (
@@ -274,3 +276,27 @@ def test_the_tray_actions_carrying_a_piece_the_whole_way_lose_no_cheaper_plan(
     compound = solve(problem, tmp_path / "compound")
     by_hand = _hand_by_hand(problem)
     assert plan_cost(problem, compound) == plan_cost(by_hand, solve(by_hand, tmp_path / "by-hand"))
+
+
+def test_the_counted_tray_load_loses_no_plan_and_its_pattern_counts_the_trips(tmp_path: Path) -> None:
+    # one stack for three 9 cm cups: two fit on the tray, the third makes a second trip
+    sides = {"a": "left", "b": "right", "c": "left"}
+    problem = initial_problem("t", ["a", "b", "c"], sides, dict(sides), 1, height=0.09)
+    counted = count_loads(problem, 2)
+    assert counted.extra["pattern_predicates"] and ("unplaced", "k0") in counted.goal
+    result = make_task_planner("fd-seq-opt-ipdb-pattern").solve(
+        counted, tmp_path / "counted", PlannerLimits(time_s=60)
+    )
+    assert result.status is TaskStatus.SOLVED and result.plan is not None, result.message
+    assert reaches_goal(counted, result.plan)
+    log = (tmp_path / "counted" / "planner.log").read_text()
+    assert "pattern over robot-in" in log and "Initial heuristic value for pdb" in log
+    assert plan_cost(counted, result.plan) == plan_cost(problem, solve(problem, tmp_path / "plain"))
+
+
+def test_the_tray_load_is_counted_only_where_the_tray_cannot_carry_every_piece() -> None:
+    shipped = Path(__file__).resolve().parents[1] / "problems" / "dinner_layout.yaml"
+    for pairs, counted in ((4, False), (5, True)):
+        loaded = load_problem(shipped, {"pairs": pairs})
+        problem = loaded.domain.initial_problem(loaded.domain.generate(loaded.spec, 0))
+        assert ("pattern_predicates" in problem.extra) is counted, pairs

@@ -10,7 +10,8 @@ from pathlib import Path
 
 from tampbench.errors import PlannerNotAvailableError
 from tampbench.features import Feature
-from tampbench.taskplan.base import Command, PlannerLimits, SubprocessPlanner, TaskStatus
+from tampbench.taskplan.base import Command, PlannerLimits, SubprocessPlanner, TaskPlanResult, TaskStatus
+from tampbench.taskplan.pddl import Problem
 
 # Fast Downward's documented exit codes (driver/returncodes.py).
 EXIT_CODES: dict[int, tuple[TaskStatus, str]] = {
@@ -112,3 +113,30 @@ class FastDownward(SubprocessPlanner):
         except (OSError, subprocess.SubprocessError, PlannerNotAvailableError):
             return "unavailable"
         return result.stdout.strip().splitlines()[0] if result.stdout.strip() else "unknown"
+
+
+PATTERN_FILE = "pattern_predicates.txt"
+
+
+@dataclass
+class FastDownwardPattern(FastDownward):
+    """Fast Downward with `pattern_search`, a search string with a `{pattern}` place, filled in
+    after translation with the variables of the predicates a problem names in its `extra` under
+    `pattern_key` (`fd_pattern`); `search` where the problem names none."""
+
+    pattern_search: str = ""
+    pattern_key: str = "pattern_predicates"
+
+    def solve(self, problem: Problem, folder: Path, limits: PlannerLimits) -> TaskPlanResult:
+        folder.mkdir(parents=True, exist_ok=True)
+        (folder / PATTERN_FILE).write_text(problem.extra.get(self.pattern_key, ""), encoding="utf-8")
+        return super().solve(problem, folder, limits)
+
+    def command(self, domain: Path, problem: Path, folder: Path, limits: PlannerLimits) -> Command:
+        predicates = (folder / PATTERN_FILE).read_text(encoding="utf-8").strip()
+        if not predicates:
+            return super().command(domain, problem, folder, limits)
+        plan_file = folder / "sas_plan"
+        argv = [sys.executable, "-m", "tampbench.taskplan.fd_pattern", str(driver_path()), predicates]
+        argv += [self.pattern_search, str(self.search), str(domain), str(problem), str(plan_file)]
+        return Command([*argv, f"{limits.memory_mb}M"], plan_file)

@@ -11,6 +11,8 @@ TASK_PLANNERS: Registry[TaskPlanner] = Registry("task planner")
 _FD = "tampbench.taskplan.fast_downward:FastDownward"
 _NO_AXIOMS = "tampbench.taskplan.fast_downward:NO_AXIOM_FEATURES"
 _NO_AXIOMS_NO_CONDITIONALS = "tampbench.taskplan.fast_downward:NO_AXIOM_NO_CONDITIONAL_FEATURES"
+_IPDB = "ipdb(pdb_max_size=200000, collection_max_size=2000000, num_samples=300)"
+_IPDB_SEARCH = f"astar({_IPDB})"
 
 TASK_PLANNERS.register("fd-lama-first", _FD, "Fast Downward LAMA, first plan", alias="lama-first")
 TASK_PLANNERS.register(
@@ -31,7 +33,16 @@ TASK_PLANNERS.register(
     _FD,
     "Fast Downward A* + iPDB pattern databases (cost-optimal; sizes and samples bounded, no time "
     "limit: reproducible)",
-    search="astar(ipdb(pdb_max_size=200000, collection_max_size=2000000, num_samples=300))",
+    search=_IPDB_SEARCH,
+    features_from=_NO_AXIOMS_NO_CONDITIONALS,
+)
+TASK_PLANNERS.register(
+    "fd-seq-opt-ipdb-pattern",
+    "tampbench.taskplan.fast_downward:FastDownwardPattern",
+    "Fast Downward A* + the larger of iPDB and a pattern database over the predicates the problem "
+    "names (`extra: pattern_predicates`; cost-optimal; plain fd-seq-opt-ipdb where it names none)",
+    search=_IPDB_SEARCH,
+    pattern_search=f"astar(max([{_IPDB}, pdb(pattern=manual_pattern([{{pattern}}]))]))",
     features_from=_NO_AXIOMS_NO_CONDITIONALS,
 )
 TASK_PLANNERS.register(

@@ -5,7 +5,8 @@ from __future__ import annotations
 
 from tampbench.domains.dinner_layout import model, spec
 from tampbench.domains.dinner_layout.geometry_facts import side_of
-from tampbench.domains.dinner_layout.stack_height import height_facts
+from tampbench.domains.dinner_layout.stack_height import height_facts, most_on_tray
+from tampbench.domains.dinner_layout.tray_load import count_loads
 from tampbench.taskplan.pddl import Problem
 
 FAR_REACH = 0.70  # a hand reaches across to a point within this distance of its shoulder (spec.reach)
@@ -14,7 +15,8 @@ FAR_REACH = 0.70  # a hand reaches across to a point within this distance of its
 def initial_problem(instance: spec.DinnerInstance) -> Problem:
     """The task model with its geometric facts: OnLeft / OnRight of each piece and of its setting
     from the room's nominal stance, no reaching across where the other hand cannot get, and how
-    high each piece stands on the tray and over each other piece (`stack_height`)."""
+    high each piece stands on the tray and over each other piece (`stack_height`); where the tray
+    cannot carry every piece at once, its load counted (`tray_load`)."""
     sides: dict[str, str] = {}
     setting_sides: dict[str, str] = {}
     out_of_reach: list[tuple[str, str, str]] = []
@@ -33,7 +35,7 @@ def initial_problem(instance: spec.DinnerInstance) -> Problem:
             other = "right" if side == "left" else "left"
             if spec.reach(point, other) > FAR_REACH:
                 out_of_reach.append((fact, piece.name, other))
-    return model.initial_problem(
+    problem = model.initial_problem(
         f"{instance.problem}-{instance.seed}",
         instance.object_names,
         sides,
@@ -43,3 +45,5 @@ def initial_problem(instance: spec.DinnerInstance) -> Problem:
         move_cost=instance.move_cost,
         out_of_reach=out_of_reach,
     )
+    capacity = most_on_tray(instance.pieces, instance.tray.slots)  # every stacking allowed
+    return count_loads(problem, capacity) if capacity < len(instance.pieces) else problem
