@@ -21,37 +21,17 @@ from tampbench.taskplan.pddl import ActionSchema, Domain, Problem
 PATTERN_PREDICATES = ("robot-in", "tray-in", "tray-down", "tray-held", "empty", "tray-load", "unplaced")
 PATTERN_KEY = "pattern_predicates"  # in `Problem.extra`: read by the pattern task planner
 
-_LOAD = (("?la", "load"), ("?lb", "load"))  # the tray's load before and after (or after and before)
-_LEFT = (("?ka", "left"), ("?kb", "left"))
 
-
-def _loads(action: ActionSchema) -> ActionSchema:
+def _counting(action: ActionSchema, fact: str, kind: str, up: bool) -> ActionSchema:
+    """`action` with the counter `(fact c)` one up (or down) along its `(next-<kind> a b)` steps."""
+    a, b = f"?{fact[0]}a", f"?{fact[0]}b"  # ?ta ?tb for the tray load, ?ua ?ub for the unplaced
+    before, after = (a, b) if up else (b, a)
     return replace(
         action,
-        parameters=(*action.parameters, *_LOAD),
-        pre=(*action.pre, ("tray-load", "?la"), ("next-load", "?la", "?lb")),
-        add=(*action.add, ("tray-load", "?lb")),
-        delete=(*action.delete, ("tray-load", "?la")),
-    )
-
-
-def _unloads(action: ActionSchema) -> ActionSchema:
-    return replace(
-        action,
-        parameters=(*action.parameters, *_LOAD),
-        pre=(*action.pre, ("tray-load", "?lb"), ("next-load", "?la", "?lb")),
-        add=(*action.add, ("tray-load", "?la")),
-        delete=(*action.delete, ("tray-load", "?lb")),
-    )
-
-
-def _places(action: ActionSchema) -> ActionSchema:
-    return replace(
-        action,
-        parameters=(*action.parameters, *_LEFT),
-        pre=(*action.pre, ("unplaced", "?kb"), ("next-left", "?ka", "?kb")),
-        add=(*action.add, ("unplaced", "?ka")),
-        delete=(*action.delete, ("unplaced", "?kb")),
+        parameters=(*action.parameters, (a, kind), (b, kind)),
+        pre=(*action.pre, (fact, before), (f"next-{kind}", a, b)),
+        add=(*action.add, (fact, after)),
+        delete=(*action.delete, (fact, before)),
     )
 
 
@@ -68,11 +48,11 @@ def counted_domain(domain: Domain) -> Domain:
     actions = []
     for action in domain.actions:
         if action.name in ("put-on-tray", "stack-on-tray"):
-            action = _loads(action)
+            action = _counting(action, "tray-load", "load", up=True)
         elif action.name in ("serve-from-tray", "serve-from-stack"):
-            action = _places(_unloads(action))
+            action = _counting(_counting(action, "tray-load", "load", up=False), "unplaced", "left", up=False)
         elif action.name.startswith("place-"):
-            action = _places(_from_a_full_hand(action, tray_down=True))
+            action = _counting(_from_a_full_hand(action, tray_down=True), "unplaced", "left", up=False)
         elif action.name == "handoff":
             action = _from_a_full_hand(action, tray_down=False)
         actions.append(action)
