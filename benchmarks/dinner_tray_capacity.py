@@ -7,7 +7,8 @@ once, in its `slots` stacks within the 25 cm height limit of the task model (`st
 steps rounded up), with every stacking allowed (what the first task-planner call may assume) and
 with the stackability module's rules. Where fewer pieces fit than travel, every plan needs a second
 trip between the rooms (two more moves): the cost-optimal planner has to prove that no plan with
-fewer trips exists, which is why five pairs are beyond it (docs/benchmarks.md).
+fewer trips exists, which needs the counted tray load and `fd-seq-opt-ipdb-pattern`
+(`tray_load`, docs/benchmarks.md).
 """
 
 from __future__ import annotations

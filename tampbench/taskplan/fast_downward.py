@@ -11,6 +11,7 @@ from pathlib import Path
 from tampbench.errors import PlannerNotAvailableError
 from tampbench.features import Feature
 from tampbench.taskplan.base import Command, PlannerLimits, SubprocessPlanner, TaskPlanResult, TaskStatus
+from tampbench.taskplan.fd_pattern import PATTERN_KEY
 from tampbench.taskplan.pddl import Problem
 
 # Fast Downward's documented exit codes (driver/returncodes.py).
@@ -122,14 +123,13 @@ PATTERN_FILE = "pattern_predicates.txt"
 class FastDownwardPattern(FastDownward):
     """Fast Downward with `pattern_search`, a search string with a `{pattern}` place, filled in
     after translation with the variables of the predicates a problem names in its `extra` under
-    `pattern_key` (`fd_pattern`); `search` where the problem names none."""
+    `fd_pattern.PATTERN_KEY`; `search` where the problem names none."""
 
     pattern_search: str = ""
-    pattern_key: str = "pattern_predicates"
 
     def solve(self, problem: Problem, folder: Path, limits: PlannerLimits) -> TaskPlanResult:
         folder.mkdir(parents=True, exist_ok=True)
-        (folder / PATTERN_FILE).write_text(problem.extra.get(self.pattern_key, ""), encoding="utf-8")
+        (folder / PATTERN_FILE).write_text(problem.extra.get(PATTERN_KEY, ""), encoding="utf-8")
         return super().solve(problem, folder, limits)
 
     def command(self, domain: Path, problem: Path, folder: Path, limits: PlannerLimits) -> Command:

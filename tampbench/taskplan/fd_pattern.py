@@ -17,6 +17,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+PATTERN_KEY = "pattern_predicates"  # where a problem names them: `Problem.extra[PATTERN_KEY]`
 _ATOM = re.compile(r"^(?:Negated)?Atom ([^(]+)\(")
 
 

@@ -16,10 +16,10 @@ from __future__ import annotations
 
 from dataclasses import replace
 
+from tampbench.taskplan.fd_pattern import PATTERN_KEY
 from tampbench.taskplan.pddl import ActionSchema, Domain, Problem
 
 PATTERN_PREDICATES = ("robot-in", "tray-in", "tray-down", "tray-held", "empty", "tray-load", "unplaced")
-PATTERN_KEY = "pattern_predicates"  # in `Problem.extra`: read by the pattern task planner
 
 
 def _counting(action: ActionSchema, fact: str, kind: str, up: bool) -> ActionSchema:
