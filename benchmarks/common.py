@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import argparse
 import statistics
+import sys
 from collections.abc import Callable
-from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 from typing import Any
 
@@ -54,34 +54,33 @@ def quartiles(values: list[float]) -> tuple[float, float, float]:
 def run_experiment(
     config_text: str, config_path: Path, jobs: int, on_record: Callable[[Any], None]
 ) -> list[Any]:
-    """Write the run config, run its requests (runs already stored are reused), return the records."""
+    """Write the run config, run its requests `jobs` at once until each has its result (runs
+    already stored are reused), return the records in the config's order."""
     from tampbench.config.run_config import load_run_config
+    from tampbench.execution.completion import missing_message, run_to_completion
+    from tampbench.execution.executors import run_locally
     from tampbench.execution.request import requests_for
-    from tampbench.execution.runner import execute_in_process
     from tampbench.results.experiment import prepare_experiment
     from tampbench.results.folder import claim, results_folder
     from tampbench.results.lock import folder_lock
-    from tampbench.results.store import ResultStore
+    from tampbench.results.store import ResultStore, clear_attempts
 
     config_path.parent.mkdir(parents=True, exist_ok=True)
     config_path.write_text(config_text, encoding="utf-8")
     config = load_run_config(config_path, config_path.parent)
     folder = results_folder(config.output, config.experiment)
     claim(folder, "experiment")
-
-    def one(request):  # type: ignore[no-untyped-def]
-        done = store.finished(request.run_id)
-        if done is not None:
-            return done
-        record = execute_in_process(request, store.run_folder(request.run_id))
-        store.record(record)
-        on_record(record)
-        return record
-
     with folder_lock(folder):
         prepare_experiment(folder, config, {"executor": "threads", "workers": jobs})
+        clear_attempts(folder)
         store = ResultStore(folder)
-        with ThreadPoolExecutor(max_workers=jobs) as pool:
-            records = list(pool.map(one, requests_for(config)))
+        requests = requests_for(config)
+        missing = run_to_completion(
+            requests, store, lambda todo, folders: run_locally(todo, folders, jobs), on_record=on_record
+        )
         store.reconcile()
-        return records
+        clear_attempts(folder)
+        if missing:
+            command = "python " + " ".join(sys.argv)
+            raise SystemExit(missing_message(missing, len(requests), folder, command))
+        return [store.stored(request.run_id) for request in requests]

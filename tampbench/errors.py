@@ -36,3 +36,18 @@ class InstanceGenerationError(TampbenchError):
 
 class PlannerNotAvailableError(TampbenchError):
     """A planner's binary or Python package cannot be found."""
+
+
+class RunsIncompleteError(TampbenchError):
+    """Some planned runs have no result (a lost worker or scheduler, a full disk): exit code 3; the
+    results written so far stand, and running the same command again resumes."""
+
+    exit_code = 3
+
+
+class ResultsUnwritableError(TampbenchError):
+    """The results folder takes no more writes (a full disk, a quota, a read-only filesystem)."""
+
+    def __init__(self, message: str, *, exit_code: int) -> None:
+        super().__init__(message)
+        self.exit_code = exit_code

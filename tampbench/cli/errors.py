@@ -15,7 +15,8 @@ USAGE_ERROR = 2
 
 
 def reports_errors(command: F) -> F:
-    """Turn tampbench's own errors into a one-line message and exit code 2 (traceback: --debug)."""
+    """Turn tampbench's own errors into a one-line message and exit code 2, or the error's own
+    `exit_code` (3 for runs left without a result), traceback only with --debug."""
 
     @wraps(command)
     def wrapper(*args: Any, **kwargs: Any) -> Any:
@@ -28,7 +29,7 @@ def reports_errors(command: F) -> F:
             if debug:
                 raise
             click.echo(f"error: {error}", err=True)
-            sys.exit(USAGE_ERROR)
+            sys.exit(getattr(error, "exit_code", USAGE_ERROR))
 
     return wrapper  # type: ignore[return-value]
 

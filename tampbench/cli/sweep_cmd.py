@@ -5,10 +5,15 @@ from __future__ import annotations
 import json
 import os
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import click
 
 from tampbench.cli.errors import exit_for_failures, reports_errors, say, silence
+
+if TYPE_CHECKING:
+    from tampbench.execution.completion import Executor, LostRun
+    from tampbench.results.record import RunRecord
 
 
 @click.command()
@@ -34,7 +39,34 @@ from tampbench.cli.errors import exit_for_failures, reports_errors, say, silence
     envvar="TAMPBENCH_DASK_SCHEDULER",
     show_envvar=True,
     default=None,
-    help="Address of the Dask scheduler for --executor dask, e.g. tcp://HOST:8786.",
+    help="Address of the Dask scheduler for --executor dask, e.g. tls://HOST:8786 (plain tcp:// on "
+    "the loopback only, unless --insecure).",
+)
+@click.option(
+    "--tls-ca-file",
+    type=click.Path(path_type=Path),
+    envvar="TAMPBENCH_TLS_CA_FILE",
+    show_envvar=True,
+    help="CA certificate of a tls:// scheduler (default: Dask's distributed.comm.tls config).",
+)
+@click.option(
+    "--tls-cert",
+    type=click.Path(path_type=Path),
+    envvar="TAMPBENCH_TLS_CERT",
+    show_envvar=True,
+    help="This client's certificate for a tls:// scheduler.",
+)
+@click.option(
+    "--tls-key",
+    type=click.Path(path_type=Path),
+    envvar="TAMPBENCH_TLS_KEY",
+    show_envvar=True,
+    help="This client's private key for a tls:// scheduler.",
+)
+@click.option(
+    "--insecure",
+    is_flag=True,
+    help="Allow a plain tcp:// scheduler that is not on the loopback (a network only you can reach).",
 )
 @click.option(
     "--output",
@@ -54,6 +86,10 @@ def sweep(
     workers: int | None,
     executor: str,
     scheduler: str | None,
+    tls_ca_file: Path | None,
+    tls_cert: Path | None,
+    tls_key: Path | None,
+    insecure: bool,
     output: Path | None,
     progress: bool,
     resume_other_version: bool,
@@ -61,20 +97,27 @@ def sweep(
 ) -> None:
     """Run every combination in SWEEP_FILE; finished runs are skipped, so running again resumes.
 
-    Exit code 0 when no run crashed or ended unexplained, 3 when some did, 2 for bad input."""
+    Exit code 0 when every planned run has its result and none crashed or ended unexplained; 3
+    when some did, or some run is left without a result (a lost worker or scheduler, a full disk);
+    2 for bad input."""
     from tampbench.config.sweep_config import load_sweep
-    from tampbench.errors import ConfigError
-    from tampbench.execution.executors import check_scheduler_address
+    from tampbench.errors import ConfigError, RunsIncompleteError
+    from tampbench.execution.completion import missing_message
+    from tampbench.execution.dask_access import check_scheduler_address, dask_security
     from tampbench.execution.request import sweep_requests
     from tampbench.results.experiment import prepare_sweep
     from tampbench.results.folder import claim, results_folder
     from tampbench.results.lock import folder_lock
+    from tampbench.results.store import ResultStore, clear_attempts, storage_faults
 
     config = load_sweep(sweep_file, output)
     if executor == "dask" and not scheduler:
         raise ConfigError("--executor dask needs --scheduler tcp://HOST:PORT (or TAMPBENCH_DASK_SCHEDULER)")
+    security = dask_security(tls_ca_file, tls_cert, tls_key)
+    if security is not None and executor != "dask":
+        raise ConfigError("--tls-ca-file, --tls-cert and --tls-key are for --executor dask")
     if executor == "dask" and scheduler:
-        scheduler = check_scheduler_address(scheduler)
+        scheduler = check_scheduler_address(scheduler, insecure=insecure, credentials=security is not None)
     if workers is not None and workers < 1:
         raise ConfigError(f"--workers must be >= 1, got {workers}")
     workers = workers or os.cpu_count() or 1
@@ -85,26 +128,53 @@ def sweep(
             "the sweep names the same run twice (duplicate problems or seeds)", source=str(sweep_file)
         )
     folder = results_folder(config.output, config.name, source=str(sweep_file), key="sweep")
+    resume = f"tampbench sweep {sweep_file}"
     claim(folder, "sweep")
     with folder_lock(folder):
         execution = {"executor": executor, "workers": workers, "scheduler": scheduler}
-        prepare_sweep(folder, config, execution, resume_other_version)
+        with storage_faults(folder, resume, exit_code=2):
+            prepare_sweep(folder, config, execution, resume_other_version)
+            clear_attempts(folder)
         if as_json:
             silence()
         bar = progress and not as_json
-        records = _run_sweep(requests, folder, config.name, workers, executor, scheduler, bar)
+        run = _executor(executor, scheduler, workers, security)
+        with storage_faults(folder, resume, exit_code=3):
+            try:
+                records, missing = _run_sweep(requests, folder, config.name, workers, executor, run, bar)
+            except RunsIncompleteError as error:
+                done = sum(ResultStore(folder).stored(r.run_id) is not None for r in requests)
+                raise RunsIncompleteError(
+                    f"{error}: {done} of {len(requests)} planned runs have their results in {folder}; "
+                    f"run `{resume}` again to resume"
+                ) from None
     if as_json:
         click.echo(json.dumps([record.to_dict() for record in records], indent=2))
+    if missing:
+        raise RunsIncompleteError(missing_message(missing, len(requests), folder, resume))
     exit_for_failures(records)
 
 
-def _run_sweep(  # type: ignore[no-untyped-def]
-    requests, folder: Path, name: str, workers: int, executor: str, scheduler: str | None, progress: bool
-):
-    """The runs not finished yet, on the executor; each record stored as it arrives. Returns every
-    finished run of the folder."""
+def _executor(executor: str, scheduler: str | None, workers: int, security: Any) -> Executor:
+    """The chosen executor as a function of (requests, folders)."""
     from tampbench.execution.executors import run_locally, run_on_dask
-    from tampbench.results.store import ResultStore
+
+    if executor == "local":
+        return lambda requests, folders: run_locally(requests, folders, workers)
+    address = scheduler if executor == "dask" else None
+    return lambda requests, folders: run_on_dask(
+        requests, folders, scheduler=address, workers=workers, security=security
+    )
+
+
+def _run_sweep(  # type: ignore[no-untyped-def]
+    requests, folder: Path, name: str, workers: int, executor: str, run: Executor, progress: bool
+):
+    """The runs not finished yet, on the executor, each record stored as it arrives, until every
+    planned run has its result (`run_to_completion`). Returns the planned runs' records and the
+    runs left without one."""
+    from tampbench.execution.completion import ROUNDS, run_to_completion
+    from tampbench.results.store import ResultStore, clear_attempts
 
     store = ResultStore(folder)
     store.reconcile()
@@ -117,33 +187,40 @@ def _run_sweep(  # type: ignore[no-untyped-def]
         f"{len(todo)} to run on {workers} {'worker' if workers == 1 else 'workers'} "
         f"({executor}) -> {folder}"
     )
-    folders = [store.run_folder(r.run_id) for r in todo]
-    if executor == "local":
-        finished = run_locally(todo, folders, workers)
-    else:
-        finished = run_on_dask(
-            todo, folders, scheduler=scheduler if executor == "dask" else None, workers=workers
-        )
-    solved = failed = 0
+    counts = {"solved": 0, "failed": 0}
     bar = _progress(len(todo), progress)
+
+    def stored(record: RunRecord) -> None:
+        counts["solved" if record.solved else "failed"] += 1
+        if bar is not None:
+            bar.set_postfix(refresh=False, **counts)
+            bar.update(1)
+        else:
+            say(f"  {record.run_id}: {record.outcome} {record.wall_time_s:.1f} s")
+        say(f"    {record.reason}; {store.run_folder(record.run_id)}", level=2)
+
+    def lost(run: LostRun, attempt: int) -> None:
+        more = "running it again" if attempt < ROUNDS else "giving up"
+        message = f"  {run.run_id}: no result ({run.reason}), attempt {attempt} of {ROUNDS}: {more}"
+        if bar is not None:
+            bar.write(message)
+        else:
+            say(message)
+
     try:
-        for record in finished:
-            store.record(record)
-            solved += record.solved
-            failed += not record.solved
-            if bar is not None:
-                bar.set_postfix(solved=solved, failed=failed, refresh=False)
-                bar.update(1)
-            else:
-                say(f"  {record.run_id}: {record.outcome} {record.wall_time_s:.1f} s")
-            say(f"    {record.reason}; {store.run_folder(record.run_id)}", level=2)
+        missing = run_to_completion(requests, store, run, on_record=stored, on_lost=lost)
     finally:
         if bar is not None:
             bar.close()
     store.reconcile()  # one row per run, also for the runs that ran again
-    records = store.finished_records()
-    say(f"done: {sum(r.solved for r in records)}/{len(records)} solved; tampbench report {folder}", level=0)
-    return records
+    clear_attempts(folder)  # what executions lost on the way left
+    records = [record for r in requests if (record := store.stored(r.run_id)) is not None]
+    without = f", {len(missing)} without a result" if missing else ""
+    say(
+        f"done: {sum(r.solved for r in records)}/{len(requests)} solved{without}; tampbench report {folder}",
+        level=0,
+    )
+    return records, missing
 
 
 def _progress(total: int, enabled: bool):  # type: ignore[no-untyped-def]

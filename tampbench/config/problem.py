@@ -10,6 +10,7 @@ from typing import Any
 from tampbench.config.names import path_name_problem
 from tampbench.config.reader import Section, load_yaml
 from tampbench.domains.registry import DOMAINS, make_domain
+from tampbench.errors import ConfigError
 
 
 @dataclass(frozen=True)
@@ -19,6 +20,7 @@ class ProblemFile:
     domain: Any  # its `DomainSpec` (domains.base)
     spec: Any  # the domain's typed spec
     raw: dict[str, Any]  # the mapping after overrides (what the spec was read from)
+    source: str = ""  # the file, and where its overrides came from, as error messages name it
 
 
 def merge(base: dict[str, Any], overrides: dict[str, Any]) -> dict[str, Any]:
@@ -59,5 +61,10 @@ def load_problem(
     name = section.take("name", str, None, path_name_problem) or name_from_file(
         section, "name", path, path.stem.replace("_", "-")
     )
-    spec = domain.read_spec(section, name)
-    return ProblemFile(path=path, name=name, domain=domain, spec=spec, raw=data)
+    try:
+        spec = domain.read_spec(section, name)
+    except ConfigError as error:  # a domain's check of the whole spec names no file of its own
+        if error.source:
+            raise
+        raise ConfigError(error.detail, source=source, key=error.key) from None
+    return ProblemFile(path=path, name=name, domain=domain, spec=spec, raw=data, source=source)

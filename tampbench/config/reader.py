@@ -60,18 +60,58 @@ class _UniqueKeyLoader(yaml.SafeLoader):
 
         if node is not None:
             expanded(node)
+            _refuse_keys_that_are_not_names(node, [], set())
         return node
 
     def construct_mapping(self, node: yaml.MappingNode, deep: bool = False) -> dict[Any, Any]:
         seen: set[Any] = set()
         for key_node, _ in node.value:
             key = self.construct_object(key_node, deep=deep)  # type: ignore[no-untyped-call]
-            if isinstance(key, (str, int, float, bool)) and key in seen:
+            if key in seen:
                 raise yaml.constructor.ConstructorError(
                     None, None, f"the key `{key}` appears twice", key_node.start_mark
                 )
             seen.add(key)
         return super().construct_mapping(node, deep=deep)
+
+
+STR_TAG = "tag:yaml.org,2002:str"
+_KEY_KINDS = {
+    "tag:yaml.org,2002:int": "an integer",
+    "tag:yaml.org,2002:float": "a number",
+    "tag:yaml.org,2002:bool": "a boolean",
+    "tag:yaml.org,2002:null": "nothing",
+}
+
+
+class _KeyNotAName(yaml.YAMLError):
+    """A mapping key that is not a string: a number, a boolean (`yes`), nothing, a list, a mapping."""
+
+    def __init__(self, path: str, key: yaml.Node) -> None:
+        if isinstance(key, yaml.ScalarNode):
+            kind = f"{_KEY_KINDS.get(key.tag, 'a value')} (`{key.value[:40]}`)"
+        else:
+            kind = "a list" if isinstance(key, yaml.SequenceNode) else "a mapping"
+        line = key.start_mark.line + 1
+        super().__init__(f"a key must be a name, got {kind} at line {line} (quote it if it is meant as one)")
+        self.path = path
+
+
+def _refuse_keys_that_are_not_names(node: yaml.Node, path: list[str], seen: set[int]) -> None:
+    """Raise `_KeyNotAName` for the first mapping key below `node` that is not a string, with the
+    key path of the mapping that holds it (every key is a name in tampbench's files)."""
+    if id(node) in seen:
+        return
+    seen.add(id(node))
+    if isinstance(node, yaml.MappingNode):
+        for key, value in node.value:
+            if not (isinstance(key, yaml.ScalarNode) and key.tag == STR_TAG):
+                raise _KeyNotAName(" -> ".join(path), key)
+            _refuse_keys_that_are_not_names(value, [*path, str(key.value)], seen)
+    elif isinstance(node, yaml.SequenceNode):
+        for index, item in enumerate(node.value):
+            inner = [*path[:-1], f"{path[-1]}[{index}]"] if path else [f"[{index}]"]
+            _refuse_keys_that_are_not_names(item, inner, seen)
 
 
 def load_yaml(path: str | Path) -> Any:
@@ -85,6 +125,8 @@ def load_yaml(path: str | Path) -> Any:
         raise ConfigError(f"not UTF-8 text (byte {error.start})", source=str(path)) from None
     except RecursionError:
         raise ConfigError("nested too deeply to read", source=str(path)) from None
+    except _KeyNotAName as error:
+        raise ConfigError(str(error), source=str(path), key=error.path or None) from None
     except yaml.YAMLError as error:
         mark = getattr(error, "problem_mark", None)
         where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""

@@ -12,6 +12,7 @@ from typing import Any
 from tampbench.approaches.registry import DEFAULT_APPROACH
 from tampbench.config.problem import ProblemFile
 from tampbench.config.run_config import Limits, RunConfig
+from tampbench.errors import ConfigError, InstanceGenerationError
 from tampbench.interface.settings import InterfaceSettings
 
 
@@ -106,7 +107,12 @@ def build_requests(
     spec_dict = problem.spec.to_dict()
     requests = []
     for seed in instance_seeds:
-        instance = problem.domain.generate(problem.spec, seed).to_dict()
+        try:
+            instance = problem.domain.generate(problem.spec, seed).to_dict()
+        except (ConfigError, InstanceGenerationError) as error:
+            if getattr(error, "source", None):
+                raise
+            raise ConfigError(f"instance seed {seed}: {error}", source=problem.source or None) from None
         for approach, planner_seed, task_planner, motion_planner in itertools.product(
             approaches, planner_seeds, task_planners, motion_planners
         ):

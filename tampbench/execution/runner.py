@@ -5,7 +5,6 @@ from __future__ import annotations
 import contextlib
 import json
 import os
-import shutil
 import signal
 import subprocess
 import sys
@@ -17,7 +16,7 @@ from tampbench.domains.registry import result_columns
 from tampbench.execution.request import RunRequest
 from tampbench.outcomes import Outcome
 from tampbench.results.record import RunRecord
-from tampbench.results.store import write_json
+from tampbench.results.store import new_attempt, publish, write_json
 
 ZERO_METRICS = {
     "wall_time_s": 0.0,
@@ -49,24 +48,25 @@ def hard_limit_s(request: RunRequest) -> float:
 def execute_in_process(request: RunRequest, folder: Path) -> RunRecord:
     """Run `request` in a child process (its own session) and return its record.
 
-    The child runs in its own run folder, so that a `tampbench/` folder in the user's working
+    The child runs in a new attempt folder, published as the run's `folder` when it ends
+    (`results.store.publish`): an execution that finds the run already published by another one
+    (a recomputed Dask task) leaves that folder as it is and returns its record. The child's
+    working directory is its folder, so that a `tampbench/` folder in the user's working
     directory cannot shadow the package on its import path (`python -m` puts the working
     directory first)."""
-    folder = folder.resolve()
-    if folder.is_dir():  # resolved: the real folder, checked to lie inside the results folder
-        shutil.rmtree(folder)  # what an interrupted earlier attempt left: every run starts clean
-    folder.mkdir(parents=True, exist_ok=True)
-    outcome_file = folder / "outcome.json"
-    write_json(folder / "request.json", request.to_dict())
+    folder = folder.resolve()  # resolved: the real folder, checked to lie inside the results folder
+    attempt = new_attempt(folder)
+    outcome_file = attempt / "outcome.json"
+    write_json(attempt / "request.json", request.to_dict())
     start = time.perf_counter()
-    with (folder / "run.log").open("w", encoding="utf-8") as log:
+    with (attempt / "run.log").open("w", encoding="utf-8") as log:
         process = subprocess.Popen(
-            [sys.executable, "-m", "tampbench.execution.child", str(folder)],
+            [sys.executable, "-m", "tampbench.execution.child", str(attempt)],
             stdout=log,
             stderr=subprocess.STDOUT,
             stdin=subprocess.DEVNULL,
             start_new_session=True,
-            cwd=folder,
+            cwd=attempt,
             env={**os.environ, "PYTHONUNBUFFERED": "1"},
         )
         timed_out, peak_mb = _wait(process, hard_limit_s(request))
@@ -78,13 +78,13 @@ def execute_in_process(request: RunRequest, folder: Path) -> RunRecord:
         except ValueError:
             data = {}
     if not data:
-        outcome = _death_outcome(process.returncode, timed_out, folder, peak_mb, request.limits.memory_mb)
+        outcome = _death_outcome(process.returncode, timed_out, attempt, peak_mb, request.limits.memory_mb)
         data = {
             "outcome": outcome.value,
-            "reason": _death_reason(process.returncode, timed_out, folder, peak_mb),
+            "reason": _death_reason(process.returncode, timed_out, attempt, peak_mb),
             "wall_time_s": elapsed,
         }
-    return _record(request, data, elapsed)
+    return publish(attempt, folder, _record(request, data, elapsed))
 
 
 def _wait(process: subprocess.Popen[bytes], limit_s: float) -> tuple[bool, float]:

@@ -34,9 +34,13 @@ def results_folder(output: Path, name: str, *, source: str | None = None, key: s
     problem = path_name_problem(name)
     if problem:
         raise ConfigError(problem, source=source, key=key)
-    root = output.resolve()
-    if root.exists() and not root.is_dir():
-        raise ConfigError(f"--output: {output} exists and is not a folder")
+    try:
+        root = output.resolve()
+        if root.exists() and not root.is_dir():
+            raise ConfigError(f"--output: {output} exists and is not a folder")
+    except (OSError, RuntimeError) as error:  # a name too long, a loop of symbolic links
+        reason = getattr(error, "strerror", None) or error
+        raise ConfigError(f"--output: {output} cannot be a folder: {reason}") from None
     return root / name  # `claim` and `remove_results` refuse it if it is a symbolic link
 
 
@@ -46,7 +50,15 @@ def _has_marker(folder: Path) -> bool:
 
 
 def claim(folder: Path, kind: str) -> None:
-    """Create `folder` with tampbench's marker, or check that an existing one is tampbench's."""
+    """Create `folder` with tampbench's marker, or check that an existing one is tampbench's; a
+    path that cannot be a folder (below a file, read-only, too long, on a full disk) is refused."""
+    try:
+        _claim(folder, kind)
+    except OSError as error:
+        raise ConfigError(f"cannot create the results folder {folder}: {error.strerror or error}") from None
+
+
+def _claim(folder: Path, kind: str) -> None:
     if folder.is_symlink():
         raise ConfigError(f"{folder} is a symbolic link; tampbench writes results only into real folders")
     if folder.exists():

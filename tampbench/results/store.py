@@ -1,34 +1,75 @@
 """The results folder of an experiment: config.json, runs.jsonl, runs.csv and a folder per run.
 
-Each finished run is written once, atomically (a temporary file renamed into place); rows are
-appended to runs.jsonl and runs.csv as runs finish, so an interrupted experiment loses nothing
-already written, and running it again skips runs that have a result.
+A run executes in an attempt folder of its own (`runs/.<run_id>.attempt-<token>`, hidden beside
+the run's folder) and its finished folder is published into `runs/<run_id>` by one rename, the
+first finished attempt winning: a run executed twice (a Dask task recomputed after a lost worker,
+a run sent again) leaves one folder, never two attempts mixed. Each file is written atomically (a
+temporary file renamed into place, removed again when the write fails); rows are appended to
+runs.jsonl and runs.csv as runs finish (a failed append is cut back), so an interrupted experiment
+loses nothing already written, and running it again skips runs that have a result.
 """
 
 from __future__ import annotations
 
+import contextlib
 import csv
+import errno
+import fcntl
 import io
 import json
 import os
+import shutil
+import uuid
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
 from tampbench.config.names import path_name_problem
-from tampbench.errors import ConfigError
+from tampbench.errors import ConfigError, ResultsUnwritableError
 from tampbench.outcomes import Outcome
 from tampbench.results.folder import inside
 from tampbench.results.record import RunRecord
 
+STORAGE_ERRNOS = frozenset({errno.ENOSPC, errno.EDQUOT, errno.EROFS})  # the folder takes no more
+
+
+def is_storage_error(error: BaseException) -> bool:
+    """An error that no retry can mend: the results folder cannot be written (full, read-only)."""
+    return isinstance(error, OSError) and error.errno in STORAGE_ERRNOS
+
+
+@contextlib.contextmanager
+def storage_faults(folder: Path, resume: str, exit_code: int) -> Iterator[None]:
+    """A results folder that cannot be written (disk full, quota, read-only) as one located line
+    that says how to resume, with `exit_code` (2 before any run started, 3 after), not a traceback."""
+    try:
+        yield
+    except OSError as error:
+        if not is_storage_error(error):
+            raise
+        code = errno.errorcode.get(error.errno or 0, "")
+        raise ResultsUnwritableError(
+            f"cannot write the results in {folder}: {error.strerror} ({code}); nothing written is lost: "
+            f"free space or make it writable, then run `{resume}` again to resume",
+            exit_code=exit_code,
+        ) from None
+
 
 def write_atomic(path: Path, text: str) -> None:
+    """`text` into `path` whole or not at all: a write that fails (a full disk) leaves `path` as it
+    was and no temporary file behind."""
     path.parent.mkdir(parents=True, exist_ok=True)
-    temporary = path.with_name(f".{path.name}.tmp-{os.getpid()}")
-    with temporary.open("w", encoding="utf-8") as handle:
-        handle.write(text)
-        handle.flush()
-        os.fsync(handle.fileno())
-    os.replace(temporary, path)
+    temporary = path.with_name(f".{path.name}.tmp-{os.getpid()}-{uuid.uuid4().hex[:8]}")
+    try:
+        with temporary.open("w", encoding="utf-8") as handle:
+            handle.write(text)
+            handle.flush()
+            os.fsync(handle.fileno())
+        os.replace(temporary, path)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            temporary.unlink()
+        raise
 
 
 def write_json(path: Path, data: Any) -> None:
@@ -36,13 +77,71 @@ def write_json(path: Path, data: Any) -> None:
 
 
 def _append_line(path: Path, line: str) -> None:
+    """Append `line` whole or not at all: a failed append is cut back to the file's old end."""
     with path.open("a", encoding="utf-8") as handle:
-        handle.write(line)
-        handle.flush()
-        os.fsync(handle.fileno())
+        end = handle.tell()
+        try:
+            handle.write(line)
+            handle.flush()
+            os.fsync(handle.fileno())
+        except BaseException:
+            with contextlib.suppress(OSError):
+                handle.truncate(end)
+            raise
 
 
 RETRIED = (Outcome.CRASH, Outcome.UNEXPLAINED)  # outcomes a resumed experiment runs again
+ATTEMPT = ".attempt-"  # in the name of a folder of a run still executing
+
+
+def read_result(run_folder: Path) -> RunRecord | None:
+    """The record in `run_folder/result.json`, or None when there is none (or it cannot be read)."""
+    path = run_folder / "result.json"
+    if not path.is_file():
+        return None
+    try:
+        return RunRecord.from_dict(json.loads(path.read_text(encoding="utf-8")))
+    except (ValueError, KeyError, TypeError):
+        return None
+
+
+def new_attempt(run_folder: Path) -> Path:
+    """A new, empty folder beside `run_folder` for one execution of its run."""
+    attempt = run_folder.with_name(f".{run_folder.name}{ATTEMPT}{uuid.uuid4().hex[:12]}")
+    attempt.mkdir(parents=True)
+    return attempt
+
+
+def publish(attempt: Path, run_folder: Path, record: RunRecord) -> RunRecord:
+    """Make the finished `attempt` the run's folder, unless another execution of the run already
+    published a result that counts (then `attempt` is discarded); returns the record that stands.
+
+    Publication holds a lock on the folder of the runs, so two executions finishing together
+    cannot interleave; an earlier folder of a run that must run again (`crash`, `unexplained`, or
+    no result) is replaced whole."""
+    write_json(attempt / "result.json", record.to_dict())
+    descriptor = os.open(run_folder.parent, os.O_RDONLY | os.O_DIRECTORY)
+    try:
+        fcntl.flock(descriptor, fcntl.LOCK_EX)
+        standing = read_result(run_folder)
+        if standing is not None and standing.outcome not in RETRIED:
+            shutil.rmtree(attempt, ignore_errors=True)
+            return standing
+        if run_folder.exists():
+            replaced = attempt.with_name(f"{attempt.name}-replaced")
+            os.rename(run_folder, replaced)
+            shutil.rmtree(replaced, ignore_errors=True)
+        os.rename(attempt, run_folder)
+        return record
+    finally:
+        os.close(descriptor)
+
+
+def clear_attempts(folder: Path) -> None:
+    """Remove what executions interrupted before this one left in `folder/runs` (called with the
+    folder's lock held, before any run starts)."""
+    for attempt in (folder / "runs").glob(f".*{ATTEMPT}*"):
+        shutil.rmtree(attempt, ignore_errors=True)
 
 
 class ResultStore:
@@ -65,18 +164,13 @@ class ResultStore:
         return None if record is None or record.outcome in RETRIED else record
 
     def stored(self, run_id: str) -> RunRecord | None:
-        path = self.run_folder(run_id) / "result.json"
-        if not path.is_file():
-            return None
-        try:
-            return RunRecord.from_dict(json.loads(path.read_text(encoding="utf-8")))
-        except (ValueError, KeyError, TypeError):
-            return None
+        return read_result(self.run_folder(run_id))
 
     def record(self, record: RunRecord) -> None:
         """Store one finished run: its result.json, then a row in runs.jsonl and runs.csv (a run
         that ran again has two rows until `reconcile`, which the commands call when they end)."""
-        write_json(self.run_folder(record.run_id) / "result.json", record.to_dict())
+        if self.stored(record.run_id) != record:  # its execution published it already, as a rule
+            write_json(self.run_folder(record.run_id) / "result.json", record.to_dict())
         _append_line(self.folder / "runs.jsonl", json.dumps(record.to_dict()) + "\n")
         csv_path = self.folder / "runs.csv"
         buffer = io.StringIO()
@@ -90,7 +184,8 @@ class ResultStore:
         """Every run with a result.json (the source of truth), in the order they finished."""
         if not self.runs_folder.is_dir():
             return []
-        paths = sorted(self.runs_folder.glob("*/result.json"), key=lambda p: (p.stat().st_mtime, p))
+        found = (p for p in self.runs_folder.glob("*/result.json") if not p.parent.name.startswith("."))
+        paths = sorted(found, key=lambda p: (p.stat().st_mtime, p))
         records = []
         for path in paths:
             try:

@@ -1,0 +1,69 @@
+"""An experiment is done only when every planned run has its row.
+
+Executors yield a record for each run that finished and a `LostRun` for each run whose execution
+came back with none (a lost worker, a cancelled task, an executor error). `run_to_completion`
+stores every record as it arrives, then sends again, a bounded number of times, the planned runs
+that still have no stored result; the ones left after that are returned for the command to name.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+from tampbench.execution.request import RunRequest
+from tampbench.results.record import RunRecord
+from tampbench.results.store import ResultStore
+
+ROUNDS = 3  # the first execution of a run, and two more while it comes back with no result
+
+
+@dataclass(frozen=True)
+class LostRun:
+    """A run whose execution ended without a record, and why."""
+
+    run_id: str
+    reason: str
+
+
+Outcomes = Iterable["RunRecord | LostRun"]
+Executor = Callable[[Sequence[RunRequest], Sequence[Path]], Outcomes]
+
+
+def run_to_completion(
+    requests: Sequence[RunRequest],
+    store: ResultStore,
+    execute: Executor,
+    *,
+    on_record: Callable[[RunRecord], None] = lambda record: None,
+    on_lost: Callable[[LostRun, int], None] = lambda lost, attempt: None,
+    rounds: int = ROUNDS,
+) -> list[RunRequest]:
+    """Execute the runs of `requests` not finished in `store` until each has a stored result, at
+    most `rounds` times each; returns the requests left without one (empty when all are done).
+
+    `on_record` sees each stored record, `on_lost` each lost execution with its attempt number
+    (1 for the first)."""
+    todo = [request for request in requests if store.finished(request.run_id) is None]
+    for attempt in range(1, rounds + 1):
+        if not todo:
+            break
+        for item in execute(todo, [store.run_folder(request.run_id) for request in todo]):
+            if isinstance(item, LostRun):
+                on_lost(item, attempt)
+                continue
+            store.record(item)
+            on_record(item)
+        todo = [request for request in todo if store.stored(request.run_id) is None]
+    return todo
+
+
+def missing_message(missing: Sequence[RunRequest], planned: int, folder: Path, resume: str) -> str:
+    """The one line that names the runs left without a result and how to resume them."""
+    names = ", ".join(request.run_id for request in missing[:5])
+    more = f" and {len(missing) - 5} more" if len(missing) > 5 else ""
+    return (
+        f"{len(missing)} of {planned} planned runs have no result after {ROUNDS} attempts "
+        f"({names}{more}); the other results are in {folder}; run `{resume}` again to resume"
+    )
