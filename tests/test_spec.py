@@ -82,3 +82,17 @@ def test_an_instance_with_overlapping_objects_is_refused() -> None:
 def test_bad_spec_values_name_the_key(data: dict, message: str) -> None:  # type: ignore[type-arg]
     with pytest.raises(ConfigError, match=message):
         spec_from(data)
+
+
+def test_the_deepest_target_is_farthest_from_every_edge_not_nearest_the_centre() -> None:
+    objects = [
+        {"name": "b1", "x": 1.0, "y": 0.25, "radius": 0.02, "height": 0.1},  # 0.30 m from the nearest edge
+        {"name": "b2", "x": 1.05, "y": 0.0, "radius": 0.02, "height": 0.1},  # nearest the centre, 0.25 m
+        {"name": "b3", "x": 0.8, "y": -0.4, "radius": 0.02, "height": 0.1},
+    ]
+    table = {"center": [1.0, 0.0], "size": [0.6, 1.2]}
+    chosen = {
+        rule: generate(spec_from({"table": table, "objects": {"fixed": objects}, "target": rule}), 0).target
+        for rule in ("center", "deepest", "farthest")
+    }
+    assert chosen == {"center": "b2", "deepest": "b1", "farthest": "b2"}

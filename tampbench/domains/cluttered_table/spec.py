@@ -34,7 +34,7 @@ from tampbench.manipulation.table import (
     table_from_dict,
 )
 
-TARGET_RULES = ("random", "center", "farthest")
+TARGET_RULES = ("random", "center", "farthest", "deepest")
 PLACEMENT_ATTEMPTS = 20000
 FIXED_GAP = 0.005  # metres fixed objects keep between their surfaces
 
@@ -247,14 +247,18 @@ def _place(spec: ClutteredTableSpec, count: int, rng: np.random.Generator) -> li
 def _choose_target(spec: ClutteredTableSpec, objects: list[Cylinder], rng: np.random.Generator) -> str:
     if spec.target == "random":
         return objects[int(rng.integers(len(objects)))].name
-    if spec.target in ("center", "farthest"):
+    if spec.target in ("center", "farthest", "deepest"):
         sx, sy = spec.robot_start[0], spec.robot_start[1]
         cx, cy = spec.table.center
+        half_x, half_y = spec.table.size[0] / 2, spec.table.size[1] / 2
 
-        def key(o: Cylinder) -> float:
+        def key(o: Cylinder) -> tuple[float, float]:
+            centre = math.hypot(o.x - cx, o.y - cy)
             if spec.target == "center":
-                return math.hypot(o.x - cx, o.y - cy)
-            return -math.hypot(o.x - sx, o.y - sy)
+                return centre, 0.0
+            if spec.target == "deepest":  # farthest from every edge the base stands at; ties: central
+                return -min(half_x - abs(o.x - cx), half_y - abs(o.y - cy)), centre
+            return -math.hypot(o.x - sx, o.y - sy), 0.0
 
         return min(objects, key=key).name
     return spec.target
