@@ -338,6 +338,26 @@ def test_a_full_disk_before_any_run_is_exit_2(tmp_path: Path, small_filesystem: 
 
 
 @pytest.mark.slow
+def test_a_read_only_filesystem_is_one_line_and_the_resume_completes(
+    tmp_path: Path, small_filesystem: Path
+) -> None:
+    config = _config(tmp_path, "[0, 1]")
+    args = ["run", str(config), "--output", str(small_filesystem)]
+    assert CliRunner().invoke(cli, [*args, "--seeds", "0"]).exit_code == 0
+    subprocess.run(["mount", "-o", "remount,ro", str(small_filesystem)], check=True)
+    try:
+        refused = CliRunner().invoke(cli, args)
+        assert refused.exit_code == 2, refused.output
+        assert "Read-only file system" in refused.output and "Traceback" not in refused.output
+        assert refused.exception is None or isinstance(refused.exception, SystemExit)
+    finally:
+        subprocess.run(["mount", "-o", "remount,rw", str(small_filesystem)], check=True)
+    again = CliRunner().invoke(cli, args)
+    assert again.exit_code == 0, again.output
+    assert len(rows(small_filesystem / "full")) == 2
+
+
+@pytest.mark.slow
 def test_a_row_that_cannot_be_written_is_cut_back_and_resumed(tmp_path: Path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
     """ENOSPC injected into the append of the first run's csv row (its jsonl row went in)."""
     from tampbench.results import store

@@ -22,7 +22,10 @@ LOCK = ".tampbench-lock"
 def folder_lock(folder: Path) -> Iterator[None]:
     """Hold the lock of the (existing) results folder `folder` for the duration of the block."""
     path = folder / LOCK
-    descriptor = os.open(path, os.O_RDWR | os.O_CREAT | os.O_NOFOLLOW, 0o644)
+    try:
+        descriptor = os.open(path, os.O_RDWR | os.O_CREAT | os.O_NOFOLLOW, 0o644)
+    except OSError as error:  # a read-only filesystem, a full disk, no permission
+        raise ConfigError(f"cannot write into {folder}: {error.strerror or error}") from None
     try:
         try:
             fcntl.flock(descriptor, fcntl.LOCK_EX | fcntl.LOCK_NB)
