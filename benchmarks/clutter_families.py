@@ -2,15 +2,16 @@
 
     python benchmarks/clutter_families.py [--family configs/sweep-dense-family.yaml] [--members a,b]
                                           [--seeds 10] [--time-limit 60] [--jobs 1]
-                                          [--interface '{...}'] [--label name]
+                                          [--interface '{...}'] [--overrides '{...}'] [--label name]
 
 The family is a sweep file whose `problems` entries each name a member (`overrides: {name: ...}`):
 every member runs on instance seeds 0..N-1, each run in its own process (as `tampbench run` does).
 Prints, per member: solved, median / q1 / q3 of wall time over all runs (unsolved at their time),
 median state updates and objects moved of the solved runs, median IK time and its share of the run,
 median collision checks, peak MB; then the worst member (fewest solved, then slowest) and how long
-the benchmark took. `--interface` and `--label` run a variant beside the stored one, on the same
-seeds, for A/B comparisons. Runs already stored are reused, so an interrupted benchmark resumes.
+the benchmark took. `--interface` (interface settings), `--overrides` (problem keys, merged into
+every member's) and `--label` run a variant beside the stored one, on the same seeds, for A/B
+comparisons. Runs already stored are reused, so an interrupted benchmark resumes.
 """
 
 from __future__ import annotations
@@ -76,6 +77,11 @@ def main() -> int:
     parser.add_argument("--members", default="", help="comma-separated member names (default: all)")
     add_run_options(parser, seeds=10, per=" per member")
     parser.add_argument("--interface", default="", help="extra `interface:` settings as YAML (A/B runs)")
+    parser.add_argument(
+        "--overrides",
+        default="",
+        help="problem overrides as YAML for every member, e.g. '{torso: auto}' (A/B runs)",
+    )
     parser.add_argument("--label", default="", help="added to the experiment names (A/B runs)")
     args = parser.parse_args()
     chosen = [m for m in members(args.family) if not args.members or m[0] in args.members.split(",")]
@@ -83,11 +89,14 @@ def main() -> int:
         f"{args.family.name}: {len(chosen)} members, {args.seeds} seeds, {args.time_limit:g} s limit, "
         f"{args.task_planner} + {args.motion_planner}, jobs {args.jobs}"
         + (f", interface {args.interface}" if args.interface else "")
+        + (f", overrides {args.overrides}" if args.overrides else "")
     )
     announce_bound(len(chosen) * args.seeds, args.time_limit, args.jobs)
     start = time.perf_counter()
     rows = []
+    extra = yaml.safe_load(args.overrides) if args.overrides else {}
     for name, problem, overrides in chosen:
+        overrides = {**overrides, **extra}
         experiment = f"family-{name}-{args.task_planner}{'-' + args.label if args.label else ''}"
         config_text = (
             f"experiment: {experiment}\nproblem: {problem}\nproblem_overrides: {json.dumps(overrides)}\n"

@@ -118,3 +118,40 @@ def test_prm_cannot_be_bounded_by_iterations(tmp_path) -> None:  # type: ignore[
     result = CliRunner().invoke(cli, ["check", str(config)])
     assert result.exit_code == 2 and "limits -> motion_planner_iterations" in result.output
     assert "Traceback" not in result.output
+
+
+def test_bisection_order_checks_every_state_of_a_segment_once_end_first() -> None:
+    from tampbench.motion.query import bisection_order
+
+    for steps in range(1, 200):
+        order = bisection_order(steps)
+        assert sorted(order) == list(range(1, steps + 1)) and order[0] == steps
+
+
+def test_first_invalid_answers_as_a_check_in_order_does() -> None:
+    """The same segment index (or None) as checking every state in order, for paths whose states
+    collide anywhere, with fewer checks when a segment collides in its middle."""
+    import random
+
+    from tampbench.motion.query import SpaceKind, first_invalid, interpolate
+
+    rng = random.Random(0)
+    for _ in range(300):
+        path = [tuple(rng.uniform(-2, 2) for _ in range(2)) for _ in range(rng.randint(1, 4))]
+        centre, radius = (rng.uniform(-2, 2), rng.uniform(-2, 2)), rng.uniform(0.0, 0.6)
+
+        def valid(q: tuple[float, ...], centre=centre, radius=radius) -> bool:
+            return (q[0] - centre[0]) ** 2 + (q[1] - centre[1]) ** 2 > radius**2
+
+        expected = None if path and valid(path[0]) else 0
+        if expected is None:
+            for index, (a, b) in enumerate(zip(path, path[1:], strict=False)):
+                if not all(valid(s) for s in interpolate(SpaceKind.JOINTS, a, b, 0.01)[1:]):
+                    expected = index
+                    break
+        assert first_invalid(SpaceKind.JOINTS, path, valid, 0.01) == expected
+    checks = []
+    first_invalid(
+        SpaceKind.JOINTS, [(0.0, 0.0), (1.0, 0.0)], lambda q: checks.append(q) or abs(q[0] - 0.5) > 0.01, 0.01
+    )
+    assert len(checks) <= 3  # the start, the end, then the middle, where it collides

@@ -96,3 +96,33 @@ def test_the_deepest_target_is_farthest_from_every_edge_not_nearest_the_centre()
         for rule in ("center", "deepest", "farthest")
     }
     assert chosen == {"center": "b2", "deepest": "b1", "farthest": "b2"}
+
+
+@pytest.mark.parametrize(
+    ("torso", "table_height", "mount"),
+    [
+        ("auto", 0.64, 0.72),
+        ("auto", 0.80, 0.88),
+        ("auto", 1.20, 1.03),
+        ("auto", 0.40, 0.72),
+        (0.9, 0.64, 0.9),
+    ],
+)
+def test_the_torso_lift_sets_the_arm_mounts(torso: object, table_height: float, mount: float) -> None:
+    spec = spec_from({"table": {"height": table_height}, "torso": torso})
+    instance = generate(spec, 0)
+    assert instance.torso_height == pytest.approx(mount)
+    assert instance_from_dict(instance.to_dict()) == instance
+
+
+def test_without_a_torso_the_spec_and_instance_keep_their_form() -> None:
+    spec = spec_from({})
+    assert "torso" not in spec.to_dict() and "torso_height" not in generate(spec, 0).to_dict()
+
+
+@pytest.mark.parametrize("torso", [0.5, 1.2, "high"])
+def test_a_torso_out_of_the_lifts_travel_is_refused(torso: object) -> None:
+    with pytest.raises(
+        ConfigError, match="torso: expected `auto` or a height of the arm mounts between 0.72"
+    ):
+        spec_from({"torso": torso})

@@ -20,6 +20,12 @@ if TYPE_CHECKING:  # pybullet loads only where a scene is built (not for reading
     from tampbench.world.world import World
 
 BASE_MARGIN = 1.6  # metres around the table within which the robot's base may move
+# The torso lift, as the paper's PR2 has one (0.31 m of travel): the arm mounts stand at the fixed
+# TORSO_MOUNT unless a problem sets `torso` (a height, or `auto`: TORSO_ABOVE_TABLE above the table
+# top, as the fixed mount stands above the paper's 0.64 m table, within the lift's travel).
+TORSO_MOUNT = 0.72  # metres: the arm mounts' height with the torso down
+TORSO_LIFT = 0.31  # metres of travel above TORSO_MOUNT
+TORSO_ABOVE_TABLE = 0.08  # metres: TORSO_MOUNT above the 0.64 m table
 GRIPPER_OPENING = 0.08  # metres; objects must be thinner than this (less 1 cm) to be grasped
 REST_GAP = 0.002  # objects rest this far above the table top, so resting is not touching
 TARGET_RGBA = (0.85, 0.15, 0.15, 1.0)
@@ -81,6 +87,30 @@ def read_table(section: Section, center: list[float], size: list[float], height:
         raise section.error("size", f"both sides must be > 0, got {list(table.size)}")
     section.finish()
     return table
+
+
+def read_torso(section: Section) -> float | str | None:
+    """A problem file's `torso`: a height of the arm mounts within the lift's travel, `auto`, or
+    None (absent: the fixed mount)."""
+
+    def check(value: Any) -> str | None:
+        if value == "auto":
+            return None
+        if isinstance(value, float) and TORSO_MOUNT <= value <= TORSO_MOUNT + TORSO_LIFT:
+            return None
+        return (
+            f"expected `auto` or a height of the arm mounts between {TORSO_MOUNT} and "
+            f"{TORSO_MOUNT + TORSO_LIFT:.2f} m, got {value!r}"
+        )
+
+    return section.take("torso", (float, str), None, check)  # type: ignore[no-any-return]
+
+
+def torso_height(table: TableSpec, torso: float | str | None) -> float | None:
+    """The arm mounts' height for `torso` over `table` (None: the fixed mount)."""
+    if torso is None or isinstance(torso, float):
+        return torso
+    return min(TORSO_MOUNT + TORSO_LIFT, max(TORSO_MOUNT, round(table.height + TORSO_ABOVE_TABLE, 4)))
 
 
 def off_table(table: TableSpec, x: float, y: float, radius: float) -> bool:
@@ -179,12 +209,14 @@ def build_table_scene(
     from tampbench.world.collision import CollisionChecker
     from tampbench.world.ik import ArmIK
     from tampbench.world.robot import Robot
+    from tampbench.world.robot_model import BaseGeometry
     from tampbench.world.world import World
 
     world = World()
     try:
         add_bodies(world)
-        robot = Robot(world)
+        torso = getattr(instance, "torso_height", None)
+        robot = Robot(world, None if torso is None else BaseGeometry(torso_height=torso))
         ik = ArmIK(world)
         checker = CollisionChecker(world, robot, margin=margin)
     except Exception:

@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 import math
+from collections import deque
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from enum import Enum
+from functools import lru_cache
 from typing import Protocol
 
 Vector = tuple[float, ...]
@@ -71,14 +73,36 @@ def interpolate(kind: SpaceKind, a: Vector, b: Vector, resolution: float) -> lis
     return [tuple(x + d * i / steps for x, d in zip(a, delta, strict=False)) for i in range(steps + 1)]
 
 
+@lru_cache(maxsize=256)
+def bisection_order(steps: int) -> tuple[int, ...]:
+    """The states 1..steps of a segment (0 is its start) in the order that halves the unchecked
+    intervals: the end first, then midpoints, breadth first (OMPL's DiscreteMotionValidator
+    checks in this order). A colliding segment is found after a few checks, wherever it collides;
+    a free one costs exactly as many as in order."""
+    order = [steps]
+    queue = deque([(0, steps)])
+    while queue:
+        low, high = queue.popleft()
+        middle = (low + high) // 2
+        if middle in (low, high):
+            continue
+        order.append(middle)
+        queue.extend(((low, middle), (middle, high)))
+    return tuple(order)
+
+
 def first_invalid(
     kind: SpaceKind, path: Sequence[Vector], is_valid: Callable[[Vector], bool], resolution: float
 ) -> int | None:
-    """The index of the first segment of `path` with an invalid state, or None when all are valid."""
+    """The index of the first segment of `path` with an invalid state, or None when all are valid.
+
+    Every state `interpolate` makes is checked (the answer does not depend on the order); the
+    segments in order, the states of each in `bisection_order`."""
     if path and not is_valid(path[0]):
         return 0
     for index, (a, b) in enumerate(zip(path, path[1:], strict=False)):
-        for state in interpolate(kind, a, b, resolution)[1:]:
-            if not is_valid(state):
+        states = interpolate(kind, a, b, resolution)
+        for position in bisection_order(len(states) - 1):
+            if not is_valid(states[position]):
                 return index
     return None

@@ -30,8 +30,10 @@ from tampbench.manipulation.table import (
     number_pair,
     off_table,
     read_table,
+    read_torso,
     seeds_check,
     table_from_dict,
+    torso_height,
 )
 
 TARGET_RULES = ("random", "center", "farthest", "deepest")
@@ -56,9 +58,18 @@ class ClutteredTableSpec:
     fixed_objects: tuple[Cylinder, ...] = ()
     grasps: str = "side"
     arms: tuple[str, ...] = ("left", "right")
+    torso: float | str | None = None  # the torso lift (`manipulation.table.read_torso`)
 
     def to_dict(self) -> dict[str, Any]:
-        return asdict(self)
+        return _without_default_torso(asdict(self), "torso")
+
+
+def _without_default_torso(data: dict[str, Any], key: str) -> dict[str, Any]:
+    """`data` without `key` when it is None: specs and instances that set no torso keep the form
+    (and so the run ids) they had before the torso lift."""
+    if data.get(key) is None:
+        data.pop(key, None)
+    return data
 
 
 @dataclass(frozen=True)
@@ -74,9 +85,10 @@ class ClutteredTableInstance(CylinderObjects):
     arms: tuple[str, ...] = ("left", "right")
     domain: str = "cluttered-table-v0"
     extra: dict[str, Any] = field(default_factory=dict)
+    torso_height: float | None = None  # of the arm mounts (None: the robot's fixed mount)
 
     def to_dict(self) -> dict[str, Any]:
-        return asdict(self)
+        return _without_default_torso(asdict(self), "torso_height")
 
 
 def read_spec(section: Section, name: str) -> ClutteredTableSpec:
@@ -118,6 +130,7 @@ def read_spec(section: Section, name: str) -> ClutteredTableSpec:
             "of the table's edges",
         )
     arms = tuple(section.take("arms", list, ["left", "right"], arms_check))
+    torso = read_torso(section)
     seeds = section.take("seeds", list, [0, 1, 2], seeds_check)
     section.finish()
     return ClutteredTableSpec(
@@ -134,6 +147,7 @@ def read_spec(section: Section, name: str) -> ClutteredTableSpec:
         fixed_objects=fixed,
         grasps=grasps,
         arms=arms,
+        torso=torso,
     )
 
 
@@ -175,6 +189,7 @@ def generate(spec: ClutteredTableSpec, seed: int) -> ClutteredTableInstance:
         target=target,
         robot_start=spec.robot_start,
         arms=spec.arms,
+        torso_height=torso_height(spec.table, spec.torso),
     )
 
 
@@ -283,4 +298,5 @@ def instance_from_dict(data: Any) -> ClutteredTableInstance:
         arms=tuple(data.get("arms", ("left", "right"))),
         domain=data.get("domain", "cluttered-table-v0"),
         extra=dict(data.get("extra", {})),
+        torso_height=data.get("torso_height"),
     )
