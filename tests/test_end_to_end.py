@@ -190,6 +190,31 @@ def test_one_armed_robot_uses_only_that_arm(tmp_path: Path, data_dir: Path) -> N
     assert "left - gripper" not in (run / "task" / "call-001" / "problem.pddl").read_text()
 
 
+def test_a_robot_that_starts_far_from_the_table_drives_to_it(tmp_path: Path, data_dir: Path) -> None:
+    """1.85 m from the table's near edge (beyond the 1.6 m band where base poses are drawn): the
+    base may go around its start too, so the run drives over and solves."""
+    config = tmp_path / "far.yaml"
+    config.write_text(
+        f"experiment: far\nproblem: {data_dir / 'open_table.yaml'}\n"
+        "problem_overrides: {robot_start: [-1.2, 0.0, 0.0]}\nlimits: {time_s: 60}\n"
+    )
+    run_config(config, tmp_path)
+    record = json.loads((only_run(tmp_path / "far") / "result.json").read_text())
+    assert record["solved"], record["reason"]
+
+
+def test_a_table_0_8_m_high_lifts_the_torso(tmp_path: Path, data_dir: Path) -> None:
+    config = tmp_path / "high.yaml"
+    config.write_text(
+        f"experiment: high\nproblem: {data_dir / 'open_table.yaml'}\n"
+        "problem_overrides: {table: {height: 0.8}}\nlimits: {time_s: 60}\n"
+    )
+    run_config(config, tmp_path)
+    run = only_run(tmp_path / "high")
+    assert json.loads((run / "result.json").read_text())["solved"]
+    assert json.loads((run / "request.json").read_text())["instance"]["torso_height"] == pytest.approx(0.88)
+
+
 def test_render_an_instance_and_a_solution(blocked: Path, tmp_path: Path, data_dir: Path) -> None:
     from PIL import Image
 

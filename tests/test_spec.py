@@ -75,8 +75,8 @@ def test_an_instance_with_overlapping_objects_is_refused() -> None:
             {"objects": {"fixed": [{"x": 1.0, "y": 0.0, "radius": 0.045}]}, "target": "b1"},
             "objects -> fixed\\[0\\] -> radius: objects must be thinner than the gripper",
         ),
-        ({"robot_start": [4.0, 0.0, 0.0]}, "robot_start: .* outside where the base may go"),
-        ({"robot_start": [0.15, -2.5, 0.0]}, "robot_start: .* outside where the base may go"),
+        ({"robot_start": [1.05, 0.0, 0.0]}, "robot_start: .* the base would stand in the table"),
+        ({"robot_start": [1.3, -0.8, 0.0]}, "robot_start: .* the base would stand in the table"),
     ],
 )
 def test_bad_spec_values_name_the_key(data: dict, message: str) -> None:  # type: ignore[type-arg]
@@ -115,9 +115,12 @@ def test_the_torso_lift_sets_the_arm_mounts(torso: object, table_height: float, 
     assert instance_from_dict(instance.to_dict()) == instance
 
 
-def test_without_a_torso_the_spec_and_instance_keep_their_form() -> None:
-    spec = spec_from({})
-    assert "torso" not in spec.to_dict() and "torso_height" not in generate(spec, 0).to_dict()
+def test_without_a_torso_the_spec_keeps_its_form_and_the_torso_follows_the_table() -> None:
+    spec = spec_from({"table": {"height": 0.8}})
+    assert "torso" not in spec.to_dict()  # the run ids of specs made before the torso lift
+    assert generate(spec, 0).torso_height == pytest.approx(0.88)
+    old = {k: v for k, v in generate(spec, 0).to_dict().items() if k != "torso_height"}
+    assert instance_from_dict(old).torso_height is None  # an instance made before: the fixed mount
 
 
 @pytest.mark.parametrize("torso", [0.5, 1.2, "high"])
@@ -126,3 +129,12 @@ def test_a_torso_out_of_the_lifts_travel_is_refused(torso: object) -> None:
         ConfigError, match="torso: expected `auto` or a height of the arm mounts between 0.72"
     ):
         spec_from({"torso": torso})
+
+
+def test_a_start_far_from_the_table_is_accepted_and_widens_where_the_base_may_go() -> None:
+    from tampbench.manipulation.refiner import table_bounds
+
+    spec = spec_from({"robot_start": [4.0, 0.0, 0.0]})
+    lower, upper = table_bounds(spec.table, spec.robot_start)
+    assert upper[0] == pytest.approx(4.5) and lower[0] == pytest.approx(1.05 - 0.4 - 1.6)
+    assert table_bounds(spec.table, (0.15, 0.0, 0.0)) == table_bounds(spec.table)  # inside the band

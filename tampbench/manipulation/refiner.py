@@ -41,7 +41,7 @@ from tampbench.interface.refinement import (
 from tampbench.interface.trajectory import BASE, Segment
 from tampbench.manipulation import grasps
 from tampbench.manipulation.failure_facts import grasp_obstructions, putdown_obstructions
-from tampbench.manipulation.table import BASE_MARGIN, Scene, resting_pose
+from tampbench.manipulation.table import BASE_HALF_LENGTH, BASE_MARGIN, Scene, resting_pose
 from tampbench.motion.query import (
     CHECK_RESOLUTION,
     MotionPlanner,
@@ -196,7 +196,7 @@ class PickPlaceRefiner:
         instance = scene.instance
         self.movables = frozenset(o.name for o in instance.objects) if movables is None else movables
         self.base_lower, self.base_upper = (
-            table_bounds(instance.table) if base_bounds is None else base_bounds
+            table_bounds(instance.table, instance.robot_start) if base_bounds is None else base_bounds
         )
         self.scene_parts = scene_parts or (lambda state: state.object_poses)
         self.initial_poses = dict(initial_poses or {})
@@ -1149,12 +1149,17 @@ class PickPlaceRefiner:
         return blockers
 
 
-def table_bounds(table: Any) -> tuple[Vector, Vector]:
-    """Where the base may go by default: the table with BASE_MARGIN around it, any heading."""
+def table_bounds(table: Any, start: Sequence[float] | None = None) -> tuple[Vector, Vector]:
+    """Where the base may go by default: the table with BASE_MARGIN around it and, when the robot
+    starts farther out, its start with a base length around it; any heading."""
     t, margin = table, BASE_MARGIN
-    lower = (t.center[0] - t.size[0] / 2 - margin, t.center[1] - t.size[1] / 2 - margin, -math.pi)
-    upper = (t.center[0] + t.size[0] / 2 + margin, t.center[1] + t.size[1] / 2 + margin, math.pi)
-    return lower, upper
+    lower = [t.center[0] - t.size[0] / 2 - margin, t.center[1] - t.size[1] / 2 - margin]
+    upper = [t.center[0] + t.size[0] / 2 + margin, t.center[1] + t.size[1] / 2 + margin]
+    if start is not None:
+        for i in (0, 1):
+            lower[i] = min(lower[i], start[i] - 2 * BASE_HALF_LENGTH)
+            upper[i] = max(upper[i], start[i] + 2 * BASE_HALF_LENGTH)
+    return (lower[0], lower[1], -math.pi), (upper[0], upper[1], math.pi)
 
 
 def table_top_box(table: Any, obj: Any) -> Box:

@@ -19,10 +19,13 @@ if TYPE_CHECKING:  # pybullet loads only where a scene is built (not for reading
     from tampbench.world.transforms import Pose
     from tampbench.world.world import World
 
-BASE_MARGIN = 1.6  # metres around the table within which the robot's base may move
-# The torso lift, as the paper's PR2 has one (0.31 m of travel): the arm mounts stand at the fixed
-# TORSO_MOUNT unless a problem sets `torso` (a height, or `auto`: TORSO_ABOVE_TABLE above the table
-# top, as the fixed mount stands above the paper's 0.64 m table, within the lift's travel).
+BASE_MARGIN = 1.6  # metres around the table where base poses are drawn (the start's own place added)
+BASE_HALF_LENGTH = 0.25  # metres: half the base's shorter side (`BaseGeometry.length`)
+# The torso lift, as the paper's PR2 has one (0.31 m of travel): the arm mounts stand
+# TORSO_ABOVE_TABLE above the table top (`auto`, the default), as the lowest mount, TORSO_MOUNT,
+# stands above the paper's 0.64 m table, within the lift's travel; a problem may set a height.
+# Measured on the dense-table family (docs/benchmarks.md): with the mounts fixed at 0.72 m, a 0.80 m
+# table solved 3/10 (IK a third of each run, reaching up); lifted to 0.88 m, as the 0.64 m one.
 TORSO_MOUNT = 0.72  # metres: the arm mounts' height with the torso down
 TORSO_LIFT = 0.31  # metres of travel above TORSO_MOUNT
 TORSO_ABOVE_TABLE = 0.08  # metres: TORSO_MOUNT above the 0.64 m table
@@ -90,8 +93,8 @@ def read_table(section: Section, center: list[float], size: list[float], height:
 
 
 def read_torso(section: Section) -> float | str | None:
-    """A problem file's `torso`: a height of the arm mounts within the lift's travel, `auto`, or
-    None (absent: the fixed mount)."""
+    """A problem file's `torso`: a height of the arm mounts within the lift's travel, or `auto`
+    (None when absent: `auto` too)."""
 
     def check(value: Any) -> str | None:
         if value == "auto":
@@ -106,9 +109,10 @@ def read_torso(section: Section) -> float | str | None:
     return section.take("torso", (float, str), None, check)  # type: ignore[no-any-return]
 
 
-def torso_height(table: TableSpec, torso: float | str | None) -> float | None:
-    """The arm mounts' height for `torso` over `table` (None: the fixed mount)."""
-    if torso is None or isinstance(torso, float):
+def torso_height(table: TableSpec, torso: float | str | None) -> float:
+    """The arm mounts' height for `torso` over `table` (None and `auto`: TORSO_ABOVE_TABLE above
+    it, within the lift's travel)."""
+    if isinstance(torso, float):
         return torso
     return min(TORSO_MOUNT + TORSO_LIFT, max(TORSO_MOUNT, round(table.height + TORSO_ABOVE_TABLE, 4)))
 

@@ -21,7 +21,7 @@ from tampbench.config.reader import (
 )
 from tampbench.errors import ConfigError, InstanceGenerationError
 from tampbench.manipulation.table import (
-    BASE_MARGIN,
+    BASE_HALF_LENGTH,
     Cylinder,
     CylinderObjects,
     TableSpec,
@@ -58,15 +58,15 @@ class ClutteredTableSpec:
     fixed_objects: tuple[Cylinder, ...] = ()
     grasps: str = "side"
     arms: tuple[str, ...] = ("left", "right")
-    torso: float | str | None = None  # the torso lift (`manipulation.table.read_torso`)
+    torso: float | str | None = None  # the torso lift (`manipulation.table.read_torso`; None: auto)
 
     def to_dict(self) -> dict[str, Any]:
         return _without_default_torso(asdict(self), "torso")
 
 
 def _without_default_torso(data: dict[str, Any], key: str) -> dict[str, Any]:
-    """`data` without `key` when it is None: specs and instances that set no torso keep the form
-    (and so the run ids) they had before the torso lift."""
+    """`data` without `key` when it is None: specs that set no torso keep the form (and so the run
+    ids) they had before the torso lift, and so do instances made before it."""
     if data.get(key) is None:
         data.pop(key, None)
     return data
@@ -85,7 +85,7 @@ class ClutteredTableInstance(CylinderObjects):
     arms: tuple[str, ...] = ("left", "right")
     domain: str = "cluttered-table-v0"
     extra: dict[str, Any] = field(default_factory=dict)
-    torso_height: float | None = None  # of the arm mounts (None: the robot's fixed mount)
+    torso_height: float | None = None  # of the arm mounts (None, in instances made before: 0.72 m)
 
     def to_dict(self) -> dict[str, Any]:
         return _without_default_torso(asdict(self), "torso_height")
@@ -123,11 +123,11 @@ def read_spec(section: Section, name: str) -> ClutteredTableSpec:
         raise section.error("target", one_of(*TARGET_RULES)(target) or "")
     grasps = section.take("grasps", str, "side", one_of("side"))
     start = tuple(section.take("robot_start", list, [0.15, 0.0, 0.0], numbers(3)))
-    if any(abs(start[i] - table.center[i]) > table.size[i] / 2 + BASE_MARGIN for i in (0, 1)):
+    if all(abs(start[i] - table.center[i]) < table.size[i] / 2 + BASE_HALF_LENGTH for i in (0, 1)):
         raise section.error(
             "robot_start",
-            f"({start[0]}, {start[1]}) lies outside where the base may go: within {BASE_MARGIN} m "
-            "of the table's edges",
+            f"({start[0]}, {start[1]}): the base would stand in the table (its centre must be at least "
+            f"{BASE_HALF_LENGTH} m from the table's edges)",
         )
     arms = tuple(section.take("arms", list, ["left", "right"], arms_check))
     torso = read_torso(section)
