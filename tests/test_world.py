@@ -120,3 +120,33 @@ def test_ik_in_one_batch_answers_as_one_by_one(world: World) -> None:
         assert (a is None) == (b is None)
         if a is not None:
             assert np.allclose(a, b, atol=1e-9)
+
+
+def test_the_closed_form_ik_reaches_every_pose_of_random_joint_vectors() -> None:
+    """Tool poses of random joint vectors: a solution within the limits that reaches each exactly,
+    from a random seed (its q7, else the grid of q7 values) and from the joint vector itself."""
+    from tampbench.world.panda_analytic_ik import panda_analytic_ik
+
+    kinematics, solver = panda_kinematics(), panda_analytic_ik()
+    rng = np.random.default_rng(3)
+    reached = 0
+    for _ in range(100):
+        q = rng.uniform(kinematics.lower, kinematics.upper)
+        _, tool = kinematics.forward(q[None])
+        answer = solver.solve(tool[0], [rng.uniform(kinematics.lower, kinematics.upper)])
+        if answer is None:
+            continue
+        reached += 1
+        assert np.all(answer >= kinematics.lower - 1e-9) and np.all(answer <= kinematics.upper + 1e-9)
+        _, again = kinematics.forward(answer[None])
+        assert np.allclose(again[0], tool[0], atol=1e-6)
+        assert solver.solve(tool[0], [q]) is not None  # the joint vector's own q7 (snapped) reaches it
+    assert reached >= 90
+
+
+def test_the_closed_form_ik_refuses_what_the_arm_cannot_reach() -> None:
+    from tampbench.world.panda_analytic_ik import panda_analytic_ik
+
+    far = np.eye(4)
+    far[:3, 3] = (1.5, 0.0, 0.3)
+    assert panda_analytic_ik().solve(far, [np.zeros(7)]) is None

@@ -11,6 +11,7 @@ import numpy as np
 import pybullet as p
 import pybullet_data
 
+from tampbench.world.panda_analytic_ik import panda_analytic_ik
 from tampbench.world.panda_kinematics import panda_kinematics
 from tampbench.world.robot import ARM_DOF
 from tampbench.world.transforms import Pose
@@ -27,8 +28,9 @@ ANGLE_TOLERANCE = 2e-2  # radians
 class ArmIK:
     """IK for a Panda whose base frame is the origin: give targets in the arm's base frame.
 
-    Answers come from `PandaKinematics` and are verified by forward kinematics on a Panda loaded
-    alone on a private pybullet client (closed with the world).
+    Answers come from the closed-form `PandaAnalyticIK` (the seed's q7, the solution nearest the
+    seed) and are verified by forward kinematics on a Panda loaded alone on a private pybullet
+    client (closed with the world).
     """
 
     def __init__(self, world: World) -> None:
@@ -40,6 +42,7 @@ class ArmIK:
         self.lower = [float(i[8]) for i in infos]
         self.upper = [float(i[9]) for i in infos]
         self.kinematics = panda_kinematics()
+        self.solver = panda_analytic_ik()
         self.calls = 0
         self.time_s = 0.0  # spent in `solve_many` (the run's `ik_time_s`)
         world.on_close(self.close)
@@ -52,16 +55,17 @@ class ArmIK:
     def solve(self, target: Pose, seeds: list[tuple[float, ...]]) -> tuple[float, ...] | None:
         """A joint vector reaching `target` (tool frame, arm base frame); seeds are tried together.
 
-        The damped-least-squares solver works on all seeds at once and answers with the first that
-        converges within the joint limits; the answer is then checked by pybullet's own FK.
+        The closed-form solver tries the seeds in order and answers with the solution nearest the
+        first seed that has one within the joint limits; the answer is then checked by pybullet's
+        own FK.
         """
         return self.solve_many([target], [seeds])[0]
 
     def solve_many(
         self, targets: Sequence[Pose], seeds: Sequence[Sequence[tuple[float, ...]]]
     ) -> list[tuple[float, ...] | None]:
-        """`solve` for many targets, each with its own seeds, in one batch (the same answers as one
-        by one, several times faster: the solver's cost is per numpy call, not per row)."""
+        """`solve` for many targets, each with its own seeds (targets out of the arm's reach are
+        refused before any solving)."""
         started = time.perf_counter()
         try:
             return self._solve_many(targets, seeds)
@@ -88,7 +92,7 @@ class ArmIK:
             which.append(index)
         if not matrices:
             return answers
-        solved = self.kinematics.solve_batch(np.stack(matrices), batch_seeds)
+        solved = [self.solver.solve(matrix, own) for matrix, own in zip(matrices, batch_seeds, strict=True)]
         for index, answer in zip(which, solved, strict=True):
             if answer is not None:
                 q = tuple(float(v) for v in answer)
