@@ -12,7 +12,6 @@ import pybullet as p
 import pybullet_data
 
 from tampbench.world.panda_analytic_ik import panda_analytic_ik
-from tampbench.world.panda_kinematics import panda_kinematics
 from tampbench.world.robot import ARM_DOF
 from tampbench.world.transforms import Pose
 from tampbench.world.world import World
@@ -41,7 +40,6 @@ class ArmIK:
         infos = [p.getJointInfo(self.body, j, physicsClientId=self.client) for j in self.joints]
         self.lower = [float(i[8]) for i in infos]
         self.upper = [float(i[9]) for i in infos]
-        self.kinematics = panda_kinematics()
         self.solver = panda_analytic_ik()
         self.calls = 0
         self.time_s = 0.0  # spent in `solve_many` (the run's `ik_time_s`)
