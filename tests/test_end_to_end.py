@@ -176,15 +176,22 @@ def test_a_run_that_dies_is_recorded_and_the_others_go_on(tmp_path: Path, data_d
     assert record.outcome in output
 
 
-def test_one_armed_robot_uses_only_that_arm(tmp_path: Path, data_dir: Path) -> None:
-    config = tmp_path / "right.yaml"
+def solved_open_table(tmp_path: Path, data_dir: Path, name: str, overrides: str) -> Path:
+    """The open table with `overrides` (YAML), run once: its run folder, checked solved."""
+    config = tmp_path / f"{name}.yaml"
     config.write_text(
-        f"experiment: right\nproblem: {data_dir / 'open_table.yaml'}\n"
-        "problem_overrides: {arms: [right]}\nlimits: {time_s: 60}\n"
+        f"experiment: {name}\nproblem: {data_dir / 'open_table.yaml'}\n"
+        f"problem_overrides: {overrides}\nlimits: {{time_s: 60}}\n"
     )
     run_config(config, tmp_path)
-    run = only_run(tmp_path / "right")
-    assert json.loads((run / "result.json").read_text())["solved"]
+    run = only_run(tmp_path / name)
+    record = json.loads((run / "result.json").read_text())
+    assert record["solved"], record["reason"]
+    return run
+
+
+def test_one_armed_robot_uses_only_that_arm(tmp_path: Path, data_dir: Path) -> None:
+    run = solved_open_table(tmp_path, data_dir, "right", "{arms: [right]}")
     plan = parse_plan((run / "plan.txt").read_text())
     assert [a.args[1] for a in plan if a.name == "pick"] == ["right"]
     assert "left - gripper" not in (run / "task" / "call-001" / "problem.pddl").read_text()
@@ -193,25 +200,12 @@ def test_one_armed_robot_uses_only_that_arm(tmp_path: Path, data_dir: Path) -> N
 def test_a_robot_that_starts_far_from_the_table_drives_to_it(tmp_path: Path, data_dir: Path) -> None:
     """1.85 m from the table's near edge (beyond the 1.6 m band where base poses are drawn): the
     base may go around its start too, so the run drives over and solves."""
-    config = tmp_path / "far.yaml"
-    config.write_text(
-        f"experiment: far\nproblem: {data_dir / 'open_table.yaml'}\n"
-        "problem_overrides: {robot_start: [-1.2, 0.0, 0.0]}\nlimits: {time_s: 60}\n"
-    )
-    run_config(config, tmp_path)
-    record = json.loads((only_run(tmp_path / "far") / "result.json").read_text())
-    assert record["solved"], record["reason"]
+    run = solved_open_table(tmp_path, data_dir, "far", "{robot_start: [-1.2, 0.0, 0.0]}")
+    assert json.loads((run / "request.json").read_text())["instance"]["robot_start"] == [-1.2, 0.0, 0.0]
 
 
 def test_a_table_0_8_m_high_lifts_the_torso(tmp_path: Path, data_dir: Path) -> None:
-    config = tmp_path / "high.yaml"
-    config.write_text(
-        f"experiment: high\nproblem: {data_dir / 'open_table.yaml'}\n"
-        "problem_overrides: {table: {height: 0.8}}\nlimits: {time_s: 60}\n"
-    )
-    run_config(config, tmp_path)
-    run = only_run(tmp_path / "high")
-    assert json.loads((run / "result.json").read_text())["solved"]
+    run = solved_open_table(tmp_path, data_dir, "high", "{table: {height: 0.8}}")
     assert json.loads((run / "request.json").read_text())["instance"]["torso_height"] == pytest.approx(0.88)
 
 

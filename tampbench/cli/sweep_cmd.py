@@ -16,6 +16,12 @@ if TYPE_CHECKING:
     from tampbench.results.record import RunRecord
 
 
+def _credential(flag: str, text: str) -> Any:
+    """A file option of Dask's TLS credentials, with its TAMPBENCH_TLS_* environment variable."""
+    variable = "TAMPBENCH_" + flag.removeprefix("--").replace("-", "_").upper()
+    return click.option(flag, type=click.Path(path_type=Path), envvar=variable, show_envvar=True, help=text)
+
+
 @click.command()
 @click.argument("sweep_file", type=click.Path(path_type=Path))
 @click.option(
@@ -42,27 +48,11 @@ if TYPE_CHECKING:
     help="Address of the Dask scheduler for --executor dask, e.g. tls://HOST:8786 (plain tcp:// on "
     "the loopback only, unless --insecure).",
 )
-@click.option(
-    "--tls-ca-file",
-    type=click.Path(path_type=Path),
-    envvar="TAMPBENCH_TLS_CA_FILE",
-    show_envvar=True,
-    help="CA certificate of a tls:// scheduler (default: Dask's distributed.comm.tls config).",
+@_credential(
+    "--tls-ca-file", "CA certificate of a tls:// scheduler (default: Dask's distributed.comm.tls config)."
 )
-@click.option(
-    "--tls-cert",
-    type=click.Path(path_type=Path),
-    envvar="TAMPBENCH_TLS_CERT",
-    show_envvar=True,
-    help="This client's certificate for a tls:// scheduler.",
-)
-@click.option(
-    "--tls-key",
-    type=click.Path(path_type=Path),
-    envvar="TAMPBENCH_TLS_KEY",
-    show_envvar=True,
-    help="This client's private key for a tls:// scheduler.",
-)
+@_credential("--tls-cert", "This client's certificate for a tls:// scheduler.")
+@_credential("--tls-key", "This client's private key for a tls:// scheduler.")
 @click.option(
     "--insecure",
     is_flag=True,
