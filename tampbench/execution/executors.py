@@ -85,6 +85,9 @@ def run_on_dask(
     except (OSError, ValueError, TypeError) as error:  # TypeError: tls:// without credentials
         quiet.close()
         raise TampbenchError(f"cannot reach the Dask scheduler {scheduler}: {error}") from None
+    except BaseException:
+        quiet.close()
+        raise
     try:
         futures = {}
         for request, folder in zip(requests, folders, strict=True):
