@@ -57,7 +57,7 @@ def run_experiment(
     """Write the run config, run its requests `jobs` at once until each has its result (runs
     already stored are reused), return the records in the config's order."""
     from tampbench.config.run_config import load_run_config
-    from tampbench.execution.completion import missing_message, run_to_completion
+    from tampbench.execution.completion import conclude, missing_message, run_to_completion
     from tampbench.execution.executors import run_locally
     from tampbench.execution.request import requests_for
     from tampbench.results.experiment import prepare_experiment
@@ -78,9 +78,8 @@ def run_experiment(
         missing = run_to_completion(
             requests, store, lambda todo, folders: run_locally(todo, folders, jobs), on_record=on_record
         )
-        store.reconcile()
-        clear_attempts(folder)
+        records = conclude(store, requests)
         if missing:
             command = "python " + " ".join(sys.argv)
             raise SystemExit(missing_message(missing, len(requests), folder, command))
-        return [store.stored(request.run_id) for request in requests]
+        return records

@@ -87,10 +87,10 @@ def run(
 def _run_all(requests: list, folder: Path, run_config: Any) -> tuple[list, list]:  # type: ignore[type-arg]
     """Each request in its own process, one after the other, skipping finished ones, until every
     run has its result; returns the planned runs' records and the runs left without one."""
-    from tampbench.execution.completion import ROUNDS, LostRun, run_to_completion
+    from tampbench.execution.completion import LostRun, conclude, lost_message, run_to_completion
     from tampbench.execution.executors import run_locally
     from tampbench.results.record import RunRecord
-    from tampbench.results.store import ResultStore, clear_attempts
+    from tampbench.results.store import ResultStore
 
     store = ResultStore(folder)
     say(
@@ -126,15 +126,12 @@ def _run_all(requests: list, folder: Path, run_config: Any) -> tuple[list, list]
         )
 
     def lost(run: LostRun, attempt: int) -> None:
-        more = "running it again" if attempt < ROUNDS else "giving up"
-        say(f"{prefix(run.run_id)}  no result ({run.reason}), attempt {attempt} of {ROUNDS}: {more}")
+        say(f"{prefix(run.run_id)}  {lost_message(run, attempt)}")
 
     missing = run_to_completion(
         requests, store, lambda todo, folders: run_locally(todo, folders, 1), on_record=stored, on_lost=lost
     )
-    store.reconcile()  # one row per run, also for the runs that ran again
-    clear_attempts(folder)  # what executions lost on the way left
-    records = [record for r in requests if (record := store.stored(r.run_id)) is not None]
+    records = conclude(store, requests)
     say(summary_table(records, len(requests)), level=0)
     say(f"results: {folder / 'runs.csv'}", level=0)
     return records, missing

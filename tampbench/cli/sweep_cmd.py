@@ -163,8 +163,8 @@ def _run_sweep(  # type: ignore[no-untyped-def]
     """The runs not finished yet, on the executor, each record stored as it arrives, until every
     planned run has its result (`run_to_completion`). Returns the planned runs' records and the
     runs left without one."""
-    from tampbench.execution.completion import ROUNDS, run_to_completion
-    from tampbench.results.store import ResultStore, clear_attempts
+    from tampbench.execution.completion import conclude, lost_message, run_to_completion
+    from tampbench.results.store import ResultStore
 
     store = ResultStore(folder)
     store.reconcile()
@@ -190,8 +190,7 @@ def _run_sweep(  # type: ignore[no-untyped-def]
         say(f"    {record.reason}; {store.run_folder(record.run_id)}", level=2)
 
     def lost(run: LostRun, attempt: int) -> None:
-        more = "running it again" if attempt < ROUNDS else "giving up"
-        message = f"  {run.run_id}: no result ({run.reason}), attempt {attempt} of {ROUNDS}: {more}"
+        message = f"  {run.run_id}: {lost_message(run, attempt)}"
         if bar is not None:
             bar.write(message)
         else:
@@ -202,9 +201,7 @@ def _run_sweep(  # type: ignore[no-untyped-def]
     finally:
         if bar is not None:
             bar.close()
-    store.reconcile()  # one row per run, also for the runs that ran again
-    clear_attempts(folder)  # what executions lost on the way left
-    records = [record for r in requests if (record := store.stored(r.run_id)) is not None]
+    records = conclude(store, requests)
     without = f", {len(missing)} without a result" if missing else ""
     say(
         f"done: {sum(r.solved for r in records)}/{len(requests)} solved{without}; tampbench report {folder}",

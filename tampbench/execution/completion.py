@@ -14,7 +14,7 @@ from pathlib import Path
 
 from tampbench.execution.request import RunRequest
 from tampbench.results.record import RunRecord
-from tampbench.results.store import ResultStore
+from tampbench.results.store import ResultStore, clear_attempts
 
 ROUNDS = 3  # the first execution of a run, and two more while it comes back with no result
 
@@ -57,6 +57,20 @@ def run_to_completion(
             on_record(item)
         todo = [request for request in todo if store.stored(request.run_id) is None]
     return todo
+
+
+def conclude(store: ResultStore, requests: Sequence[RunRequest]) -> list[RunRecord]:
+    """After `run_to_completion`: one row per run in runs.jsonl and runs.csv (also for runs that ran
+    again), no attempt folder left by executions lost on the way, and the planned runs' records."""
+    store.reconcile()
+    clear_attempts(store.folder)
+    return [record for request in requests if (record := store.stored(request.run_id)) is not None]
+
+
+def lost_message(run: LostRun, attempt: int) -> str:
+    """What a command says of an execution that came back without a record."""
+    more = "running it again" if attempt < ROUNDS else "giving up"
+    return f"no result ({run.reason}), attempt {attempt} of {ROUNDS}: {more}"
 
 
 def missing_message(missing: Sequence[RunRequest], planned: int, folder: Path, resume: str) -> str:

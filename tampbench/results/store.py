@@ -186,13 +186,7 @@ class ResultStore:
             return []
         found = (p for p in self.runs_folder.glob("*/result.json") if not p.parent.name.startswith("."))
         paths = sorted(found, key=lambda p: (p.stat().st_mtime, p))
-        records = []
-        for path in paths:
-            try:
-                records.append(RunRecord.from_dict(json.loads(path.read_text(encoding="utf-8"))))
-            except (ValueError, KeyError, TypeError):
-                continue
-        return records
+        return [record for path in paths if (record := read_result(path.parent)) is not None]
 
     def reconcile(self) -> int:
         """Rewrite runs.jsonl and runs.csv from the result.json files (after an interruption).

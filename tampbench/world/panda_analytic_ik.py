@@ -47,9 +47,9 @@ class PandaAnalyticIK:
         self._grid = [float(v) for v in np.linspace(self.lower[6], self.upper[6], Q7_GRID)]
 
     @lru_cache(maxsize=Q7_STEPS)  # noqa: B019 - one solver per process (`panda_analytic_ik`)
-    def _reversed(self, step: int) -> tuple[object, np.ndarray, np.ndarray]:
+    def _reversed(self, step: int) -> tuple[object, np.ndarray]:
         """The chain from the tool back to the base at q7 = step * 2 pi / Q7_STEPS: IK-Geo's
-        solver for it, and the tool's zero pose at that q7 (its rotation transposed, position)."""
+        solver for it, and the tool's zero rotation at that q7, transposed."""
         q = np.zeros((1, 7))
         q[0, 6] = step * 2 * math.pi / Q7_STEPS
         _, tool = self.kinematics.forward(q)
@@ -62,7 +62,7 @@ class PandaAnalyticIK:
             -rotation.T @ position - points[5],
         ]
         robot = self._robot_class.spherical_two_intersecting(np.array(axes), np.array(offsets))
-        return robot, np.ascontiguousarray(rotation.T), position
+        return robot, np.ascontiguousarray(rotation.T)
 
     def solutions(self, target: np.ndarray, q7: float) -> np.ndarray:
         """Every joint vector within the limits (one per row) that puts the tool at `target`
@@ -76,7 +76,7 @@ class PandaAnalyticIK:
         q7 = step / STEPS_PER_RADIAN
         if not self._q7_lower <= q7 <= self._q7_upper:
             return NONE
-        robot, zero_rotation_t, _ = self._reversed(step)
+        robot, zero_rotation_t = self._reversed(step)
         exact = [
             theta
             for theta, least_squares in robot.get_ik(zero_rotation_t @ rotation, back)
