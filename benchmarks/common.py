@@ -54,32 +54,25 @@ def quartiles(values: list[float]) -> tuple[float, float, float]:
 def run_experiment(
     config_text: str, config_path: Path, jobs: int, on_record: Callable[[Any], None]
 ) -> list[Any]:
-    """Write the run config, run its requests `jobs` at once until each has its result (runs
-    already stored are reused), return the records in the config's order."""
+    """Write the run config (kept beside its results as the record of what ran), run it on the
+    experiment spine `jobs` at once (runs already stored are reused), return the records in the
+    config's order."""
     from tampbench.config.run_config import load_run_config
-    from tampbench.execution.completion import conclude, missing_message, run_to_completion
-    from tampbench.execution.executors import run_locally
-    from tampbench.execution.request import requests_for
-    from tampbench.results.experiment import prepare_experiment
-    from tampbench.results.folder import claim, results_folder
-    from tampbench.results.lock import folder_lock
-    from tampbench.results.store import ResultStore, clear_attempts
+    from tampbench.execution.executors import local_executor
+    from tampbench.execution.experiment import Experiment, Listener
+
+    class Records(Listener):
+        def stored(self, record: Any) -> None:
+            on_record(record)
 
     config_path.parent.mkdir(parents=True, exist_ok=True)
     config_path.write_text(config_text, encoding="utf-8")
     config = load_run_config(config_path, config_path.parent)
-    folder = results_folder(config.output, config.experiment)
-    claim(folder, "experiment")
-    with folder_lock(folder):
-        prepare_experiment(folder, config, {"executor": "threads", "workers": jobs})
-        clear_attempts(folder)
-        store = ResultStore(folder)
-        requests = requests_for(config)
-        missing = run_to_completion(
-            requests, store, lambda todo, folders: run_locally(todo, folders, jobs), on_record=on_record
-        )
-        records = conclude(store, requests)
-        if missing:
-            command = "python " + " ".join(sys.argv)
-            raise SystemExit(missing_message(missing, len(requests), folder, command))
-        return records
+    command = "python " + " ".join(sys.argv)
+    experiment = Experiment(
+        config, local_executor(jobs), {"executor": "threads", "workers": jobs}, resume=command
+    )
+    result = experiment.run(Records())
+    if result.missing:
+        raise SystemExit(result.missing_message(command))
+    return result.records

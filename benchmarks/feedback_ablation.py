@@ -30,7 +30,7 @@ APPROACHES = ("interface-layer", "no-feedback", "error-free-only")
 def blocking_drawer_seeds(seeds: int) -> list[int]:
     """The drawer seeds among 0..seeds-1 whose outer object blocks the drawer."""
     from tampbench.config.problem import load_problem
-    from tampbench.config.run_config import Limits
+    from tampbench.config.settings import Limits
     from tampbench.execution.request import build_requests
     from tampbench.interface.settings import InterfaceSettings
 

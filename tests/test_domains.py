@@ -1,4 +1,4 @@
-"""Every registered domain passes the shared domain checker (`tampbench.domains.checker`) on a
+"""Every registered domain passes the shared domain checker (`tampbench.execution.domain_checker`) on a
 small problem of its own, with the real planners."""
 
 from __future__ import annotations
@@ -8,8 +8,8 @@ from typing import Any
 
 import pytest
 
-from tampbench.domains.checker import check_domain, check_instances
 from tampbench.domains.registry import DOMAINS
+from tampbench.execution.domain_checker import check_domain, check_instances
 
 ROOT = Path(__file__).resolve().parents[1]
 SMALL: dict[str, tuple[Path, dict[str, Any]]] = {  # a small problem per domain: file, overrides

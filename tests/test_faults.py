@@ -420,7 +420,7 @@ def test_an_output_that_cannot_be_a_folder_is_refused_before_any_run(tmp_path: P
 
 # the completion rule, with a fake executor -------------------------------------------------------
 def _request(run_id: str) -> RunRequest:
-    from tampbench.config.run_config import Limits
+    from tampbench.config.settings import Limits
     from tampbench.interface.settings import InterfaceSettings
 
     return RunRequest(

@@ -17,21 +17,13 @@ from tampbench.cli.errors import reports_errors
 def check(config: Path, as_json: bool) -> None:
     """Check CONFIG, a run config or a sweep file (keys, planners, feature support, instances),
     and print what would run, without running it."""
-    from tampbench.config.reader import load_yaml
-    from tampbench.config.run_config import load_run_config
+    from tampbench.config.load import load_config
     from tampbench.domains.registry import make_domain
-    from tampbench.execution.request import requests_for, sweep_requests
+    from tampbench.execution.request import requests_of
 
-    data = load_yaml(config)
-    variants = None
-    if isinstance(data, dict) and "problems" in data and "problem" not in data:
-        from tampbench.config.sweep_config import load_sweep
-
-        sweep = load_sweep(config)
-        requests = sweep_requests(sweep)
-        variants = len(sweep.variants)
-    else:
-        requests = requests_for(load_run_config(config))
+    experiment = load_config(config)
+    requests = requests_of(experiment)
+    variants = len(experiment.variants) if experiment.kind == "sweep" else None
     domains = {name: make_domain(name) for name in {r.domain for r in requests}}
     runs = []
     for request in requests:

@@ -41,7 +41,7 @@ def render(source: Path, seed: int | None, out: Path, gif: bool) -> None:
         from tampbench.config.run_config import load_run_config
 
         config = load_run_config(source)
-        problem, seeds = config.problem, config.instance_seeds
+        problem, seeds = config.variants[0].problem, config.instance_seeds
     else:
         Section(data, str(source))
         problem = load_problem(source)

@@ -5,7 +5,6 @@ from __future__ import annotations
 import json
 import statistics
 from pathlib import Path
-from typing import Any
 
 import click
 
@@ -41,16 +40,11 @@ def run(
     Exit code 0 when every run ended with an outcome of the closed list other than `crash` and
     `unexplained`; 3 when some run crashed, ended unexplained or is left without a result (a full
     disk); 2 for bad input."""
-    from dataclasses import replace
-
+    from tampbench.cli.progress import RunLines
     from tampbench.config.run_config import load_run_config
     from tampbench.errors import ConfigError, RunsIncompleteError
-    from tampbench.execution.completion import missing_message
-    from tampbench.execution.request import requests_for
-    from tampbench.results.experiment import prepare_experiment
-    from tampbench.results.folder import claim, remove_results, results_folder
-    from tampbench.results.lock import folder_lock
-    from tampbench.results.store import clear_attempts, storage_faults
+    from tampbench.execution.executors import local_executor
+    from tampbench.execution.experiment import Experiment
 
     run_config = load_run_config(config, output)
     if seeds is not None:
@@ -60,81 +54,26 @@ def run(
             raise ConfigError(f"--seeds: expected comma-separated integers, got {seeds!r}") from None
         if not chosen or min(chosen) < 0:
             raise ConfigError(f"--seeds: expected non-negative integers, got {seeds!r}")
-        run_config = replace(run_config, instance_seeds=chosen)
-    requests = requests_for(run_config)
-    folder = results_folder(run_config.output, run_config.experiment, source=str(config), key="experiment")
+        run_config = run_config.with_instance_seeds(chosen)
     resume = f"tampbench run {config}" + (f" --seeds {seeds}" if seeds is not None else "")
-    claim(folder, "experiment")
-    with folder_lock(folder):
-        with storage_faults(folder, resume, exit_code=2):
-            if overwrite:
-                remove_results(folder, run_config.output)
-            prepare_experiment(
-                folder, run_config, {"executor": "sequential", "workers": 1}, resume_other_version
-            )
-            clear_attempts(folder)
-        if as_json:
-            silence()
-        with storage_faults(folder, resume, exit_code=3):
-            records, missing = _run_all(requests, folder, run_config)
+    experiment = Experiment(
+        run_config,
+        local_executor(1),
+        {"executor": "sequential", "workers": 1},
+        resume=resume,
+        overwrite=overwrite,
+        allow_other_version=resume_other_version,
+    )
     if as_json:
-        click.echo(json.dumps([record.to_dict() for record in records], indent=2))
-    if missing:
-        raise RunsIncompleteError(missing_message(missing, len(requests), folder, resume))
-    exit_for_failures(records)
-
-
-def _run_all(requests: list, folder: Path, run_config: Any) -> tuple[list, list]:  # type: ignore[type-arg]
-    """Each request in its own process, one after the other, skipping finished ones, until every
-    run has its result; returns the planned runs' records and the runs left without one."""
-    from tampbench.execution.completion import LostRun, conclude, lost_message, run_to_completion
-    from tampbench.execution.executors import run_locally
-    from tampbench.results.record import RunRecord
-    from tampbench.results.store import ResultStore
-
-    store = ResultStore(folder)
-    say(
-        f"{run_config.experiment}: {len(requests)} runs of {run_config.problem.name} with "
-        f"{run_config.task_planner} + {run_config.motion_planner} -> {folder}"
-    )
-    numbers = {request.run_id: number for number, request in enumerate(requests, start=1)}
-    seeds = {request.run_id: request.instance_seed for request in requests}
-
-    def prefix(run_id: str) -> str:
-        return f"[{numbers[run_id]}/{len(requests)}] seed {seeds[run_id]:>3}"
-
-    for request in requests:
-        done = store.finished(request.run_id)
-        earlier = store.stored(request.run_id)
-        if done is not None:
-            say(f"{prefix(request.run_id)}  {done.outcome:<20} (already done)")
-        elif earlier is not None:
-            say(f"{prefix(request.run_id)}  ran before and ended `{earlier.outcome}`: running it again")
-
-    def stored(record: RunRecord) -> None:
-        extra = "".join(
-            f"  {name} {getattr(record, name)}"
-            for name in RunRecord.optional_columns()
-            if getattr(record, name) is not None
-        )
-        say(
-            f"{prefix(record.run_id)}  {record.outcome:<20} {record.wall_time_s:7.1f} s  "
-            f"replans {record.state_updates:>3}  objects {record.n_objects:>3}{extra}"
-        )
-        say(
-            f"{' ' * len(prefix(record.run_id))}  {record.reason}; {store.run_folder(record.run_id)}", level=2
-        )
-
-    def lost(run: LostRun, attempt: int) -> None:
-        say(f"{prefix(run.run_id)}  {lost_message(run, attempt)}")
-
-    missing = run_to_completion(
-        requests, store, lambda todo, folders: run_locally(todo, folders, 1), on_record=stored, on_lost=lost
-    )
-    records = conclude(store, requests)
-    say(summary_table(records, len(requests)), level=0)
-    say(f"results: {folder / 'runs.csv'}", level=0)
-    return records, missing
+        silence()
+    result = experiment.run(RunLines(run_config))
+    say(summary_table(result.records, len(result.requests)), level=0)
+    say(f"results: {result.folder / 'runs.csv'}", level=0)
+    if as_json:
+        click.echo(json.dumps([record.to_dict() for record in result.records], indent=2))
+    if result.missing:
+        raise RunsIncompleteError(result.missing_message(resume))
+    exit_for_failures(result.records)
 
 
 def summary_table(records: list, planned: int | None = None) -> str:  # type: ignore[type-arg]

@@ -5,15 +5,11 @@ from __future__ import annotations
 import json
 import os
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import click
 
 from tampbench.cli.errors import exit_for_failures, reports_errors, say, silence
-
-if TYPE_CHECKING:
-    from tampbench.execution.completion import Executor, LostRun
-    from tampbench.results.record import RunRecord
 
 
 def _credential(flag: str, text: str) -> Any:
@@ -90,15 +86,12 @@ def sweep(
     Exit code 0 when every planned run has its result and none crashed or ended unexplained; 3
     when some did, or some run is left without a result (a lost worker or scheduler, a full disk);
     2 for bad input."""
+    from tampbench.cli.progress import SweepProgress
     from tampbench.config.sweep_config import load_sweep
     from tampbench.errors import ConfigError, RunsIncompleteError
-    from tampbench.execution.completion import missing_message
     from tampbench.execution.dask_access import check_scheduler_address, dask_security
-    from tampbench.execution.request import sweep_requests
-    from tampbench.results.experiment import prepare_sweep
-    from tampbench.results.folder import claim, results_folder
-    from tampbench.results.lock import folder_lock
-    from tampbench.results.store import ResultStore, clear_attempts, storage_faults
+    from tampbench.execution.executors import dask_executor, local_executor
+    from tampbench.execution.experiment import Experiment
 
     config = load_sweep(sweep_file, output)
     if executor == "dask" and not scheduler:
@@ -111,108 +104,27 @@ def sweep(
     if workers is not None and workers < 1:
         raise ConfigError(f"--workers must be >= 1, got {workers}")
     workers = workers or os.cpu_count() or 1
-    requests = sweep_requests(config)
-    ids = [r.run_id for r in requests]
-    if len(set(ids)) != len(ids):
-        raise ConfigError(
-            "the sweep names the same run twice (duplicate problems or seeds)", source=str(sweep_file)
-        )
-    folder = results_folder(config.output, config.name, source=str(sweep_file), key="sweep")
+    run = (
+        local_executor(workers)
+        if executor == "local"
+        else dask_executor(scheduler if executor == "dask" else None, workers, security)
+    )
     resume = f"tampbench sweep {sweep_file}"
-    claim(folder, "sweep")
-    with folder_lock(folder):
-        execution = {"executor": executor, "workers": workers, "scheduler": scheduler}
-        with storage_faults(folder, resume, exit_code=2):
-            prepare_sweep(folder, config, execution, resume_other_version)
-            clear_attempts(folder)
-        if as_json:
-            silence()
-        bar = progress and not as_json
-        run = _executor(executor, scheduler, workers, security)
-        with storage_faults(folder, resume, exit_code=3):
-            try:
-                records, missing = _run_sweep(requests, folder, config.name, workers, executor, run, bar)
-            except RunsIncompleteError as error:
-                done = sum(ResultStore(folder).stored(r.run_id) is not None for r in requests)
-                raise RunsIncompleteError(
-                    f"{error}: {done} of {len(requests)} planned runs have their results in {folder}; "
-                    f"run `{resume}` again to resume"
-                ) from None
+    experiment = Experiment(
+        config,
+        run,
+        {"executor": executor, "workers": workers, "scheduler": scheduler},
+        resume=resume,
+        allow_other_version=resume_other_version,
+    )
     if as_json:
-        click.echo(json.dumps([record.to_dict() for record in records], indent=2))
-    if missing:
-        raise RunsIncompleteError(missing_message(missing, len(requests), folder, resume))
-    exit_for_failures(records)
-
-
-def _executor(executor: str, scheduler: str | None, workers: int, security: Any) -> Executor:
-    """The chosen executor as a function of (requests, folders)."""
-    from tampbench.execution.executors import run_locally, run_on_dask
-
-    if executor == "local":
-        return lambda requests, folders: run_locally(requests, folders, workers)
-    address = scheduler if executor == "dask" else None
-    return lambda requests, folders: run_on_dask(
-        requests, folders, scheduler=address, workers=workers, security=security
-    )
-
-
-def _run_sweep(  # type: ignore[no-untyped-def]
-    requests, folder: Path, name: str, workers: int, executor: str, run: Executor, progress: bool
-):
-    """The runs not finished yet, on the executor, each record stored as it arrives, until every
-    planned run has its result (`run_to_completion`). Returns the planned runs' records and the
-    runs left without one."""
-    from tampbench.execution.completion import conclude, lost_message, run_to_completion
-    from tampbench.results.store import ResultStore
-
-    store = ResultStore(folder)
-    store.reconcile()
-    todo = [r for r in requests if store.finished(r.run_id) is None]
-    again = sum(store.stored(r.run_id) is not None for r in todo)
-    if again:
-        say(f"{again} runs ended `crash` or `unexplained` before: running them again")
-    say(
-        f"{name}: {len(requests)} runs, {len(requests) - len(todo)} already done, "
-        f"{len(todo)} to run on {workers} {'worker' if workers == 1 else 'workers'} "
-        f"({executor}) -> {folder}"
-    )
-    counts = {"solved": 0, "failed": 0}
-    bar = _progress(len(todo), progress)
-
-    def stored(record: RunRecord) -> None:
-        counts["solved" if record.solved else "failed"] += 1
-        if bar is not None:
-            bar.set_postfix(refresh=False, **counts)
-            bar.update(1)
-        else:
-            say(f"  {record.run_id}: {record.outcome} {record.wall_time_s:.1f} s")
-        say(f"    {record.reason}; {store.run_folder(record.run_id)}", level=2)
-
-    def lost(run: LostRun, attempt: int) -> None:
-        message = f"  {run.run_id}: {lost_message(run, attempt)}"
-        if bar is not None:
-            bar.write(message)
-        else:
-            say(message)
-
-    try:
-        missing = run_to_completion(requests, store, run, on_record=stored, on_lost=lost)
-    finally:
-        if bar is not None:
-            bar.close()
-    records = conclude(store, requests)
-    without = f", {len(missing)} without a result" if missing else ""
-    say(
-        f"done: {sum(r.solved for r in records)}/{len(requests)} solved{without}; tampbench report {folder}",
-        level=0,
-    )
-    return records, missing
-
-
-def _progress(total: int, enabled: bool):  # type: ignore[no-untyped-def]
-    if not enabled or total == 0:
-        return None
-    from tqdm import tqdm
-
-    return tqdm(total=total, unit="run", dynamic_ncols=True, desc="runs")
+        silence()
+    result = experiment.run(SweepProgress(config.name, workers, executor, progress and not as_json))
+    without = f", {len(result.missing)} without a result" if result.missing else ""
+    solved = sum(r.solved for r in result.records)
+    say(f"done: {solved}/{len(result.requests)} solved{without}; tampbench report {result.folder}", level=0)
+    if as_json:
+        click.echo(json.dumps([record.to_dict() for record in result.records], indent=2))
+    if result.missing:
+        raise RunsIncompleteError(result.missing_message(resume))
+    exit_for_failures(result.records)

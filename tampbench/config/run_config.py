@@ -1,182 +1,29 @@
-"""Run configs (`configs/*.yaml`): a problem, seeds, planners, limits and interface settings."""
+"""Run configs (`configs/*.yaml`): one problem, seeds, one planner pair, limits and interface
+settings; read as a 1 x 1 experiment grid (`ExperimentConfig` of kind "run")."""
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
 from pathlib import Path
-from typing import Any
 
 from tampbench.approaches.registry import APPROACHES, DEFAULT_APPROACH
+from tampbench.config.experiment_config import ExperimentConfig, ProblemVariant
 from tampbench.config.names import path_name_problem
-from tampbench.config.problem import ProblemFile, load_problem, name_from_file
-from tampbench.config.reader import Section, load_yaml, non_negative, one_of, positive
-from tampbench.interface.settings import InterfaceSettings
+from tampbench.config.problem import load_problem, name_from_file
+from tampbench.config.reader import Section, load_yaml, non_negative
+from tampbench.config.settings import (
+    check_iterations_fit,
+    check_name,
+    check_planner_fits,
+    read_interface,
+    read_limits,
+    seed_list,
+)
 from tampbench.motion.registry import MOTION_PLANNERS
-from tampbench.taskplan.registry import TASK_PLANNERS, check_support, make_task_planner
+from tampbench.taskplan.registry import TASK_PLANNERS
 
 
-@dataclass(frozen=True)
-class Limits:
-    time_s: float = 60.0  # wall clock of one run (interface layer + validation excluded)
-    memory_mb: int = 4096  # address-space limit of the run's process
-    task_planner_time_s: float = 10.0  # one task-planner call
-    # one motion-planner call's work, load-independent (None: the planner's own, see OmplPlanner)
-    motion_planner_iterations: int | None = None
-    motion_planner_time_s: float = 10.0  # one call's time limit: a backstop where iterations bound it
-    grace_s: float = 60.0  # a run's process is killed after 1.5 x time_s + grace_s (validation, start-up)
-
-
-@dataclass(frozen=True)
-class RunConfig:
-    source: Path
-    experiment: str
-    problem: ProblemFile
-    instance_seeds: tuple[int, ...]
-    planner_seeds: tuple[int, ...]  # each instance runs once per planner seed
-    task_planner: str
-    motion_planner: str
-    limits: Limits
-    interface: InterfaceSettings
-    output: Path
-    approach: str = DEFAULT_APPROACH
-
-    def resolved(self) -> dict[str, Any]:
-        """Everything that decides what runs, as plain data (goes into config.json)."""
-        return {
-            "experiment": self.experiment,
-            "source": str(self.source),
-            "problem": {
-                "file": str(self.problem.path),
-                "name": self.problem.name,
-                "domain": self.problem.domain.name,
-                "spec": self.problem.spec.to_dict(),
-            },
-            "instance_seeds": list(self.instance_seeds),
-            # one seed is stored as before, so that earlier results of the same config resume
-            **(
-                {"planner_seed": self.planner_seeds[0]}
-                if len(self.planner_seeds) == 1
-                else {"planner_seeds": list(self.planner_seeds)}
-            ),
-            "approach": self.approach,
-            "task_planner": self.task_planner,
-            "motion_planner": self.motion_planner,
-            "limits": asdict(self.limits),
-            "interface": asdict(self.interface),
-            "output": str(self.output),
-        }
-
-
-def seed_list(value: Any) -> str | None:
-    if (
-        isinstance(value, list)
-        and value
-        and all(isinstance(v, int) and not isinstance(v, bool) and v >= 0 for v in value)
-    ):
-        return None if len(set(value)) == len(value) else f"seeds must be distinct, got {value!r}"
-    return f"expected a non-empty list of non-negative integers, got {value!r}"
-
-
-def check_name(registry: Any) -> Any:
-    def check(value: str) -> str | None:
-        return None if value in registry else registry.unknown_message(value)
-
-    return check
-
-
-WEEK_S = 7 * 24 * 3600.0  # the longest time limit accepted (a larger one is a typo, and overflows rlimits)
-MAX_MEMORY_MB = 1 << 20  # 1 TB
-
-
-def at_most_a_week(value: float) -> str | None:
-    return None if value <= WEEK_S else f"must be at most a week ({WEEK_S:.0f} s), got {value}"
-
-
-def seconds(value: float) -> str | None:
-    """A positive time limit of at most a week."""
-    return positive(value) or at_most_a_week(value)
-
-
-def read_limits(section: Section) -> Limits:
-    limits_s = section.section("limits", required=False)
-    d = Limits()
-
-    def megabytes(v: int) -> str | None:
-        if v < 256:
-            return f"must be >= 256, got {v}"
-        return None if v <= MAX_MEMORY_MB else f"must be at most {MAX_MEMORY_MB} (1 TB), got {v}"
-
-    limits = Limits(
-        time_s=limits_s.take("time_s", float, d.time_s, seconds),
-        memory_mb=limits_s.take("memory_mb", int, d.memory_mb, megabytes),
-        task_planner_time_s=limits_s.take("task_planner_time_s", float, d.task_planner_time_s, seconds),
-        motion_planner_iterations=limits_s.take(
-            "motion_planner_iterations",
-            int,
-            d.motion_planner_iterations,
-            lambda v: None if v >= 1 else f"must be >= 1, got {v}",
-        ),
-        motion_planner_time_s=limits_s.take("motion_planner_time_s", float, d.motion_planner_time_s, seconds),
-        grace_s=limits_s.take("grace_s", float, d.grace_s, lambda v: non_negative(v) or at_most_a_week(v)),
-    )
-    limits_s.finish()
-    if limits.task_planner_time_s > limits.time_s:
-        raise limits_s.error("task_planner_time_s", "must not exceed limits -> time_s")
-    return limits
-
-
-def read_interface(section: Section) -> InterfaceSettings:
-    interface_s = section.section("interface", required=False)
-    d = InterfaceSettings()
-
-    def at_least_one(v: int) -> str | None:
-        return None if v >= 1 else f"must be >= 1, got {v}"
-
-    interface = InterfaceSettings(
-        max_traj_count=interface_s.take("max_traj_count", int, d.max_traj_count, at_least_one),
-        max_refine_attempts=interface_s.take("max_refine_attempts", int, d.max_refine_attempts, at_least_one),
-        max_resets=interface_s.take(
-            "max_resets", int, d.max_resets, lambda v: None if v >= 0 else f"must be >= 0, got {v}"
-        ),
-        samples_per_reference=interface_s.take(
-            "samples_per_reference", int, d.samples_per_reference, at_least_one
-        ),
-        candidate_order=interface_s.take(
-            "candidate_order", str, d.candidate_order, one_of("fewest-collisions", "random")
-        ),
-        after_definite=interface_s.take(
-            "after_definite", str, d.after_definite, one_of("continue", "restart")
-        ),
-        task_objects=interface_s.take("task_objects", str, d.task_objects, one_of("relevant", "all")),
-        merge_moves=interface_s.take("merge_moves", bool, d.merge_moves),
-    )
-    interface_s.finish()
-    return interface
-
-
-def check_iterations_fit(motion_planners: list[str], limits: Limits, section: Section) -> None:
-    """`limits.motion_planner_iterations` bounds planners whose loop can be counted (the planner
-    says which); PRM's cannot."""
-    if limits.motion_planner_iterations is None:
-        return
-    for name in motion_planners:
-        try:
-            MOTION_PLANNERS.make(name, max_iterations=limits.motion_planner_iterations)
-        except ValueError as error:
-            raise section.error(
-                "limits -> motion_planner_iterations",
-                f"`{name}`: {error} (limits -> motion_planner_time_s); leave motion_planner_iterations out",
-            ) from None
-
-
-def check_planner_fits(task_planner: str, problem: ProblemFile, source: str, key: str) -> None:
-    planner = make_task_planner(task_planner)
-    check_support(
-        task_planner, planner.features, problem.domain.name, problem.domain.features, source=source, key=key
-    )
-
-
-def load_run_config(path: str | Path, output: str | Path | None = None) -> RunConfig:
+def load_run_config(path: str | Path, output: str | Path | None = None) -> ExperimentConfig:
+    """A run config as a 1 x 1 experiment grid."""
     path = Path(path)
     section = Section(load_yaml(path), str(path))
     experiment = section.take("experiment", str, None, path_name_problem) or name_from_file(
@@ -207,16 +54,17 @@ def load_run_config(path: str | Path, output: str | Path | None = None) -> RunCo
     section.finish()
     check_planner_fits(task_planner, problem, str(path), "task_planner")
     output_dir = Path(output) if output is not None else Path(out)
-    return RunConfig(
+    return ExperimentConfig(
+        kind="run",
         source=path,
-        experiment=experiment,
-        problem=problem,
-        instance_seeds=tuple(seeds),
+        name=experiment,
+        variants=(ProblemVariant(problem, "", tuple(seeds)),),
+        task_planners=(task_planner,),
+        motion_planners=(motion_planner,),
+        approaches=(approach,),
         planner_seeds=planner_seeds,
-        task_planner=task_planner,
-        motion_planner=motion_planner,
         limits=limits,
         interface=interface,
         output=output_dir.resolve(),
-        approach=approach,
+        raw=section.data,
     )

@@ -20,16 +20,15 @@ from __future__ import annotations
 
 import itertools
 import math
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from tampbench.approaches.registry import APPROACHES, DEFAULT_APPROACH
+from tampbench.config.experiment_config import ExperimentConfig, ProblemVariant
 from tampbench.config.names import path_name_problem
-from tampbench.config.problem import ProblemFile, load_problem, merge, name_from_file
+from tampbench.config.problem import load_problem, merge, name_from_file
 from tampbench.config.reader import Section, load_yaml
-from tampbench.config.run_config import (
-    Limits,
+from tampbench.config.settings import (
     check_iterations_fit,
     check_name,
     check_planner_fits,
@@ -37,33 +36,10 @@ from tampbench.config.run_config import (
     read_limits,
     seed_list,
 )
-from tampbench.interface.settings import InterfaceSettings
 from tampbench.motion.registry import MOTION_PLANNERS
 from tampbench.taskplan.registry import TASK_PLANNERS
 
 MAX_VARIANTS = 10_000  # problem variants one sweep entry may make (each is generated and checked)
-
-
-@dataclass(frozen=True)
-class ProblemVariant:
-    problem: ProblemFile
-    variant: str  # "objects.count=10" ('' for the problem as written)
-    instance_seeds: tuple[int, ...]
-
-
-@dataclass(frozen=True)
-class SweepConfig:
-    source: Path
-    name: str
-    variants: tuple[ProblemVariant, ...]
-    task_planners: tuple[str, ...]
-    motion_planners: tuple[str, ...]
-    planner_seeds: tuple[int, ...]
-    limits: Limits
-    interface: InterfaceSettings
-    output: Path
-    raw: dict[str, Any]
-    approaches: tuple[str, ...] = (DEFAULT_APPROACH,)
 
 
 def _names(registry: Any) -> Any:
@@ -88,7 +64,8 @@ def _nested(dotted: str, value: Any) -> dict[str, Any]:
     return result  # type: ignore[no-any-return]
 
 
-def load_sweep(path: str | Path, output: str | Path | None = None) -> SweepConfig:
+def load_sweep(path: str | Path, output: str | Path | None = None) -> ExperimentConfig:
+    """A sweep file as its experiment grid."""
     path = Path(path)
     data = load_yaml(path)
     section = Section(data, str(path))
@@ -136,16 +113,17 @@ def load_sweep(path: str | Path, output: str | Path | None = None) -> SweepConfi
             variants.append(
                 ProblemVariant(problem, label, tuple(seeds) if seeds else tuple(problem.spec.seeds))
             )
-    return SweepConfig(
+    return ExperimentConfig(
+        kind="sweep",
         source=path,
         name=name,
         variants=tuple(variants),
         task_planners=tuple(task_planners),
         motion_planners=tuple(motion_planners),
+        approaches=tuple(approaches),
         planner_seeds=tuple(planner_seeds),
         limits=limits,
         interface=interface,
         output=(Path(output) if output is not None else Path(out)).resolve(),
         raw=data,
-        approaches=tuple(approaches),
     )

@@ -16,7 +16,7 @@ from pathlib import Path
 from typing import Any
 
 from tampbench.errors import RunsIncompleteError, TampbenchError
-from tampbench.execution.completion import LostRun
+from tampbench.execution.completion import Executor, LostRun
 from tampbench.execution.request import RunRequest
 from tampbench.execution.runner import execute_in_process
 from tampbench.results.record import RunRecord
@@ -135,3 +135,15 @@ def _lost_on_dask(client: Any, scheduler: str | None, run_id: str, error: BaseEx
         raise RunsIncompleteError(f"lost the connection to the Dask scheduler {scheduler or '(local)'}")
     reason = f"{type(error).__name__}: {error}" if error is not None else "the task was cancelled"
     return LostRun(run_id, reason)
+
+
+def local_executor(workers: int) -> Executor:
+    """Local processes, `workers` at once, as an `Executor` of the experiment spine."""
+    return lambda requests, folders: run_locally(requests, folders, workers)
+
+
+def dask_executor(scheduler: str | None, workers: int, security: Any = None) -> Executor:
+    """The Dask scheduler at `scheduler` (None: a LocalCluster of `workers` processes)."""
+    return lambda requests, folders: run_on_dask(
+        requests, folders, scheduler=scheduler, workers=workers, security=security
+    )

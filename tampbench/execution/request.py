@@ -10,8 +10,9 @@ from dataclasses import asdict, dataclass
 from typing import Any
 
 from tampbench.approaches.registry import DEFAULT_APPROACH
+from tampbench.config.experiment_config import ExperimentConfig
 from tampbench.config.problem import ProblemFile
-from tampbench.config.run_config import Limits, RunConfig
+from tampbench.config.settings import Limits
 from tampbench.errors import ConfigError, InstanceGenerationError
 from tampbench.interface.settings import InterfaceSettings
 
@@ -76,22 +77,6 @@ def run_id_for(
     return f"{problem}-s{instance_seed}-p{planner_seed}-{approach}-{task_planner}-{motion_planner}-{digest}"
 
 
-def requests_for(config: RunConfig) -> list[RunRequest]:
-    """One request per instance seed and planner seed; instances are generated here (a pure
-    function of the seed)."""
-    return build_requests(
-        config.problem,
-        "",
-        config.instance_seeds,
-        config.planner_seeds,
-        [config.task_planner],
-        [config.motion_planner],
-        config.limits,
-        config.interface,
-        [config.approach],
-    )
-
-
 def build_requests(
     problem: ProblemFile,
     variant: str,
@@ -145,19 +130,26 @@ def build_requests(
     return requests
 
 
-def sweep_requests(sweep: Any) -> list[RunRequest]:
-    """Every run of a sweep (a `SweepConfig`): its problem variants x seeds x planners."""
+def requests_of(config: ExperimentConfig) -> list[RunRequest]:
+    """Every run of an experiment grid: its problem variants x seeds x approaches x planners, in
+    that order; the same run named twice (duplicate problems or seeds) is refused."""
     requests: list[RunRequest] = []
-    for variant in sweep.variants:
+    for variant in config.variants:
         requests += build_requests(
             variant.problem,
             variant.variant,
             variant.instance_seeds,
-            sweep.planner_seeds,
-            sweep.task_planners,
-            sweep.motion_planners,
-            sweep.limits,
-            sweep.interface,
-            sweep.approaches,
+            config.planner_seeds,
+            config.task_planners,
+            config.motion_planners,
+            config.limits,
+            config.interface,
+            config.approaches,
+        )
+    ids = [r.run_id for r in requests]
+    if len(set(ids)) != len(ids):
+        raise ConfigError(
+            f"the {config.kind} names the same run twice (duplicate problems or seeds)",
+            source=str(config.source),
         )
     return requests

@@ -66,19 +66,20 @@ def check_task_planners(
 def check_run(
     problem_file: Path, seed: int, folder: Path, overrides: Overrides = None, time_s: float = 60.0
 ) -> list[str]:
-    """One full run with the default planners in its own process; it must be `solved`."""
-    from tampbench.config.run_config import Limits
-    from tampbench.execution.request import build_requests
-    from tampbench.execution.runner import execute_in_process
-    from tampbench.interface.settings import InterfaceSettings
+    """One full run with the default planners, on the experiment spine (its own process, its result
+    stored in `folder`); it must be `solved`."""
+    from tampbench.config.experiment_config import one_problem
+    from tampbench.config.settings import Limits
+    from tampbench.execution.executors import local_executor
+    from tampbench.execution.experiment import Experiment
 
     problem = load_problem(problem_file, overrides)
     limits = Limits(time_s=time_s, task_planner_time_s=min(10.0, time_s))
-    (request,) = build_requests(
-        problem, "", [seed], [0], ["fd-lama-first"], ["ompl-rrtconnect"], limits, InterfaceSettings()
-    )
-    folder.mkdir(parents=True, exist_ok=True)
-    record = execute_in_process(request, folder)
+    config = one_problem(problem, (seed,), name="check", output=folder, limits=limits)
+    result = Experiment(config, local_executor(1), {"executor": "sequential", "workers": 1}, resume="").run()
+    if result.missing:
+        return [f"seed {seed}: no result ({result.missing_message('the check')})"]
+    (record,) = result.records
     return [] if record.solved else [f"seed {seed}: {record.outcome}: {record.reason}"]
 
 
