@@ -25,7 +25,7 @@ def optimal_cost_for_learned(run_folder: Path, task_planner: str) -> int | None:
     import json
     import tempfile
 
-    from tampbench.domains.registry import make_domain
+    from tampbench.contract.registry import make_domain
     from tampbench.execution.request import RunRequest
     from tampbench.taskplan.base import PlannerLimits, TaskStatus
     from tampbench.taskplan.pddl import plan_cost

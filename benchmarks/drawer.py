@@ -22,9 +22,9 @@ from common import ROOT, add_run_options, announce_bound, benchmark_parser, quar
 
 def blocking(request) -> tuple[bool, float]:  # type: ignore[no-untyped-def]
     """Whether the outer object stands in the way of the shortest useful opening, and that opening."""
+    from tampbench.contract.registry import make_domain
     from tampbench.domains.drawer.refiner import DrawerRefiner
     from tampbench.domains.drawer.spec import OUTER
-    from tampbench.domains.registry import make_domain
     from tampbench.manipulation.refiner import RefinerSettings
 
     domain = make_domain(request.domain)

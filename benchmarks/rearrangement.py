@@ -25,7 +25,7 @@ from common import ROOT, add_run_options, announce_bound, benchmark_parser, quar
 def must_return(folder: Path, run_id: str) -> int:
     """How many objects of the run's instance stand at their goal in front of another's goal (read
     once per run: printed with the run, then counted in the summary)."""
-    from tampbench.domains.registry import make_domain
+    from tampbench.contract.registry import make_domain
     from tampbench.execution.request import RunRequest
 
     request = RunRequest.from_dict(json.loads((folder / run_id / "request.json").read_text("utf-8")))

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from tampbench.config.reader import Section
+from tampbench.contract.reader import Section
 from tampbench.domains.cluttered_table.spec import ClutteredTableSpec, read_spec
 
 

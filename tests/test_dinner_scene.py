@@ -8,11 +8,11 @@ from pathlib import Path
 import pytest
 
 from tampbench.config.problem import load_problem
+from tampbench.contract.registry import make_domain
 from tampbench.domains.dinner_layout.scene import TRAY, build_scene, tray_handles, tray_spots
 from tampbench.domains.dinner_layout.spec import BOWL, CUP, Piece, reach
 from tampbench.domains.dinner_layout.stack_height import nests, stacked_base
 from tampbench.domains.dinner_layout.validation import goal_problem, let_go, take
-from tampbench.domains.registry import make_domain
 from tampbench.world.robot import RobotConf
 
 PROBLEM = Path(__file__).resolve().parents[1] / "problems" / "dinner_layout.yaml"

@@ -8,7 +8,7 @@ from typing import Any
 
 import pytest
 
-from tampbench.domains.registry import DOMAINS
+from tampbench.contract.registry import DOMAINS
 from tampbench.execution.domain_checker import check_domain, check_instances
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -1,6 +1,7 @@
-"""The package's layering: no domain package imports another, nothing outside `domains/` imports a
-domain (only the registry, which loads them by name), and what domains share lives in
-`tampbench.manipulation` and `tampbench.interface`."""
+"""The package's layering: floors from the shared base up to the command line, each package
+importing only its own floor's package and the floors beneath it (`FLOORS`); no domain package
+imports another, nothing outside `domains/` imports a domain (the contract's registry loads them by
+name), and what domains share lives in `tampbench.manipulation` and `tampbench.interface`."""
 
 from __future__ import annotations
 
@@ -20,6 +21,36 @@ def imported_modules(path: Path) -> set[str]:
         elif isinstance(node, ast.Import):
             names |= {alias.name for alias in node.names}
     return names
+
+
+# bottom to top; a package may import its own modules and those of the floors below, never one of
+# its own floor's other packages or of a floor above
+FLOORS: tuple[frozenset[str], ...] = (
+    frozenset({"tampbench", "errors", "features", "outcomes"}),  # what everything shares
+    frozenset({"registry"}),  # named, lazily loaded entries
+    frozenset({"taskplan", "motion", "world"}),  # the planners and the geometry
+    frozenset({"interface", "contract"}),  # the paper's algorithm; what a domain declares
+    frozenset({"manipulation", "approaches"}),  # what domains share; alternatives to the algorithm
+    frozenset({"domains"}),  # loaded by name only
+    frozenset({"config"}),  # what to run
+    frozenset({"results"}),  # where results are kept
+    frozenset({"execution"}),  # the experiment spine
+    frozenset({"report", "export"}),  # reading results
+    frozenset({"cli"}),  # parse, call the library, print
+    frozenset({"__main__"}),
+)
+
+
+def package_of(module: str) -> str:
+    parts = module.split(".")
+    return parts[1] if len(parts) > 1 else "tampbench"
+
+
+def floor_of(package: str) -> int:
+    for number, floor in enumerate(FLOORS):
+        if package in floor:
+            return number
+    raise AssertionError(f"tampbench.{package} is on no floor of FLOORS: add it")
 
 
 def domain_packages() -> list[str]:
@@ -111,3 +142,25 @@ def test_domains_use_the_shared_refiner_through_its_public_methods() -> None:
             if isinstance(owner, ast.Attribute) and owner.attr == "shared":
                 offences.append(f"{where}:{node.lineno} shared.{node.attr}")
     assert not offences, "\n".join(offences)
+
+
+def test_every_import_goes_down_the_floors() -> None:
+    offences = []
+    for module, imported in sorted(import_graph().items()):
+        package = package_of(module)
+        for other in sorted(imported):
+            target = package_of(other)
+            if target == package:
+                continue
+            if floor_of(target) >= floor_of(package):
+                offences.append(
+                    f"{module} (floor {floor_of(package)}) imports {other} (floor {floor_of(target)})"
+                )
+    assert not offences, "\n".join(offences)
+
+
+def test_the_floors_name_every_package() -> None:
+    packages = {p.name for p in PACKAGE.iterdir() if (p / "__init__.py").is_file()}
+    modules = {p.stem for p in PACKAGE.glob("*.py") if p.stem != "__init__"}
+    for name in packages | modules:
+        floor_of(name)

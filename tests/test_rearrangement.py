@@ -12,11 +12,11 @@ import pytest
 from click.testing import CliRunner
 
 from tampbench.cli.main import cli
-from tampbench.config.reader import Section
+from tampbench.contract.reader import Section
 from tampbench.domains.rearrangement import model, spec
 from tampbench.domains.rearrangement.refiner import aisle, standing_facts
-from tampbench.interface.pose_references import goal_ref
-from tampbench.interface.refinement import GeoState
+from tampbench.manipulation.pose_references import goal_ref
+from tampbench.manipulation.state import ManipulationState
 from tampbench.taskplan.pddl import GroundAction, apply, render_domain
 from tampbench.world.robot import RobotConf
 
@@ -77,8 +77,12 @@ def test_a_blocker_at_its_goal_teaches_a_fact_of_the_goal_places() -> None:
     instance = spec.generate(spec_of({"green": 1, "red": 1, "blocked": 1}), 0)
     goals = {goal_ref(g.name): (g.x, g.y) for g in instance.goals}
     red = instance.obj("r1")
-    at_goal = GeoState(RobotConf.tucked((0.0, 0.0, 0.0)), {"r1": ((red.x, red.y, 0.7), (0, 0, 0, 1))})
-    moved = GeoState(RobotConf.tucked((0.0, 0.0, 0.0)), {"r1": ((red.x - 0.2, red.y, 0.7), (0, 0, 0, 1))})
+    at_goal = ManipulationState(
+        RobotConf.tucked((0.0, 0.0, 0.0)), {"r1": ((red.x, red.y, 0.7), (0, 0, 0, 1))}
+    )
+    moved = ManipulationState(
+        RobotConf.tucked((0.0, 0.0, 0.0)), {"r1": ((red.x - 0.2, red.y, 0.7), (0, 0, 0, 1))}
+    )
     assert standing_facts(instance, goals, at_goal, {"r1"}, "gl_g1") == [("loc-obstructs", "gl_r1", "gl_g1")]
     assert standing_facts(instance, goals, moved, {"r1"}, "gl_g1") == []  # not at its goal
     assert standing_facts(instance, goals, at_goal, {"r1"}, "pdp_g1") == []  # a drawn location

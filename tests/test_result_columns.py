@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from tampbench.domains.registry import DOMAINS, make_domain, result_columns
+from tampbench.contract.registry import DOMAINS, make_domain, result_columns
 from tampbench.results.record import RunRecord
 
 BASE = {

@@ -3,11 +3,13 @@
 from __future__ import annotations
 
 import time
-from collections.abc import Iterator, Sequence
+from collections.abc import Iterator, Mapping, Sequence
+from dataclasses import dataclass, field, replace
 from pathlib import Path
+from typing import Any
 
 from tampbench.interface.loop import interface_loop
-from tampbench.interface.refinement import Candidate, GeoState, StepFailure, StepSuccess
+from tampbench.interface.refinement import FAILED_PREFIX, Candidate, GeoState, StepFailure, StepSuccess
 from tampbench.interface.settings import InterfaceSettings
 from tampbench.interface.tryrefine import (
     Mode,
@@ -20,9 +22,28 @@ from tampbench.interface.tryrefine import (
 from tampbench.outcomes import Outcome
 from tampbench.taskplan.base import TaskPlanResult, TaskStatus
 from tampbench.taskplan.pddl import GroundAction, Problem
-from tampbench.world.robot import RobotConf
 
-START = GeoState(conf=RobotConf.tucked((0.0, 0.0, 0.0)), object_poses={})
+
+@dataclass(frozen=True)
+class BindingsOnly:
+    """A `GeoState` that is nothing but bindings: all the interface layer itself needs of one."""
+
+    bindings: Mapping[str, Any] = field(default_factory=dict)
+
+    def bind(self, values: Mapping[str, Any]) -> BindingsOnly:
+        return replace(self, bindings={**self.bindings, **values})
+
+    def remember_failed(self, values: Mapping[str, Any]) -> BindingsOnly:
+        return self.bind({f"{FAILED_PREFIX}{k}": v for k, v in values.items()})
+
+    def failed(self, reference: str) -> Any:
+        return self.bindings.get(f"{FAILED_PREFIX}{reference}")
+
+    def geometry_key(self) -> tuple[()]:
+        return ()
+
+
+START: GeoState = BindingsOnly()
 
 
 class GridRefiner:

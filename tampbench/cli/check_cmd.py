@@ -18,7 +18,7 @@ def check(config: Path, as_json: bool) -> None:
     """Check CONFIG, a run config or a sweep file (keys, planners, feature support, instances),
     and print what would run, without running it."""
     from tampbench.config.load import load_config
-    from tampbench.domains.registry import make_domain
+    from tampbench.contract.registry import make_domain
     from tampbench.execution.request import requests_of
 
     experiment = load_config(config)

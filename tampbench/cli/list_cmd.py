@@ -12,7 +12,7 @@ import click
 def list_names(as_json: bool) -> None:
     """List the domains, planners and approaches that configs may name."""
     from tampbench.approaches.registry import APPROACHES
-    from tampbench.domains.registry import DOMAINS
+    from tampbench.contract.registry import DOMAINS
     from tampbench.features import describe
     from tampbench.motion.registry import MOTION_PLANNERS
     from tampbench.taskplan.registry import TASK_PLANNERS, make_task_planner

@@ -28,7 +28,7 @@ def render(source: Path, seed: int | None, out: Path, gif: bool) -> None:
     (the instance of --seed, default the first seed)."""
     load_pybullet_quietly()
     from tampbench.config.problem import load_problem
-    from tampbench.config.reader import Section, load_yaml
+    from tampbench.contract.reader import Section, load_yaml
     from tampbench.errors import ConfigError
     from tampbench.report.render import render_instance, render_run
 

@@ -5,9 +5,9 @@ from __future__ import annotations
 from pathlib import Path
 
 from tampbench.config.experiment_config import ExperimentConfig
-from tampbench.config.reader import load_yaml
 from tampbench.config.run_config import load_run_config
 from tampbench.config.sweep_config import load_sweep
+from tampbench.contract.reader import load_yaml
 
 
 def is_sweep_file(data: object) -> bool:

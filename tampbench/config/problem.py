@@ -7,9 +7,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from tampbench.config.names import path_name_problem
-from tampbench.config.reader import Section, load_yaml
-from tampbench.domains.registry import DOMAINS, make_domain
+from tampbench.contract.domain import DomainSpec
+from tampbench.contract.names import path_name_problem
+from tampbench.contract.reader import Section, load_yaml
+from tampbench.contract.registry import DOMAINS, make_domain
 from tampbench.errors import ConfigError
 
 
@@ -17,7 +18,7 @@ from tampbench.errors import ConfigError
 class ProblemFile:
     path: Path
     name: str
-    domain: Any  # its `DomainSpec` (domains.base)
+    domain: DomainSpec
     spec: Any  # the domain's typed spec
     raw: dict[str, Any]  # the mapping after overrides (what the spec was read from)
     source: str = ""  # the file, and where its overrides came from, as error messages name it

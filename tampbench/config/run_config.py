@@ -7,9 +7,7 @@ from pathlib import Path
 
 from tampbench.approaches.registry import APPROACHES, DEFAULT_APPROACH
 from tampbench.config.experiment_config import ExperimentConfig, ProblemVariant
-from tampbench.config.names import path_name_problem
 from tampbench.config.problem import load_problem, name_from_file
-from tampbench.config.reader import Section, load_yaml, non_negative
 from tampbench.config.settings import (
     check_iterations_fit,
     check_name,
@@ -18,6 +16,8 @@ from tampbench.config.settings import (
     read_limits,
     seed_list,
 )
+from tampbench.contract.names import path_name_problem
+from tampbench.contract.reader import Section, load_yaml, non_negative
 from tampbench.motion.registry import MOTION_PLANNERS
 from tampbench.taskplan.registry import TASK_PLANNERS
 

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from tampbench.config.problem import ProblemFile
-from tampbench.config.reader import Section, non_negative, one_of, positive
+from tampbench.contract.reader import Section, non_negative, one_of, positive
 from tampbench.interface.settings import InterfaceSettings
 from tampbench.motion.registry import MOTION_PLANNERS
 from tampbench.taskplan.registry import check_support, make_task_planner

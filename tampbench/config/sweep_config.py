@@ -25,9 +25,7 @@ from typing import Any
 
 from tampbench.approaches.registry import APPROACHES, DEFAULT_APPROACH
 from tampbench.config.experiment_config import ExperimentConfig, ProblemVariant
-from tampbench.config.names import path_name_problem
 from tampbench.config.problem import load_problem, merge, name_from_file
-from tampbench.config.reader import Section, load_yaml
 from tampbench.config.settings import (
     check_iterations_fit,
     check_name,
@@ -36,6 +34,8 @@ from tampbench.config.settings import (
     read_limits,
     seed_list,
 )
+from tampbench.contract.names import path_name_problem
+from tampbench.contract.reader import Section, load_yaml
 from tampbench.motion.registry import MOTION_PLANNERS
 from tampbench.taskplan.registry import TASK_PLANNERS
 

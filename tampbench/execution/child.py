@@ -38,7 +38,7 @@ def set_process_limits(request: RunRequest) -> None:
 def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
     """Run one request; returns the outcome mapping that becomes the run's row."""
     from tampbench.approaches.registry import approach_function
-    from tampbench.domains.registry import make_domain
+    from tampbench.contract.registry import make_domain
     from tampbench.interface.memo import MemoizingRefiner
     from tampbench.interface.trajectory import path_length
     from tampbench.motion.ompl_planner import configure_ompl

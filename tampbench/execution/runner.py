@@ -12,7 +12,7 @@ import time
 from pathlib import Path
 from typing import Any
 
-from tampbench.domains.registry import result_columns
+from tampbench.contract.registry import result_columns
 from tampbench.execution.request import RunRequest
 from tampbench.outcomes import Outcome
 from tampbench.results.record import RunRecord

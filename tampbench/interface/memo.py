@@ -16,10 +16,6 @@ from tampbench.interface.refinement import Candidate, GeoState, Refiner, StepFai
 from tampbench.taskplan.pddl import Atom, GroundAction
 
 
-def state_key(state: GeoState) -> tuple[Any, ...]:
-    return (state.conf, tuple(sorted(state.object_poses.items())), state.held)
-
-
 @dataclass
 class _Draws:
     """A pose generator's candidates drawn so far, and the generator while it has more: a search
@@ -45,7 +41,7 @@ class MemoizingRefiner:
             plan[index],
             tuple(after),
             seed,
-            state_key(state),
+            state.geometry_key(),
             tuple(sorted((k, repr(v)) for k, v in state.bindings.items())),
         )
         draws = self._candidates.get(key)
@@ -72,7 +68,7 @@ class MemoizingRefiner:
             action,
             candidate.description,
             repr(sorted(candidate.bindings.items())),
-            state_key(state),
+            state.geometry_key(),
         )
         cached = self._results.get(key)
         if cached is not None:

@@ -8,45 +8,38 @@ as symbolic facts over pose references (the paper's GetMPErrors).
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterator, Mapping, Sequence
-from dataclasses import dataclass, field, replace
-from typing import Any, Protocol
+from collections.abc import Callable, Hashable, Iterator, Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any, Protocol, Self
 
 from tampbench.interface.trajectory import Segment
 from tampbench.taskplan.pddl import Atom, GroundAction
-from tampbench.world.collision import Attachment
-from tampbench.world.robot import RobotConf
-from tampbench.world.transforms import Pose
 
 FAILED_PREFIX = "failed:"  # bindings under this prefix are remembered failed instantiations
 
 
-@dataclass(frozen=True)
-class GeoState:
-    """The geometric state between two actions, and the values bound to pose references so far."""
+class GeoState(Protocol):
+    """The geometric state between two actions, as the interface layer sees it: the values bound
+    to pose references so far, and a key of its geometry (two states with the same key and
+    bindings refine alike). A domain family supplies the state itself (the manipulation domains:
+    `tampbench.manipulation.state.ManipulationState`)."""
 
-    conf: RobotConf
-    object_poses: Mapping[str, Pose]
-    held: tuple[Attachment, ...] = ()
-    bindings: Mapping[str, Any] = field(default_factory=dict)
+    @property
+    def bindings(self) -> Mapping[str, Any]: ...
 
-    def bind(self, values: Mapping[str, Any]) -> GeoState:
-        return replace(self, bindings={**self.bindings, **values})
+    def bind(self, values: Mapping[str, Any]) -> Self: ...
 
-    def remember_failed(self, values: Mapping[str, Any]) -> GeoState:
+    def remember_failed(self, values: Mapping[str, Any]) -> Self:
         """Keep the instantiation whose failure the learned facts describe (Alg. 2 yields it with
-        the facts), so that pose generators can offer it again once those facts are dealt with."""
-        return self.bind({f"{FAILED_PREFIX}{k}": v for k, v in values.items()})
+        the facts), so that pose generators can offer it again once those facts are dealt with
+        (bound under `FAILED_PREFIX`)."""
+        ...
 
     def failed(self, reference: str) -> Any:
         """The value of `reference` in the failed instantiation remembered here, or None."""
-        return self.bindings.get(f"{FAILED_PREFIX}{reference}")
+        ...
 
-    def holding(self, arm: str) -> Attachment | None:
-        for attachment in self.held:
-            if attachment.arm == arm:
-                return attachment
-        return None
+    def geometry_key(self) -> Hashable: ...
 
 
 @dataclass(frozen=True)

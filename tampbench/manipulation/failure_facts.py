@@ -12,16 +12,18 @@ from __future__ import annotations
 
 from typing import Any
 
-from tampbench.interface.refinement import GeoState
+from tampbench.manipulation.state import ManipulationState
 from tampbench.taskplan.pddl import Atom, GroundAction
 
 
-def grasp_obstructions(action: GroundAction, blockers: set[str], state: GeoState, data: Any) -> list[Atom]:
+def grasp_obstructions(
+    action: GroundAction, blockers: set[str], state: ManipulationState, data: Any
+) -> list[Atom]:
     """What a failed pick (`action`: pick o g p gp_o ...) teaches: `(obstructs b gp_o)` for each blocker."""
     grasp = action.args[3]
     return [("obstructs", b, grasp) for b in sorted(blockers)]
 
 
-def putdown_obstructions(state: GeoState, blockers: set[str], loc: str) -> list[Atom]:
+def putdown_obstructions(state: ManipulationState, blockers: set[str], loc: str) -> list[Atom]:
     """What a put-down at `loc` that `blockers` stand in the way of teaches: `(pdobstructs b loc)`."""
     return [("pdobstructs", b, loc) for b in sorted(blockers)]

@@ -16,7 +16,7 @@ per pick at 40 objects, and takes half the time.
 
 from __future__ import annotations
 
-from tampbench.interface.pose_references import (
+from tampbench.manipulation.pose_references import (
     INIT_BASE,
     grasp_base_ref,
     grasp_ref,

@@ -26,21 +26,17 @@ from typing import Any
 
 import numpy as np
 
-from tampbench.interface.pose_references import (
+from tampbench.interface.refinement import Candidate, StepFailure, StepSuccess
+from tampbench.interface.trajectory import BASE, Segment
+from tampbench.manipulation import grasps
+from tampbench.manipulation.failure_facts import grasp_obstructions, putdown_obstructions
+from tampbench.manipulation.pose_references import (
     INIT_BASE,
     grasp_ref,
     placement_location,
     reference_subject,
 )
-from tampbench.interface.refinement import (
-    Candidate,
-    GeoState,
-    StepFailure,
-    StepSuccess,
-)
-from tampbench.interface.trajectory import BASE, Segment
-from tampbench.manipulation import grasps
-from tampbench.manipulation.failure_facts import grasp_obstructions, putdown_obstructions
+from tampbench.manipulation.state import ManipulationState
 from tampbench.manipulation.table import BASE_HALF_LENGTH, BASE_MARGIN, Scene, resting_pose
 from tampbench.motion.query import (
     CHECK_RESOLUTION,
@@ -110,6 +106,11 @@ class RefinerSettings:
         )
 
 
+def refiner_settings(interface: Any, motion_time_s: float) -> RefinerSettings:
+    """The pick-and-place domains' `DomainSpec.refiner_settings`."""
+    return RefinerSettings.from_interface(interface, motion_time_s)
+
+
 @dataclass(frozen=True)
 class PickData:
     arm: str
@@ -134,8 +135,8 @@ class RefinerCounters:
     motion_time_s: float = 0.0
 
 
-PutdownFacts = Callable[[GeoState, set[str], str], list[Atom]]
-PickFacts = Callable[[GroundAction, set[str], GeoState, "PickData"], list[Atom]]
+PutdownFacts = Callable[[ManipulationState, set[str], str], list[Atom]]
+PickFacts = Callable[[GroundAction, set[str], ManipulationState, "PickData"], list[Atom]]
 Point = tuple[float, float, float]
 Box = tuple[float, float, float, float]
 
@@ -178,11 +179,11 @@ class PickPlaceRefiner:
         base_redraws: int = 1,
         putdown_facts: PutdownFacts | None = None,
         movables: frozenset[str] | None = None,
-        scene_parts: Callable[[GeoState], Mapping[str, Pose]] | None = None,
+        scene_parts: Callable[[ManipulationState], Mapping[str, Pose]] | None = None,
         initial_poses: Mapping[str, Pose] | None = None,
         initial_bindings: Mapping[str, Any] | None = None,
-        grasp_point: Callable[[GeoState, str], Point] | None = None,
-        reach_tool: Callable[[Point, float, str | None, GeoState], Pose] | None = None,
+        grasp_point: Callable[[ManipulationState, str], Point] | None = None,
+        reach_tool: Callable[[Point, float, str | None, ManipulationState], Pose] | None = None,
         location_box: Callable[[str], Box] | None = None,
         generator_ignore: Callable[[str], frozenset[str]] | None = None,
         pick_facts: PickFacts | None = None,
@@ -216,15 +217,15 @@ class PickPlaceRefiner:
         self.putdown_facts = putdown_facts or putdown_obstructions
 
     # state of the pybullet scene -----------------------------------------------------------
-    def initial_state(self) -> GeoState:
+    def initial_state(self) -> ManipulationState:
         start = tuple(self.scene.instance.robot_start)
-        return GeoState(
+        return ManipulationState(
             conf=RobotConf.tucked(start),  # type: ignore[arg-type]
             object_poses={**self.scene.initial_object_poses(), **self.initial_poses},
             bindings={**self.initial_bindings, **self.fixed_locations},
         )
 
-    def load(self, state: GeoState, held: Sequence[Attachment] | None = None) -> None:
+    def load(self, state: ManipulationState, held: Sequence[Attachment] | None = None) -> None:
         """Put the scene in `state` (its moving parts, its objects), with `held` (default: the
         state's) in the hands."""
         poses = self.scene_parts(state)
@@ -276,7 +277,7 @@ class PickPlaceRefiner:
 
     # pose generators ---------------------------------------------------------------------
     def candidates(
-        self, plan: Sequence[GroundAction], index: int, state: GeoState, seed: int
+        self, plan: Sequence[GroundAction], index: int, state: ManipulationState, seed: int
     ) -> Iterator[Candidate]:
         action = plan[index]
         rng = np.random.default_rng(seed)
@@ -294,7 +295,7 @@ class PickPlaceRefiner:
         self,
         plan: Sequence[GroundAction],
         index: int,
-        state: GeoState,
+        state: ManipulationState,
         rng: np.random.Generator,
         later: frozenset[str] = frozenset(),
     ) -> Iterator[Candidate]:
@@ -322,7 +323,7 @@ class PickPlaceRefiner:
         samples = self._base_samples(state, obj, placing, target_ref, user, rng, keep_clear, later, avoid)
         yield from self.ranked(samples)
 
-    def _free_later(self, rest: Sequence[GroundAction], state: GeoState) -> frozenset[str]:
+    def _free_later(self, rest: Sequence[GroundAction], state: ManipulationState) -> frozenset[str]:
         """Objects the rest of the plan picks up that may stand in a pose's way at no new cost: not
         the goal's object, and none whose own pick has failed already (the plan may pick those
         late because they wait for this one: in their way, this pose would make a cycle)."""
@@ -335,7 +336,7 @@ class PickPlaceRefiner:
         )
 
     def _pending_approaches(
-        self, rest: Sequence[GroundAction], state: GeoState
+        self, rest: Sequence[GroundAction], state: ManipulationState
     ) -> tuple[tuple[tuple[float, float], tuple[float, float]], ...]:
         """The approaches of the picks still to come whose base pose is already chosen (segments
         from the object's axis to the picking arm's base) or whose failed grasp the plan is
@@ -359,7 +360,7 @@ class PickPlaceRefiner:
         return tuple(corridors)
 
     def _pending_objects(
-        self, rest: Sequence[GroundAction], state: GeoState
+        self, rest: Sequence[GroundAction], state: ManipulationState
     ) -> tuple[tuple[float, float], ...]:
         """Where the objects that the rest of the plan picks, and the goal's object, stand now."""
         names = {a.args[0] for a in rest if a.name == "pick"} | self.goal_objects
@@ -372,7 +373,7 @@ class PickPlaceRefiner:
 
     def _base_samples(
         self,
-        state: GeoState,
+        state: ManipulationState,
         obj: str | None,
         placing: str | None,
         target_ref: str,
@@ -437,7 +438,7 @@ class PickPlaceRefiner:
                     Candidate(bindings, base, f"{target_ref}=({base[0]:.2f}, {base[1]:.2f}, {base[2]:.2f})"),
                 )
 
-    def _bound_location(self, state: GeoState, obj: str, loc: str) -> tuple[float, float] | None:
+    def _bound_location(self, state: ManipulationState, obj: str, loc: str) -> tuple[float, float] | None:
         """The put-down location `loc` already stands for (a fixed one always), unless `obj` was
         put down there before and picked up again: the plan moves it once more because that spot
         did not serve (it stood in the way of a later pick), so the generator draws another."""
@@ -469,7 +470,7 @@ class PickPlaceRefiner:
         for _, _, candidate in sorted(pool, key=lambda item: item[:2])[:wanted]:
             yield candidate
 
-    def _behind_grasp(self, state: GeoState, obj: str, approach: float) -> set[str]:
+    def _behind_grasp(self, state: ManipulationState, obj: str, approach: float) -> set[str]:
         """Movables resting where the wrist and forearm pass behind a side grasp of `obj` along
         `approach`: within reach of the hand's half-width of the segment from 12 to 32 cm back."""
         x, y = state.object_poses[obj][0][:2]
@@ -482,7 +483,7 @@ class PickPlaceRefiner:
             if _segment_distance((ox, oy), a, b) < APPROACH_HALF_WIDTH + radius
         }
 
-    def _resting(self, state: GeoState, obj: str) -> list[tuple[str, float, float, float]]:
+    def _resting(self, state: ManipulationState, obj: str) -> list[tuple[str, float, float, float]]:
         """The movables other than `obj` resting in the scene (none held): name, x, y, radius."""
         instance = self.scene.instance
         held = {h.obj for h in state.held}
@@ -501,7 +502,7 @@ class PickPlaceRefiner:
         self,
         focus: tuple[float, float, float],
         arm: str,
-        state: GeoState,
+        state: ManipulationState,
         rng: np.random.Generator,
         reach_ignore: frozenset[str] | None = None,
         obj: str | None = None,
@@ -519,7 +520,7 @@ class PickPlaceRefiner:
         self,
         focus: tuple[float, float, float],
         arm: str,
-        state: GeoState,
+        state: ManipulationState,
         rng: np.random.Generator,
         obj: str | None,
         facing: float | None = None,
@@ -557,7 +558,7 @@ class PickPlaceRefiner:
 
     def _settled_base(
         self,
-        state: GeoState,
+        state: ManipulationState,
         base: tuple[float, float, float],
         arm: str,
         q: ArmConf | None,
@@ -586,7 +587,7 @@ class PickPlaceRefiner:
 
     def _sample_location(
         self,
-        state: GeoState,
+        state: ManipulationState,
         obj: str,
         rng: np.random.Generator,
         keep_clear: Sequence[tuple[tuple[float, float], tuple[float, float]]] = (),
@@ -633,7 +634,7 @@ class PickPlaceRefiner:
     def _pick_candidates(
         self,
         action: GroundAction,
-        state: GeoState,
+        state: ManipulationState,
         rng: np.random.Generator,
         later: frozenset[str] = frozenset(),
     ) -> Iterator[Candidate]:
@@ -647,7 +648,7 @@ class PickPlaceRefiner:
         yield from self.ranked(self._grasp_samples(state, obj, arm, grasp_ref, rng, later))
 
     def _failed_grasp(
-        self, state: GeoState, obj: str, arm: str, grasp_ref: str, rng: np.random.Generator
+        self, state: ManipulationState, obj: str, arm: str, grasp_ref: str, rng: np.random.Generator
     ) -> Candidate | None:
         """The grasp whose failure taught the facts the plan now deals with, when it still applies
         (the object has not moved since) and this arm reaches it from here: after its obstructions
@@ -670,7 +671,7 @@ class PickPlaceRefiner:
             f"{grasp_ref}: approach {approach:.2f} rad (the failed grasp, again)",
         )
 
-    def _failed_approach(self, state: GeoState, obj: str) -> tuple[float, float] | None:
+    def _failed_approach(self, state: ManipulationState, obj: str) -> tuple[float, float] | None:
         """(approach, roll) of the remembered failed grasp of `obj`, if `obj` is where it was then."""
         grasp = grasp_ref(obj)
         value, context = state.failed(grasp), state.failed(f"_for_{grasp}")
@@ -680,7 +681,7 @@ class PickPlaceRefiner:
 
     def _grasp_samples(
         self,
-        state: GeoState,
+        state: ManipulationState,
         obj: str,
         arm: str,
         grasp_ref: str,
@@ -724,7 +725,7 @@ class PickPlaceRefiner:
 
     def checked_grasp(
         self,
-        state: GeoState,
+        state: ManipulationState,
         obj: str,
         arm: str,
         tool: Pose,
@@ -745,7 +746,7 @@ class PickPlaceRefiner:
         return None if checked is None else (len(checked[0]), checked[1])
 
     def _grasp_checks(
-        self, state: GeoState, obj: str, arm: str, q_pre: ArmConf, q_grasp: ArmConf, q_raise: ArmConf
+        self, state: ManipulationState, obj: str, arm: str, q_pre: ArmConf, q_grasp: ArmConf, q_raise: ArmConf
     ) -> tuple[set[str], PickData] | None:
         """A grasp's poses checked against everything but the other movables, with the movables
         they touch; None when a check fails."""
@@ -769,7 +770,7 @@ class PickPlaceRefiner:
         return touched, PickData(arm, q_pre, q_grasp, q_raise, tool_to_object)
 
     def _putdown_candidates(
-        self, action: GroundAction, state: GeoState, rng: np.random.Generator
+        self, action: GroundAction, state: ManipulationState, rng: np.random.Generator
     ) -> Iterator[Candidate]:
         obj, arm, _, loc = action.args
         held = state.holding(arm)
@@ -780,7 +781,7 @@ class PickPlaceRefiner:
 
     def _placement_samples(
         self,
-        state: GeoState,
+        state: ManipulationState,
         obj: str,
         arm: str,
         held: Attachment,
@@ -846,7 +847,7 @@ class PickPlaceRefiner:
 
     # refinement --------------------------------------------------------------------------
     def refine(
-        self, action: GroundAction, candidate: Candidate, state: GeoState, index: int
+        self, action: GroundAction, candidate: Candidate, state: ManipulationState, index: int
     ) -> StepSuccess | StepFailure:
         if action.name == "move":
             return self.refine_move(action, candidate, state, index)
@@ -900,7 +901,7 @@ class PickPlaceRefiner:
         return tuple(lo for lo, _ in limits), tuple(hi for _, hi in limits)
 
     def refine_move(
-        self, action: GroundAction, candidate: Candidate, state: GeoState, index: int
+        self, action: GroundAction, candidate: Candidate, state: ManipulationState, index: int
     ) -> StepSuccess | StepFailure:
         self.load(state)
         goal = tuple(candidate.data)
@@ -912,7 +913,7 @@ class PickPlaceRefiner:
         if path is None:
             return StepFailure(f"no base path to {candidate.description} ({self.last_motion_failure})")
         segment = Segment(index, str(action), "drive", BASE, path)
-        end = GeoState(
+        end = ManipulationState(
             conf=conf.with_base(goal),
             object_poses=state.object_poses,  # type: ignore[arg-type]
             held=state.held,
@@ -921,7 +922,7 @@ class PickPlaceRefiner:
         return StepSuccess((segment,), end)
 
     def refine_pick(
-        self, action: GroundAction, candidate: Candidate, state: GeoState, index: int
+        self, action: GroundAction, candidate: Candidate, state: ManipulationState, index: int
     ) -> StepSuccess | StepFailure:
         obj = action.args[0]
         data: PickData = candidate.data
@@ -940,7 +941,7 @@ class PickPlaceRefiner:
         index: int,
         obj: str,
         data: PickData,
-        state: GeoState,
+        state: ManipulationState,
         bindings: Mapping[str, object],
         explain: Callable[[], list[Atom]],
     ) -> StepSuccess | StepFailure:
@@ -980,7 +981,7 @@ class PickPlaceRefiner:
             Segment(index, label, "lift", arm, (data.q_grasp, data.q_raise)),
             Segment(index, label, "retract", arm, retract),
         )
-        end = GeoState(
+        end = ManipulationState(
             conf=conf,
             object_poses=state.object_poses,
             held=(*state.held, held),
@@ -989,7 +990,7 @@ class PickPlaceRefiner:
         return StepSuccess(segments, end)
 
     def _refine_putdown(
-        self, action: GroundAction, candidate: Candidate, state: GeoState, index: int
+        self, action: GroundAction, candidate: Candidate, state: ManipulationState, index: int
     ) -> StepSuccess | StepFailure:
         obj, arm, _, loc = action.args
         data: PutdownData = candidate.data
@@ -1005,9 +1006,9 @@ class PickPlaceRefiner:
 
     @staticmethod
     def after_putdown(
-        state: GeoState, obj: str, data: PutdownData, bindings: Mapping[str, object]
-    ) -> GeoState:
-        return GeoState(
+        state: ManipulationState, obj: str, data: PutdownData, bindings: Mapping[str, object]
+    ) -> ManipulationState:
+        return ManipulationState(
             conf=state.conf,
             object_poses={**state.object_poses, obj: data.object_pose},
             held=tuple(h for h in state.held if h.arm != data.arm),
@@ -1021,8 +1022,8 @@ class PickPlaceRefiner:
         what: str,
         obj: str,
         data: PutdownData,
-        state: GeoState,
-        after: GeoState,
+        state: ManipulationState,
+        after: ManipulationState,
         explain: Callable[[], list[Atom]],
     ) -> StepSuccess | StepFailure:
         """tucked -> above (planned), -> place (straight), let go, -> retreat (straight), -> tucked."""
@@ -1065,7 +1066,7 @@ class PickPlaceRefiner:
     # failure explanation (GetMPErrors) ---------------------------------------------------
     def blockers_along(
         self,
-        state: GeoState,
+        state: ManipulationState,
         held: Sequence[Attachment],
         conf: RobotConf,
         arm: str,
@@ -1107,7 +1108,7 @@ class PickPlaceRefiner:
 
     def _transit_blockers(
         self,
-        state: GeoState,
+        state: ManipulationState,
         held: Sequence[Attachment],
         conf: RobotConf,
         arm: str,
@@ -1126,7 +1127,9 @@ class PickPlaceRefiner:
             return set()
         return self.blockers_along(state, held, conf, arm, start, goal, True)
 
-    def _pick_blockers(self, state: GeoState, data: PickData, held: Attachment, tucked: ArmConf) -> set[str]:
+    def _pick_blockers(
+        self, state: ManipulationState, data: PickData, held: Attachment, tucked: ArmConf
+    ) -> set[str]:
         """Movables in the way of a pick: those the fixed approach and lift run into, then those
         no path between the tucked arm and the approach can avoid."""
         conf, arm = state.conf, data.arm
@@ -1138,7 +1141,7 @@ class PickPlaceRefiner:
         return blockers
 
     def _putdown_blockers(
-        self, state: GeoState, after: GeoState, data: PutdownData, tucked: ArmConf
+        self, state: ManipulationState, after: ManipulationState, data: PutdownData, tucked: ArmConf
     ) -> set[str]:
         """Movables in the way of a put-down, in the same order as for a pick."""
         conf, arm = state.conf, data.arm
@@ -1174,12 +1177,12 @@ def table_top_box(table: Any, obj: Any) -> Box:
     )
 
 
-def centre_point(state: GeoState, obj: str) -> Point:
+def centre_point(state: ManipulationState, obj: str) -> Point:
     """Where the fingers close on `obj` by default: its centre."""
     return state.object_poses[obj][0]  # type: ignore[return-value]
 
 
-def side_reach(focus: Point, approach: float, obj: str | None, state: GeoState) -> Pose:
+def side_reach(focus: Point, approach: float, obj: str | None, state: ManipulationState) -> Pose:
     """The nominal grasp a base-pose generator checks by default: a side grasp facing the arm."""
     return grasps.side_grasp_tool_pose(focus, approach, 0.0)
 

@@ -12,7 +12,7 @@ objects, 121 when five matter.
 
 from __future__ import annotations
 
-from tampbench.interface.pose_references import reference_object
+from tampbench.manipulation.pose_references import reference_object
 from tampbench.taskplan.pddl import Problem
 
 OBSTRUCTIONS = ("obstructs", "pdobstructs")  # (blocker, reference of the object it blocks)

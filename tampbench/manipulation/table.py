@@ -10,7 +10,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
-from tampbench.config.reader import Section, numbers, positive
+from tampbench.contract.reader import Section, numbers, positive
 
 if TYPE_CHECKING:  # pybullet loads only where a scene is built (not for reading a problem file)
     from tampbench.world.collision import CollisionChecker

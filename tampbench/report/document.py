@@ -272,7 +272,7 @@ def _provenance(folder: Path) -> list[str]:
 
 def _thumbnails(folder: Path, records: Sequence[RunRecord], out: Path) -> dict[str, Path]:
     """One picture of an instance per problem (the first run's)."""
-    from tampbench.domains.registry import make_domain
+    from tampbench.contract.registry import make_domain
     from tampbench.report.render import render_instance
 
     pictures: dict[str, Path] = {}

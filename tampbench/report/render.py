@@ -58,7 +58,7 @@ def render_run(
     run_folder: Path, out: Path, gif: bool = True, frame_step: float = 0.05, max_frames: int = 90
 ) -> list[Path]:
     """Key frames (the start, then the end of every action) of a run, and a GIF of the whole of it."""
-    from tampbench.domains.registry import make_domain
+    from tampbench.contract.registry import make_domain
     from tampbench.interface.trajectory import Segment
     from tampbench.manipulation.replay import ReplayError, replay
 

@@ -1,6 +1,6 @@
 """Where results may be written, and which folders `--overwrite` may delete.
 
-A results folder is `<output>/<name>`, with `name` a plain name (see `tampbench.config.names`).
+A results folder is `<output>/<name>`, with `name` a plain name (see `tampbench.contract.names`).
 When tampbench creates one it leaves its marker file in it; `--overwrite` deletes only a folder
 that holds that marker, lies strictly inside the output folder and is not a symbolic link, and
 every path a run writes is checked to lie inside its folder. So nothing outside the folder the
@@ -13,7 +13,7 @@ import json
 import shutil
 from pathlib import Path
 
-from tampbench.config.names import path_name_problem
+from tampbench.contract.names import path_name_problem
 from tampbench.errors import ConfigError
 from tampbench.results.lock import LOCK
 

@@ -8,9 +8,9 @@ from dataclasses import MISSING, Field, dataclass, field, fields
 from functools import lru_cache
 from typing import Any
 
-from tampbench.domains.registry import result_columns
+from tampbench.contract.columns import ResultColumn, parse_value
+from tampbench.contract.registry import result_columns
 from tampbench.outcomes import Outcome
-from tampbench.results.columns import ResultColumn, parse_value
 
 KIND_NAMES = {"int": int, "float": float, "bool": bool}  # the record's own typed fields, by annotation
 

@@ -24,7 +24,7 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
-from tampbench.config.names import path_name_problem
+from tampbench.contract.names import path_name_problem
 from tampbench.errors import ConfigError, ResultsUnwritableError
 from tampbench.outcomes import Outcome
 from tampbench.results.folder import inside

@@ -4,11 +4,11 @@ from __future__ import annotations
 
 from typing import Any
 
-from tampbench.domains.base import DomainSpec, checked_generation
+from tampbench.contract.columns import ResultColumn
+from tampbench.contract.domain import DomainSpec, checked_generation
 from tampbench.domains.cluttered_table import model, spec
 from tampbench.manipulation.direct_moves import direct_moves
 from tampbench.manipulation.relevance import relevant_part
-from tampbench.results.columns import ResultColumn
 
 
 def solution_metrics(instance: spec.ClutteredTableInstance, steps: Any) -> dict[str, Any]:
@@ -27,6 +27,7 @@ DOMAIN = DomainSpec(
     n_objects=lambda instance: len(instance.objects),
     scene="tampbench.domains.cluttered_table.scene:build_scene",
     refiner="tampbench.manipulation.refiner:PickPlaceRefiner",  # the shared refiner as it is
+    refiner_settings="tampbench.manipulation.refiner:refiner_settings",
     validator="tampbench.domains.cluttered_table.validation:validate",
     # the task planner reads the objects that can matter; runs of moves are refined as one
     task_view=relevant_part,

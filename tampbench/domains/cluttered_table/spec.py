@@ -9,8 +9,8 @@ from typing import Any
 
 import numpy as np
 
-from tampbench.config.names import pddl_name_problem
-from tampbench.config.reader import (
+from tampbench.contract.names import pddl_name_problem
+from tampbench.contract.reader import (
     Section,
     count_or_range,
     non_negative,

@@ -4,10 +4,10 @@ from __future__ import annotations
 
 from typing import Any
 
-from tampbench.domains.base import DomainSpec
+from tampbench.contract.columns import ResultColumn
+from tampbench.contract.domain import DomainSpec
 from tampbench.domains.dinner_layout import model, spec
 from tampbench.domains.dinner_layout.problem import initial_problem
-from tampbench.results.columns import ResultColumn
 from tampbench.taskplan.pddl import plan_cost
 
 
@@ -32,6 +32,7 @@ DOMAIN = DomainSpec(
     n_objects=lambda instance: len(instance.pieces),
     scene="tampbench.domains.dinner_layout.scene:build_scene",
     refiner="tampbench.domains.dinner_layout.refiner:DinnerRefiner",
+    refiner_settings="tampbench.manipulation.refiner:refiner_settings",
     validator="tampbench.domains.dinner_layout.validation:validate",
     replay="tampbench.domains.dinner_layout.validation:replay_hooks",  # the tray and its pieces
     solution_metrics=solution_metrics,

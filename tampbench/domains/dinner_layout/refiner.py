@@ -39,7 +39,7 @@ from tampbench.domains.dinner_layout.scene import (
 from tampbench.domains.dinner_layout.spec import BOWL, DinnerInstance
 from tampbench.domains.dinner_layout.stack_height import BOWL_WALL, MAX_STACK_HEIGHT, stacked_base
 from tampbench.domains.dinner_layout.stackability import CUP_GRASP_DEPTH, refusal_reason, refused_stackings
-from tampbench.interface.refinement import Candidate, GeoState, StepFailure, StepSuccess
+from tampbench.interface.refinement import Candidate, StepFailure, StepSuccess
 from tampbench.interface.trajectory import BOTH, Segment
 from tampbench.manipulation import grasps
 from tampbench.manipulation.refiner import (
@@ -49,6 +49,7 @@ from tampbench.manipulation.refiner import (
     PutdownData,
     RefinerSettings,
 )
+from tampbench.manipulation.state import ManipulationState
 from tampbench.manipulation.table import REST_GAP
 from tampbench.motion.query import SpaceKind, first_invalid
 from tampbench.taskplan.pddl import Atom, GroundAction
@@ -64,7 +65,7 @@ HANDOFF_SPOT = (0.29, 0.0)  # where a handed-off piece is set down, from the sta
 HANDOFF_JITTER = (0.02, 0.05)
 SPOT_TOLERANCE = 0.03  # a tray spot is taken when a piece's axis stands this close to it
 HEIGHT_TOLERANCE = 1e-6  # m: poses carried with the tray may drift this much
-Placements = Callable[[str, str, GeoState, np.random.Generator], Iterator[Candidate]]  # obj, arm
+Placements = Callable[[str, str, ManipulationState, np.random.Generator], Iterator[Candidate]]  # obj, arm
 
 
 @dataclass(frozen=True)
@@ -133,11 +134,11 @@ class DinnerRefiner:
             generator_ignore=lambda obj: frozenset(),  # no obstruction facts here: free of everything
         )
         self.counters = self.shared.counters
-        self._last_take: tuple[GeoState, PickData, StepSuccess | StepFailure] | None = None
+        self._last_take: tuple[ManipulationState, PickData, StepSuccess | StepFailure] | None = None
 
-    def initial_state(self) -> GeoState:
+    def initial_state(self) -> ManipulationState:
         start = tuple(self.instance.robot_start)
-        return GeoState(
+        return ManipulationState(
             conf=RobotConf.tucked(start),
             object_poses=self.scene.initial_object_poses(),  # type: ignore[arg-type]
             bindings={},
@@ -147,12 +148,12 @@ class DinnerRefiner:
     def _table_height(self) -> float:
         return self.instance.kitchen.height  # both tables have the same height
 
-    def _on_tray(self, state: GeoState) -> list[str]:
+    def _on_tray(self, state: ManipulationState) -> list[str]:
         return pieces_on_tray(self.instance, state.object_poses, {h.obj for h in state.held})
 
     # pose generators -------------------------------------------------------------------------
     def candidates(
-        self, plan: Sequence[GroundAction], index: int, state: GeoState, seed: int
+        self, plan: Sequence[GroundAction], index: int, state: ManipulationState, seed: int
     ) -> Iterator[Candidate]:
         action = plan[index]
         rng = np.random.default_rng(seed)
@@ -186,7 +187,9 @@ class DinnerRefiner:
             return self._tray_set_downs(state)
         raise ValueError(f"no pose generator for action `{name}`")
 
-    def _stance_candidates(self, room: str, state: GeoState, rng: np.random.Generator) -> Iterator[Candidate]:
+    def _stance_candidates(
+        self, room: str, state: ManipulationState, rng: np.random.Generator
+    ) -> Iterator[Candidate]:
         """The room's nominal stance, then stances jittered around it."""
         nominal = self.instance.stance(room)
         found = 0
@@ -210,7 +213,7 @@ class DinnerRefiner:
                 f"stance in the {room} ({base[0]:.2f}, {base[1]:.2f}, {base[2]:.2f})",
             )
 
-    def _tray_lands(self, state: GeoState, base: tuple[float, float, float]) -> bool:
+    def _tray_lands(self, state: ManipulationState, base: tuple[float, float, float]) -> bool:
         """With the tray held: set down from `base`, it lies on that table, clear of the pieces there."""
         tray = next((h for h in state.held if h.obj == TRAY), None)
         if tray is None:
@@ -238,14 +241,14 @@ class DinnerRefiner:
         return True
 
     def _grasp_candidates(
-        self, obj: str, arm: str, state: GeoState, rng: np.random.Generator
+        self, obj: str, arm: str, state: ManipulationState, rng: np.random.Generator
     ) -> Iterator[Candidate]:
         if state.holding(arm) is not None or any(h.obj == obj for h in state.held):
             return
         yield from self.shared.ranked(self._grasp_samples_of(state, obj, arm, rng))
 
     def _grasp_samples_of(
-        self, state: GeoState, obj: str, arm: str, rng: np.random.Generator
+        self, state: ManipulationState, obj: str, arm: str, rng: np.random.Generator
     ) -> Iterator[tuple[int, Candidate]]:
         """Cups across the top, fingers closing across the arm's direction give or take
         `approach_spread`; bowls by the rim on the arm's side, fingers closing across the rim."""
@@ -274,13 +277,13 @@ class DinnerRefiner:
                 yield checked[0], Candidate({f"grasp_{obj}": round(yaw, 4)}, checked[1], f"{obj}: {what}")
 
     def _carries(
-        self, obj: str, arm: str, state: GeoState, rng: np.random.Generator, puts: Placements
+        self, obj: str, arm: str, state: ManipulationState, rng: np.random.Generator, puts: Placements
     ) -> Iterator[Candidate]:
         """Each grasp of `obj` by `arm`, then each way `puts` sets it down from there: the two pose
         references of a compound action, bound together."""
         for grasp in self._grasp_candidates(obj, arm, state, rng):
             held = Attachment(arm, obj, grasp.data.tool_to_object)
-            holding = GeoState(state.conf, state.object_poses, (*state.held, held), state.bindings)
+            holding = ManipulationState(state.conf, state.object_poses, (*state.held, held), state.bindings)
             for put in puts(obj, arm, holding, rng):
                 yield Candidate(
                     {**grasp.bindings, **put.bindings},
@@ -289,7 +292,7 @@ class DinnerRefiner:
                 )
 
     def _setting_placements(
-        self, obj: str, arm: str, state: GeoState, rng: np.random.Generator
+        self, obj: str, arm: str, state: ManipulationState, rng: np.random.Generator
     ) -> Iterator[Candidate]:
         setting = self.instance.piece(obj).setting
         return self._placements(obj, arm, setting, self.instance.dining.height, state, rng)
@@ -300,7 +303,7 @@ class DinnerRefiner:
         arm: str,
         xy: tuple[float, float],
         support_z: float,
-        state: GeoState,
+        state: ManipulationState,
         rng: np.random.Generator,
     ) -> Iterator[Candidate]:
         held = state.holding(arm)
@@ -310,7 +313,7 @@ class DinnerRefiner:
 
     def _placement_samples_at(
         self,
-        state: GeoState,
+        state: ManipulationState,
         obj: str,
         arm: str,
         held: Attachment,
@@ -341,7 +344,7 @@ class DinnerRefiner:
                 and self.shared.free(state.conf.with_arm(arm, q_place))
             ):
                 continue
-            self.shared.load(GeoState(state.conf, {**state.object_poses, obj: placed}, rest))
+            self.shared.load(ManipulationState(state.conf, {**state.object_poses, obj: placed}, rest))
             if not self.shared.free(state.conf.with_arm(arm, q_retreat)):
                 continue
             yield (
@@ -354,7 +357,7 @@ class DinnerRefiner:
             )
 
     def _tray_placements(
-        self, obj: str, arm: str, state: GeoState, rng: np.random.Generator
+        self, obj: str, arm: str, state: ManipulationState, rng: np.random.Generator
     ) -> Iterator[Candidate]:
         """The first free stack position of the tray."""
         tray = state.object_poses[TRAY]
@@ -375,7 +378,7 @@ class DinnerRefiner:
         return Refusal(f"{obj} {reason} {below}", tuple(refused_stackings(self.instance.pieces)))
 
     def _stack_placements(
-        self, obj: str, below: str, arm: str, state: GeoState, rng: np.random.Generator
+        self, obj: str, below: str, arm: str, state: ManipulationState, rng: np.random.Generator
     ) -> Iterator[Candidate]:
         """`obj` on or in `below`, a stacking the module allows. The stack's height needs no
         refusal: the task model only offers stackings within `MAX_STACK_HEIGHT` (`stack_height`),
@@ -394,7 +397,7 @@ class DinnerRefiner:
         yield from self._placements(obj, arm, (x, y), support, state, rng)
 
     def _handoffs(
-        self, obj: str, giver: str, taker: str, state: GeoState, rng: np.random.Generator
+        self, obj: str, giver: str, taker: str, state: ManipulationState, rng: np.random.Generator
     ) -> Iterator[Candidate]:
         held = state.holding(giver)
         if held is None or held.obj != obj or state.holding(taker) is not None:
@@ -424,7 +427,7 @@ class DinnerRefiner:
                     )
                 break
 
-    def _clear_spot(self, state: GeoState, obj: str, xy: tuple[float, float], radius: float) -> bool:
+    def _clear_spot(self, state: ManipulationState, obj: str, xy: tuple[float, float], radius: float) -> bool:
         tray = multiply(invert(state.object_poses[TRAY]), ((xy[0], xy[1], 0.0), (0.0, 0.0, 0.0, 1.0)))[0]
         fx, fy = self.instance.tray.size[0] / 2, self.instance.tray.size[1] / 2
         if (
@@ -441,7 +444,7 @@ class DinnerRefiner:
                 return False
         return True
 
-    def _tray_lifts(self, state: GeoState, rng: np.random.Generator) -> Iterator[Candidate]:
+    def _tray_lifts(self, state: ManipulationState, rng: np.random.Generator) -> Iterator[Candidate]:
         """Both hands on the front rim; the tray and what stands on it then rise with the left hand."""
         tray = state.object_poses[TRAY]
         tools = tray_handles(self.instance.tray, tray)
@@ -493,7 +496,7 @@ class DinnerRefiner:
                 f"tray taken at its front rim ({len(carried) - 1} pieces on it)",
             )
 
-    def _tray_set_downs(self, state: GeoState) -> Iterator[Candidate]:
+    def _tray_set_downs(self, state: ManipulationState) -> Iterator[Candidate]:
         """Lowered straight down by the lift's height onto the table, then each hand rises off the rim."""
         carried = [h for h in state.held if h.arm == "left"]
         if not any(h.obj == TRAY for h in carried):
@@ -526,7 +529,7 @@ class DinnerRefiner:
 
     # refinement ------------------------------------------------------------------------------
     def refine(
-        self, action: GroundAction, candidate: Candidate, state: GeoState, index: int
+        self, action: GroundAction, candidate: Candidate, state: ManipulationState, index: int
     ) -> StepSuccess | StepFailure:
         name, args = action.name, action.args
         if name in ("move", "move-with-tray"):
@@ -553,7 +556,7 @@ class DinnerRefiner:
         return self._refine_set_down(action, candidate, state, index)
 
     def _refine_carry(
-        self, action: GroundAction, candidate: Candidate, state: GeoState, index: int
+        self, action: GroundAction, candidate: Candidate, state: ManipulationState, index: int
     ) -> StepSuccess | StepFailure:
         """The pick, then the place, of a tray action, by the same hand."""
         data: CarryData = candidate.data
@@ -575,7 +578,7 @@ class DinnerRefiner:
         return StepSuccess(taken.segments + put.segments, put.end)
 
     def _refine_handoff(
-        self, action: GroundAction, candidate: Candidate, state: GeoState, index: int
+        self, action: GroundAction, candidate: Candidate, state: ManipulationState, index: int
     ) -> StepSuccess | StepFailure:
         data: HandoffData = candidate.data
         obj = action.args[0]
@@ -607,7 +610,7 @@ class DinnerRefiner:
         )
 
     def _refine_lift(
-        self, action: GroundAction, candidate: Candidate, state: GeoState, index: int
+        self, action: GroundAction, candidate: Candidate, state: ManipulationState, index: int
     ) -> StepSuccess | StepFailure:
         data: TrayData = candidate.data
         label = str(action)
@@ -645,7 +648,7 @@ class DinnerRefiner:
         if not self._straight(conf, BOTH, *both):
             return StepFailure("lift-tray: the lift is blocked", segments=tuple(segments))
         segments.append(Segment(index, label, "lift", BOTH, both))
-        end = GeoState(
+        end = ManipulationState(
             conf.with_part(BOTH, both[1]),
             state.object_poses,
             (*state.held, *data.carried),
@@ -654,7 +657,7 @@ class DinnerRefiner:
         return StepSuccess(tuple(segments), end)
 
     def _refine_set_down(
-        self, action: GroundAction, candidate: Candidate, state: GeoState, index: int
+        self, action: GroundAction, candidate: Candidate, state: ManipulationState, index: int
     ) -> StepSuccess | StepFailure:
         data: TrayDownData = candidate.data
         label = str(action)
@@ -666,7 +669,7 @@ class DinnerRefiner:
         segments = [Segment(index, label, "lower", BOTH, (conf.part(BOTH), lowered), detach=TRAY)]
         conf = conf.with_part(BOTH, lowered)
         carried = {h.obj for h in state.held if h.arm == "left"}
-        after = GeoState(
+        after = ManipulationState(
             conf,
             {**state.object_poses, **data.poses},
             tuple(h for h in state.held if h.obj not in carried),
@@ -699,4 +702,6 @@ class DinnerRefiner:
                 Segment(index, label, "tuck", arm, tuck),
             ]
             conf = conf.with_arm(arm, tuck[-1])
-        return StepSuccess(tuple(segments), GeoState(conf, after.object_poses, after.held, after.bindings))
+        return StepSuccess(
+            tuple(segments), ManipulationState(conf, after.object_poses, after.held, after.bindings)
+        )

@@ -17,7 +17,7 @@ from typing import Any
 
 import numpy as np
 
-from tampbench.config.reader import Section, count_or_range, number_range, numbers, positive
+from tampbench.contract.reader import Section, count_or_range, number_range, numbers, positive
 from tampbench.errors import InstanceGenerationError
 from tampbench.manipulation.table import TableSpec, number_pair, seeds_check, table_from_dict
 

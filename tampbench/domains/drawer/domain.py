@@ -4,9 +4,9 @@ from __future__ import annotations
 
 from typing import Any
 
-from tampbench.domains.base import DomainSpec, checked_generation
+from tampbench.contract.columns import ResultColumn
+from tampbench.contract.domain import DomainSpec, checked_generation
 from tampbench.domains.drawer import model, spec
-from tampbench.results.columns import ResultColumn
 
 
 def solution_metrics(instance: spec.DrawerInstance, steps: Any) -> dict[str, Any]:
@@ -27,6 +27,7 @@ DOMAIN = DomainSpec(
     n_objects=lambda instance: len(instance.objects),
     scene="tampbench.domains.drawer.scene:build_scene",
     refiner="tampbench.domains.drawer.refiner:DrawerRefiner",
+    refiner_settings="tampbench.manipulation.refiner:refiner_settings",
     validator="tampbench.domains.drawer.validation:validate",
     replay="tampbench.domains.drawer.validation:replay_hooks",  # the drawer follows its handle
     solution_metrics=solution_metrics,

@@ -23,7 +23,7 @@ import numpy as np
 from tampbench.domains.drawer.model import OPEN_BASE, PULL_CLOSED
 from tampbench.domains.drawer.scene import CARCASS, DRAWER, DrawerScene
 from tampbench.domains.drawer.spec import INNER
-from tampbench.interface.refinement import Candidate, GeoState, StepFailure, StepSuccess
+from tampbench.interface.refinement import Candidate, StepFailure, StepSuccess
 from tampbench.interface.trajectory import Segment
 from tampbench.manipulation import grasps
 from tampbench.manipulation.failure_facts import grasp_obstructions
@@ -36,6 +36,7 @@ from tampbench.manipulation.refiner import (
     side_reach,
     table_top_box,
 )
+from tampbench.manipulation.state import ManipulationState
 from tampbench.motion.query import MotionPlanner, SpaceKind, first_invalid
 from tampbench.taskplan.pddl import Atom, GroundAction
 from tampbench.world.collision import Attachment
@@ -61,7 +62,7 @@ class OpenData:
 
 
 def drawer_pose(pull: float) -> Pose:
-    """How a drawer's opening is kept among the object poses of a `GeoState`."""
+    """How a drawer's opening is kept among the object poses of a `ManipulationState`."""
     return ((pull, 0.0, 0.0), IDENTITY_QUAT)
 
 
@@ -99,26 +100,26 @@ class DrawerRefiner:
     def cabinet(self):  # type: ignore[no-untyped-def]
         return self.scene.cabinet
 
-    def initial_state(self) -> GeoState:
+    def initial_state(self) -> ManipulationState:
         return self.shared.initial_state()
 
     @staticmethod
-    def pull_of(state: GeoState) -> float:
+    def pull_of(state: ManipulationState) -> float:
         return float(state.object_poses[DRAWER][0][0])
 
-    def _parts(self, state: GeoState) -> dict[str, Pose]:
+    def _parts(self, state: ManipulationState) -> dict[str, Pose]:
         """The drawer opened as far as `state` says; the poses of the other bodies."""
         self.cabinet.set_pull(self.pull_of(state))
         return {k: v for k, v in state.object_poses.items() if k != DRAWER}
 
-    def _in_drawer(self, state: GeoState, obj: str) -> bool:
+    def _in_drawer(self, state: ManipulationState, obj: str) -> bool:
         """Whether `obj` stands on the drawer's floor (not held, not on the counter)."""
         if obj != INNER or any(h.obj == obj for h in state.held):
             return False
         bottom = state.object_poses[obj][0][2] - self.scene.instance.obj(obj).height / 2
         return abs(bottom - self.scene.instance.cabinet.drawer_floor_z) < 0.01
 
-    def _grasp_point(self, state: GeoState, obj: str) -> tuple[float, float, float]:
+    def _grasp_point(self, state: ManipulationState, obj: str) -> tuple[float, float, float]:
         x, y, z = state.object_poses[obj][0]
         if self._in_drawer(state, obj):
             top = z + self.scene.instance.obj(obj).height / 2
@@ -126,7 +127,7 @@ class DrawerRefiner:
         return (x, y, z)
 
     def _reach_tool(
-        self, focus: tuple[float, float, float], approach: float, obj: str | None, state: GeoState
+        self, focus: tuple[float, float, float], approach: float, obj: str | None, state: ManipulationState
     ) -> Pose:
         if obj is not None and self._in_drawer(state, obj):
             return grasps.top_grasp_tool_pose(focus, approach)  # the hand's thin side to the drawer front
@@ -147,7 +148,7 @@ class DrawerRefiner:
 
     # pose generators ---------------------------------------------------------------------
     def candidates(
-        self, plan: Sequence[GroundAction], index: int, state: GeoState, seed: int
+        self, plan: Sequence[GroundAction], index: int, state: ManipulationState, seed: int
     ) -> Iterator[Candidate]:
         action = plan[index]
         rng = np.random.default_rng(seed)
@@ -161,7 +162,7 @@ class DrawerRefiner:
         return self.shared.candidates(plan, index, state, seed)
 
     def _drawer_pick_candidates(
-        self, action: GroundAction, state: GeoState, rng: np.random.Generator
+        self, action: GroundAction, state: ManipulationState, rng: np.random.Generator
     ) -> Iterator[Candidate]:
         obj, arm, _, grasp_ref, _ = action.args
         if state.holding(arm) is not None or not self._in_drawer(state, obj):
@@ -169,7 +170,7 @@ class DrawerRefiner:
         yield from self.shared.ranked(self._top_grasp_samples(state, obj, arm, grasp_ref, rng))
 
     def _top_grasp_samples(
-        self, state: GeoState, obj: str, arm: str, grasp_ref: str, rng: np.random.Generator
+        self, state: ManipulationState, obj: str, arm: str, grasp_ref: str, rng: np.random.Generator
     ) -> Iterator[tuple[int, Candidate]]:
         """Grasps from above (the drawer's front panel stands higher than its contents, so no side
         grasp gets past it): fingers closing across the arm's direction, give or take
@@ -197,7 +198,7 @@ class DrawerRefiner:
             )
 
     def _open_base_candidates(
-        self, action: GroundAction, state: GeoState, rng: np.random.Generator
+        self, action: GroundAction, state: ManipulationState, rng: np.random.Generator
     ) -> Iterator[Candidate]:
         bound = state.bindings.get(OPEN_BASE)
         if bound is not None:
@@ -241,7 +242,7 @@ class DrawerRefiner:
         return grasps.side_grasp_tool_pose((hx - pull, hy, hz), 0.0, roll)
 
     def _open_candidates(
-        self, action: GroundAction, state: GeoState, rng: np.random.Generator
+        self, action: GroundAction, state: ManipulationState, rng: np.random.Generator
     ) -> Iterator[Candidate]:
         arm, _, _, pull_ref = action.args
         if state.holding(arm) is not None or self.pull_of(state) > 0.0:
@@ -261,7 +262,7 @@ class DrawerRefiner:
                 found += 1
                 yield Candidate({pull_ref: data.pull}, data, f"pull {data.pull:.2f} m")
 
-    def shortest_useful_pull(self, state: GeoState) -> float:
+    def shortest_useful_pull(self, state: ManipulationState) -> float:
         """The generator's lower bound: the drawer's contents must come out past the cabinet's front
         (by their radius and room for the hand) to be taken from above."""
         if not self._in_drawer(state, INNER):
@@ -271,7 +272,7 @@ class DrawerRefiner:
         return max(MIN_PULL, x - clear_at)
 
     def _open_motion(
-        self, state: GeoState, arm: str, arm_base: Pose, pull: float, rng: np.random.Generator
+        self, state: ManipulationState, arm: str, arm_base: Pose, pull: float, rng: np.random.Generator
     ) -> OpenData | None:
         """IK for the whole opening; plan-independent checks only (movables ignored)."""
         ignore = self.shared.movables
@@ -332,7 +333,7 @@ class DrawerRefiner:
 
     # refinement --------------------------------------------------------------------------
     def refine(
-        self, action: GroundAction, candidate: Candidate, state: GeoState, index: int
+        self, action: GroundAction, candidate: Candidate, state: ManipulationState, index: int
     ) -> StepSuccess | StepFailure:
         if action.name == "open-drawer":
             return self._refine_open(action, candidate, state, index)
@@ -342,13 +343,13 @@ class DrawerRefiner:
             return self._refine_base_move(action, candidate, state, index)
         return self.shared.refine(action, candidate, state, index)
 
-    def _opened(self, state: GeoState, pull: float) -> dict[str, Pose]:
+    def _opened(self, state: ManipulationState, pull: float) -> dict[str, Pose]:
         poses = {**state.object_poses, DRAWER: drawer_pose(pull)}
         if self._in_drawer(state, INNER):
             poses[INNER] = self.scene.inner_pose(pull)
         return poses
 
-    def _pull_hits(self, state: GeoState, data: OpenData, ignore: frozenset[str]) -> set[str]:
+    def _pull_hits(self, state: ManipulationState, data: OpenData, ignore: frozenset[str]) -> set[str]:
         """What the drawer and the pulling arm run into as the drawer slides out (scene left opened)."""
         conf, hits = state.conf, set()
         steps = len(data.pull_path)
@@ -361,14 +362,14 @@ class DrawerRefiner:
         return hits
 
     def _refine_open(
-        self, action: GroundAction, candidate: Candidate, state: GeoState, index: int
+        self, action: GroundAction, candidate: Candidate, state: ManipulationState, index: int
     ) -> StepSuccess | StepFailure:
         arm, _, _, pull_ref = action.args
         data: OpenData = candidate.data
         conf = state.conf
         lower, upper = self.shared.arm_bounds(arm)
         tucked = conf.arm(arm)
-        after = GeoState(
+        after = ManipulationState(
             conf=conf,
             object_poses=self._opened(state, data.pull),
             held=state.held,
@@ -421,7 +422,7 @@ class DrawerRefiner:
         return StepSuccess(segments, after)
 
     def _refine_base_move(
-        self, action: GroundAction, candidate: Candidate, state: GeoState, index: int
+        self, action: GroundAction, candidate: Candidate, state: ManipulationState, index: int
     ) -> StepSuccess | StepFailure:
         result = self.shared.refine_move(action, candidate, state, index)
         if isinstance(result, StepSuccess):
@@ -434,7 +435,7 @@ class DrawerRefiner:
         return StepFailure(result.message, lambda: facts)
 
     def _pick_facts(
-        self, action: GroundAction, blockers: set[str], state: GeoState, data: PickData
+        self, action: GroundAction, blockers: set[str], state: ManipulationState, data: PickData
     ) -> list[Atom]:
         facts = grasp_obstructions(action, blockers, state, data)
         if action.name != "pick-from-drawer":

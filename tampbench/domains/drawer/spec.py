@@ -12,7 +12,7 @@ from typing import Any
 
 import numpy as np
 
-from tampbench.config.reader import Section, number_range, numbers, positive
+from tampbench.contract.reader import Section, number_range, numbers, positive
 from tampbench.domains.drawer.cabinet_spec import CabinetSpec
 from tampbench.errors import ConfigError
 from tampbench.manipulation.table import (

@@ -4,10 +4,10 @@ from __future__ import annotations
 
 from typing import Any
 
-from tampbench.domains.base import DomainSpec, checked_generation
+from tampbench.contract.columns import ResultColumn
+from tampbench.contract.domain import DomainSpec, checked_generation
 from tampbench.domains.rearrangement import model, spec
 from tampbench.manipulation.direct_moves import direct_moves
-from tampbench.results.columns import ResultColumn
 
 
 def solution_metrics(instance: spec.RearrangementInstance, steps: Any) -> dict[str, Any]:
@@ -26,6 +26,7 @@ DOMAIN = DomainSpec(
     n_objects=lambda instance: len(instance.objects),
     scene="tampbench.domains.rearrangement.scene:build_scene",
     refiner="tampbench.domains.rearrangement.refiner:make_refiner",
+    refiner_settings="tampbench.manipulation.refiner:refiner_settings",
     validator="tampbench.domains.rearrangement.validation:validate",
     plan_view=direct_moves,  # runs of moves are refined as one
     solution_metrics=solution_metrics,

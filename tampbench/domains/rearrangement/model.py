@@ -16,8 +16,8 @@ from __future__ import annotations
 from dataclasses import replace
 
 from tampbench.domains.rearrangement.spec import RearrangementInstance
-from tampbench.interface.pose_references import goal_base_ref, goal_ref, putdown_base_ref, putdown_ref
 from tampbench.manipulation import pick_place_model as shared
+from tampbench.manipulation.pose_references import goal_base_ref, goal_ref, putdown_base_ref, putdown_ref
 from tampbench.taskplan.pddl import Domain, Problem, Quantified, WhenAdd
 
 _PICK = shared.DOMAIN.action("pick")

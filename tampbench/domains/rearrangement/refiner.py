@@ -8,10 +8,10 @@ import math
 from collections.abc import Mapping
 
 from tampbench.domains.rearrangement.spec import AISLE, RearrangementInstance
-from tampbench.interface.pose_references import goal_ref
-from tampbench.interface.refinement import GeoState
 from tampbench.manipulation.failure_facts import putdown_obstructions
+from tampbench.manipulation.pose_references import goal_ref
 from tampbench.manipulation.refiner import PickPlaceRefiner, RefinerSettings
+from tampbench.manipulation.state import ManipulationState
 from tampbench.manipulation.table import Scene
 from tampbench.motion.query import MotionPlanner, Vector
 from tampbench.taskplan.pddl import Atom
@@ -29,7 +29,7 @@ def make_refiner(
     instance: RearrangementInstance = scene.instance
     goals = {goal_ref(g.name): (g.x, g.y) for g in instance.goals}
 
-    def putdown_facts(state: GeoState, blockers: set[str], loc: str) -> list[Atom]:
+    def putdown_facts(state: ManipulationState, blockers: set[str], loc: str) -> list[Atom]:
         standing = standing_facts(instance, goals, state, blockers, loc)
         return putdown_obstructions(state, blockers, loc) + standing
 
@@ -50,7 +50,7 @@ def make_refiner(
 def standing_facts(
     instance: RearrangementInstance,
     goals: Mapping[str, tuple[float, float]],
-    state: GeoState,
+    state: ManipulationState,
     blockers: set[str],
     loc: str,
 ) -> list[Atom]:

@@ -16,8 +16,8 @@ from typing import Any
 
 import numpy as np
 
-from tampbench.config.names import pddl_name_problem
-from tampbench.config.reader import Section, non_negative, number_range, numbers, positive
+from tampbench.contract.names import pddl_name_problem
+from tampbench.contract.reader import Section, non_negative, number_range, numbers, positive
 from tampbench.errors import ConfigError, InstanceGenerationError
 from tampbench.manipulation.table import (
     Cylinder,

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 from functools import lru_cache
 
-from tampbench.domains.base import DomainSpec
+from tampbench.contract.columns import ResultColumn
+from tampbench.contract.domain import DomainSpec
 from tampbench.registry import Registry
-from tampbench.results.columns import ResultColumn
 
 DOMAINS: Registry[DomainSpec] = Registry("domain")
 DOMAINS.register(

@@ -13,9 +13,9 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
-from tampbench.config.reader import Section
+from tampbench.contract.columns import ResultColumn
+from tampbench.contract.reader import Section
 from tampbench.features import Feature
-from tampbench.results.columns import ResultColumn
 from tampbench.taskplan.pddl import GroundAction, Problem
 
 
@@ -54,7 +54,8 @@ class DomainSpec:
     initial_problem: Callable[[Any], Problem]  # the PDDL problem of an instance
     n_objects: Callable[[Any], int]  # the movable objects of an instance (a column of every row)
     scene: str  # "module:function": build_scene(instance) -> the pybullet scene
-    # "module:class" or "module:function": called (scene, motion_planner, RefinerSettings, deadline)
+    # "module:class" or "module:function": called (scene, motion_planner, settings, deadline), with
+    # the settings that `refiner_settings` makes of the run's interface settings
     refiner: str
     validator: str  # "module:function": validate(instance, plan, segments) -> verdict
     # "module:function": replay_hooks(scene) -> keyword arguments of `manipulation.replay` for
@@ -67,6 +68,9 @@ class DomainSpec:
     # a solved run's values of `result_columns`, from its refined steps
     solution_metrics: Callable[[Any, Any], dict[str, Any]] = no_metrics
     result_columns: tuple[ResultColumn, ...] = ()  # the columns this domain adds to every row
+    # "module:function": (interface settings, motion_time_s) -> the refiner's settings; None: the
+    # refiner is given the run's `InterfaceSettings` and the motion time as they are
+    refiner_settings: str | None = None
 
     # run-time parts -------------------------------------------------------------------------
     def build_scene(self, instance: Any) -> Any:
@@ -76,9 +80,10 @@ class DomainSpec:
         self, scene: Any, motion_planner: Any, interface: Any, motion_time_s: float, deadline: float
     ) -> Any:
         """The refiner of `scene` with the run's settings (`interface`: the run config's)."""
-        from tampbench.manipulation.refiner import RefinerSettings
-
-        settings = RefinerSettings.from_interface(interface, motion_time_s)
+        if self.refiner_settings is None:
+            settings: Any = (interface, motion_time_s)
+        else:
+            settings = _load(self.refiner_settings)(interface, motion_time_s)
         return _load(self.refiner)(scene, motion_planner, settings, deadline)
 
     def validate(self, instance: Any, plan: Any, segments: Any) -> Any:
