@@ -51,3 +51,7 @@ class ResultsUnwritableError(TampbenchError):
     def __init__(self, message: str, *, exit_code: int) -> None:
         super().__init__(message)
         self.exit_code = exit_code
+
+
+class PluginError(TampbenchError):
+    """A plugin (an entry point of another package) that cannot be loaded."""

@@ -14,7 +14,7 @@ from tampbench.registry import Registry
 
 DEFAULT_APPROACH = "interface-layer"
 
-APPROACHES: Registry[Any] = Registry("approach")
+APPROACHES: Registry[Any] = Registry("approach", plugins="tampbench.approaches")
 APPROACHES.register(
     "interface-layer",
     "tampbench.interface.loop:interface_loop",

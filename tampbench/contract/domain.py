@@ -71,6 +71,7 @@ class DomainSpec:
     # "module:function": (interface settings, motion_time_s) -> the refiner's settings; None: the
     # refiner is given the run's `InterfaceSettings` and the motion time as they are
     refiner_settings: str | None = None
+    summary: str = ""  # one line for `tampbench list` (a plugin's; the registry has tampbench's own)
 
     # run-time parts -------------------------------------------------------------------------
     def build_scene(self, instance: Any) -> Any:

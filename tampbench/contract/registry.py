@@ -8,7 +8,7 @@ from tampbench.contract.columns import ResultColumn
 from tampbench.contract.domain import DomainSpec
 from tampbench.registry import Registry
 
-DOMAINS: Registry[DomainSpec] = Registry("domain")
+DOMAINS: Registry[DomainSpec] = Registry("domain", plugins="tampbench.domains")
 DOMAINS.register(
     "drawer-v0",
     "tampbench.domains.drawer.domain:DOMAIN",

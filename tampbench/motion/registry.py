@@ -6,7 +6,7 @@ from tampbench.motion.ompl_planner import DEFAULT_ITERATIONS, OMPL_PLANNERS
 from tampbench.motion.query import MotionPlanner
 from tampbench.registry import Registry
 
-MOTION_PLANNERS: Registry[MotionPlanner] = Registry("motion planner")
+MOTION_PLANNERS: Registry[MotionPlanner] = Registry("motion planner", plugins="tampbench.motion_planners")
 for _planner in OMPL_PLANNERS:
     MOTION_PLANNERS.register(
         f"ompl-{_planner.lower()}",

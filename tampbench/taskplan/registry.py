@@ -7,7 +7,7 @@ from tampbench.features import Feature, describe
 from tampbench.registry import Registry
 from tampbench.taskplan.base import TaskPlanner
 
-TASK_PLANNERS: Registry[TaskPlanner] = Registry("task planner")
+TASK_PLANNERS: Registry[TaskPlanner] = Registry("task planner", plugins="tampbench.task_planners")
 _FD = "tampbench.taskplan.fast_downward:FastDownward"
 _NO_AXIOMS = "tampbench.taskplan.fast_downward:NO_AXIOM_FEATURES"
 _NO_AXIOMS_NO_CONDITIONALS = "tampbench.taskplan.fast_downward:NO_AXIOM_NO_CONDITIONAL_FEATURES"
