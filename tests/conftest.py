@@ -4,8 +4,7 @@ from pathlib import Path
 
 import pytest
 
-DATA = Path(__file__).parent / "data"
-ROOT = Path(__file__).resolve().parents[1]
+from tests.paths import DATA, ROOT
 
 
 @pytest.fixture

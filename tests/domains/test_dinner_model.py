@@ -29,6 +29,7 @@ from tampbench.taskplan.pddl import (
     unmet_preconditions,
 )
 from tampbench.taskplan.registry import make_task_planner
+from tests.paths import ROOT
 
 pytestmark = pytest.mark.slow
 
@@ -295,7 +296,7 @@ def test_the_counted_tray_load_loses_no_plan_and_its_pattern_counts_the_trips(tm
 
 
 def test_the_tray_load_is_counted_only_where_the_tray_cannot_carry_every_piece() -> None:
-    shipped = Path(__file__).resolve().parents[1] / "problems" / "dinner_layout.yaml"
+    shipped = ROOT / "problems" / "dinner_layout.yaml"
     for pairs, counted in ((4, False), (5, True)):
         loaded = load_problem(shipped, {"pairs": pairs})
         problem = loaded.domain.initial_problem(loaded.domain.generate(loaded.spec, 0))

@@ -13,6 +13,7 @@ from tampbench.motion.query import (
     interpolate,
 )
 from tampbench.motion.registry import MOTION_PLANNERS
+from tests.paths import DATA
 
 
 def wall(state: tuple[float, ...]) -> bool:
@@ -111,7 +112,7 @@ def test_prm_cannot_be_bounded_by_iterations(tmp_path) -> None:  # type: ignore[
     with pytest.raises(ValueError, match="second thread"):
         MOTION_PLANNERS.make("ompl-prm", max_iterations=10)
     config = tmp_path / "prm.yaml"
-    problem = __import__("pathlib").Path(__file__).parent / "data" / "open_table.yaml"
+    problem = DATA / "open_table.yaml"
     config.write_text(
         f"problem: {problem}\nmotion_planner: ompl-prm\nlimits: {{motion_planner_iterations: 50}}\n"
     )

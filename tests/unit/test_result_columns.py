@@ -4,12 +4,12 @@ names no domain; declarations name run-time parts that exist; the outcome travel
 from __future__ import annotations
 
 import re
-from pathlib import Path
 
 import pytest
 
 from tampbench.contract.registry import DOMAINS, make_domain, result_columns
 from tampbench.results.record import RunRecord
+from tests.paths import ROOT
 
 BASE = {
     "run_id": "r",
@@ -51,7 +51,7 @@ def test_every_domains_columns_are_in_every_row() -> None:
 
 
 def test_the_record_module_names_no_domain_column() -> None:
-    source = (Path(__file__).resolve().parents[1] / "tampbench" / "results" / "record.py").read_text()
+    source = (ROOT / "tampbench" / "results" / "record.py").read_text()
     assert not [c.name for c in result_columns() if re.search(rf"\b{c.name}\b", source)]
 
 

@@ -13,8 +13,8 @@ from click.testing import CliRunner
 
 from tampbench.cli.main import cli
 from tampbench.results.record import RunRecord
+from tests.paths import DATA
 
-DATA = Path(__file__).parent / "data"
 pytestmark = pytest.mark.slow
 
 

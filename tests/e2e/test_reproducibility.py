@@ -12,8 +12,8 @@ import pytest
 from click.testing import CliRunner
 
 from tampbench.cli.main import cli
+from tests.paths import DATA
 
-DATA = Path(__file__).parent / "data"
 pytestmark = pytest.mark.slow
 BURN = "while True: pass"
 

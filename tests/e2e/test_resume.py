@@ -10,8 +10,8 @@ from click.testing import CliRunner
 
 from tampbench import __version__
 from tampbench.cli.main import cli
+from tests.paths import DATA
 
-DATA = Path(__file__).parent / "data"
 pytestmark = pytest.mark.slow
 
 

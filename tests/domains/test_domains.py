@@ -10,8 +10,8 @@ import pytest
 
 from tampbench.contract.registry import DOMAINS
 from tampbench.execution.domain_checker import check_domain, check_instances
+from tests.paths import ROOT
 
-ROOT = Path(__file__).resolve().parents[1]
 SMALL: dict[str, tuple[Path, dict[str, Any]]] = {  # a small problem per domain: file, overrides
     "cluttered-table-v0": (ROOT / "problems" / "cluttered_table.yaml", {"objects": {"count": 4}}),
     "drawer-v0": (ROOT / "problems" / "drawer.yaml", {}),

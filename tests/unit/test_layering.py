@@ -8,7 +8,9 @@ from __future__ import annotations
 import ast
 from pathlib import Path
 
-PACKAGE = Path(__file__).resolve().parents[1] / "tampbench"
+from tests.paths import ROOT
+
+PACKAGE = ROOT / "tampbench"
 DOMAINS = PACKAGE / "domains"
 
 

@@ -9,8 +9,9 @@ from click.testing import CliRunner
 
 from tampbench.cli.main import cli
 from tampbench.config.sweep_config import load_sweep
+from tests.paths import ROOT
 
-CONFIGS = Path(__file__).resolve().parents[1] / "configs"
+CONFIGS = ROOT / "configs"
 
 
 @pytest.mark.parametrize(

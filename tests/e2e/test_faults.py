@@ -32,8 +32,8 @@ from tampbench.execution.request import RunRequest
 from tampbench.outcomes import Outcome
 from tampbench.results.record import RunRecord
 from tampbench.results.store import ResultStore, new_attempt, publish
+from tests.paths import DATA
 
-DATA = Path(__file__).parent / "data"
 OUTCOMES = {o.value for o in Outcome}
 EIGHT = f"""sweep: eight
 problems:

@@ -19,8 +19,9 @@ from tampbench.manipulation.pose_references import goal_ref
 from tampbench.manipulation.state import ManipulationState
 from tampbench.taskplan.pddl import GroundAction, apply, render_domain
 from tampbench.world.robot import RobotConf
+from tests.paths import ROOT
 
-PROBLEM = Path(__file__).resolve().parents[1] / "problems" / "rearrangement.yaml"
+PROBLEM = ROOT / "problems" / "rearrangement.yaml"
 
 
 def spec_of(objects: dict[str, Any] | None = None, **rest: Any) -> spec.RearrangementSpec:

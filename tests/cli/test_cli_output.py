@@ -8,8 +8,7 @@ from pathlib import Path
 from click.testing import CliRunner
 
 from tampbench.cli.main import cli
-
-ROOT = Path(__file__).resolve().parents[1]
+from tests.paths import ROOT
 
 
 def test_list_json_names_everything_the_text_lists() -> None:

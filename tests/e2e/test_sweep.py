@@ -14,9 +14,9 @@ import pytest
 from click.testing import CliRunner
 
 from tampbench.cli.main import cli
+from tests.paths import DATA
 
 pytestmark = pytest.mark.slow
-DATA = Path(__file__).parent / "data"
 
 
 def sweep(*args: str) -> str:

@@ -20,8 +20,8 @@ import yaml
 from click.testing import CliRunner
 
 from tampbench.cli.main import cli
+from tests.paths import ROOT
 
-ROOT = Path(__file__).resolve().parents[1]
 PROBLEMS = ["cluttered_table.yaml", "drawer.yaml", "dinner_layout.yaml", "rearrangement.yaml"]
 
 

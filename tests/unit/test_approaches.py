@@ -16,9 +16,8 @@ from tampbench.outcomes import Outcome
 from tampbench.results.record import RunRecord
 from tampbench.taskplan.base import TaskPlanResult, TaskStatus
 from tampbench.taskplan.pddl import Problem
-from tests.test_tryrefine import START, GridRefiner, _toy_domain, plan_of
-
-DATA = Path(__file__).parent / "data"
+from tests.paths import DATA
+from tests.unit.test_tryrefine import START, GridRefiner, _toy_domain, plan_of
 
 
 def _run_approach(name: str, bad: set[tuple[str, int]], tmp_path: Path, **settings: object):  # type: ignore[no-untyped-def]

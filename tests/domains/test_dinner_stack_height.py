@@ -4,7 +4,6 @@ model allows stands within the tray's limit in the geometry."""
 from __future__ import annotations
 
 import itertools
-from pathlib import Path
 
 from tampbench.config.problem import load_problem
 from tampbench.domains.dinner_layout.spec import BOWL, CUP, Piece
@@ -19,8 +18,9 @@ from tampbench.domains.dinner_layout.stack_height import (
     rise,
     steps_up,
 )
+from tests.paths import ROOT
 
-PROBLEM = Path(__file__).resolve().parents[1] / "problems" / "dinner_layout.yaml"
+PROBLEM = ROOT / "problems" / "dinner_layout.yaml"
 
 
 def piece(name: str, kind: str, diameter: float, height: float) -> Piece:

@@ -13,8 +13,8 @@ import pytest
 from click.testing import CliRunner
 
 from tampbench.cli.main import cli
+from tests.paths import DATA
 
-DATA = Path(__file__).parent / "data"
 HOLD = """
 import sys, time
 from pathlib import Path

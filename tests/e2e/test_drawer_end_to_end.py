@@ -11,10 +11,11 @@ from click.testing import CliRunner
 
 from tampbench.cli.main import cli
 from tampbench.taskplan.pddl import parse_plan
+from tests.paths import ROOT
 
 pytestmark = pytest.mark.slow
 
-PROBLEM = Path(__file__).resolve().parents[1] / "problems" / "drawer.yaml"
+PROBLEM = ROOT / "problems" / "drawer.yaml"
 
 
 def solve(tmp_path: Path, name: str, inner_depth: float, outer_distance: float,

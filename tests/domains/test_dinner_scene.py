@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
 import pytest
 
@@ -14,8 +13,9 @@ from tampbench.domains.dinner_layout.spec import BOWL, CUP, Piece, reach
 from tampbench.domains.dinner_layout.stack_height import nests, stacked_base
 from tampbench.domains.dinner_layout.validation import goal_problem, let_go, take
 from tampbench.world.robot import RobotConf
+from tests.paths import ROOT
 
-PROBLEM = Path(__file__).resolve().parents[1] / "problems" / "dinner_layout.yaml"
+PROBLEM = ROOT / "problems" / "dinner_layout.yaml"
 
 
 def instance(overrides: dict, seed: int = 0):  # type: ignore[no-untyped-def, type-arg]

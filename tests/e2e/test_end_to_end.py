@@ -16,6 +16,7 @@ from tampbench.domains.cluttered_table.validation import validate
 from tampbench.interface.trajectory import Segment
 from tampbench.results.record import RunRecord
 from tampbench.taskplan.pddl import parse_plan
+from tests.paths import DATA
 
 pytestmark = pytest.mark.slow
 
@@ -35,7 +36,7 @@ def only_run(folder: Path) -> Path:
 @pytest.fixture(scope="module")
 def blocked(tmp_path_factory: pytest.TempPathFactory) -> Path:
     output = tmp_path_factory.mktemp("blocked")
-    run_config(Path(__file__).parent / "data" / "blocked_run.yaml", output)
+    run_config(DATA / "blocked_run.yaml", output)
     return output / "blocked"
 
 
@@ -122,14 +123,14 @@ def test_validation_rejects_a_tampered_solution(blocked: Path) -> None:
 
 
 def test_unblocked_target_is_solved_without_state_update(tmp_path: Path) -> None:
-    output = run_config(Path(__file__).parent / "data" / "open_run.yaml", tmp_path)
+    output = run_config(DATA / "open_run.yaml", tmp_path)
     assert "solved" in output and "replans   0" in output
     record = RunRecord.from_dict(json.loads((only_run(tmp_path / "open") / "result.json").read_text()))
     assert record.solved and record.state_updates == 0 and record.plan_length == 2
 
 
 def test_one_config_repeats_an_instance_with_several_planner_seeds(tmp_path: Path) -> None:
-    data = Path(__file__).parent / "data"
+    data = DATA
     config = tmp_path / "repeat.yaml"
     config.write_text(
         f"experiment: repeat\nproblem: {data / 'open_table.yaml'}\ninstance_seeds: [0]\n"
@@ -149,7 +150,7 @@ def test_one_config_repeats_an_instance_with_several_planner_seeds(tmp_path: Pat
 
 
 def test_same_seed_twice_gives_the_same_instance_and_plan(tmp_path: Path) -> None:
-    config = Path(__file__).parent / "data" / "blocked_run.yaml"
+    config = DATA / "blocked_run.yaml"
     run_config(config, tmp_path / "a")
     run_config(config, tmp_path / "b")
     first, second = only_run(tmp_path / "a" / "blocked"), only_run(tmp_path / "b" / "blocked")
@@ -159,7 +160,7 @@ def test_same_seed_twice_gives_the_same_instance_and_plan(tmp_path: Path) -> Non
 
 
 def test_running_again_skips_finished_runs(blocked: Path, tmp_path: Path) -> None:
-    output = run_config(Path(__file__).parent / "data" / "blocked_run.yaml", blocked.parent)
+    output = run_config(DATA / "blocked_run.yaml", blocked.parent)
     assert "(already done)" in output
     assert len((blocked / "runs.jsonl").read_text().splitlines()) == 1
 
@@ -243,12 +244,12 @@ def test_a_tampbench_folder_in_the_working_directory_does_not_shadow_the_package
 
 
 def test_quiet_says_only_the_summary_and_verbose_adds_each_runs_reason(blocked: Path, tmp_path: Path) -> None:
-    config = Path(__file__).parent / "data" / "blocked_run.yaml"
+    config = DATA / "blocked_run.yaml"
     quiet = CliRunner().invoke(cli, ["-q", "run", str(config), "--output", str(blocked.parent)])
     assert quiet.exit_code == 0, quiet.output
     assert "(already done)" not in quiet.output and "[1/1]" not in quiet.output
     assert "results:" in quiet.output and "solved rate" in quiet.output
-    open_config = Path(__file__).parent / "data" / "open_run.yaml"
+    open_config = DATA / "open_run.yaml"
     verbose = CliRunner().invoke(cli, ["-v", "run", str(open_config), "--output", str(tmp_path)])
     assert verbose.exit_code == 0, verbose.output
     assert "every state collision-free and the goal reached;" in verbose.output
@@ -256,7 +257,7 @@ def test_quiet_says_only_the_summary_and_verbose_adds_each_runs_reason(blocked: 
 
 
 def test_run_json_prints_only_the_rows(blocked: Path) -> None:
-    config = Path(__file__).parent / "data" / "blocked_run.yaml"
+    config = DATA / "blocked_run.yaml"
     result = CliRunner().invoke(cli, ["run", str(config), "--output", str(blocked.parent), "--json"])
     assert result.exit_code == 0, result.output
     rows = json.loads(result.output)  # nothing else on standard output

@@ -13,8 +13,9 @@ import pytest
 from click.testing import CliRunner
 
 from tampbench.cli.main import cli
+from tests.paths import DATA
 
-BAD = Path(__file__).parent / "data" / "bad"
+BAD = DATA / "bad"
 CORPUS = sorted(BAD.glob("*.yaml"))
 
 

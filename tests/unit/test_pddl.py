@@ -1,7 +1,5 @@
 from __future__ import annotations
 
-from pathlib import Path
-
 import pytest
 
 from tampbench.domains.cluttered_table.model import DOMAIN, initial_problem
@@ -18,8 +16,7 @@ from tampbench.taskplan.pddl import (
     unmet_preconditions,
 )
 from tests.helpers import spec_from
-
-GOLDEN = Path(__file__).parent / "golden"
+from tests.paths import GOLDEN
 
 
 def fixed_instance():  # type: ignore[no-untyped-def]

@@ -13,10 +13,11 @@ from click.testing import CliRunner
 from tampbench.cli.main import cli
 from tampbench.domains.dinner_layout.spec import BOWL, CUP
 from tampbench.taskplan.pddl import parse_plan
+from tests.paths import ROOT
 
 pytestmark = pytest.mark.slow
 
-PROBLEM = Path(__file__).resolve().parents[1] / "problems" / "dinner_layout.yaml"
+PROBLEM = ROOT / "problems" / "dinner_layout.yaml"
 
 
 def solve(
