@@ -13,6 +13,7 @@ from collections.abc import Callable
 from tampbench.interface.loop import LoopResult, TaskPlanFn
 from tampbench.interface.refinement import GeoState, Refiner
 from tampbench.interface.settings import InterfaceSettings
+from tampbench.interface.trace import new_iteration
 from tampbench.interface.tryrefine import Mode, RefinementFound, SearchLimits, SearchStats, try_refine
 from tampbench.taskplan.pddl import Problem
 
@@ -60,17 +61,12 @@ def no_feedback_loop(
             stats=stats,
         )
         found = next(search, None)
-        record = {
-            "iteration": epoch + 1,
-            "epoch": epoch,
-            "step": 0,
-            "plan": [str(a) for a in plan],
-            "error_free_attempts": stats.attempts,
-            "result": "refined" if isinstance(found, RefinementFound) else "reseeded",
-            "time_s": round(time.perf_counter() - clock, 4),
-            "task_plan_time_s": 0.0,
-            "motion_plan_time_s": round(motion_time() - motion_before, 4),
-        }
+        record = new_iteration(epoch + 1, epoch, 0, plan)
+        record["error_free_attempts"] = stats.attempts
+        record["result"] = "refined" if isinstance(found, RefinementFound) else "reseeded"
+        record["time_s"] = round(time.perf_counter() - clock, 4)
+        record["task_plan_time_s"] = 0.0
+        record["motion_plan_time_s"] = round(motion_time() - motion_before, 4)
         result.trace.append(record)
         if isinstance(found, RefinementFound):
             result.failure, result.steps, result.plan = None, found.steps, plan

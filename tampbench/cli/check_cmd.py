@@ -25,10 +25,13 @@ def check(config: Path, as_json: bool) -> None:
     requests = requests_of(experiment)
     variants = len(experiment.variants) if experiment.kind == "sweep" else None
     domains = {name: make_domain(name) for name in {r.domain for r in requests}}
+    counted: dict[int, int] = {}  # the runs of one instance share its mapping: counted once
     runs = []
     for request in requests:
-        domain = domains[request.domain]
-        objects = domain.n_objects(domain.instance_from_dict(request.instance))
+        if id(request.instance) not in counted:
+            domain = domains[request.domain]
+            counted[id(request.instance)] = domain.n_objects(domain.instance_from_dict(request.instance))
+        objects = counted[id(request.instance)]
         runs.append(
             {
                 "run_id": request.run_id,
@@ -47,6 +50,9 @@ def check(config: Path, as_json: bool) -> None:
         click.echo(f"{config}: ok, {len(requests)} runs")
     else:
         click.echo(f"{config}: ok, a sweep of {variants} problem variants, {len(requests)} runs")
+    lines = []
     for run in runs:
         target = f"  target {run['target']}" if run["target"] else ""
-        click.echo(f"  {run['run_id']}  objects {run['objects']}{target}")
+        lines.append(f"  {run['run_id']}  objects {run['objects']}{target}")
+    if lines:
+        click.echo("\n".join(lines))  # one write: 10^5 runs print in a fraction of a second

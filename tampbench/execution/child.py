@@ -17,6 +17,7 @@ from typing import Any
 
 from tampbench.execution.request import RunRequest
 from tampbench.outcomes import Outcome
+from tampbench.results.record import run_keys
 from tampbench.results.store import write_json
 
 
@@ -172,6 +173,12 @@ def main(argv: list[str]) -> int:
         result = {"outcome": Outcome.CRASH.value, "reason": f"{type(error).__name__}: {error}"}
     result["peak_rss_mb"] = peak_rss_mb(resource.RUSAGE_SELF)
     result["planner_peak_rss_mb"] = peak_rss_mb(resource.RUSAGE_CHILDREN)
+    undeclared = sorted(set(result) - run_keys())
+    if undeclared:  # a metric reported but declared nowhere (results.record): a bug, said so
+        result = {
+            "outcome": Outcome.CRASH.value,
+            "reason": f"the run reported columns no declaration has: {', '.join(undeclared)}",
+        }
     write_json(folder / "outcome.json", result)
     return 0
 

@@ -22,7 +22,7 @@ from tampbench.results.folder import claim, remove_results, results_folder
 from tampbench.results.lock import folder_lock
 from tampbench.results.provenance import write_provenance
 from tampbench.results.record import RunRecord
-from tampbench.results.store import ResultStore, clear_attempts, storage_faults
+from tampbench.results.store import RETRIED, ResultStore, clear_attempts, storage_faults
 
 
 @dataclass(frozen=True)
@@ -99,10 +99,11 @@ class Experiment:
         with folder_lock(self.folder):
             with storage_faults(self.folder, self.resume, exit_code=2):
                 store = self._prepare()
-            listener.planned(self._plan(store))
+                known = store.scan()  # the one read of the folder's records
+            listener.planned(self._plan(known))
             with storage_faults(self.folder, self.resume, exit_code=3):
-                missing = self._complete(store, listener)
-                records = conclude(store, self.requests)
+                missing = self._complete(store, known, listener)
+                records = conclude(store, self.requests, known)
         return ExperimentResult(self.folder, self.requests, records, missing)
 
     def _prepare(self) -> ResultStore:
@@ -110,24 +111,27 @@ class Experiment:
             remove_results(self.folder, self.config.output)
         write_provenance(self.folder, self.config, self.execution, self.allow_other_version)
         clear_attempts(self.folder)
-        store = ResultStore(self.folder)
-        store.reconcile()
-        return store
+        return ResultStore(self.folder)
 
-    def _plan(self, store: ResultStore) -> Plan:
+    def _plan(self, known: dict[str, RunRecord]) -> Plan:
         finished: dict[str, RunRecord] = {}
         again: dict[str, RunRecord] = {}
         for request in self.requests:
-            if (done := store.finished(request.run_id)) is not None:
-                finished[request.run_id] = done
-            elif (earlier := store.stored(request.run_id)) is not None:
-                again[request.run_id] = earlier
+            if (record := known.get(request.run_id)) is not None:
+                (again if record.outcome in RETRIED else finished)[request.run_id] = record
         return Plan(self.folder, self.requests, finished, again)
 
-    def _complete(self, store: ResultStore, listener: Listener) -> list[RunRequest]:
+    def _complete(
+        self, store: ResultStore, known: dict[str, RunRecord], listener: Listener
+    ) -> list[RunRequest]:
         try:
             return run_to_completion(
-                self.requests, store, self.executor, on_record=listener.stored, on_lost=listener.lost
+                self.requests,
+                store,
+                self.executor,
+                on_record=listener.stored,
+                on_lost=listener.lost,
+                known=known,
             )
         except RunsIncompleteError as error:  # the executor itself is gone (a lost scheduler)
             done = sum(store.stored(r.run_id) is not None for r in self.requests)

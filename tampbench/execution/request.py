@@ -46,19 +46,19 @@ class RunRequest:
         )
 
 
-def run_id_for(
+def _identity(
     problem: str,
     spec: dict[str, Any],
-    instance_seed: int,
-    planner_seed: int,
+    instance_seed: Any,
+    planner_seed: Any,
     task_planner: str,
     motion_planner: str,
     limits: Limits,
     interface: InterfaceSettings,
-    approach: str = DEFAULT_APPROACH,
+    approach: str,
 ) -> str:
-    """A readable, stable id: the same problem, seeds and planner settings give the same id."""
-    identity = json.dumps(
+    """What a run id digests: everything that decides the run, as sorted JSON."""
+    return json.dumps(
         {
             "problem": problem,
             "approach": approach,
@@ -73,8 +73,72 @@ def run_id_for(
         sort_keys=True,
         default=str,
     )
-    digest = hashlib.sha256(identity.encode()).hexdigest()[:10]
-    return f"{problem}-s{instance_seed}-p{planner_seed}-{approach}-{task_planner}-{motion_planner}-{digest}"
+
+
+def run_id_for(
+    problem: str,
+    spec: dict[str, Any],
+    instance_seed: int,
+    planner_seed: int,
+    task_planner: str,
+    motion_planner: str,
+    limits: Limits,
+    interface: InterfaceSettings,
+    approach: str = DEFAULT_APPROACH,
+) -> str:
+    """A readable, stable id: the same problem, seeds and planner settings give the same id."""
+    return RunIds(problem, spec, task_planner, motion_planner, limits, interface, approach)(
+        instance_seed, planner_seed
+    )
+
+
+_INSTANCE_SEED, _PLANNER_SEED = "\x00instance-seed\x00", "\x00planner-seed\x00"
+
+
+class RunIds:
+    """The run ids of one problem and planner setting for any seeds: the JSON identity is encoded
+    once with the seeds left as marks, and each id fills them in (the same text, so the same id,
+    as `_identity` of the seeds; 10^5 ids of a sweep in a fraction of a second)."""
+
+    def __init__(
+        self,
+        problem: str,
+        spec: dict[str, Any],
+        task_planner: str,
+        motion_planner: str,
+        limits: Limits,
+        interface: InterfaceSettings,
+        approach: str = DEFAULT_APPROACH,
+    ) -> None:
+        text = _identity(
+            problem,
+            spec,
+            _INSTANCE_SEED,
+            _PLANNER_SEED,
+            task_planner,
+            motion_planner,
+            limits,
+            interface,
+            approach,
+        )
+        marks = (json.dumps(_INSTANCE_SEED), json.dumps(_PLANNER_SEED))
+        if any(text.count(mark) != 1 for mark in marks):
+            raise ValueError("a run's settings hold the marks of its seeds")
+        before, rest = text.split(marks[0])
+        middle, after = rest.split(marks[1]) if marks[1] in rest else (None, None)
+        self._parts = (before, middle, after, marks)
+        self._text = text
+        self._name = f"{problem}-s{{}}-p{{}}-{approach}-{task_planner}-{motion_planner}-{{}}"
+
+    def identity(self, instance_seed: int, planner_seed: int) -> str:
+        before, middle, after, marks = self._parts
+        if middle is not None:  # "instance_seed" sorts before "planner_seed"
+            return f"{before}{instance_seed}{middle}{planner_seed}{after}"
+        return self._text.replace(marks[0], str(instance_seed)).replace(marks[1], str(planner_seed))
+
+    def __call__(self, instance_seed: int, planner_seed: int) -> str:
+        digest = hashlib.sha256(self.identity(instance_seed, planner_seed).encode()).hexdigest()[:10]
+        return self._name.format(instance_seed, planner_seed, digest)
 
 
 def build_requests(
@@ -91,6 +155,7 @@ def build_requests(
     """The grid of runs of one problem (variant); each instance is generated once per seed."""
     spec_dict = problem.spec.to_dict()
     requests = []
+    ids: dict[tuple[str, str, str], RunIds] = {}
     for seed in instance_seeds:
         try:
             instance = problem.domain.generate(problem.spec, seed).to_dict()
@@ -101,19 +166,14 @@ def build_requests(
         for approach, planner_seed, task_planner, motion_planner in itertools.product(
             approaches, planner_seeds, task_planners, motion_planners
         ):
+            key = (approach, task_planner, motion_planner)
+            if key not in ids:
+                ids[key] = RunIds(
+                    problem.name, spec_dict, task_planner, motion_planner, limits, interface, approach
+                )
             requests.append(
                 RunRequest(
-                    run_id=run_id_for(
-                        problem.name,
-                        spec_dict,
-                        seed,
-                        planner_seed,
-                        task_planner,
-                        motion_planner,
-                        limits,
-                        interface,
-                        approach,
-                    ),
+                    run_id=ids[key](seed, planner_seed),
                     problem=problem.name,
                     domain=problem.domain.name,
                     instance=instance,

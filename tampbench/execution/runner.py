@@ -15,29 +15,8 @@ from typing import Any
 from tampbench.contract.registry import result_columns
 from tampbench.execution.request import RunRequest
 from tampbench.outcomes import Outcome
-from tampbench.results.record import RunRecord
+from tampbench.results.record import RunRecord, measured_metrics
 from tampbench.results.store import new_attempt, publish, write_json
-
-ZERO_METRICS = {
-    "wall_time_s": 0.0,
-    "task_plan_time_s": 0.0,
-    "motion_plan_time_s": 0.0,
-    "ik_time_s": 0.0,
-    "validation_time_s": 0.0,
-    "task_planner_calls": 0,
-    "state_updates": 0,
-    "resets": 0,
-    "motion_planner_calls": 0,
-    "motion_time_stops": 0,
-    "ik_calls": 0,
-    "collision_checks": 0,
-    "plan_length": 0,
-    "max_plan_length": 0,
-    "trajectory_length": 0.0,
-    "validation_states": 0,
-    "peak_rss_mb": 0.0,
-    "planner_peak_rss_mb": 0.0,
-}
 
 
 def hard_limit_s(request: RunRequest) -> float:
@@ -143,7 +122,7 @@ def _death_reason(code: int | None, timed_out: bool, folder: Path, peak_mb: floa
 
 
 def _record(request: RunRequest, data: dict[str, Any], elapsed: float) -> RunRecord:
-    metrics = {**ZERO_METRICS, **{k: v for k, v in data.items() if k in ZERO_METRICS}}
+    metrics = {name: data.get(name, zero) for name, zero in measured_metrics().items()}
     known = {o.value for o in Outcome}
     outcome = Outcome(data["outcome"]) if data.get("outcome") in known else Outcome.UNEXPLAINED
     return RunRecord(

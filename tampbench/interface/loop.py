@@ -10,6 +10,7 @@ from typing import Any
 from tampbench.interface.refinement import GeoState, RefinedStep, Refiner
 from tampbench.interface.settings import InterfaceSettings
 from tampbench.interface.state_update import replanning_state
+from tampbench.interface.trace import IterationTrace, StateUpdate, new_iteration
 from tampbench.interface.tryrefine import (
     Mode,
     RefinementFound,
@@ -31,7 +32,7 @@ class LoopResult:
     plan: tuple[GroundAction, ...] = ()
     first_plan: tuple[GroundAction, ...] = ()  # the task planner's plan of the initial state
     message: str = ""
-    trace: list[dict[str, Any]] = field(default_factory=list)
+    trace: list[IterationTrace] = field(default_factory=list)
     task_planner_calls: int = 0
     state_updates: int = 0
     resets: int = 0
@@ -127,12 +128,7 @@ def interface_loop(
     definite_facts: tuple[Atom, ...] = ()  # learned from definite failures, kept until a reset
     epoch = 0
     while time.perf_counter() < deadline:
-        record: dict[str, Any] = {
-            "iteration": len(result.trace) + 1,
-            "epoch": epoch,
-            "step": step,
-            "plan": [str(a) for a in plan],
-        }
+        record = new_iteration(len(result.trace) + 1, epoch, step, plan)
         result.trace.append(record)
         clock = (time.perf_counter(), result.task_plan_time_s, motion_time())
         stats = SearchStats()
@@ -150,13 +146,13 @@ def interface_loop(
         # the ablation `error-free-only` skips this: a failed error-free search resets at once
         if partial_trajectories:
             partial_stats = SearchStats()
-            updates: list[dict[str, Any]] = []
+            updates: list[StateUpdate] = []
             record["updates"] = updates
             # `tried`: partial trajectories tried (MaxTrajCount), repeats and ones that taught nothing too
             for tried, failure in enumerate(search(plan, Mode.PARTIAL, partial_stats), start=1):
                 if isinstance(failure, RefinementFound):  # a refinement the error-free budget missed
                     return _finish(result, record, failure, plan, clock, motion_time)
-                update: dict[str, Any] = {
+                update: StateUpdate = {
                     "fail_step": failure.fail_step,
                     "failed_action": str(plan[failure.fail_step]),
                     "cause": failure.message,
@@ -228,7 +224,7 @@ FIRST_PLAN_FAILURES = {
 
 
 def _timings(
-    record: dict[str, Any],
+    record: IterationTrace,
     result: LoopResult,
     clock: tuple[float, float, float],
     motion_time: Callable[[], float],
@@ -240,7 +236,7 @@ def _timings(
 
 def _finish(
     result: LoopResult,
-    record: dict[str, Any],
+    record: IterationTrace,
     found: RefinementFound,
     plan: tuple[GroundAction, ...],
     clock: tuple[float, float, float],

@@ -182,19 +182,38 @@ class ResultStore:
 
     def finished_records(self) -> list[RunRecord]:
         """Every run with a result.json (the source of truth), in the order they finished."""
-        if not self.runs_folder.is_dir():
-            return []
-        found = (p for p in self.runs_folder.glob("*/result.json") if not p.parent.name.startswith("."))
-        paths = sorted(found, key=lambda p: (p.stat().st_mtime, p))
-        return [record for path in paths if (record := read_result(path.parent)) is not None]
+        return list(self.scan().values())
 
-    def reconcile(self) -> int:
-        """Rewrite runs.jsonl and runs.csv from the result.json files (after an interruption).
+    def scan(self) -> dict[str, RunRecord]:
+        """Every run's stored record by run id, read once from the result.json files, in the order
+        they finished (one pass over the folder: what a resume reads)."""
+        if not self.runs_folder.is_dir():
+            return {}
+        found = []
+        with os.scandir(self.runs_folder) as entries:
+            for entry in entries:
+                if entry.name.startswith(".") or not entry.is_dir(follow_symlinks=False):
+                    continue
+                try:
+                    found.append((os.stat(os.path.join(entry.path, "result.json")).st_mtime, entry.name))
+                except OSError:
+                    continue  # no result
+        found.sort()
+        records = {}
+        for _, name in found:
+            record = read_result(self.runs_folder / name)
+            if record is not None:
+                records[record.run_id] = record
+        return records
+
+    def reconcile(self, known: dict[str, RunRecord] | None = None) -> int:
+        """Rewrite runs.jsonl and runs.csv from the result.json files (after an interruption), or
+        from `known`, the folder's records as a `scan` read them and this process stored since.
 
         A run killed between its result.json and its rows, or a row cut short, is set right here;
         returns the number of runs found.
         """
-        records = self.finished_records()
+        records = list((self.scan() if known is None else known).values())
         if not records and not (self.folder / "runs.jsonl").exists():
             return 0
         write_atomic(self.folder / "runs.jsonl", "".join(json.dumps(r.to_dict()) + "\n" for r in records))

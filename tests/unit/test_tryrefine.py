@@ -11,6 +11,7 @@ from typing import Any
 from tampbench.interface.loop import interface_loop
 from tampbench.interface.refinement import FAILED_PREFIX, Candidate, GeoState, StepFailure, StepSuccess
 from tampbench.interface.settings import InterfaceSettings
+from tampbench.interface.trace import IterationTrace, StateUpdate
 from tampbench.interface.tryrefine import (
     Mode,
     PartialRefinement,
@@ -188,6 +189,10 @@ def test_loop_resets_after_max_traj_count(tmp_path: Path) -> None:
     assert result.failure is Outcome.MOTION_FAILED and result.resets == 2
     assert [it["result"] for it in result.trace] == ["reset", "reset"]
     assert all(len(it["updates"]) == 2 for it in result.trace)
+    for iteration in result.trace:  # the trace keeps to its typed schema
+        assert set(iteration) <= set(IterationTrace.__annotations__), set(iteration)
+        for update in iteration["updates"]:
+            assert set(update) <= set(StateUpdate.__annotations__), set(update)
 
 
 def _toy_domain():  # type: ignore[no-untyped-def]
@@ -317,3 +322,4 @@ def test_partial_trajectories_that_teach_nothing_count_towards_max_traj_count(tm
     assert result.failure is Outcome.MOTION_FAILED and result.state_updates == 0
     assert [len(it["updates"]) for it in result.trace] == [2]
     assert all(u["facts"] == [] for u in result.trace[0]["updates"])
+

@@ -37,8 +37,15 @@ DOMAIN = DomainSpec(
     replay="tampbench.domains.dinner_layout.validation:replay_hooks",  # the tray and its pieces
     solution_metrics=solution_metrics,
     result_columns=(
-        ResultColumn("plan_cost", int, "solved runs: the task plan's cost (the action costs of the model)"),
-        ResultColumn("used_tray", bool, "solved runs: whether the plan carries pieces on the tray"),
-        ResultColumn("handoffs", int, "solved runs: how many times a piece passes from hand to hand"),
+        ResultColumn(
+            "plan_cost",
+            int,
+            "solved runs: the task plan's cost under the model's action costs (a move between the rooms "
+            "20, picking or placing 1 near and 3 across, handoff and tray actions 1)",
+        ),
+        ResultColumn(
+            "used_tray", bool, "solved runs: whether the plan lifts the tray (carries pieces on it)"
+        ),
+        ResultColumn("handoffs", int, "solved runs: how many `handoff` actions the plan has"),
     ),
 )

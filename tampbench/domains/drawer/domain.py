@@ -32,7 +32,13 @@ DOMAIN = DomainSpec(
     replay="tampbench.domains.drawer.validation:replay_hooks",  # the drawer follows its handle
     solution_metrics=solution_metrics,
     result_columns=(
-        ResultColumn("pull_distance_m", float, "solved runs: how far the solution pulls the drawer open (m)"),
-        ResultColumn("outer_moved", bool, "solved runs: whether the solution moves the outer object"),
+        ResultColumn(
+            "pull_distance_m", float, "solved runs: how far the solution pulls the drawer open (metres)"
+        ),
+        ResultColumn(
+            "outer_moved",
+            bool,
+            "solved runs: whether the solution picks the outer object up before opening the drawer",
+        ),
     ),
 )

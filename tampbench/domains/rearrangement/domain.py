@@ -34,7 +34,8 @@ DOMAIN = DomainSpec(
         ResultColumn(
             "returned",
             int,
-            "solved runs (rearrangement): objects starting at their goal that the plan moves and brings back",
+            "solved runs: how many objects that start at their goal the solution picks up (and, being "
+            "solved, brings back)",
         ),
     ),
 )
