@@ -149,6 +149,9 @@ def append_time(folder: Path, appends: int) -> float:
 
 
 def main() -> int:
+    if sys.argv[1:2] == ["--fill"]:
+        print(fill(Path(sys.argv[2]), Path(sys.argv[3])))
+        return 0
     parser = benchmark_parser(__doc__, "the defaults (10^5 runs) about 10 min here (2026-12-17, 2 cores)")
     parser.add_argument("--instances", type=int, default=1000, help="instance seeds of the sweep")
     parser.add_argument("--planner-seeds", type=int, default=100, help="planner seeds of the sweep")

@@ -35,9 +35,9 @@ class RunLines(Listener):
         )
         for request in plan.requests:
             if (done := plan.finished.get(request.run_id)) is not None:
-                say(f"{self.prefix(request.run_id)}  {done.outcome:<20} (already done)")
+                say(f"{self.prefix(request.run_id)}  {done:<20} (already done)")
             elif (earlier := plan.again.get(request.run_id)) is not None:
-                again = f"ran before and ended `{earlier.outcome}`: running it again"
+                again = f"ran before and ended `{earlier}`: running it again"
                 say(f"{self.prefix(request.run_id)}  {again}")
 
     def stored(self, record: RunRecord) -> None:

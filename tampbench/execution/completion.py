@@ -8,13 +8,13 @@ that still have no stored result; the ones left after that are returned for the 
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 from tampbench.execution.request import RunRequest
 from tampbench.results.record import RunRecord
-from tampbench.results.store import RETRIED, ResultStore, clear_attempts
+from tampbench.results.store import RETRIED, ResultStore, StoredRuns, clear_attempts
 
 ROUNDS = 3  # the first execution of a run, and two more while it comes back with no result
 
@@ -39,7 +39,7 @@ def run_to_completion(
     on_record: Callable[[RunRecord], None] = lambda record: None,
     on_lost: Callable[[LostRun, int], None] = lambda lost, attempt: None,
     rounds: int = ROUNDS,
-    known: Mapping[str, RunRecord] | None = None,
+    known: StoredRuns | None = None,
 ) -> list[RunRequest]:
     """Execute the runs of `requests` not finished in `store` until each has a stored result, at
     most `rounds` times each; returns the requests left without one (empty when all are done).
@@ -49,8 +49,11 @@ def run_to_completion(
     read)."""
 
     def finished(request: RunRequest) -> bool:
-        record = known.get(request.run_id) if known is not None else store.stored(request.run_id)
-        return record is not None and record.outcome not in RETRIED
+        if known is not None:
+            outcome = known.outcome(request.run_id)
+        else:
+            outcome = None if (record := store.stored(request.run_id)) is None else record.outcome
+        return outcome is not None and outcome not in RETRIED
 
     todo = [request for request in requests if not finished(request)]
     for attempt in range(1, rounds + 1):
@@ -67,26 +70,26 @@ def run_to_completion(
 
 
 def conclude(
-    store: ResultStore, requests: Sequence[RunRequest], known: dict[str, RunRecord] | None = None
+    store: ResultStore, requests: Sequence[RunRequest], known: StoredRuns | None = None
 ) -> list[RunRecord]:
     """After `run_to_completion`: one row per run in runs.jsonl and runs.csv (also for runs that ran
     again), no attempt folder left by executions lost on the way, and the planned runs' records.
 
-    `known`: the store's records as a `scan` read them before the runs; the records of the runs
+    `known`: the store's runs as its `index` found them before the runs; the records of the runs
     executed since are read into it (so the folder is not read again)."""
     if known is None:
-        known = store.scan()
+        known = store.index()
     else:
         for request in requests:
-            earlier = known.get(request.run_id)
-            if earlier is not None and earlier.outcome not in RETRIED:
+            outcome = known.outcome(request.run_id)
+            if outcome is not None and outcome not in RETRIED:
                 continue  # skipped, not run
             if (record := store.stored(request.run_id)) is not None:
-                known.pop(request.run_id, None)  # a run that ran again finished last
-                known[request.run_id] = record
-    store.reconcile(known)
+                known.put(record)
+    records = known.records()
+    store.reconcile(records)
     clear_attempts(store.folder)
-    return [record for request in requests if (record := known.get(request.run_id)) is not None]
+    return [record for request in requests if (record := records.get(request.run_id)) is not None]
 
 
 def lost_message(run: LostRun, attempt: int) -> str:

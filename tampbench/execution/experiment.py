@@ -22,7 +22,7 @@ from tampbench.results.folder import claim, remove_results, results_folder
 from tampbench.results.lock import folder_lock
 from tampbench.results.provenance import write_provenance
 from tampbench.results.record import RunRecord
-from tampbench.results.store import RETRIED, ResultStore, clear_attempts, storage_faults
+from tampbench.results.store import RETRIED, ResultStore, StoredRuns, clear_attempts, storage_faults
 
 
 @dataclass(frozen=True)
@@ -32,8 +32,8 @@ class Plan:
 
     folder: Path
     requests: Sequence[RunRequest]
-    finished: dict[str, RunRecord] = field(default_factory=dict)
-    again: dict[str, RunRecord] = field(default_factory=dict)
+    finished: dict[str, str] = field(default_factory=dict)  # run id -> its outcome
+    again: dict[str, str] = field(default_factory=dict)
 
     @property
     def todo(self) -> list[RunRequest]:
@@ -99,7 +99,7 @@ class Experiment:
         with folder_lock(self.folder):
             with storage_faults(self.folder, self.resume, exit_code=2):
                 store = self._prepare()
-                known = store.scan()  # the one read of the folder's records
+                known = store.index()  # the one read of the folder's runs
             listener.planned(self._plan(known))
             with storage_faults(self.folder, self.resume, exit_code=3):
                 missing = self._complete(store, known, listener)
@@ -113,17 +113,15 @@ class Experiment:
         clear_attempts(self.folder)
         return ResultStore(self.folder)
 
-    def _plan(self, known: dict[str, RunRecord]) -> Plan:
-        finished: dict[str, RunRecord] = {}
-        again: dict[str, RunRecord] = {}
+    def _plan(self, known: StoredRuns) -> Plan:
+        finished: dict[str, str] = {}
+        again: dict[str, str] = {}
         for request in self.requests:
-            if (record := known.get(request.run_id)) is not None:
-                (again if record.outcome in RETRIED else finished)[request.run_id] = record
+            if (outcome := known.outcome(request.run_id)) is not None:
+                (again if outcome in RETRIED else finished)[request.run_id] = outcome
         return Plan(self.folder, self.requests, finished, again)
 
-    def _complete(
-        self, store: ResultStore, known: dict[str, RunRecord], listener: Listener
-    ) -> list[RunRequest]:
+    def _complete(self, store: ResultStore, known: StoredRuns, listener: Listener) -> list[RunRequest]:
         try:
             return run_to_completion(
                 self.requests,

@@ -39,7 +39,13 @@ def records_frame(records: Sequence[RunRecord]) -> pd.DataFrame:
     problem variant without the parameters that only set the number of objects, so that a plot
     over the number of objects draws one line per series and combination)."""
     frame = pd.DataFrame([r.to_dict() for r in records], columns=RunRecord.columns())
-    frame["combo"] = frame.apply(lambda r: combo_label(r.approach, r.task_planner, r.motion_planner), axis=1)
+    frame["combo"] = (
+        frame["approach"].astype(str)
+        + ": "
+        + frame["task_planner"].astype(str)
+        + " + "
+        + frame["motion_planner"].astype(str)
+    )  # combo_label of each row, in one pass
     frame["series"] = _series_variants(frame)
     return frame
 

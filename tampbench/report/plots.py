@@ -31,7 +31,12 @@ def series_labels(frame: pd.DataFrame) -> pd.Series:
     """A legend label per row of `frame` (runs or aggregate rows) from the parts that differ."""
     parts = ["problem", "series", "combo"]
     varying = [p for p in parts if frame[p].nunique() > 1] or ["combo"]
-    return frame[varying].astype(str).agg(lambda values: " · ".join(v for v in values if v), axis=1)
+    text = frame[varying].astype(str)
+    labels = {  # each distinct combination of the parts once, not once per run
+        key: " · ".join(v for v in (key if isinstance(key, tuple) else (key,)) if v)
+        for key in text.drop_duplicates().itertuples(index=False, name=None)
+    }
+    return pd.Series([labels[key] for key in text.itertuples(index=False, name=None)], index=frame.index)
 
 
 def coverage_plot(frame: pd.DataFrame, path: Path) -> Path:

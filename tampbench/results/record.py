@@ -12,6 +12,7 @@ from tampbench.contract.columns import ResultColumn, parse_value
 from tampbench.contract.registry import result_columns
 from tampbench.outcomes import Outcome
 
+OUTCOME_NAMES = frozenset(o.value for o in Outcome)
 KIND_NAMES = {"int": int, "float": float, "bool": bool}  # the record's own typed fields, by annotation
 
 # where a column's value comes from (every column is declared once, on `RunRecord` below; the run's
@@ -138,15 +139,14 @@ class RunRecord:
 
     def __post_init__(self) -> None:
         if not isinstance(self.outcome, Outcome):
-            if self.outcome not in {o.value for o in Outcome}:
+            if self.outcome not in OUTCOME_NAMES:
                 raise ValueError(f"unknown outcome `{self.outcome}`")
             object.__setattr__(self, "outcome", Outcome(self.outcome))
         if self.solved != (self.outcome is Outcome.SOLVED):
             raise ValueError("`solved` is true exactly for the outcome `solved`")
         if self.solved and self.plan_length <= 0:
             raise ValueError("a solved run has a plan")
-        for name in _field_names():
-            value = getattr(self, name)
+        for name, value in self.__dict__.items():
             if isinstance(value, float) and (math.isnan(value) or value < 0):
                 raise ValueError(f"{name} must be a non-negative number, got {value}")
         known = _domain_columns()
@@ -165,9 +165,12 @@ class RunRecord:
 
     def to_dict(self) -> dict[str, Any]:
         """The row: every column of `columns()`, domain columns flat (None where empty)."""
-        row = {f.name: getattr(self, f.name) for f in _base_fields()}
+        values = self.__dict__
+        row = {name: values[name] for name in _base_names()}
         row["outcome"] = self.outcome.value
-        row.update({c.name: self.domain_values.get(c.name) for c in result_columns()})
+        domain = self.domain_values
+        for name in _domain_columns():
+            row[name] = domain.get(name)
         return row
 
     @staticmethod
@@ -184,15 +187,18 @@ class RunRecord:
     def from_dict(data: Mapping[str, Any]) -> RunRecord:
         kwargs: dict[str, Any] = {}
         for name, kind, optional, has_default in _parsers():
-            if name not in data and has_default:
+            if name in data:
+                value = data[name]
+            elif has_default:
                 continue
-            value = data[name]
+            else:
+                raise KeyError(name)
             if optional and (value is None or value == ""):
                 kwargs[name] = None
-                continue
-            if kind is not None:
-                value = parse_value(kind, value)
-            kwargs[name] = value
+            elif kind is None or type(value) is kind:  # a JSON row's values are typed already
+                kwargs[name] = value
+            else:
+                kwargs[name] = parse_value(kind, value)
         values = {c.name: c.parse(data.get(c.name)) for c in result_columns()}
         return RunRecord(**kwargs, domain_values={k: v for k, v in values.items() if v is not None})
 
@@ -210,8 +216,8 @@ def _base_fields() -> tuple[Field[Any], ...]:
 
 
 @lru_cache(maxsize=1)
-def _field_names() -> tuple[str, ...]:
-    return tuple(f.name for f in fields(RunRecord))
+def _base_names() -> tuple[str, ...]:
+    return tuple(f.name for f in _base_fields())
 
 
 @lru_cache(maxsize=1)

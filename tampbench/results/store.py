@@ -28,7 +28,7 @@ from tampbench.contract.names import path_name_problem
 from tampbench.errors import ConfigError, ResultsUnwritableError
 from tampbench.outcomes import Outcome
 from tampbench.results.folder import inside
-from tampbench.results.record import RunRecord
+from tampbench.results.record import OUTCOME_NAMES, RunRecord
 
 STORAGE_ERRNOS = frozenset({errno.ENOSPC, errno.EDQUOT, errno.EROFS})  # the folder takes no more
 
@@ -144,6 +144,58 @@ def clear_attempts(folder: Path) -> None:
         shutil.rmtree(attempt, ignore_errors=True)
 
 
+class StoredRuns:
+    """A results folder's stored runs in the order they finished, by run id: each one's row (or
+    None: read its result.json), made a `RunRecord` when first asked for."""
+
+    def __init__(self, rows: dict[str, dict[str, Any] | None], runs_folder: Path) -> None:
+        self._rows = rows
+        self._records: dict[str, RunRecord] = {}
+        self._runs_folder = runs_folder
+
+    def __contains__(self, run_id: object) -> bool:
+        return run_id in self._rows
+
+    def outcome(self, run_id: str) -> str | None:
+        """The stored outcome of a run (None: none stored), from its row when it has one."""
+        if run_id not in self._rows:
+            return None
+        row = self._rows[run_id]
+        if run_id not in self._records and row is not None and row.get("outcome") in OUTCOME_NAMES:
+            return str(row["outcome"])
+        record = self.get(run_id)
+        return None if record is None else record.outcome.value
+
+    def get(self, run_id: str) -> RunRecord | None:
+        if run_id in self._records:
+            return self._records[run_id]
+        if run_id not in self._rows:
+            return None
+        record = None
+        row = self._rows[run_id]
+        if row is not None:
+            with contextlib.suppress(ValueError, KeyError, TypeError):
+                record = RunRecord.from_dict(row)
+        if record is None:
+            record = read_result(self._runs_folder / run_id)
+        if record is None or record.run_id != run_id:
+            del self._rows[run_id]  # no record that reads: the run has none
+            return None
+        self._records[run_id] = record
+        return record
+
+    def put(self, record: RunRecord) -> None:
+        """A record stored since the folder was read: it finished last."""
+        self._rows.pop(record.run_id, None)
+        self._records.pop(record.run_id, None)
+        self._rows[record.run_id] = None
+        self._records[record.run_id] = record
+
+    def records(self) -> dict[str, RunRecord]:
+        """Every stored run's record, in the order they finished."""
+        return {run_id: record for run_id in list(self._rows) if (record := self.get(run_id)) is not None}
+
+
 class ResultStore:
     def __init__(self, folder: Path) -> None:
         self.folder = folder
@@ -185,26 +237,53 @@ class ResultStore:
         return list(self.scan().values())
 
     def scan(self) -> dict[str, RunRecord]:
-        """Every run's stored record by run id, read once from the result.json files, in the order
-        they finished (one pass over the folder: what a resume reads)."""
+        """Every run's stored record by run id, in the order they finished (what a report reads)."""
+        return self.index().records()
+
+    def index(self) -> StoredRuns:
+        """The folder's stored runs, found in one pass: what a resume reads before its first run.
+
+        The result.json files are the truth, and runs.jsonl their copy: a run's row is appended
+        after its result.json is written, so a row stands for the file unless the file is newer
+        than runs.jsonl (a process stopped between the two) or the run has no row that reads
+        (then the file is read). Records are made from the rows only when asked for."""
         if not self.runs_folder.is_dir():
-            return {}
+            return StoredRuns({}, self.runs_folder)
+        rows, rows_written = self._rows()
         found = []
         with os.scandir(self.runs_folder) as entries:
             for entry in entries:
                 if entry.name.startswith(".") or not entry.is_dir(follow_symlinks=False):
                     continue
                 try:
-                    found.append((os.stat(os.path.join(entry.path, "result.json")).st_mtime, entry.name))
+                    written = os.stat(os.path.join(entry.path, "result.json")).st_mtime_ns
                 except OSError:
                     continue  # no result
+                found.append((written, entry.name))
         found.sort()
-        records = {}
-        for _, name in found:
-            record = read_result(self.runs_folder / name)
-            if record is not None:
-                records[record.run_id] = record
-        return records
+        index: dict[str, dict[str, Any] | None] = {}
+        for written, name in found:
+            row = rows.get(name)
+            index[name] = row if row is not None and written <= rows_written else None
+        return StoredRuns(index, self.runs_folder)
+
+    def _rows(self) -> tuple[dict[str, dict[str, Any]], int]:
+        """runs.jsonl's rows by run id (the last of a run's rows wins; a line that does not read
+        is left out) and when the file was last written (ns; -1 when there is none)."""
+        path = self.folder / "runs.jsonl"
+        try:
+            written = os.stat(path).st_mtime_ns
+            text = path.read_text(encoding="utf-8")
+        except OSError:
+            return {}, -1
+        rows: dict[str, dict[str, Any]] = {}
+        for line in text.splitlines():
+            try:
+                row = json.loads(line)
+                rows[row["run_id"]] = row
+            except (ValueError, KeyError, TypeError):
+                continue
+        return rows, written
 
     def reconcile(self, known: dict[str, RunRecord] | None = None) -> int:
         """Rewrite runs.jsonl and runs.csv from the result.json files (after an interruption), or
