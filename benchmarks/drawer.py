@@ -25,7 +25,7 @@ def blocking(request) -> tuple[bool, float]:  # type: ignore[no-untyped-def]
     from tampbench.contract.registry import make_domain
     from tampbench.domains.drawer.refiner import DrawerRefiner
     from tampbench.domains.drawer.spec import OUTER
-    from tampbench.manipulation.refiner import RefinerSettings
+    from tampbench.manipulation.refinement_data import RefinerSettings
 
     domain = make_domain(request.domain)
     scene = domain.build_scene(domain.instance_from_dict(request.instance))

@@ -301,3 +301,12 @@ def test_the_tray_load_is_counted_only_where_the_tray_cannot_carry_every_piece()
         loaded = load_problem(shipped, {"pairs": pairs})
         problem = loaded.domain.initial_problem(loaded.domain.generate(loaded.spec, 0))
         assert ("pattern_predicates" in problem.extra) is counted, pairs
+
+
+def test_the_model_names_its_actions_as_the_refiner_compares_them() -> None:
+    from tampbench.domains.dinner_layout import actions
+    from tampbench.domains.dinner_layout.model import DOMAIN
+
+    named = {*actions.MOVES, *actions.PICKS, *actions.PLACES, *actions.ONTO_TRAY, *actions.OFF_TRAY}
+    named |= {actions.HANDOFF, actions.LIFT_TRAY, actions.SET_TRAY_DOWN}
+    assert {a.name for a in DOMAIN.actions} == named

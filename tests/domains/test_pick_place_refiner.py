@@ -9,7 +9,10 @@ import numpy as np
 import pytest
 
 from tampbench.domains.cluttered_table.domain import DOMAIN
-from tampbench.manipulation.refiner import PENDING_CLEARANCE, PickPlaceRefiner, RefinerSettings, fold_first
+from tampbench.manipulation.motions import fold_first
+from tampbench.manipulation.pose_samplers import PENDING_CLEARANCE
+from tampbench.manipulation.refinement_data import RefinerSettings
+from tampbench.manipulation.refiner import PickPlaceRefiner
 from tampbench.motion.query import SpaceKind
 from tampbench.motion.registry import MOTION_PLANNERS
 from tampbench.taskplan.pddl import GroundAction
@@ -78,6 +81,6 @@ def test_an_arm_transit_takes_the_fold_first_detour_before_calling_the_planner(
         return max(abs(a - b) for a, b in zip(q, middle, strict=True)) > 0.05
 
     lower, upper = refiner.arm_bounds("left")
-    path = refiner.plan_motion(SpaceKind.JOINTS, lower, upper, tucked, reach, valid)
-    assert path == (tucked, turn_first, reach)
+    planned = refiner.plan_motion(SpaceKind.JOINTS, lower, upper, tucked, reach, valid)
+    assert planned.path == (tucked, turn_first, reach) and planned.failure == ""
     assert refiner.counters.motion_planner_calls == 0

@@ -132,7 +132,7 @@ def test_a_torso_out_of_the_lifts_travel_is_refused(torso: object) -> None:
 
 
 def test_a_start_far_from_the_table_is_accepted_and_widens_where_the_base_may_go() -> None:
-    from tampbench.manipulation.refiner import table_bounds
+    from tampbench.manipulation.scene_toolkit import table_bounds
 
     spec = spec_from({"robot_start": [4.0, 0.0, 0.0]})
     lower, upper = table_bounds(spec.table, spec.robot_start)

@@ -18,8 +18,9 @@ pytestmark = pytest.mark.slow
 PROBLEM = ROOT / "problems" / "drawer.yaml"
 
 
-def solve(tmp_path: Path, name: str, inner_depth: float, outer_distance: float,
-          outer_lateral: float) -> tuple[dict, dict, list]:  # type: ignore[type-arg]
+def solve(
+    tmp_path: Path, name: str, inner_depth: float, outer_distance: float, outer_lateral: float
+) -> tuple[dict, dict, list]:  # type: ignore[type-arg]
     config = tmp_path / f"{name}.yaml"
     config.write_text(
         f"experiment: {name}\nproblem: {PROBLEM}\n"
@@ -60,8 +61,7 @@ def test_blocking_outer_object_and_deep_inner_object_the_outer_one_is_moved_firs
 def test_blocking_outer_object_but_inner_object_near_the_front_a_partial_opening(tmp_path: Path) -> None:
     # the outer object stands 0.30 m out, beside the handle: the drawer's front panel reaches it at
     # 0.27 m; the inner object is out far enough to be taken from above from about 0.19 m
-    record, trace, plan = solve(tmp_path, "shallow", inner_depth=0.04, outer_distance=0.30,
-                                outer_lateral=0.2)
+    record, trace, plan = solve(tmp_path, "shallow", inner_depth=0.04, outer_distance=0.30, outer_lateral=0.2)
     assert not record["outer_moved"] and all("outer" not in a.args for a in plan)
     assert 0.15 <= record["pull_distance_m"] < 0.27
 

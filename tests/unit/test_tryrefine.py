@@ -322,4 +322,3 @@ def test_partial_trajectories_that_teach_nothing_count_towards_max_traj_count(tm
     assert result.failure is Outcome.MOTION_FAILED and result.state_updates == 0
     assert [len(it["updates"]) for it in result.trace] == [2]
     assert all(u["facts"] == [] for u in result.trace[0]["updates"])
-

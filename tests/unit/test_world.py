@@ -9,7 +9,7 @@ import pybullet as p
 import pytest
 
 from tampbench.manipulation.grasps import side_grasp_tool_pose
-from tampbench.manipulation.refiner import REACH_SEEDS
+from tampbench.manipulation.refinement_data import REACH_SEEDS
 from tampbench.world.collision import Attachment, CollisionChecker
 from tampbench.world.ik import TOOL_LINK, ArmIK
 from tampbench.world.panda_kinematics import panda_kinematics

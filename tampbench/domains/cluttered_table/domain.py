@@ -27,7 +27,7 @@ DOMAIN = DomainSpec(
     n_objects=lambda instance: len(instance.objects),
     scene="tampbench.domains.cluttered_table.scene:build_scene",
     refiner="tampbench.manipulation.refiner:PickPlaceRefiner",  # the shared refiner as it is
-    refiner_settings="tampbench.manipulation.refiner:refiner_settings",
+    refiner_settings="tampbench.manipulation.refinement_data:refiner_settings",
     validator="tampbench.domains.cluttered_table.validation:validate",
     # the task planner reads the objects that can matter; runs of moves are refined as one
     task_view=relevant_part,

@@ -7,6 +7,7 @@ from typing import Any
 from tampbench.contract.columns import ResultColumn
 from tampbench.contract.domain import DomainSpec
 from tampbench.domains.dinner_layout import model, spec
+from tampbench.domains.dinner_layout.actions import HANDOFF, LIFT_TRAY
 from tampbench.domains.dinner_layout.problem import initial_problem
 from tampbench.taskplan.pddl import plan_cost
 
@@ -17,8 +18,8 @@ def solution_metrics(instance: spec.DinnerInstance, steps: Any) -> dict[str, Any
     problem = initial_problem(instance)
     return {
         "plan_cost": plan_cost(problem, [s.action for s in steps]),
-        "used_tray": "lift-tray" in names,
-        "handoffs": names.count("handoff"),
+        "used_tray": LIFT_TRAY in names,
+        "handoffs": names.count(HANDOFF),
     }
 
 
@@ -32,7 +33,7 @@ DOMAIN = DomainSpec(
     n_objects=lambda instance: len(instance.pieces),
     scene="tampbench.domains.dinner_layout.scene:build_scene",
     refiner="tampbench.domains.dinner_layout.refiner:DinnerRefiner",
-    refiner_settings="tampbench.manipulation.refiner:refiner_settings",
+    refiner_settings="tampbench.manipulation.refinement_data:refiner_settings",
     validator="tampbench.domains.dinner_layout.validation:validate",
     replay="tampbench.domains.dinner_layout.validation:replay_hooks",  # the tray and its pieces
     solution_metrics=solution_metrics,

@@ -35,6 +35,22 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Mapping, Sequence
 
+from tampbench.domains.dinner_layout.actions import (
+    FAR,
+    HANDOFF,
+    LIFT_TRAY,
+    MOVE,
+    MOVE_WITH_TRAY,
+    MOVES,
+    NEAR,
+    PICK,
+    PLACE,
+    PUT_ON_TRAY,
+    SERVE_FROM_STACK,
+    SERVE_FROM_TRAY,
+    SET_TRAY_DOWN,
+    STACK_ON_TRAY,
+)
 from tampbench.domains.dinner_layout.stack_height import height_objects
 from tampbench.taskplan.pddl import ActionSchema, Atom, Domain, Problem
 
@@ -81,19 +97,19 @@ def _reach_variants(name: str, near: str, base: ActionSchema) -> tuple[ActionSch
             delete=base.delete,
             cost=cost,
         )
-        for kind, fact, cost in (("near", near, NEAR_COST), ("far", near.replace("near", "far"), FAR_COST))
+        for kind, fact, cost in ((NEAR, near, NEAR_COST), (FAR, near.replace("near", "far"), FAR_COST))
     )
 
 
 _PICK = ActionSchema(
-    name="pick",
+    name=PICK,
     parameters=(_o, _g, _r),
     pre=(("robot-in", "?r"), ("on-table", "?o", "?r"), ("clear", "?o"), ("empty", "?g")),
     add=(("holding", "?o", "?g"),),
     delete=(("on-table", "?o", "?r"), ("empty", "?g")),
 )
 _PLACE = ActionSchema(
-    name="place",
+    name=PLACE,
     parameters=(_o, _g, _r),
     pre=(("robot-in", "?r"), ("dining-room", "?r"), ("holding", "?o", "?g")),
     add=(("placed", "?o"), ("empty", "?g")),
@@ -113,7 +129,7 @@ def build_domain(move_cost: int = MOVE_COST) -> Domain:
             delete=a.delete,
             cost=move_cost,
         )
-        if a.name.startswith("move")
+        if a.name in MOVES
         else a
         for a in DOMAIN.actions
     )
@@ -156,7 +172,7 @@ DOMAIN = Domain(
     ),
     actions=(
         ActionSchema(
-            name="move",
+            name=MOVE,
             parameters=(("?from", "room"), ("?to", "room")),
             pre=(("robot-in", "?from"),),
             add=(("robot-in", "?to"),),
@@ -164,7 +180,7 @@ DOMAIN = Domain(
             cost=MOVE_COST,
         ),
         ActionSchema(
-            name="move-with-tray",
+            name=MOVE_WITH_TRAY,
             parameters=(("?from", "room"), ("?to", "room")),
             pre=(("robot-in", "?from"), ("tray-held",), ("tray-in", "?from")),
             add=(("robot-in", "?to"), ("tray-in", "?to")),
@@ -174,7 +190,7 @@ DOMAIN = Domain(
         *_reach_variants("pick", "near", _PICK),
         *_reach_variants("place", "setting-near", _PLACE),
         ActionSchema(
-            name="handoff",
+            name=HANDOFF,
             parameters=(_o, _g, _g2),
             pre=(("holding", "?o", "?g"), ("empty", "?h")),
             add=(("holding", "?o", "?h"), ("empty", "?g")),
@@ -182,7 +198,7 @@ DOMAIN = Domain(
             cost=HANDOFF_COST,
         ),
         ActionSchema(
-            name="put-on-tray",
+            name=PUT_ON_TRAY,
             parameters=(_o, _g, _r, ("?n", "count"), ("?m", "count"), _top),
             pre=(
                 *_LOADING,
@@ -195,7 +211,7 @@ DOMAIN = Domain(
             cost=NEAR_COST + TRAY_COST,
         ),
         ActionSchema(
-            name="stack-on-tray",
+            name=STACK_ON_TRAY,
             parameters=(_o, _o2, _g, _r, _top, _up),
             pre=(
                 *_LOADING,
@@ -210,7 +226,7 @@ DOMAIN = Domain(
             cost=NEAR_COST + TRAY_COST,
         ),
         ActionSchema(
-            name="serve-from-tray",
+            name=SERVE_FROM_TRAY,
             parameters=(_o, _g, _r, ("?n", "count"), ("?m", "count")),
             pre=(*_SERVING, ("on-tray-base", "?o"), ("tray-stacks", "?m"), ("next", "?n", "?m")),
             add=(("placed", "?o"), ("tray-stacks", "?n")),
@@ -218,7 +234,7 @@ DOMAIN = Domain(
             cost=TRAY_COST + NEAR_COST,
         ),
         ActionSchema(
-            name="serve-from-stack",
+            name=SERVE_FROM_STACK,
             parameters=(_o, _o2, _g, _r),
             pre=(*_SERVING, ("on", "?o", "?b")),
             add=(("placed", "?o"), ("clear", "?b")),
@@ -226,7 +242,7 @@ DOMAIN = Domain(
             cost=TRAY_COST + NEAR_COST,
         ),
         ActionSchema(
-            name="lift-tray",
+            name=LIFT_TRAY,
             parameters=(_r, _g, _g2),
             pre=(
                 ("robot-in", "?r"),
@@ -241,7 +257,7 @@ DOMAIN = Domain(
             cost=TRAY_COST,
         ),
         ActionSchema(
-            name="set-tray-down",
+            name=SET_TRAY_DOWN,
             parameters=(_r, _g, _g2),
             pre=(("robot-in", "?r"), ("tray-in", "?r"), ("tray-held",), ("other-hand", "?g", "?h")),
             add=(("tray-down",), ("empty", "?g"), ("empty", "?h")),

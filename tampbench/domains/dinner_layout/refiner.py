@@ -28,6 +28,18 @@ from typing import Any
 
 import numpy as np
 
+from tampbench.domains.dinner_layout.actions import (
+    HANDOFF,
+    LIFT_TRAY,
+    MOVES,
+    PICKS,
+    PLACES,
+    PUT_ON_TRAY,
+    SERVE_FROM_STACK,
+    SERVE_FROM_TRAY,
+    SET_TRAY_DOWN,
+    STACK_ON_TRAY,
+)
 from tampbench.domains.dinner_layout.scene import (
     TRAY,
     DinnerScene,
@@ -42,13 +54,8 @@ from tampbench.domains.dinner_layout.stackability import CUP_GRASP_DEPTH, refusa
 from tampbench.interface.refinement import Candidate, StepFailure, StepSuccess
 from tampbench.interface.trajectory import BOTH, Segment
 from tampbench.manipulation import grasps
-from tampbench.manipulation.refiner import (
-    TOP_SEEDS,
-    PickData,
-    PickPlaceRefiner,
-    PutdownData,
-    RefinerSettings,
-)
+from tampbench.manipulation.refinement_data import TOP_SEEDS, PickData, PutdownData, RefinerSettings
+from tampbench.manipulation.refiner import PickPlaceRefiner
 from tampbench.manipulation.state import ManipulationState
 from tampbench.manipulation.table import REST_GAP
 from tampbench.motion.query import SpaceKind, first_invalid
@@ -159,15 +166,15 @@ class DinnerRefiner:
         rng = np.random.default_rng(seed)
         self.shared.load(state)
         name, args = action.name, action.args
-        if name in ("move", "move-with-tray"):
+        if name in MOVES:
             return self._stance_candidates(args[1], state, rng)
-        if name in ("pick-near", "pick-far"):
+        if name in PICKS:
             return self._grasp_candidates(args[0], args[1], state, rng)
-        if name in ("place-near", "place-far"):
+        if name in PLACES:
             return self._setting_placements(args[0], args[1], state, rng)
-        if name == "put-on-tray":
+        if name == PUT_ON_TRAY:
             return self._carries(args[0], args[1], state, rng, self._tray_placements)
-        if name == "stack-on-tray":
+        if name == STACK_ON_TRAY:
             refusal = self._refusal(args[0], args[1])
             if refusal is not None:
                 return iter([Candidate({}, refusal, f"{args[0]} on {args[1]}: refused")])
@@ -175,15 +182,15 @@ class DinnerRefiner:
             return self._carries(
                 args[0], args[2], state, rng, lambda o, g, s, r: self._stack_placements(o, below, g, s, r)
             )
-        if name == "serve-from-tray":
+        if name == SERVE_FROM_TRAY:
             return self._carries(args[0], args[1], state, rng, self._setting_placements)
-        if name == "serve-from-stack":
+        if name == SERVE_FROM_STACK:
             return self._carries(args[0], args[2], state, rng, self._setting_placements)
-        if name == "handoff":
+        if name == HANDOFF:
             return self._handoffs(args[0], args[1], args[2], state, rng)
-        if name == "lift-tray":
+        if name == LIFT_TRAY:
             return self._tray_lifts(state, rng)
-        if name == "set-tray-down":
+        if name == SET_TRAY_DOWN:
             return self._tray_set_downs(state)
         raise ValueError(f"no pose generator for action `{name}`")
 
@@ -532,13 +539,13 @@ class DinnerRefiner:
         self, action: GroundAction, candidate: Candidate, state: ManipulationState, index: int
     ) -> StepSuccess | StepFailure:
         name, args = action.name, action.args
-        if name in ("move", "move-with-tray"):
+        if name in MOVES:
             return self.shared.refine_move(action, candidate, state, index)
-        if name in ("pick-near", "pick-far"):
+        if name in PICKS:
             return self.shared.pick_motion(
                 str(action), index, args[0], candidate.data, state, candidate.bindings, explain_nothing
             )
-        if name in ("place-near", "place-far"):
+        if name in PLACES:
             after = self.shared.after_putdown(state, args[0], candidate.data, candidate.bindings)
             what = f"{name} {args[0]}"
             return self.shared.putdown_motion(
@@ -549,9 +556,9 @@ class DinnerRefiner:
             return StepFailure(refusal.message, lambda: list(refusal.facts), definite=True)
         if isinstance(candidate.data, CarryData):
             return self._refine_carry(action, candidate, state, index)
-        if name == "handoff":
+        if name == HANDOFF:
             return self._refine_handoff(action, candidate, state, index)
-        if name == "lift-tray":
+        if name == LIFT_TRAY:
             return self._refine_lift(action, candidate, state, index)
         return self._refine_set_down(action, candidate, state, index)
 
@@ -619,12 +626,13 @@ class DinnerRefiner:
         self.shared.load(state)
         for k, arm in enumerate(("left", "right")):
             lower, upper = self.shared.arm_bounds(arm)
-            reach = self.shared.plan_motion(
+            planned = self.shared.plan_motion(
                 SpaceKind.JOINTS, lower, upper, conf.arm(arm), data.pre[k], self.shared.arm_valid(conf, arm)
             )
+            reach = planned.path
             if reach is None:
                 return StepFailure(
-                    f"lift-tray: no {arm} arm path to the tray ({self.shared.last_motion_failure})",
+                    f"lift-tray: no {arm} arm path to the tray ({planned.failure})",
                     segments=tuple(segments),
                 )
             if not self._straight(conf, arm, data.pre[k], data.grasp[k]):
@@ -683,7 +691,7 @@ class DinnerRefiner:
                 )
             conf = conf.with_arm(arm, data.release[k])
             lower, upper = self.shared.arm_bounds(arm)
-            tuck = self.shared.plan_motion(
+            planned = self.shared.plan_motion(
                 SpaceKind.JOINTS,
                 lower,
                 upper,
@@ -691,10 +699,10 @@ class DinnerRefiner:
                 RobotConf.tucked(conf.base).arm(arm),
                 self.shared.arm_valid(conf, arm),
             )
+            tuck = planned.path
             if tuck is None:
                 return StepFailure(
-                    f"set-tray-down: no {arm} arm path back to the tucked pose "
-                    f"({self.shared.last_motion_failure})",
+                    f"set-tray-down: no {arm} arm path back to the tucked pose ({planned.failure})",
                     segments=tuple(segments),
                 )
             segments += [

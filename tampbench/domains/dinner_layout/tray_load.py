@@ -16,6 +16,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
+from tampbench.domains.dinner_layout.actions import HANDOFF, OFF_TRAY, ONTO_TRAY
 from tampbench.taskplan.fd_pattern import PATTERN_KEY
 from tampbench.taskplan.pddl import ActionSchema, Domain, Problem
 
@@ -47,13 +48,13 @@ def counted_domain(domain: Domain) -> Domain:
     """`domain` with the two counters kept by its actions."""
     actions = []
     for action in domain.actions:
-        if action.name in ("put-on-tray", "stack-on-tray"):
+        if action.name in ONTO_TRAY:
             action = _counting(action, "tray-load", "load", up=True)
-        elif action.name in ("serve-from-tray", "serve-from-stack"):
+        elif action.name in OFF_TRAY:
             action = _counting(_counting(action, "tray-load", "load", up=False), "unplaced", "left", up=False)
         elif action.name.startswith("place-"):
             action = _counting(_from_a_full_hand(action, tray_down=True), "unplaced", "left", up=False)
-        elif action.name == "handoff":
+        elif action.name == HANDOFF:
             action = _from_a_full_hand(action, tray_down=False)
         actions.append(action)
     return Domain(

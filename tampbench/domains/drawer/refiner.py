@@ -27,15 +27,9 @@ from tampbench.interface.refinement import Candidate, StepFailure, StepSuccess
 from tampbench.interface.trajectory import Segment
 from tampbench.manipulation import grasps
 from tampbench.manipulation.failure_facts import grasp_obstructions
-from tampbench.manipulation.refiner import (
-    REACH_SEEDS,
-    TOP_SEEDS,
-    PickData,
-    PickPlaceRefiner,
-    RefinerSettings,
-    side_reach,
-    table_top_box,
-)
+from tampbench.manipulation.refinement_data import REACH_SEEDS, TOP_SEEDS, PickData, RefinerSettings
+from tampbench.manipulation.refiner import PickPlaceRefiner
+from tampbench.manipulation.scene_toolkit import side_reach, table_top_box
 from tampbench.manipulation.state import ManipulationState
 from tampbench.motion.query import MotionPlanner, SpaceKind, first_invalid
 from tampbench.taskplan.pddl import Atom, GroundAction
@@ -404,13 +398,15 @@ class DrawerRefiner:
             return fail(
                 f"letting go of the handle runs into {sorted(self.shared.path_hits(conf, arm, path))}"
             )
-        back = self.shared.plan_motion(SpaceKind.JOINTS, lower, upper, data.q_release, tucked, free_after)
+        planned = self.shared.plan_motion(SpaceKind.JOINTS, lower, upper, data.q_release, tucked, free_after)
+        back = planned.path
         if back is None:
-            return fail(f"no arm path back to the tucked pose ({self.shared.last_motion_failure})")
+            return fail(f"no arm path back to the tucked pose ({planned.failure})")
         self.shared.load(state)
-        reach = self.shared.plan_motion(SpaceKind.JOINTS, lower, upper, tucked, data.q_pre, free)
+        planned = self.shared.plan_motion(SpaceKind.JOINTS, lower, upper, tucked, data.q_pre, free)
+        reach = planned.path
         if reach is None:
-            return fail(f"no arm path to the handle ({self.shared.last_motion_failure})")
+            return fail(f"no arm path to the handle ({planned.failure})")
         label = str(action)
         segments = (
             Segment(index, label, "reach", arm, reach),

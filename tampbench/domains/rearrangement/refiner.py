@@ -10,7 +10,8 @@ from collections.abc import Mapping
 from tampbench.domains.rearrangement.spec import AISLE, RearrangementInstance
 from tampbench.manipulation.failure_facts import putdown_obstructions
 from tampbench.manipulation.pose_references import goal_ref
-from tampbench.manipulation.refiner import PickPlaceRefiner, RefinerSettings
+from tampbench.manipulation.refinement_data import RefinerSettings
+from tampbench.manipulation.refiner import PickPlaceRefiner
 from tampbench.manipulation.state import ManipulationState
 from tampbench.manipulation.table import Scene
 from tampbench.motion.query import MotionPlanner, Vector

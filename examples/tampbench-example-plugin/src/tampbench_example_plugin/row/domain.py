@@ -16,6 +16,6 @@ DOMAIN = DomainSpec(
     n_objects=lambda instance: len(instance.objects),
     scene="tampbench_example_plugin.row.parts:build_scene",
     refiner="tampbench.manipulation.refiner:PickPlaceRefiner",
-    refiner_settings="tampbench.manipulation.refiner:refiner_settings",
+    refiner_settings="tampbench.manipulation.refinement_data:refiner_settings",
     validator="tampbench_example_plugin.row.parts:validate",
 )

@@ -1,0 +1,262 @@
+"""The refiner's motions: a planned segment (the straight line, a two-leg detour, else OMPL,
+re-checked at the validation resolution), the base's move, and the arm's way out and back of a
+pick and of a put-down (one manoeuvre: tucked -> first key pose planned, two straight legs with
+the hand taking or letting go between them, planned back to tucked)."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+
+from tampbench.interface.refinement import Candidate, StepFailure, StepSuccess
+from tampbench.interface.trajectory import BASE, Segment
+from tampbench.manipulation.refinement_data import PickData, PutdownData
+from tampbench.manipulation.scene_toolkit import SceneToolkit
+from tampbench.manipulation.state import ManipulationState
+from tampbench.motion.query import (
+    MotionQuery,
+    MotionStatus,
+    SpaceKind,
+    Vector,
+    first_invalid,
+)
+from tampbench.taskplan.pddl import Atom, GroundAction
+from tampbench.world.collision import Attachment
+from tampbench.world.planar_clearance import PlanarClearance
+from tampbench.world.robot import ArmConf
+
+
+@dataclass(frozen=True)
+class PlannedMotion:
+    """A planned segment's path, or None and why there is none (out of time, the planner's
+    status, or a path that failed the fine re-check)."""
+
+    path: tuple[Vector, ...] | None
+    failure: str = ""
+
+
+@dataclass(frozen=True)
+class Manoeuvre:
+    """The words of one kind of arm manoeuvre (a pick, a put-down): its key poses, its straight
+    legs, where its planned legs go, its segments' names, and whether the hand takes the object."""
+
+    key_poses: tuple[str, str]
+    straight: tuple[str, str]
+    out_to: str
+    back_to: str
+    segments: tuple[str, str, str, str]
+    takes: bool
+
+
+PICK = Manoeuvre(
+    ("pregrasp", "grasp"),
+    ("approach", "lift"),
+    "the pregrasp pose",
+    "the tucked pose with the object",
+    ("reach", "approach", "lift", "retract"),
+    takes=True,
+)
+PUTDOWN = Manoeuvre(
+    ("above", "place"),
+    ("descent", "retreat"),
+    "above the location",
+    "the tucked pose",
+    ("carry", "descend", "retreat", "tuck"),
+    takes=False,
+)
+
+# which of a Panda arm's seven joints fold it (shoulder, elbow, wrist pitch) rather than turn it
+FOLD_JOINTS_OF = (False, True, False, True, False, True, False)
+
+
+class Motions(SceneToolkit):
+    """Planned segments and the motions of move, pick and put-down."""
+
+    def plan_motion(
+        self,
+        kind: SpaceKind,
+        lower: Vector,
+        upper: Vector,
+        start: Vector,
+        goal: Vector,
+        valid: Callable[[Vector], bool],
+    ) -> PlannedMotion:
+        """A path from `start` to `goal` whose every state `valid` accepts at the validation's
+        resolution, or why there is none."""
+        check = self.settings.check_resolution
+        if first_invalid(kind, (start, goal), valid, check) is None:
+            return PlannedMotion((start, goal))  # the straight line is free: no planner call needed
+        if kind is SpaceKind.JOINTS:
+            for via in fold_first(start, goal):
+                if first_invalid(kind, (start, via, goal), valid, check) is None:
+                    return PlannedMotion(
+                        (start, via, goal)
+                    )  # turn folded, then reach out (or fold, then turn)
+        # a path that fails the re-check at the validation resolution is no path: plan once more,
+        # checking edges as finely as the re-check does
+        for resolution in (self.settings.resolution, check / 2):
+            remaining = self.deadline - time.perf_counter()
+            if remaining <= 0:
+                return PlannedMotion(None, "out of time")
+            query = MotionQuery(kind, lower, upper, start, goal, valid, resolution)
+            self.counters.motion_planner_calls += 1
+            result = self.planner.plan(query, min(self.settings.motion_time_s, remaining))
+            self.counters.motion_time_s += result.time_s
+            if result.status is not MotionStatus.SOLVED or result.path is None:
+                return PlannedMotion(None, result.status.value)
+            if first_invalid(kind, result.path, valid, check) is None:
+                return PlannedMotion(result.path)
+        return PlannedMotion(None, "path failed the fine re-check")
+
+    def refine_move(
+        self, action: GroundAction, candidate: Candidate, state: ManipulationState, index: int
+    ) -> StepSuccess | StepFailure:
+        self.load(state)
+        goal = tuple(candidate.data)
+        conf = state.conf
+        clearance = PlanarClearance(self.scene.checker, conf)
+        planned = self.plan_motion(
+            SpaceKind.SE2, self.base_lower, self.base_upper, conf.base, goal, clearance.is_free
+        )
+        if planned.path is None:
+            return StepFailure(f"no base path to {candidate.description} ({planned.failure})")
+        segment = Segment(index, str(action), "drive", BASE, planned.path)
+        end = ManipulationState(
+            conf=conf.with_base(goal),
+            object_poses=state.object_poses,  # type: ignore[arg-type]
+            held=state.held,
+            bindings={**state.bindings, **candidate.bindings},
+        )
+        return StepSuccess((segment,), end)
+
+    def pick_motion(
+        self,
+        label: str,
+        index: int,
+        obj: str,
+        data: PickData,
+        state: ManipulationState,
+        bindings: Mapping[str, object],
+        explain: Callable[[], list[Atom]],
+    ) -> StepSuccess | StepFailure:
+        """tucked -> pregrasp (planned), -> grasp (straight), take `obj`, -> raise (straight), -> tucked."""
+        held = Attachment(data.arm, obj, data.tool_to_object)
+        end = ManipulationState(
+            conf=state.conf,
+            object_poses=state.object_poses,
+            held=(*state.held, held),
+            bindings={**state.bindings, **bindings},
+        )
+        return self.manoeuvre(
+            PICK,
+            label,
+            index,
+            data.arm,
+            (data.q_pre, data.q_grasp, data.q_raise),
+            state,
+            lambda: self.load(state, (*state.held, held)),
+            end,
+            obj,
+            lambda message: StepFailure(f"pick {obj}: {message}", explain),
+        )
+
+    def putdown_motion(
+        self,
+        label: str,
+        index: int,
+        what: str,
+        obj: str,
+        data: PutdownData,
+        state: ManipulationState,
+        after: ManipulationState,
+        explain: Callable[[], list[Atom]],
+    ) -> StepSuccess | StepFailure:
+        """tucked -> above (planned), -> place (straight), let go, -> retreat (straight), -> tucked."""
+        return self.manoeuvre(
+            PUTDOWN,
+            label,
+            index,
+            data.arm,
+            (data.q_above, data.q_place, data.q_retreat),
+            state,
+            lambda: self.load(after),
+            after,
+            obj,
+            lambda message: StepFailure(f"{what}: {message}", explain),
+        )
+
+    def manoeuvre(
+        self,
+        kind: Manoeuvre,
+        label: str,
+        index: int,
+        arm: str,
+        poses: tuple[ArmConf, ArmConf, ArmConf],
+        state: ManipulationState,
+        load_after: Callable[[], None],
+        end: ManipulationState,
+        obj: str,
+        fail: Callable[[str], StepFailure],
+    ) -> StepSuccess | StepFailure:
+        """The arm's way out and back: tucked -> `poses[0]` (planned) -> `poses[1]` (straight) ->
+        the hand takes or lets go of `obj` (the scene as `load_after` sets it) -> `poses[2]`
+        (straight) -> tucked (planned). The cheap checks come first (both key poses, both straight
+        legs), the planner calls last."""
+        lower, upper = self.arm_bounds(arm)
+        conf = state.conf
+        res = self.settings.check_resolution
+        tucked = conf.arm(arm)
+        first, second, third = poses
+        self.load(state)
+        free_before = self.arm_valid(conf, arm)
+        for name, q in zip(kind.key_poses, (first, second), strict=True):
+            if not free_before(q):
+                return fail(f"{name} pose in collision")
+        if first_invalid(SpaceKind.JOINTS, (first, second), free_before, res) is not None:
+            return fail(f"{kind.straight[0]} blocked")
+        load_after()
+        free_after = self.arm_valid(conf, arm)
+        if first_invalid(SpaceKind.JOINTS, (second, third), free_after, res) is not None:
+            return fail(f"{kind.straight[1]} blocked")
+        self.load(state)
+        out = self.plan_motion(SpaceKind.JOINTS, lower, upper, tucked, first, free_before)
+        if out.path is None:
+            return fail(f"no arm path to {kind.out_to} ({out.failure})")
+        load_after()
+        back = self.plan_motion(SpaceKind.JOINTS, lower, upper, third, tucked, free_after)
+        if back.path is None:
+            return fail(f"no arm path back to {kind.back_to} ({back.failure})")
+        takes = {"attach": obj} if kind.takes else {"detach": obj}
+        segments = (
+            Segment(index, label, kind.segments[0], arm, out.path),
+            Segment(index, label, kind.segments[1], arm, (first, second), **takes),
+            Segment(index, label, kind.segments[2], arm, (second, third)),
+            Segment(index, label, kind.segments[3], arm, back.path),
+        )
+        return StepSuccess(segments, end)
+
+    @staticmethod
+    def after_putdown(
+        state: ManipulationState, obj: str, data: PutdownData, bindings: Mapping[str, object]
+    ) -> ManipulationState:
+        return ManipulationState(
+            conf=state.conf,
+            object_poses={**state.object_poses, obj: data.object_pose},
+            held=tuple(h for h in state.held if h.arm != data.arm),
+            bindings={**state.bindings, **bindings},
+        )
+
+
+def fold_first(start: Vector, goal: Vector) -> tuple[Vector, ...]:
+    """Two-leg detours between arm configurations, tried before a planner call: via the
+    configuration with one end's fold (shoulder, elbow and wrist pitch: how far and how low the
+    arm reaches) and the other end's turn (the other joints). From the tucked arm that is "turn
+    while folded, then unfold", towards it "fold, then turn": the hand stays high while it turns."""
+    if len(start) != len(FOLD_JOINTS_OF) or start == goal:
+        return ()
+
+    def mix(fold: Vector, turn: Vector) -> Vector:
+        return tuple(f if folding else t for f, t, folding in zip(fold, turn, FOLD_JOINTS_OF, strict=True))
+
+    return (mix(start, goal), mix(goal, start))

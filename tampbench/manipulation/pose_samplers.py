@@ -1,0 +1,496 @@
+"""The refiner's pose generators: base poses from which an object can be grasped or put down,
+side grasps of an object, and put-down locations on the table, each drawn by seed and ranked by the
+movables their key poses touch."""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Iterator, Sequence
+from typing import Any
+
+import numpy as np
+
+from tampbench.interface.refinement import Candidate
+from tampbench.manipulation import grasps
+from tampbench.manipulation.pose_references import (
+    grasp_ref,
+    placement_location,
+)
+from tampbench.manipulation.refinement_data import REACH_SEEDS, PickData, PutdownData
+from tampbench.manipulation.scene_toolkit import SceneToolkit
+from tampbench.manipulation.state import ManipulationState
+from tampbench.manipulation.table import resting_pose
+from tampbench.taskplan.pddl import GroundAction
+from tampbench.world.collision import Attachment
+from tampbench.world.robot import ArmConf
+from tampbench.world.transforms import Pose, invert, multiply, yaw_quat
+
+APPROACH_HALF_WIDTH = 0.09  # metres either side of a pending approach that put-downs keep clear
+BASE_CHUNK = 30  # raw base-pose draws whose nominal grasps are solved in one IK batch
+BEHIND = (0.12, 0.32)  # metres behind a side grasp where wrist and forearm pass low over the table
+# metres between a put-down location and an object still to be picked (or the goal's) that a put-down
+# keeps when it can: the hand (20 cm wide) comes at those from a side not yet known
+PENDING_CLEARANCE = 0.40
+
+
+class PoseSamplers(SceneToolkit):
+    """The pose generators of base poses, grasps and put-down locations."""
+
+    def _base_samples(
+        self,
+        state: ManipulationState,
+        obj: str | None,
+        placing: str | None,
+        target_ref: str,
+        user: GroundAction | None,
+        rng: np.random.Generator,
+        keep_clear: Sequence[tuple[tuple[float, float], tuple[float, float]]] = (),
+        later: frozenset[str] = frozenset(),
+        avoid: Sequence[tuple[float, float]] = (),
+    ) -> Iterator[tuple[tuple[int, int], Candidate]]:
+        """Base poses, each with its rank: the movables its nominal grasp (and, for a grasp, the
+        stretch behind it) runs into, those the plan does not pick later first. Raw samples are
+        drawn in chunks, and the IK of a chunk's nominal grasps solved in one batch."""
+        arms = self.scene.instance.arms
+        reach_ignore = self._reach_ignore(obj or placing)
+        failed = None if obj is None else self._failed_approach(state, obj)
+        for _ in range(0, self.settings.base_samples, BASE_CHUNK):
+            proposals = []
+            self.load(state)  # generators are lazy: refinement may have loaded another state
+            for _ in range(BASE_CHUNK):
+                if time.perf_counter() > self.deadline:
+                    return
+                arm = user.args[1] if user is not None else arms[int(rng.integers(len(arms)))]
+                bindings: dict[str, object] = {}
+                if obj is not None:
+                    focus = self.grasp_point(state, obj)
+                    bindings[f"_for_{target_ref}"] = state.object_poses[obj]
+                    bindings[f"_arm_{target_ref}"] = arm
+                else:
+                    loc = placement_location(target_ref)
+                    assert placing is not None and loc is not None
+                    focus_xy = self._bound_location(state, placing, loc)
+                    focus_xy = focus_xy or self._sample_location(state, placing, rng, keep_clear, avoid)
+                    if focus_xy is None:
+                        continue
+                    bindings[loc] = focus_xy
+                    instance = self.scene.instance
+                    focus = resting_pose(instance.table, instance.obj(placing), *focus_xy)[0]
+                facing = None
+                if failed is not None and len(proposals) % 2 == 0:
+                    facing = failed[0]  # the arm behind the failed grasp, so that it reaches it again
+                proposal = self._propose_base(focus, arm, state, rng, obj, facing)
+                if proposal is not None:
+                    proposals.append((arm, focus, bindings, *proposal))
+            answers = self.ik_many(
+                [self.arm_base(base, arm) for arm, _, _, base, _ in proposals],
+                [tool for *_, tool in proposals],
+                [REACH_SEEDS] * len(proposals),
+                rng,
+                random_seeds=1,
+            )
+            for (arm, focus, bindings, base, _), q in zip(proposals, answers, strict=True):
+                touched = self._settled_base(state, base, arm, q, reach_ignore, grasping=obj is not None)
+                if touched is None:
+                    continue
+                bindings[target_ref] = base
+                if obj is not None:
+                    arm_xy = self.arm_base(base, arm)[0]
+                    direction = math.atan2(focus[1] - arm_xy[1], focus[0] - arm_xy[0])
+                    touched |= self._behind_grasp(state, obj, direction)
+                yield (
+                    in_the_way(touched, later, self.goal_objects),
+                    Candidate(bindings, base, f"{target_ref}=({base[0]:.2f}, {base[1]:.2f}, {base[2]:.2f})"),
+                )
+
+    def _bound_location(self, state: ManipulationState, obj: str, loc: str) -> tuple[float, float] | None:
+        """The put-down location `loc` already stands for (a fixed one always), unless `obj` was
+        put down there before and picked up again: the plan moves it once more because that spot
+        did not serve (it stood in the way of a later pick), so the generator draws another."""
+        if loc in self.fixed_locations:
+            return self.fixed_locations[loc]
+        bound = state.bindings.get(loc)
+        last = state.object_poses.get(obj)
+        if bound is None or last is None:
+            return bound
+        if math.hypot(last[0][0] - bound[0], last[0][1] - bound[1]) < 1e-3:
+            return None
+        return bound
+
+    def ranked(self, samples: Iterator[tuple[Any, Candidate]]) -> Iterator[Candidate]:
+        """The pose generator's finite sample, in the configured order (by rank: a count of
+        movables in the way, or a tuple of such counts, smallest first)."""
+        wanted = self.settings.samples_per_reference
+        if self.settings.candidate_order == "random":
+            for count, (_, candidate) in enumerate(samples, start=1):
+                yield candidate
+                if count >= wanted:
+                    return
+            return
+        pool: list[tuple[Any, int, Candidate]] = []
+        for number, (touched, candidate) in enumerate(samples):
+            pool.append((touched, number, candidate))
+            if len(pool) >= wanted * self.settings.pool_factor:
+                break
+        for _, _, candidate in sorted(pool, key=lambda item: item[:2])[:wanted]:
+            yield candidate
+
+    def _behind_grasp(self, state: ManipulationState, obj: str, approach: float) -> set[str]:
+        """Movables resting where the wrist and forearm pass behind a side grasp of `obj` along
+        `approach`: within reach of the hand's half-width of the segment from 12 to 32 cm back."""
+        x, y = state.object_poses[obj][0][:2]
+        dx, dy = -math.cos(approach), -math.sin(approach)
+        a = (x + BEHIND[0] * dx, y + BEHIND[0] * dy)
+        b = (x + BEHIND[1] * dx, y + BEHIND[1] * dy)
+        return {
+            other
+            for other, ox, oy, radius in self._resting(state, obj)
+            if _segment_distance((ox, oy), a, b) < APPROACH_HALF_WIDTH + radius
+        }
+
+    def sample_base_near(
+        self,
+        focus: tuple[float, float, float],
+        arm: str,
+        state: ManipulationState,
+        rng: np.random.Generator,
+        reach_ignore: frozenset[str] | None = None,
+        obj: str | None = None,
+    ) -> tuple[tuple[float, float, float], set[str]] | None:
+        """A base pose facing `focus` and the movables its nominal grasp (of `obj`) touches."""
+        proposal = self._propose_base(focus, arm, state, rng, obj)
+        if proposal is None:
+            return None
+        base, tool = proposal
+        q = self.ik(self.arm_base(base, arm), tool, REACH_SEEDS, rng, random_seeds=1)
+        touched = self._settled_base(state, base, arm, q, reach_ignore)
+        return None if touched is None else (base, touched)
+
+    def _propose_base(
+        self,
+        focus: tuple[float, float, float],
+        arm: str,
+        state: ManipulationState,
+        rng: np.random.Generator,
+        obj: str | None,
+        facing: float | None = None,
+    ) -> tuple[tuple[float, float, float], Pose] | None:
+        """A base pose facing `focus` within bounds and free of the scene, with the nominal grasp
+        its arm must reach (a side grasp facing the arm); None when the draw fails. `facing`: an
+        approach direction the arm should lie behind (within 0.2 rad). A draw outside the bounds
+        costs nothing but arithmetic: up to `base_redraws` are drawn until one lies inside."""
+        lo, hi = self.settings.base_radius
+        g = self.scene.robot.geometry
+        side = 1.0 if arm == "left" else -1.0
+        ox, oy = g.arm_forward_offset, side * g.arm_lateral_offset
+        for _ in range(self.base_redraws):
+            distance = float(rng.uniform(lo, hi))
+            angle = float(rng.uniform(-math.pi, math.pi))
+            if facing is not None:
+                angle = facing + math.pi + float(rng.uniform(-0.2, 0.2))
+            arm_xy = (focus[0] + distance * math.cos(angle), focus[1] + distance * math.sin(angle))
+            yaw = math.atan2(focus[1] - arm_xy[1], focus[0] - arm_xy[0]) + float(rng.uniform(-0.3, 0.3))
+            base = (
+                arm_xy[0] - (ox * math.cos(yaw) - oy * math.sin(yaw)),
+                arm_xy[1] - (ox * math.sin(yaw) + oy * math.cos(yaw)),
+                yaw,
+            )
+            if all(
+                lo_ <= v <= hi_ for v, lo_, hi_ in zip(base, self.base_lower, self.base_upper, strict=False)
+            ):
+                break
+        else:
+            return None
+        if not self.free(state.conf.with_base(base)):
+            return None
+        approach = math.atan2(focus[1] - arm_xy[1], focus[0] - arm_xy[0])
+        return base, self.reach_tool(focus, approach, obj, state)
+
+    def _settled_base(
+        self,
+        state: ManipulationState,
+        base: tuple[float, float, float],
+        arm: str,
+        q: ArmConf | None,
+        reach_ignore: frozenset[str] | None,
+        grasping: bool = False,
+    ) -> set[str] | None:
+        """Reachable: the nominal grasp's IK answer `q` is free with movables ignored (scene as in
+        `state`); then the movables it touches. None when it is not. A base for grasping is
+        checked with `arm`'s hand empty, as it will be when it picks (the plan puts down what it
+        holds now before that)."""
+        if q is None:
+            return None
+        held = state.holding(arm)
+        if grasping and held is not None:
+            self.load(state, [h for h in state.held if h.arm != arm])
+            held = None
+        else:
+            self.load(state)
+        conf = state.conf.with_base(base)
+        ignore = self.movables if reach_ignore is None else reach_ignore
+        if held is not None:
+            ignore = ignore - {held.obj}
+        if not self.free(conf.with_arm(arm, q), ignore):
+            return None
+        return self._touched(conf.with_arm(arm, q))
+
+    def _sample_location(
+        self,
+        state: ManipulationState,
+        obj: str,
+        rng: np.random.Generator,
+        keep_clear: Sequence[tuple[tuple[float, float], tuple[float, float]]] = (),
+        avoid: Sequence[tuple[float, float]] = (),
+    ) -> tuple[float, float] | None:
+        """A put-down location for `obj` on the table, clear of the objects resting there now and
+        of the approaches `keep_clear` (segments the hand will sweep later): of 20 draws, one at
+        least PENDING_CLEARANCE from the points `avoid` (objects still to be picked) if any is,
+        and of those the one with the widest gap to its nearest neighbour (the 20 cm hand needs
+        room around it)."""
+        me = self.scene.instance.obj(obj)
+        base = state.conf.base
+        resting = self._resting(state, obj)
+        x_min, x_max, y_min, y_max = self.location_box(obj)
+        best: tuple[bool, float, tuple[float, float]] | None = None
+        for _ in range(20):
+            x = float(rng.uniform(x_min, x_max))
+            y = float(rng.uniform(y_min, y_max))
+            if math.hypot(x - base[0], y - base[1]) > self.settings.putdown_radius + 0.6:
+                continue
+            gap = min((math.hypot(x - ox, y - oy) - me.radius - r for _, ox, oy, r in resting), default=1.0)
+            if gap < self.settings.putdown_clearance:
+                continue
+            if any(_segment_distance((x, y), a, b) < me.radius + APPROACH_HALF_WIDTH for a, b in keep_clear):
+                continue
+            if any(math.hypot(x - rx, y - ry) < me.radius + APPROACH_HALF_WIDTH for rx, ry in self.reserved):
+                continue
+            apart = all(math.hypot(x - px, y - py) >= PENDING_CLEARANCE for px, py in avoid)
+            if best is None or (apart, gap) > best[:2]:
+                best = (apart, gap, (round(x, 4), round(y, 4)))
+        return None if best is None else best[2]
+
+    def _approach_yaws(
+        self, arm_base: Pose, focus: tuple[float, float, float], rng: np.random.Generator
+    ) -> Iterator[tuple[float, float]]:
+        direction = math.atan2(focus[1] - arm_base[0][1], focus[0] - arm_base[0][0])
+        spread = self.settings.approach_spread
+        for _ in range(self.settings.raw_samples):
+            yield (
+                direction + float(rng.uniform(-spread, spread)),
+                float(grasps.ROLLS[int(rng.integers(len(grasps.ROLLS)))]),
+            )
+
+    def _failed_grasp(
+        self, state: ManipulationState, obj: str, arm: str, grasp_ref: str, rng: np.random.Generator
+    ) -> Candidate | None:
+        """The grasp whose failure taught the facts the plan now deals with, when it still applies
+        (the object has not moved since) and this arm reaches it from here: after its obstructions
+        are removed it is the one grasp known to be clear of everything else, so it is offered
+        first, whichever arm the plan now picks with (the hand's pose decides what it touches)."""
+        value = self._failed_approach(state, obj)
+        if value is None:
+            return None
+        context = (arm, state.conf.base, state.object_poses[obj])
+        approach, roll = value
+        point = self.grasp_point(state, obj)
+        tool = grasps.side_grasp_tool_pose(point, approach, roll)
+        pregrasp = grasps.backed_off(tool, approach)
+        checked = self.checked_grasp(state, obj, arm, tool, pregrasp, REACH_SEEDS, rng)
+        if checked is None:
+            return None
+        return Candidate(
+            {grasp_ref: value, f"_for_{grasp_ref}": context},
+            checked[1],
+            f"{grasp_ref}: approach {approach:.2f} rad (the failed grasp, again)",
+        )
+
+    def _failed_approach(self, state: ManipulationState, obj: str) -> tuple[float, float] | None:
+        """(approach, roll) of the remembered failed grasp of `obj`, if `obj` is where it was then."""
+        grasp = grasp_ref(obj)
+        value, context = state.failed(grasp), state.failed(f"_for_{grasp}")
+        if value is None or context is None or context[2] != state.object_poses.get(obj):
+            return None
+        return value  # type: ignore[no-any-return]
+
+    def _grasp_samples(
+        self,
+        state: ManipulationState,
+        obj: str,
+        arm: str,
+        grasp_ref: str,
+        rng: np.random.Generator,
+        later: frozenset[str] = frozenset(),
+    ) -> Iterator[tuple[tuple[int, int], Candidate]]:
+        """Side grasps around the arm-to-object direction; IK of all raw samples in two batches
+        (grasps, then the pregrasps and raises of those that have one), then checked in order."""
+        arm_base = self.arm_base(state.conf.base, arm)
+        point = self.grasp_point(state, obj)
+        approaches = list(self._approach_yaws(arm_base, point, rng))
+        tools = [grasps.side_grasp_tool_pose(point, approach, roll) for approach, roll in approaches]
+        q_grasps = self.ik_many([arm_base], tools, [REACH_SEEDS] * len(tools), rng)
+        reached = [i for i, q in enumerate(q_grasps) if q is not None]
+        waypoints = [
+            pose
+            for i in reached
+            for pose in (grasps.backed_off(tools[i], approaches[i][0]), grasps.raised(tools[i]))
+        ]
+        q_ways = self.ik_many([arm_base], waypoints, [[q_grasps[i]] for i in reached for _ in (0, 1)], rng)
+        context = (arm, state.conf.base, state.object_poses[obj])
+        for k, i in enumerate(reached):
+            if time.perf_counter() > self.deadline:
+                return
+            q_pre, q_raise = q_ways[2 * k], q_ways[2 * k + 1]
+            if q_pre is None or q_raise is None:
+                continue
+            checked = self._grasp_checks(state, obj, arm, q_pre, q_grasps[i], q_raise)  # type: ignore[arg-type]
+            if checked is None:
+                continue
+            touched, data = checked
+            approach, roll = approaches[i]
+            yield (
+                in_the_way(touched | self._behind_grasp(state, obj, approach), later, self.goal_objects),
+                Candidate(
+                    {grasp_ref: (round(approach, 4), roll), f"_for_{grasp_ref}": context},
+                    data,
+                    f"{grasp_ref}: approach {approach:.2f} rad",
+                ),
+            )
+
+    def checked_grasp(
+        self,
+        state: ManipulationState,
+        obj: str,
+        arm: str,
+        tool: Pose,
+        pregrasp: Pose,
+        seeds: Sequence[ArmConf],
+        rng: np.random.Generator,
+    ) -> tuple[int, PickData] | None:
+        """IK for a grasp at `tool`, its pregrasp and its raise, checked against everything but the
+        other movables; with how many movables its poses touch. None when any check fails."""
+        arm_base = self.arm_base(state.conf.base, arm)
+        q_grasp = self.ik(arm_base, tool, seeds, rng)
+        if q_grasp is None:
+            return None
+        q_pre, q_raise = self.ik_many([arm_base], [pregrasp, grasps.raised(tool)], [[q_grasp]] * 2, rng)
+        if q_pre is None or q_raise is None:
+            return None
+        checked = self._grasp_checks(state, obj, arm, q_pre, q_grasp, q_raise)
+        return None if checked is None else (len(checked[0]), checked[1])
+
+    def _grasp_checks(
+        self, state: ManipulationState, obj: str, arm: str, q_pre: ArmConf, q_grasp: ArmConf, q_raise: ArmConf
+    ) -> tuple[set[str], PickData] | None:
+        """A grasp's poses checked against everything but the other movables, with the movables
+        they touch; None when a check fails."""
+        robot = self.scene.robot
+        others = self.generator_ignore(obj)
+        self.load(state)
+        if not (
+            self.free(state.conf.with_arm(arm, q_pre), others)
+            and self.free(state.conf.with_arm(arm, q_grasp), others)
+        ):
+            return None
+        robot.set_conf(state.conf.with_arm(arm, q_grasp))
+        tool_to_object = multiply(invert(robot.tool_pose(arm)), state.object_poses[obj])
+        self.load(state, (*state.held, Attachment(arm, obj, tool_to_object)))
+        if not self.free(state.conf.with_arm(arm, q_raise), others):
+            return None
+        touched = self._touched(state.conf.with_arm(arm, q_raise), obj)
+        self.load(state)
+        touched |= self._touched(state.conf.with_arm(arm, q_pre), obj)
+        touched |= self._touched(state.conf.with_arm(arm, q_grasp), obj)
+        return touched, PickData(arm, q_pre, q_grasp, q_raise, tool_to_object)
+
+    def _placement_samples(
+        self,
+        state: ManipulationState,
+        obj: str,
+        arm: str,
+        held: Attachment,
+        loc: str,
+        location: tuple[float, float],
+        rng: np.random.Generator,
+    ) -> Iterator[tuple[int, Candidate]]:
+        """Put-downs of the held `obj` at `location` from approaches around the arm-to-location
+        direction; IK of all raw samples in two batches (places, then the raises and retreats of
+        those that have one), then checked in order, as `_grasp_samples` does."""
+        robot = self.scene.robot
+        instance = self.scene.instance
+        arm_base = self.arm_base(state.conf.base, arm)
+        center = resting_pose(instance.table, instance.obj(obj), *location)[0]
+        others = self.movables - {obj}
+        # rotate the held object about its axis so that the gripper approaches along each approach
+        held_approach = _approach_of(invert(held.tool_to_object))
+        approaches = [approach for approach, _roll in self._approach_yaws(arm_base, center, rng)]
+        tools = [
+            multiply((center, yaw_quat(approach - held_approach)), invert(held.tool_to_object))
+            for approach in approaches
+        ]
+        q_places = self.ik_many([arm_base], tools, [REACH_SEEDS] * len(tools), rng)
+        reached = [i for i, q in enumerate(q_places) if q is not None]
+        waypoints = [
+            pose
+            for i in reached
+            for pose in (grasps.raised(tools[i]), grasps.backed_off(tools[i], _approach_of(tools[i])))
+        ]
+        q_ways = self.ik_many([arm_base], waypoints, [[q_places[i]] for i in reached for _ in (0, 1)], rng)
+        for k, i in enumerate(reached):
+            if time.perf_counter() > self.deadline:
+                return
+            q_place, q_above, q_retreat = q_places[i], q_ways[2 * k], q_ways[2 * k + 1]
+            if q_place is None or q_above is None or q_retreat is None:
+                continue
+            approach = approaches[i]
+            self.load(state)
+            if not (
+                self.free(state.conf.with_arm(arm, q_above), others)
+                and self.free(state.conf.with_arm(arm, q_place), others)
+            ):
+                continue
+            robot.set_conf(state.conf.with_arm(arm, q_place))
+            placed = multiply(robot.tool_pose(arm), held.tool_to_object)
+            rest = [h for h in state.held if h.arm != arm]
+            self.load(state, rest)
+            self.scene.world.set_pose(obj, placed)
+            if not self.free(state.conf.with_arm(arm, q_retreat), others):
+                continue
+            touched = self._touched(state.conf.with_arm(arm, q_retreat), obj)
+            self.load(state)
+            touched |= self._touched(state.conf.with_arm(arm, q_above), obj)
+            touched |= self._touched(state.conf.with_arm(arm, q_place), obj)
+            yield (
+                len(touched),
+                Candidate(
+                    {f"gpd_{obj}_{loc}": round(approach, 4)},
+                    PutdownData(arm, q_above, q_place, q_retreat, placed),
+                    f"put {obj} at {loc}: approach {approach:.2f} rad",
+                ),
+            )
+
+
+def in_the_way(touched: set[str], later: frozenset[str], goals: frozenset[str]) -> tuple[int, int, int]:
+    """A candidate's rank: whether a goal's object is in its way (every other pick is there to
+    clear the goal's way, so that is a cycle), then the movables in its way that the plan does not
+    pick up later anyway, then those it does (a pose in the way of removals the plan makes
+    already costs no new one)."""
+    return int(bool(touched & goals)), len(touched - later - goals), len(touched & later)
+
+
+def _segment_distance(point: tuple[float, float], a: tuple[float, float], b: tuple[float, float]) -> float:
+    """Distance from `point` to the segment a-b in the plane."""
+    ax, ay = b[0] - a[0], b[1] - a[1]
+    length2 = ax * ax + ay * ay
+    along = ((point[0] - a[0]) * ax + (point[1] - a[1]) * ay) / length2 if length2 else 0.0
+    t = max(0.0, min(1.0, along))
+    return math.hypot(point[0] - (a[0] + t * ax), point[1] - (a[1] + t * ay))
+
+
+def _approach_of(tool: Pose) -> float:
+    """The yaw of a tool frame's z axis (its approach direction) projected on the floor."""
+    x, y, z, w = tool[1]
+    zx = 2 * (x * z + w * y)
+    zy = 2 * (y * z - w * x)
+    return math.atan2(zy, zx)
