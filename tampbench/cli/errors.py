@@ -62,3 +62,18 @@ def silence() -> None:
     if context is not None:
         root = context.find_root()
         root.obj = {**(root.obj or {}), "verbosity": -1}
+
+
+def finish_experiment(result: Any, as_json: bool, resume: str) -> None:
+    """The end of `run` and `sweep`: every planned run's row as one JSON document with --json; exit 3
+    (with the one line that names them) when runs are left without a result, or when some run
+    crashed or ended unexplained."""
+    import json
+
+    from tampbench.errors import RunsIncompleteError
+
+    if as_json:
+        click.echo(json.dumps([record.to_dict() for record in result.records], indent=2))
+    if result.missing:
+        raise RunsIncompleteError(result.missing_message(resume))
+    exit_for_failures(result.records)

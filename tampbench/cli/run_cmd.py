@@ -2,13 +2,12 @@
 
 from __future__ import annotations
 
-import json
 import statistics
 from pathlib import Path
 
 import click
 
-from tampbench.cli.errors import exit_for_failures, reports_errors, say, silence
+from tampbench.cli.errors import finish_experiment, reports_errors, say, silence
 
 
 @click.command()
@@ -42,7 +41,7 @@ def run(
     disk); 2 for bad input."""
     from tampbench.cli.progress import RunLines
     from tampbench.config.run_config import load_run_config
-    from tampbench.errors import ConfigError, RunsIncompleteError
+    from tampbench.errors import ConfigError
     from tampbench.execution.executors import local_executor
     from tampbench.execution.experiment import Experiment
 
@@ -69,11 +68,7 @@ def run(
     result = experiment.run(RunLines(run_config))
     say(summary_table(result.records, len(result.requests)), level=0)
     say(f"results: {result.folder / 'runs.csv'}", level=0)
-    if as_json:
-        click.echo(json.dumps([record.to_dict() for record in result.records], indent=2))
-    if result.missing:
-        raise RunsIncompleteError(result.missing_message(resume))
-    exit_for_failures(result.records)
+    finish_experiment(result, as_json, resume)
 
 
 def summary_table(records: list, planned: int | None = None) -> str:  # type: ignore[type-arg]

@@ -2,14 +2,13 @@
 
 from __future__ import annotations
 
-import json
 import os
 from pathlib import Path
 from typing import Any
 
 import click
 
-from tampbench.cli.errors import exit_for_failures, reports_errors, say, silence
+from tampbench.cli.errors import finish_experiment, reports_errors, say, silence
 
 
 def _credential(flag: str, text: str) -> Any:
@@ -88,7 +87,7 @@ def sweep(
     2 for bad input."""
     from tampbench.cli.progress import SweepProgress
     from tampbench.config.sweep_config import load_sweep
-    from tampbench.errors import ConfigError, RunsIncompleteError
+    from tampbench.errors import ConfigError
     from tampbench.execution.dask_access import check_scheduler_address, dask_security
     from tampbench.execution.executors import dask_executor, local_executor
     from tampbench.execution.experiment import Experiment
@@ -123,8 +122,4 @@ def sweep(
     without = f", {len(result.missing)} without a result" if result.missing else ""
     solved = sum(r.solved for r in result.records)
     say(f"done: {solved}/{len(result.requests)} solved{without}; tampbench report {result.folder}", level=0)
-    if as_json:
-        click.echo(json.dumps([record.to_dict() for record in result.records], indent=2))
-    if result.missing:
-        raise RunsIncompleteError(result.missing_message(resume))
-    exit_for_failures(result.records)
+    finish_experiment(result, as_json, resume)

@@ -63,6 +63,15 @@ def validate(
         scene.close()
 
 
+def holds(target: str) -> Callable[[dict[str, Pose], dict[str, Attachment]], str | None]:
+    """The goal check of a pick-the-target problem: `target` is in a hand at the end."""
+
+    def check(poses: dict[str, Pose], held: dict[str, Attachment]) -> str | None:
+        return None if target in held else f"the target `{target}` is not held at the end"
+
+    return check
+
+
 class ReplayError(Exception):
     """The trajectory cannot be replayed: a jump, a bad grasp or a bad release."""
 

@@ -227,3 +227,18 @@ def build_table_scene(
         world.close()
         raise
     return Scene(world, robot, ik, checker, instance, camera_yaw)
+
+
+def cylinders_on_table(instance: Any, margin: float = 0.004) -> Scene:
+    """The scene of an instance that is upright cylinders on one table (`table`, `objects`, the
+    `target` coloured, `robot_start`, `torso_height` if any): the cluttered table's, and a plugin's
+    of the same kind."""
+
+    def add_bodies(world: World) -> None:
+        add_table(world, instance.table)
+        for obj in instance.objects:
+            rgba = TARGET_RGBA if obj.name == getattr(instance, "target", None) else OBJECT_RGBA
+            pose = resting_pose(instance.table, obj, obj.x, obj.y)
+            world.add_cylinder(obj.name, obj.radius, obj.height, pose, movable=True, rgba=rgba)
+
+    return build_table_scene(instance, margin, add_bodies)

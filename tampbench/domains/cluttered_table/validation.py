@@ -10,7 +10,7 @@ from tampbench.domains.cluttered_table.model import initial_problem
 from tampbench.domains.cluttered_table.scene import build_scene
 from tampbench.domains.cluttered_table.spec import ClutteredTableInstance
 from tampbench.interface.trajectory import Segment
-from tampbench.manipulation.replay import ValidationReport
+from tampbench.manipulation.replay import ValidationReport, holds
 from tampbench.manipulation.replay import validate as validate_replay
 from tampbench.motion.query import CHECK_RESOLUTION
 from tampbench.taskplan.pddl import GroundAction
@@ -22,9 +22,6 @@ def validate(
     segments: Sequence[Segment],
     resolution: float = CHECK_RESOLUTION,
 ) -> ValidationReport:
-    def target_held(poses: object, held: dict[str, object]) -> str | None:
-        return None if instance.target in held else f"the target `{instance.target}` is not held at the end"
-
     return validate_replay(
         instance,
         plan,
@@ -32,5 +29,5 @@ def validate(
         resolution,
         problem_of=initial_problem,
         scene_of=build_scene,
-        goal_check=target_held,
+        goal_check=holds(instance.target),
     )
