@@ -161,3 +161,45 @@ def test_the_validator_refuses_a_stack_taller_than_the_tray_allows() -> None:
                 assert "tops a stack" in (problem or "") and "at most 0.25 m" in (problem or "")
     finally:
         scene.close()
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_a_tray_lift_keeps_the_right_hand_on_the_rim_as_the_validator_asks(seed: int) -> None:
+    """The refiner's two-hand lift never lets the right hand slip on the rim by more than half
+    of what the validator allows, between its waypoints too (joint-space lines curve the hands
+    apart: 1.2 cm on seed 0 before the waypoints)."""
+    import time
+
+    import numpy as np
+
+    from tampbench.domains.dinner_layout.refiner import DinnerRefiner
+    from tampbench.domains.dinner_layout.validation import GRIP_SLIP
+    from tampbench.interface.trajectory import BOTH
+    from tampbench.manipulation.refinement_data import RefinerSettings
+    from tampbench.motion.registry import MOTION_PLANNERS
+    from tampbench.world.transforms import invert, multiply
+
+    scene = build_scene(instance({"pairs": 2}, seed))
+    try:
+        refiner = DinnerRefiner(
+            scene, MOTION_PLANNERS.make("ompl-rrtconnect"), RefinerSettings(), time.perf_counter() + 60
+        )
+        state = refiner.initial_state()
+        lift = next(refiner._tray_lifts(state, np.random.default_rng(seed))).data
+        conf = state.conf.with_arm("left", lift.grasp[0]).with_arm("right", lift.grasp[1])
+        path = [np.array(conf.part(BOTH)), *(np.array(q) for q in lift.lift_path)]
+        robot = scene.robot
+
+        def grip(q: np.ndarray) -> tuple[float, ...]:
+            robot.set_conf(conf.with_part(BOTH, tuple(q)))
+            return multiply(invert(robot.tool_pose("left")), robot.tool_pose("right"))[0]
+
+        start = grip(path[0])
+        slips = [
+            math.dist(grip(a + (b - a) * k / 50), start)
+            for a, b in zip(path, path[1:], strict=False)
+            for k in range(51)
+        ]
+        assert max(slips) <= GRIP_SLIP / 2 + 1e-4
+    finally:
+        scene.close()

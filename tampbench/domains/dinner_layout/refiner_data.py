@@ -40,6 +40,9 @@ class TrayData:
     pre: tuple[ArmConf, ArmConf]
     grasp: tuple[ArmConf, ArmConf]
     carried: tuple[Attachment, ...]  # the tray and the pieces on it, held by the left hand
+    # both arms' (14 joints) waypoints from the grasp up to `lift`, that one included: enough of
+    # them that the hands keep their grip on the rim between them (`TwoHandMoves`)
+    lift_path: tuple[tuple[float, ...], ...] = ()
 
 
 @dataclass(frozen=True)
@@ -47,6 +50,7 @@ class TrayDownData:
     down: tuple[ArmConf, ArmConf]
     release: tuple[ArmConf, ArmConf]
     poses: dict[str, Pose]  # where the tray and its pieces come to rest
+    down_path: tuple[tuple[float, ...], ...] = ()  # both arms' waypoints down to `down`, as `lift_path`
 
 
 @dataclass(frozen=True)

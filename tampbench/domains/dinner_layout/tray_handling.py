@@ -3,8 +3,9 @@ setting it down (the pose generators and motions of `lift-tray` and `set-tray-do
 
 from __future__ import annotations
 
+import math
 import time
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 
 import numpy as np
 
@@ -15,6 +16,7 @@ from tampbench.domains.dinner_layout.scene import (
     tray_handles,
 )
 from tampbench.domains.dinner_layout.spec import DinnerInstance
+from tampbench.domains.dinner_layout.validation import GRIP_SLIP
 from tampbench.interface.refinement import Candidate, StepFailure, StepSuccess
 from tampbench.interface.trajectory import BOTH, Segment
 from tampbench.manipulation import grasps
@@ -26,6 +28,9 @@ from tampbench.taskplan.pddl import GroundAction
 from tampbench.world.collision import Attachment
 from tampbench.world.robot import RobotConf
 from tampbench.world.transforms import invert, multiply, planar_pose
+
+TWO_HAND_SPLITS = (1, 2, 4, 8)  # waypoints tried for a lift or a lowering, fewest first
+GRIP_SAMPLES = 20  # states checked on each piece of it for the grip
 
 
 class TrayHandling:
@@ -81,15 +86,18 @@ class TrayHandling:
                 if q is None:
                     break
                 pre = self.shared.ik(arm_base, grasps.raised(tool, grasps.APPROACH_DISTANCE), [q], rng)
-                up = self.shared.ik(arm_base, grasps.raised(tool, TRAY_LIFT), [q], rng)
-                if pre is None or up is None:
+                if pre is None:
                     break
-                confs.append((pre, q, up))
+                confs.append((pre, q))
             if len(confs) < 2:
                 continue
-            (pre_l, q_l, up_l), (pre_r, q_r, up_r) = confs
-            self.shared.load(state)
+            (pre_l, q_l), (pre_r, q_r) = confs
             grasping = state.conf.with_arm("left", q_l).with_arm("right", q_r)
+            lift_path = self._two_hand_path(grasping, TRAY_LIFT, rng)
+            if lift_path is None:
+                continue
+            up_l, up_r = lift_path[-1][:7], lift_path[-1][7:]
+            self.shared.load(state)
             if not (
                 self.shared.free(state.conf.with_arm("left", pre_l))
                 and self.shared.free(grasping.with_arm("right", pre_r))
@@ -114,7 +122,7 @@ class TrayHandling:
             found += 1
             yield Candidate(
                 {"tray_lift": found},
-                TrayData((up_l, up_r), (pre_l, pre_r), (q_l, q_r), carried),
+                TrayData((up_l, up_r), (pre_l, pre_r), (q_l, q_r), carried, lift_path),
                 f"tray taken at its front rim ({len(carried) - 1} pieces on it)",
             )
 
@@ -126,26 +134,26 @@ class TrayHandling:
         rng = np.random.default_rng(0)
         robot = self.scene.robot
         robot.set_conf(state.conf)
-        downs, releases = [], []
-        for arm in ("left", "right"):
+        down_path = self._two_hand_path(state.conf, -TRAY_LIFT, rng)
+        if down_path is None:
+            return
+        downs = [down_path[-1][:7], down_path[-1][7:]]
+        down_conf = state.conf.with_arm("left", downs[0]).with_arm("right", downs[1])
+        robot.set_conf(down_conf)
+        releases = []
+        for arm, q_down in zip(("left", "right"), downs, strict=True):
             arm_base = self.shared.arm_base(state.conf.base, arm)
-            tool = robot.tool_pose(arm)
-            lowered = grasps.raised(tool, -TRAY_LIFT)
-            q_down = self.shared.ik(arm_base, lowered, [state.conf.arm(arm)], rng)
-            if q_down is None:
-                return
-            q_release = self.shared.ik(arm_base, grasps.raised(lowered, RELEASE_LIFT), [q_down], rng)
+            lifted = grasps.raised(robot.tool_pose(arm), RELEASE_LIFT)
+            q_release = self.shared.ik(arm_base, lifted, [q_down], rng)
             if q_release is None:
                 return
-            downs.append(q_down)
             releases.append(q_release)
-        down_conf = state.conf.with_arm("left", downs[0]).with_arm("right", downs[1])
         robot.set_conf(down_conf)
         left_tool = robot.tool_pose("left")
         poses = {h.obj: multiply(left_tool, h.tool_to_object) for h in carried}
         yield Candidate(
             {"tray_down": state.conf.base},
-            TrayDownData((downs[0], downs[1]), (releases[0], releases[1]), poses),
+            TrayDownData((downs[0], downs[1]), (releases[0], releases[1]), poses, down_path),
             "tray lowered onto the table",
         )
 
@@ -185,12 +193,12 @@ class TrayHandling:
             ]
             conf = conf.with_arm(arm, data.grasp[k])
         self.shared.load(state, (*state.held, *data.carried))
-        both = (conf.part(BOTH), (*data.lift[0], *data.lift[1]))
+        both = (conf.part(BOTH), *(data.lift_path or ((*data.lift[0], *data.lift[1]),)))
         if not self._straight(conf, BOTH, *both):
             return StepFailure("lift-tray: the lift is blocked", segments=tuple(segments))
         segments.append(Segment(index, label, "lift", BOTH, both))
         end = ManipulationState(
-            conf.with_part(BOTH, both[1]),
+            conf.with_part(BOTH, both[-1]),
             state.object_poses,
             (*state.held, *data.carried),
             {**state.bindings, **candidate.bindings},
@@ -205,9 +213,10 @@ class TrayHandling:
         conf = state.conf
         self.shared.load(state)
         lowered = (*data.down[0], *data.down[1])
-        if not self._straight(conf, BOTH, conf.part(BOTH), lowered):
+        path = (conf.part(BOTH), *(data.down_path or (lowered,)))
+        if not self._straight(conf, BOTH, *path):
             return StepFailure("set-tray-down: the lowering is blocked")
-        segments = [Segment(index, label, "lower", BOTH, (conf.part(BOTH), lowered), detach=TRAY)]
+        segments = [Segment(index, label, "lower", BOTH, path, detach=TRAY)]
         conf = conf.with_part(BOTH, lowered)
         carried = {h.obj for h in state.held if h.arm == "left"}
         after = ManipulationState(
@@ -247,14 +256,52 @@ class TrayHandling:
             tuple(segments), ManipulationState(conf, after.object_poses, after.held, after.bindings)
         )
 
-    def _straight(
-        self, conf: RobotConf, part: str, start: tuple[float, ...], goal: tuple[float, ...]
-    ) -> bool:
+    def _two_hand_path(
+        self, conf: RobotConf, rise: float, rng: np.random.Generator
+    ) -> tuple[tuple[float, ...], ...] | None:
+        """Both hands (at `conf`) moved `rise` metres straight up (down when negative) together:
+        the 14-joint waypoints, as few as keep the right hand within half the validator's
+        GRIP_SLIP of where it holds the rim relative to the left all along the way (joint-space
+        lines between IK answers curve the hands apart); None when no split does."""
+        robot = self.scene.robot
+        robot.set_conf(conf)
+        tools = {arm: robot.tool_pose(arm) for arm in ("left", "right")}
+        grip = multiply(invert(tools["left"]), tools["right"])[0]
+        for pieces in TWO_HAND_SPLITS:
+            path, previous = [], {arm: conf.arm(arm) for arm in ("left", "right")}
+            for i in range(1, pieces + 1):
+                for arm in ("left", "right"):
+                    arm_base = self.shared.arm_base(conf.base, arm)
+                    target = grasps.raised(tools[arm], rise * i / pieces)
+                    q = self.shared.ik(arm_base, target, [previous[arm]], rng)
+                    if q is None:
+                        return None
+                    previous[arm] = q
+                path.append((*previous["left"], *previous["right"]))
+            if self._keeps_grip(conf, (conf.part(BOTH), *path), grip):
+                return tuple(path)
+        return None
+
+    def _keeps_grip(self, conf: RobotConf, path: Sequence[tuple[float, ...]], grip: Sequence[float]) -> bool:
+        """Whether the right tool stays within GRIP_SLIP / 2 of `grip` (its position in the left
+        tool's frame) along the joint-space lines of `path`."""
+        robot = self.scene.robot
+        for start, goal in zip(path, path[1:], strict=False):
+            a, b = np.array(start), np.array(goal)
+            for k in range(1, GRIP_SAMPLES + 1):
+                robot.set_conf(conf.with_part(BOTH, tuple(a + (b - a) * k / GRIP_SAMPLES)))
+                now = multiply(invert(robot.tool_pose("left")), robot.tool_pose("right"))[0]
+                if math.dist(now, grip) > GRIP_SLIP / 2:
+                    return False
+        return True
+
+    def _straight(self, conf: RobotConf, part: str, *path: tuple[float, ...]) -> bool:
+        """Whether the joint-space lines through `path` are free for `part` at `conf`."""
         checker = self.scene.checker
         return (
             first_invalid(
                 SpaceKind.JOINTS,
-                (start, goal),
+                path,
                 lambda q: checker.is_free(conf.with_part(part, q)),
                 self.settings.check_resolution,
             )
