@@ -7,9 +7,8 @@ Inverse Kinematics Using Subproblem Decomposition", 2022). The chain's axes and 
 `PandaKinematics` (pybullet_data's `panda.urdf`), so it is the arm pybullet simulates.
 
 `solve` answers like the damped-least-squares solver it replaced: for each seed in order, q7 is
-the seed's own, and the answer is the solution within the joint limits nearest that seed, looked
-for also at a few q7 values around it (`Q7_AROUND`); the first seed with one wins. A target no
-seed reaches is tried at `Q7_GRID` more values of q7.
+the seed's own, and the answer is the solution within the joint limits nearest that seed; the
+first seed with one wins. A target no seed reaches is tried at `Q7_GRID` more values of q7.
 """
 
 from __future__ import annotations
@@ -24,10 +23,6 @@ from tampbench.world.panda_kinematics import PandaKinematics, panda_kinematics
 
 Q7_STEPS = 512  # q7 values per 2*pi at which the reversed chain is built (and cached): 12 mrad apart
 Q7_GRID = 12  # more values of q7 tried, evenly over its range, for a target no seed's q7 reaches
-# around the seed's q7, the answer nearest the seed is sought at these offsets too (radians), then
-# at half of them around the best: answers nearer the seeds (median L1 distance 1.92 rad against
-# 2.53 at the seed's q7 alone, measured over the reach seeds of dense-table grasps)
-Q7_AROUND = (-0.4, 0.4)
 TURN = 2 * math.pi
 STEPS_PER_RADIAN = Q7_STEPS / TURN
 NONE = np.empty((0, 7))
@@ -103,26 +98,12 @@ class PandaAnalyticIK:
         for seed in seeds:
             found = self._at(rotation, back, float(seed[6]))
             if len(found):
-                return self._nearest_around(rotation, back, seed, found)
+                return found[int(np.abs(found - seed).sum(axis=1).argmin())]
         found = np.concatenate([self._at(rotation, back, q7) for q7 in self._grid])
         if not len(found):
             return None
         nearest = seeds[0] if len(seeds) else (self.lower + self.upper) / 2
         return found[int(np.abs(found - nearest).sum(axis=1).argmin())]
-
-
-    def _nearest_around(
-        self, rotation: np.ndarray, back: np.ndarray, seed: np.ndarray, found: np.ndarray
-    ) -> np.ndarray:
-        """The solution nearest `seed` (L1) over its own q7 (`found`), the q7 values Q7_AROUND
-        it, then half those offsets around the best of them."""
-        best = found[int(np.abs(found - seed).sum(axis=1).argmin())]
-        for offsets in (Q7_AROUND, tuple(o / 2 for o in Q7_AROUND)):
-            centre = float(best[6])
-            near = [self._at(rotation, back, centre + offset) for offset in offsets]
-            candidates = np.concatenate([best[None, :], *near])
-            best = candidates[int(np.abs(candidates - seed).sum(axis=1).argmin())]
-        return best
 
 
 @lru_cache(maxsize=1)
