@@ -298,9 +298,15 @@ def _html(markdown_text: str, title: str) -> str:
     import markdown
 
     body = markdown.markdown(markdown_text, extensions=["tables"])
+    # a wide table scrolls inside its own box rather than pushing the page past the window's edge
+    body = body.replace("<table>", "<div class='scroll'><table>").replace("</table>", "</table></div>")
     style = (
-        "body{font-family:sans-serif;max-width:1200px;margin:2em auto}table{border-collapse:collapse;"
-        "font-size:12px}td,th{border:1px solid #ccc;padding:3px 6px}img{max-width:600px;margin:4px}"
+        "body{font-family:sans-serif;max-width:1200px;margin:2em auto;padding:0 1em;line-height:1.4;"
+        "color:#222}h1{font-size:1.6em}h2{font-size:1.25em;margin-top:1.6em;border-bottom:1px solid #ddd}"
+        ".scroll{overflow-x:auto;max-width:100%;margin:0.5em 0}table{border-collapse:collapse;"
+        "font-size:12px}td,th{border:1px solid #ccc;padding:3px 6px;white-space:nowrap}"
+        "th{background:#f3f3f3}tr:nth-child(even) td{background:#fafafa}code{word-break:break-all}"
+        "img{max-width:100%;height:auto;margin:6px 0;display:block}"
     )
     return (
         f"<!doctype html><html><head><meta charset='utf-8'><title>{html.escape(title)}</title>"

@@ -14,6 +14,7 @@ from pathlib import Path
 import pandas as pd
 
 from tampbench.report.paired import Paired, group_label
+from tampbench.report.plot_layout import layout
 
 OUTCOME_ORDER = ["solved", "timeout", "motion-failed", "memout", "crash"]
 
@@ -25,18 +26,6 @@ def _pyplot():  # type: ignore[no-untyped-def]
     import matplotlib.pyplot as plt
 
     return plt
-
-
-def series_labels(frame: pd.DataFrame) -> pd.Series:
-    """A legend label per row of `frame` (runs or aggregate rows) from the parts that differ."""
-    parts = ["problem", "series", "combo"]
-    varying = [p for p in parts if frame[p].nunique() > 1] or ["combo"]
-    text = frame[varying].astype(str)
-    labels = {  # each distinct combination of the parts once, not once per run
-        key: " · ".join(v for v in (key if isinstance(key, tuple) else (key,)) if v)
-        for key in text.drop_duplicates().itertuples(index=False, name=None)
-    }
-    return pd.Series([labels[key] for key in text.itertuples(index=False, name=None)], index=frame.index)
 
 
 def coverage_plot(frame: pd.DataFrame, path: Path) -> Path:
@@ -78,22 +67,55 @@ def _lines_over_objects(
     path: Path,
     ylim: tuple[float, float] | None = None,
 ) -> Path:
-    """One line per series over the number of objects, with bars from `low` to `high`."""
+    """`value` with bars from `low` to `high`: one line per series over what the data varies
+    (`plot_layout.layout`: the number of objects, or a swept parameter), each line shifted a little
+    so that equal points stay visible; or, where nothing varies within a series, one bar per
+    problem, variant and combination."""
     plt = _pyplot()
-    figure, axes = plt.subplots(figsize=(6, 4))
-    for label, points in rows.assign(label=series_labels(rows)).groupby("label", sort=True):
-        points = points.sort_values("n_objects")
+    shape = layout(rows)
+    points = shape.points
+    if shape.kind == "bars":
+        figure, axes = plt.subplots(figsize=(max(6.0, 0.9 * len(points) + 2.5), 4.5))
         errors = [points[value] - points[low], points[high] - points[value]]
-        axes.errorbar(points["n_objects"], points[value], yerr=errors, marker="o", capsize=3, label=label)
-    axes.set_xlabel("objects")
-    axes.set_ylabel(ylabel)
+        colours = [f"C{i % 10}" for i in range(len(points))]
+        axes.bar(points["x"], points[value], yerr=errors, capsize=3, color=colours)
+        axes.set_xticks(list(points["x"]), [_wrap(label) for label in points["label"]], fontsize=7)
+        axes.set_title(f"{title.split(' vs. ')[0]} per problem and combination")
+    else:
+        groups = list(points.groupby("label", sort=True))
+        figure, axes = plt.subplots(figsize=(7, 4.5 + 0.22 * len(groups)))
+        span = float(points["x"].max() - points["x"].min()) if len(points) else 0.0
+        for i, (label, series) in enumerate(groups):
+            series = series.sort_values("x")
+            shift = (i - (len(groups) - 1) / 2) * 0.012 * span
+            errors = [series[value] - series[low], series[high] - series[value]]
+            axes.errorbar(series["x"] + shift, series[value], yerr=errors, marker="o", capsize=3, label=label)
+        xs = sorted(points["x"].unique())
+        if 0 < len(xs) <= 12:
+            axes.set_xticks(xs, [f"{x:g}" for x in xs])
+        axes.set_xlabel(shape.x_name)
+        axes.set_title(
+            title.replace("number of objects", shape.x_name) if shape.x_name != "objects" else title
+        )
+        if len(points):  # below the axes, where it hides no point
+            axes.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.14), frameon=False)
+    axes.set_ylabel(ylabel, fontsize=9)
     if ylim is not None:
         axes.set_ylim(*ylim)
     axes.grid(alpha=0.3)
-    if len(rows):
-        axes.legend(fontsize=7)
-    axes.set_title(title)
     return _save(figure, plt, path)
+
+
+def _wrap(label: str, width: int = 22) -> str:
+    """A bar's label over lines of about `width` characters, broken at its parts."""
+    lines, line = [], ""
+    for word in label.replace(" · ", " ·\n").replace(": ", ":\n").split("\n"):
+        if line and len(line) + len(word) > width:
+            lines.append(line)
+            line = word
+        else:
+            line += word
+    return "\n".join([*lines, line])
 
 
 def solved_rate_plot(rows: pd.DataFrame, path: Path) -> Path:
@@ -124,20 +146,20 @@ def time_vs_objects_plot(rows: pd.DataFrame, path: Path) -> Path:
 
 
 def updates_vs_objects_plot(frame: pd.DataFrame, path: Path) -> Path:
-    plt = _pyplot()
-    figure, axes = plt.subplots(figsize=(6, 4))
+    """Median state updates of the solved runs, per series, drawn as the other "vs." plots."""
     solved = frame[frame["solved"]]
-    solved = solved.assign(label=series_labels(solved)) if len(solved) else solved.assign(label=[])
-    for label, runs in solved.groupby("label", sort=True):
-        medians = runs.groupby("n_objects")["state_updates"].median()
-        axes.plot(medians.index, medians.values, marker="s", label=label)
-    axes.set_xlabel("objects")
-    axes.set_ylabel("median state updates (solved runs)")
-    axes.grid(alpha=0.3)
-    if len(solved):
-        axes.legend(fontsize=7)
-    axes.set_title("State updates vs. number of objects")
-    return _save(figure, plt, path)
+    keys = ["problem", "series", "variant", "n_objects", "combo"]
+    medians = solved.groupby(keys, sort=True)["state_updates"].median().reset_index()
+    medians = medians.assign(low=medians["state_updates"], high=medians["state_updates"])
+    return _lines_over_objects(
+        medians,
+        "state_updates",
+        "low",
+        "high",
+        "median state updates (solved runs)",
+        "State updates vs. number of objects",
+        path,
+    )
 
 
 BREAKDOWN = [
@@ -167,7 +189,7 @@ def time_breakdown_plot(frame: pd.DataFrame, path: Path) -> Path:
     """Horizontal stacked bars, one per group and combination, top to bottom."""
     plt = _pyplot()
     parts = time_breakdown(frame)
-    figure, axes = plt.subplots(figsize=(11, 1.2 + 0.35 * len(parts)))
+    figure, axes = plt.subplots(figsize=(11, 1.4 + 0.4 * len(parts)))
     labels = [
         f"{group_label(str(r.problem), str(r.variant), int(r.n_objects))} | {r.combo}"
         for r in parts.itertuples()
@@ -178,9 +200,9 @@ def time_breakdown_plot(frame: pd.DataFrame, path: Path) -> Path:
         values = list(parts[column])
         axes.barh(positions, values, left=left, label=name)
         left = [a + b for a, b in zip(left, values, strict=True)]
-    axes.set_yticks(positions, labels, fontsize=6)
+    axes.set_yticks(positions, labels, fontsize=8)
     axes.set_xlabel("mean seconds per run (all runs)")
-    axes.legend(fontsize=7, loc="lower right")
+    axes.legend(fontsize=8, loc="lower right")
     axes.set_title("Where the time goes")
     return _save(figure, plt, path)
 

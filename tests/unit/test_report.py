@@ -183,9 +183,10 @@ def test_mixed_folders_give_a_row_per_problem_and_variant(tmp_path: Path) -> Non
         "target=random",
         "target=random",
     ]
-    from tampbench.report.plots import series_labels
+    from tampbench.report.plot_layout import labels, layout
 
-    assert series_labels(rows).nunique() == 4
+    assert labels(rows).nunique() == 4
+    assert layout(rows).kind == "lines" and layout(rows).x_name == "objects"
     folder = store_of(tmp_path / "mixed", MIXED)
     out = tmp_path / "report"
     result = CliRunner().invoke(cli, ["report", str(folder), "--out", str(out), "--no-thumbnails"])
@@ -193,6 +194,28 @@ def test_mixed_folders_give_a_row_per_problem_and_variant(tmp_path: Path) -> Non
     markdown = (out / "report.md").read_text()
     assert "| dense | – | 10 |" in markdown and "| sparse | – | 10 |" in markdown
     assert "## Paired comparisons" not in markdown  # one combination per group: nothing to pair
+
+
+def test_the_plot_fits_its_data() -> None:
+    """One size per problem: bars, one per problem and combination; a sweep over a numeric
+    parameter at one size: that parameter on the x axis, one line per series."""
+    from tampbench.report.plot_layout import layout
+
+    two_problems = aggregate([r for r in MIXED if r.problem in ("dense", "sparse")])
+    bars = layout(two_problems)
+    assert bars.kind == "bars" and sorted(bars.points["label"]) == ["dense", "sparse"]
+    spacing = aggregate(
+        [
+            record(s, planner, 40, "solved", 1.0 + s, problem="spaced", variant=f"objects.min_spacing={d}")
+            for s in range(2)
+            for d in (0.09, 0.1, 0.12)
+            for planner in ("fd-lama-first", "lapkt-bfws")
+        ]
+    )
+    lines = layout(spacing)
+    assert lines.kind == "lines" and lines.x_name == "objects.min_spacing"
+    assert sorted(lines.points["x"].unique()) == [0.09, 0.1, 0.12]
+    assert lines.points["label"].nunique() == 2  # one line per task planner
 
 
 def paired_records() -> list[RunRecord]:
