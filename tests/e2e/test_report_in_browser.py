@@ -22,9 +22,12 @@ from tampbench.report.plot_layout import layout
 from tests.unit.test_report import MIXED, record, store_of
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
-pytestmark = pytest.mark.skipif(
-    CHROMIUM is None, reason="needs Debian's chromium (apt-get install -y chromium; .ci/run installs it)"
-)
+pytestmark = [
+    pytest.mark.slow,
+    pytest.mark.skipif(
+        CHROMIUM is None, reason="needs Debian's chromium (apt-get install -y chromium; .ci/run installs it)"
+    ),
+]
 WIDTH = 1280
 # what Chromium needs here: no sandbox as root, and no attempts to reach the network
 FLAGS = [
