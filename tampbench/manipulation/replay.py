@@ -72,6 +72,31 @@ def holds(target: str) -> Callable[[dict[str, Pose], dict[str, Attachment]], str
     return check
 
 
+def target_validator(
+    problem_of: Callable[[Any], Problem], scene_of: Callable[..., Any]
+) -> Callable[..., ValidationReport]:
+    """`validate(instance, plan, segments, resolution)` of a pick-the-target problem: the replay
+    with the domain's problem and scene, then the instance's `target` in a hand."""
+
+    def validate_target(
+        instance: Any,
+        plan: Sequence[GroundAction],
+        segments: Sequence[Segment],
+        resolution: float = CHECK_RESOLUTION,
+    ) -> ValidationReport:
+        return validate(
+            instance,
+            plan,
+            segments,
+            resolution,
+            problem_of=problem_of,
+            scene_of=scene_of,
+            goal_check=holds(instance.target),
+        )
+
+    return validate_target
+
+
 class ReplayError(Exception):
     """The trajectory cannot be replayed: a jump, a bad grasp or a bad release."""
 

@@ -2,15 +2,10 @@
 
 from __future__ import annotations
 
-from collections.abc import Sequence
-
-from tampbench.interface.trajectory import Segment
 from tampbench.manipulation.pick_place_model import DOMAIN, robot_and_object_references
-from tampbench.manipulation.replay import ValidationReport, holds
-from tampbench.manipulation.replay import validate as validate_replay
+from tampbench.manipulation.replay import target_validator
 from tampbench.manipulation.table import Scene, cylinders_on_table
-from tampbench.motion.query import CHECK_RESOLUTION
-from tampbench.taskplan.pddl import GroundAction, Problem
+from tampbench.taskplan.pddl import Problem
 from tampbench_example_plugin.row.spec import RowInstance
 
 MODEL = DOMAIN  # the paper's Fig. 2 pick-and-place model, unchanged
@@ -32,18 +27,4 @@ def build_scene(instance: RowInstance, margin: float = 0.004) -> Scene:
     return cylinders_on_table(instance, margin)
 
 
-def validate(
-    instance: RowInstance,
-    plan: Sequence[GroundAction],
-    segments: Sequence[Segment],
-    resolution: float = CHECK_RESOLUTION,
-) -> ValidationReport:
-    return validate_replay(
-        instance,
-        plan,
-        segments,
-        resolution,
-        problem_of=initial_problem,
-        scene_of=build_scene,
-        goal_check=holds(instance.target),
-    )
+validate = target_validator(initial_problem, build_scene)
