@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
+from tampbench.manipulation.action_names import MOVE
 from tampbench.taskplan.pddl import GroundAction
 
 
@@ -19,10 +20,10 @@ def direct_moves(plan: Sequence[GroundAction]) -> tuple[GroundAction, ...]:
     """`plan` with each run of consecutive moves replaced by one move from its first pose to its last."""
     out: list[GroundAction] = []
     for action in plan:
-        if action.name == "move" and out and out[-1].name == "move":
+        if action.name == MOVE and out and out[-1].name == MOVE:
             start = out.pop().args[0]
             if start != action.args[1]:
-                out.append(GroundAction("move", (start, action.args[1])))
+                out.append(GroundAction(MOVE, (start, action.args[1])))
             continue
         out.append(action)
     return tuple(out)

@@ -16,6 +16,7 @@ per pick at 40 objects, and takes half the time.
 
 from __future__ import annotations
 
+from tampbench.manipulation.action_names import MOVE, PICK, PUTDOWN
 from tampbench.manipulation.pose_references import (
     INIT_BASE,
     grasp_base_ref,
@@ -43,14 +44,14 @@ DOMAIN = Domain(
     ),
     actions=(
         ActionSchema(
-            name="move",
+            name=MOVE,
             parameters=(("?from", "bpose"), ("?to", "bpose")),
             pre=(("robot-at", "?from"),),
             add=(("robot-at", "?to"),),
             delete=(("robot-at", "?from"),),
         ),
         ActionSchema(
-            name="pick",
+            name=PICK,
             parameters=(("?o", "obj"), ("?g", "gripper"), ("?p", "bpose"), ("?q", "gpose")),
             pre=(
                 ("empty", "?g"),
@@ -68,7 +69,7 @@ DOMAIN = Domain(
             ),
         ),
         ActionSchema(
-            name="putdown",
+            name=PUTDOWN,
             parameters=(("?o", "obj"), ("?g", "gripper"), ("?p", "bpose"), ("?l", "loc")),
             pre=(
                 ("in", "?o", "?g"),

@@ -25,6 +25,7 @@ from typing import Any
 import numpy as np
 
 from tampbench.interface.refinement import Candidate, StepFailure, StepSuccess
+from tampbench.manipulation.action_names import MOVE, PICK, PUTDOWN
 from tampbench.manipulation.blocker_search import BlockerSearch
 from tampbench.manipulation.failure_facts import grasp_obstructions, putdown_obstructions
 from tampbench.manipulation.pose_references import (
@@ -147,11 +148,11 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
         rng = np.random.default_rng(seed)
         self.load(state)
         later = self._free_later(plan[index + 1 :], state)
-        if action.name == "move":
+        if action.name == MOVE:
             return self._move_candidates(plan, index, state, rng, later)
-        if action.name == "pick":
+        if action.name == PICK:
             return self._pick_candidates(action, state, rng, later)
-        if action.name == "putdown":
+        if action.name == PUTDOWN:
             return self._putdown_candidates(action, state, rng)
         raise ValueError(f"no pose generator for action `{action.name}`")
 
@@ -168,7 +169,7 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
         target_ref = plan[index].args[1]
         obj, placing = reference_subject(target_ref)
         user = next(
-            (a for a in plan[index + 1 :] if a.name in ("pick", "putdown") and a.args[2] == target_ref),
+            (a for a in plan[index + 1 :] if a.name in (PICK, PUTDOWN) and a.args[2] == target_ref),
             None,
         )
         bound = state.bindings.get(target_ref)
@@ -194,7 +195,7 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
         return frozenset(
             a.args[0]
             for a in rest
-            if a.name == "pick"
+            if a.name == PICK
             and a.args[0] not in self.goal_objects
             and state.failed(grasp_ref(a.args[0])) is None
         )
@@ -207,7 +208,7 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
         clearing the way for (35 cm back along its approach): a put-down should not land there."""
         corridors = []
         for action in rest:
-            if action.name != "pick":
+            if action.name != PICK:
                 continue
             obj, arm, base_ref = action.args[:3]
             base = state.bindings.get(base_ref)
@@ -227,7 +228,7 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
         self, rest: Sequence[GroundAction], state: ManipulationState
     ) -> tuple[tuple[float, float], ...]:
         """Where the objects that the rest of the plan picks, and the goal's object, stand now."""
-        names = {a.args[0] for a in rest if a.name == "pick"} | self.goal_objects
+        names = {a.args[0] for a in rest if a.name == PICK} | self.goal_objects
         held = {h.obj for h in state.held}
         return tuple(
             (pose[0][0], pose[0][1])
@@ -264,9 +265,9 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
     def refine(
         self, action: GroundAction, candidate: Candidate, state: ManipulationState, index: int
     ) -> StepSuccess | StepFailure:
-        if action.name == "move":
+        if action.name == MOVE:
             return self.refine_move(action, candidate, state, index)
-        if action.name == "pick":
+        if action.name == PICK:
             return self.refine_pick(action, candidate, state, index)
         return self._refine_putdown(action, candidate, state, index)
 

@@ -7,13 +7,14 @@ from typing import Any
 from tampbench.contract.columns import ResultColumn
 from tampbench.contract.domain import DomainSpec, checked_generation
 from tampbench.domains.cluttered_table import model, spec
+from tampbench.manipulation.action_names import PICK
 from tampbench.manipulation.direct_moves import direct_moves
 from tampbench.manipulation.relevance import relevant_part
 
 
 def solution_metrics(instance: spec.ClutteredTableInstance, steps: Any) -> dict[str, Any]:
     """How many distinct objects other than the target the solution picks up."""
-    picked = {s.action.args[0] for s in steps if s.action.name == "pick"}
+    picked = {s.action.args[0] for s in steps if s.action.name == PICK}
     return {"objects_moved": len(picked - {instance.target})}
 
 

@@ -7,13 +7,15 @@ from typing import Any
 from tampbench.contract.columns import ResultColumn
 from tampbench.contract.domain import DomainSpec, checked_generation
 from tampbench.domains.drawer import model, spec
+from tampbench.domains.drawer.actions import OPEN_DRAWER
+from tampbench.manipulation.action_names import PICK
 
 
 def solution_metrics(instance: spec.DrawerInstance, steps: Any) -> dict[str, Any]:
     """How far the solution pulls the drawer, and whether it moves the outer object first."""
-    opened = [s for s in steps if s.action.name == "open-drawer"]
+    opened = [s for s in steps if s.action.name == OPEN_DRAWER]
     pulls = [float(s.candidate.bindings[s.action.args[3]]) for s in opened]
-    moved = any(s.action.name == "pick" and s.action.args[0] == spec.OUTER for s in steps)
+    moved = any(s.action.name == PICK and s.action.args[0] == spec.OUTER for s in steps)
     return {"pull_distance_m": pulls[-1] if pulls else None, "outer_moved": moved}
 
 

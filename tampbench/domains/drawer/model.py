@@ -11,15 +11,17 @@ from __future__ import annotations
 
 from dataclasses import replace
 
+from tampbench.domains.drawer.actions import OPEN_DRAWER, PICK_FROM_DRAWER
 from tampbench.domains.drawer.spec import INNER, DrawerInstance
 from tampbench.manipulation import pick_place_model as table_model
+from tampbench.manipulation.action_names import MOVE, PICK, PUTDOWN
 from tampbench.taskplan.pddl import ActionSchema, Domain, Problem, Quantified
 
 PULL_CLOSED, PULL_OPEN = "pull_closed", "pull_open"
 OPEN_BASE = "bp_drawer"
 
-_table_pick = table_model.DOMAIN.action("pick")
-_table_putdown = table_model.DOMAIN.action("putdown")
+_table_pick = table_model.DOMAIN.action(PICK)
+_table_putdown = table_model.DOMAIN.action(PUTDOWN)
 _clear_drawer_blocked = Quantified((("?d", "pull"),), ("drawer-blocked", "?o", "?d"))
 
 DOMAIN = Domain(
@@ -38,7 +40,7 @@ DOMAIN = Domain(
     ),
     actions=(
         ActionSchema(
-            name="move",
+            name=MOVE,
             parameters=(("?from", "bpose"), ("?to", "bpose"), ("?d", "pull")),
             pre=(("robot-at", "?from"), ("drawer-at", "?d")),
             pre_not=(("base-blocked", "?to", "?d"),),
@@ -48,7 +50,7 @@ DOMAIN = Domain(
         replace(_table_pick, delete_forall=(*_table_pick.delete_forall, _clear_drawer_blocked)),
         _table_putdown,
         ActionSchema(
-            name="open-drawer",
+            name=OPEN_DRAWER,
             parameters=(("?g", "gripper"), ("?p", "bpose"), ("?c", "pull"), ("?d", "pull")),
             pre=(
                 ("empty", "?g"),
@@ -63,7 +65,7 @@ DOMAIN = Domain(
             delete=(("drawer-at", "?c"),),
         ),
         ActionSchema(
-            name="pick-from-drawer",
+            name=PICK_FROM_DRAWER,
             parameters=(("?o", "obj"), ("?g", "gripper"), ("?p", "bpose"), ("?q", "gpose"), ("?d", "pull")),
             pre=(
                 ("empty", "?g"),

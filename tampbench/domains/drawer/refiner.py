@@ -20,12 +20,14 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from tampbench.domains.drawer.actions import OPEN_DRAWER, PICK_FROM_DRAWER
 from tampbench.domains.drawer.model import OPEN_BASE, PULL_CLOSED
 from tampbench.domains.drawer.scene import CARCASS, DRAWER, DrawerScene
 from tampbench.domains.drawer.spec import INNER
 from tampbench.interface.refinement import Candidate, StepFailure, StepSuccess
 from tampbench.interface.trajectory import Segment
 from tampbench.manipulation import grasps
+from tampbench.manipulation.action_names import MOVE
 from tampbench.manipulation.failure_facts import grasp_obstructions
 from tampbench.manipulation.refinement_data import REACH_SEEDS, TOP_SEEDS, PickData, RefinerSettings
 from tampbench.manipulation.refiner import PickPlaceRefiner
@@ -147,11 +149,11 @@ class DrawerRefiner:
         action = plan[index]
         rng = np.random.default_rng(seed)
         self.shared.load(state)
-        if action.name == "move" and action.args[1] == OPEN_BASE:
+        if action.name == MOVE and action.args[1] == OPEN_BASE:
             return self._open_base_candidates(action, state, rng)
-        if action.name == "open-drawer":
+        if action.name == OPEN_DRAWER:
             return self._open_candidates(action, state, rng)
-        if action.name == "pick-from-drawer":
+        if action.name == PICK_FROM_DRAWER:
             return self._drawer_pick_candidates(action, state, rng)
         return self.shared.candidates(plan, index, state, seed)
 
@@ -329,11 +331,11 @@ class DrawerRefiner:
     def refine(
         self, action: GroundAction, candidate: Candidate, state: ManipulationState, index: int
     ) -> StepSuccess | StepFailure:
-        if action.name == "open-drawer":
+        if action.name == OPEN_DRAWER:
             return self._refine_open(action, candidate, state, index)
-        if action.name == "pick-from-drawer":
+        if action.name == PICK_FROM_DRAWER:
             return self.shared.refine_pick(action, candidate, state, index)
-        if action.name == "move":
+        if action.name == MOVE:
             return self._refine_base_move(action, candidate, state, index)
         return self.shared.refine(action, candidate, state, index)
 
@@ -434,7 +436,7 @@ class DrawerRefiner:
         self, action: GroundAction, blockers: set[str], state: ManipulationState, data: PickData
     ) -> list[Atom]:
         facts = grasp_obstructions(action, blockers, state, data)
-        if action.name != "pick-from-drawer":
+        if action.name != PICK_FROM_DRAWER:
             return facts
         obj, arm, _, _, pull_ref = action.args
         self.shared.load(state)

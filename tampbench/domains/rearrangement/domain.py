@@ -7,12 +7,13 @@ from typing import Any
 from tampbench.contract.columns import ResultColumn
 from tampbench.contract.domain import DomainSpec, checked_generation
 from tampbench.domains.rearrangement import model, spec
+from tampbench.manipulation.action_names import PICK
 from tampbench.manipulation.direct_moves import direct_moves
 
 
 def solution_metrics(instance: spec.RearrangementInstance, steps: Any) -> dict[str, Any]:
     """How many objects that start at their goal the solution moves (and brings back)."""
-    picked = {s.action.args[0] for s in steps if s.action.name == "pick"}
+    picked = {s.action.args[0] for s in steps if s.action.name == PICK}
     return {"returned": len(picked & set(instance.staying))}
 
 

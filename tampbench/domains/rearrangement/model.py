@@ -17,11 +17,12 @@ from dataclasses import replace
 
 from tampbench.domains.rearrangement.spec import RearrangementInstance
 from tampbench.manipulation import pick_place_model as shared
+from tampbench.manipulation.action_names import MOVE, PICK, PUTDOWN
 from tampbench.manipulation.pose_references import goal_base_ref, goal_ref, putdown_base_ref, putdown_ref
 from tampbench.taskplan.pddl import Domain, Problem, Quantified, WhenAdd
 
-_PICK = shared.DOMAIN.action("pick")
-_PUTDOWN = shared.DOMAIN.action("putdown")
+_PICK = shared.DOMAIN.action(PICK)
+_PUTDOWN = shared.DOMAIN.action(PUTDOWN)
 
 DOMAIN = Domain(
     name="rearrangement",
@@ -33,7 +34,7 @@ DOMAIN = Domain(
         ("loc-obstructs", (("?m", "loc"), ("?l", "loc"))),
     ),
     actions=(
-        shared.DOMAIN.action("move"),
+        shared.DOMAIN.action(MOVE),
         replace(
             _PICK, delete_forall=(*_PICK.delete_forall, Quantified((("?l", "loc"),), ("at", "?o", "?l")))
         ),
