@@ -20,15 +20,18 @@ from tampbench.cli.quiet import load_pybullet_quietly
     help="Output folder (default: RESULTS/report, or RESULTS/comparison for two folders).",
 )
 @click.option("--thumbnails/--no-thumbnails", default=True, help="Render one instance per problem.")
+@click.option(
+    "--plots/--no-plots", default=True, help="Draw the plots (the tables alone are written in seconds)."
+)
 @reports_errors
-def report(results: tuple[Path, ...], out: Path | None, thumbnails: bool) -> None:
+def report(results: tuple[Path, ...], out: Path | None, thumbnails: bool, plots: bool) -> None:
     """Report on one results folder, or compare two (A B). Reads results only; never reruns."""
     load_pybullet_quietly()
     from tampbench.errors import ConfigError
     from tampbench.report.document import write_comparison, write_report
 
     if len(results) == 1:
-        path = write_report(results[0], out or results[0] / "report", thumbnails=thumbnails)
+        path = write_report(results[0], out or results[0] / "report", thumbnails=thumbnails, with_plots=plots)
     elif len(results) == 2:
         path = write_comparison(results[0], results[1], out or results[1] / "comparison")
     else:

@@ -159,22 +159,16 @@ def fmt_p(value: float) -> str:
     return f"{value:.3g}"
 
 
-def write_report(folder: Path, out: Path, thumbnails: bool = True) -> Path:
-    """Everything for one results folder; returns the Markdown file."""
+def write_report(folder: Path, out: Path, thumbnails: bool = True, with_plots: bool = True) -> Path:
+    """Everything for one results folder (without the plots section unless `with_plots`);
+    returns the Markdown file."""
     records = load_records(folder)
     frame = records_frame(records)
     rows = aggregate(records)
     pairs = within(frame)
     out.mkdir(parents=True, exist_ok=True)
     write_atomic(out / "aggregates.csv", rows.to_csv(index=False))
-    images = {
-        "coverage": plots.coverage_plot(frame, out / "coverage.png"),
-        "solved rate vs objects": plots.solved_rate_plot(rows, out / "solved_vs_objects.png"),
-        "time vs objects": plots.time_vs_objects_plot(rows, out / "time_vs_objects.png"),
-        "time breakdown": plots.time_breakdown_plot(frame, out / "time_breakdown.png"),
-        "state updates vs objects": plots.updates_vs_objects_plot(frame, out / "updates_vs_objects.png"),
-        "outcomes": plots.outcomes_plot(frame, out / "outcomes.png"),
-    }
+    images = _plots(frame, rows, out) if with_plots else {}
     scatters = _scatters(pairs, out)
     thumbs = _thumbnails(folder, records, out) if thumbnails else {}
     lines = [f"# tampbench report: {folder.name}", "", f"Results folder: `{folder}`", ""]
@@ -202,8 +196,9 @@ def write_report(folder: Path, out: Path, thumbnails: bool = True) -> Path:
         lines += paired_lines(pairs)
         write_atomic(out / "paired.csv", _paired_csv(pairs))
         lines += [f"![{name}]({path.name})" for name, path in scatters.items()]
-    lines += ["", "## Plots", "", "Every plot is also written as SVG beside its PNG.", ""]
-    lines += [f"![{name}]({path.name})" for name, path in images.items()]
+    if images:
+        lines += ["", "## Plots", "", "Every plot is also written as SVG beside its PNG.", ""]
+        lines += [f"![{name}]({path.name})" for name, path in images.items()]
     if thumbs:
         lines += ["", "## Instances", ""]
         lines += [f"![{problem}]({path.name})" for problem, path in thumbs.items()]
@@ -211,6 +206,18 @@ def write_report(folder: Path, out: Path, thumbnails: bool = True) -> Path:
     write_atomic(out / "report.md", markdown)
     write_atomic(out / "report.html", _html(markdown, folder.name))
     return out / "report.md"
+
+
+def _plots(frame: pd.DataFrame, rows: pd.DataFrame, out: Path) -> dict[str, Path]:
+    """The report's plots, by their names in the report."""
+    return {
+        "coverage": plots.coverage_plot(frame, out / "coverage.png"),
+        "solved rate vs objects": plots.solved_rate_plot(rows, out / "solved_vs_objects.png"),
+        "time vs objects": plots.time_vs_objects_plot(rows, out / "time_vs_objects.png"),
+        "time breakdown": plots.time_breakdown_plot(frame, out / "time_breakdown.png"),
+        "state updates vs objects": plots.updates_vs_objects_plot(frame, out / "updates_vs_objects.png"),
+        "outcomes": plots.outcomes_plot(frame, out / "outcomes.png"),
+    }
 
 
 def write_comparison(first: Path, second: Path, out: Path) -> Path:

@@ -189,11 +189,14 @@ def test_mixed_folders_give_a_row_per_problem_and_variant(tmp_path: Path) -> Non
     assert layout(rows).kind == "lines" and layout(rows).x_name == "objects"
     folder = store_of(tmp_path / "mixed", MIXED)
     out = tmp_path / "report"
-    result = CliRunner().invoke(cli, ["report", str(folder), "--out", str(out), "--no-thumbnails"])
+    result = CliRunner().invoke(
+        cli, ["report", str(folder), "--out", str(out), "--no-thumbnails", "--no-plots"]
+    )
     assert result.exit_code == 0, result.output
     markdown = (out / "report.md").read_text()
     assert "| dense | – | 10 |" in markdown and "| sparse | – | 10 |" in markdown
     assert "## Paired comparisons" not in markdown  # one combination per group: nothing to pair
+    assert "## Plots" not in markdown and not (out / "coverage.png").exists()  # --no-plots
 
 
 def test_the_plot_fits_its_data() -> None:
@@ -243,7 +246,9 @@ def test_paired_comparison_within_a_folder(tmp_path: Path) -> None:
 
     folder = store_of(tmp_path / "paired", paired_records())
     out = tmp_path / "report"
-    result = CliRunner().invoke(cli, ["report", str(folder), "--out", str(out), "--no-thumbnails"])
+    result = CliRunner().invoke(
+        cli, ["report", str(folder), "--out", str(out), "--no-thumbnails", "--no-plots"]
+    )
     assert result.exit_code == 0, result.output
     markdown = (out / "report.md").read_text()
     a = [1.0 + s for s in range(8)]
