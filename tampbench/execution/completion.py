@@ -76,16 +76,20 @@ def conclude(
     again), no attempt folder left by executions lost on the way, and the planned runs' records.
 
     `known`: the store's runs as its `index` found them before the runs; the records of the runs
-    executed since are read into it (so the folder is not read again)."""
+    executed since are read into it in the order they finished (as a new `index` would order
+    them, so that the rows come out the same however many workers ran them)."""
     if known is None:
         known = store.index()
     else:
+        executed = []
         for request in requests:
             outcome = known.outcome(request.run_id)
             if outcome is not None and outcome not in RETRIED:
                 continue  # skipped, not run
             if (record := store.stored(request.run_id)) is not None:
-                known.put(record)
+                executed.append((store.finished_at(request.run_id), request.run_id, record))
+        for _, _, record in sorted(executed, key=lambda item: item[:2]):
+            known.put(record)
     records = known.records()
     store.reconcile(records)
     clear_attempts(store.folder)

@@ -215,6 +215,13 @@ class ResultStore:
         record = self.stored(run_id)
         return None if record is None or record.outcome in RETRIED else record
 
+    def finished_at(self, run_id: str) -> int:
+        """When a run's result was written (ns; the order `index` lists runs in), -1 if never."""
+        try:
+            return os.stat(self.run_folder(run_id) / "result.json").st_mtime_ns
+        except OSError:
+            return -1
+
     def stored(self, run_id: str) -> RunRecord | None:
         return read_result(self.run_folder(run_id))
 
