@@ -14,7 +14,7 @@ from pathlib import Path
 
 from tampbench.execution.request import RunRequest
 from tampbench.results.record import RunRecord
-from tampbench.results.store import RETRIED, ResultStore, StoredRuns, clear_attempts
+from tampbench.results.store import ResultStore, StoredRuns, clear_attempts
 
 ROUNDS = 3  # the first execution of a run, and two more while it comes back with no result
 
@@ -50,10 +50,8 @@ def run_to_completion(
 
     def finished(request: RunRequest) -> bool:
         if known is not None:
-            outcome = known.outcome(request.run_id)
-        else:
-            outcome = None if (record := store.stored(request.run_id)) is None else record.outcome
-        return outcome is not None and outcome not in RETRIED
+            return known.finished(request.run_id)
+        return store.finished(request.run_id) is not None
 
     todo = [request for request in requests if not finished(request)]
     for attempt in range(1, rounds + 1):
@@ -69,27 +67,21 @@ def run_to_completion(
     return todo
 
 
-def conclude(
-    store: ResultStore, requests: Sequence[RunRequest], known: StoredRuns | None = None
-) -> list[RunRecord]:
+def conclude(store: ResultStore, requests: Sequence[RunRequest], known: StoredRuns) -> list[RunRecord]:
     """After `run_to_completion`: one row per run in runs.jsonl and runs.csv (also for runs that ran
     again), no attempt folder left by executions lost on the way, and the planned runs' records.
 
     `known`: the store's runs as its `index` found them before the runs; the records of the runs
     executed since are read into it in the order they finished (as a new `index` would order
     them, so that the rows come out the same however many workers ran them)."""
-    if known is None:
-        known = store.index()
-    else:
-        executed = []
-        for request in requests:
-            outcome = known.outcome(request.run_id)
-            if outcome is not None and outcome not in RETRIED:
-                continue  # skipped, not run
-            if (record := store.stored(request.run_id)) is not None:
-                executed.append((store.finished_at(request.run_id), request.run_id, record))
-        for _, _, record in sorted(executed, key=lambda item: item[:2]):
-            known.put(record)
+    executed = []
+    for request in requests:
+        if known.finished(request.run_id):
+            continue  # skipped, not run
+        if (record := store.stored(request.run_id)) is not None:
+            executed.append((store.finished_at(request.run_id), request.run_id, record))
+    for _, _, record in sorted(executed, key=lambda item: item[:2]):
+        known.put(record)
     records = known.records()
     store.reconcile(records)
     clear_attempts(store.folder)

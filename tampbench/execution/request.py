@@ -75,23 +75,6 @@ def _identity(
     )
 
 
-def run_id_for(
-    problem: str,
-    spec: dict[str, Any],
-    instance_seed: int,
-    planner_seed: int,
-    task_planner: str,
-    motion_planner: str,
-    limits: Limits,
-    interface: InterfaceSettings,
-    approach: str = DEFAULT_APPROACH,
-) -> str:
-    """A readable, stable id: the same problem, seeds and planner settings give the same id."""
-    return RunIds(problem, spec, task_planner, motion_planner, limits, interface, approach)(
-        instance_seed, planner_seed
-    )
-
-
 _INSTANCE_SEED, _PLANNER_SEED = "\x00instance-seed\x00", "\x00planner-seed\x00"
 
 
@@ -121,20 +104,18 @@ class RunIds:
             interface,
             approach,
         )
-        marks = (json.dumps(_INSTANCE_SEED), json.dumps(_PLANNER_SEED))
-        if any(text.count(mark) != 1 for mark in marks):
+        instance_mark, planner_mark = json.dumps(_INSTANCE_SEED), json.dumps(_PLANNER_SEED)
+        # the keys are sorted, so "instance_seed" comes before "planner_seed", each once
+        before, _, rest = text.partition(instance_mark)
+        middle, _, after = rest.partition(planner_mark)
+        if not after or instance_mark in rest or planner_mark in after:
             raise ValueError("a run's settings hold the marks of its seeds")
-        before, rest = text.split(marks[0])
-        middle, after = rest.split(marks[1]) if marks[1] in rest else (None, None)
-        self._parts = (before, middle, after, marks)
-        self._text = text
+        self._parts = (before, middle, after)
         self._name = f"{problem}-s{{}}-p{{}}-{approach}-{task_planner}-{motion_planner}-{{}}"
 
     def identity(self, instance_seed: int, planner_seed: int) -> str:
-        before, middle, after, marks = self._parts
-        if middle is not None:  # "instance_seed" sorts before "planner_seed"
-            return f"{before}{instance_seed}{middle}{planner_seed}{after}"
-        return self._text.replace(marks[0], str(instance_seed)).replace(marks[1], str(planner_seed))
+        before, middle, after = self._parts
+        return f"{before}{instance_seed}{middle}{planner_seed}{after}"
 
     def __call__(self, instance_seed: int, planner_seed: int) -> str:
         digest = hashlib.sha256(self.identity(instance_seed, planner_seed).encode()).hexdigest()[:10]

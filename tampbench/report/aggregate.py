@@ -54,15 +54,20 @@ def combo_label(approach: str, task_planner: str, motion_planner: str) -> str:
     return f"{approach}: {task_planner} + {motion_planner}"
 
 
+def variant_parts(variant: str) -> list[str]:
+    """A variant's parameters as "key=value" texts ("" has none)."""
+    return [p for p in _PART.split(variant) if p] if variant else []
+
+
 def _series_variants(frame: pd.DataFrame) -> pd.Series:
     """Each run's variant with its size parameters removed: a parameter is a size parameter of its
     problem when its values map one to one onto numbers of objects."""
-    parts = frame["variant"].map(lambda v: [p for p in _PART.split(v) if p] if v else [])
+    parts = frame["variant"].map(variant_parts)
     size_keys: dict[str, set[str]] = {}
     for problem, rows in frame.groupby("problem"):
         sizes: dict[str, dict[str, set[int]]] = {}
-        for variant_parts, n in zip(parts[rows.index], rows["n_objects"], strict=True):
-            for part in variant_parts:
+        for run_parts, n in zip(parts[rows.index], rows["n_objects"], strict=True):
+            for part in run_parts:
                 key, _, value = part.partition("=")
                 sizes.setdefault(key, {}).setdefault(value, set()).add(int(n))
         size_keys[str(problem)] = {
@@ -74,8 +79,8 @@ def _series_variants(frame: pd.DataFrame) -> pd.Series:
         }
     return pd.Series(
         [
-            ",".join(p for p in variant_parts if p.partition("=")[0] not in size_keys[problem])
-            for problem, variant_parts in zip(frame["problem"], parts, strict=True)
+            ",".join(p for p in run_parts if p.partition("=")[0] not in size_keys[problem])
+            for problem, run_parts in zip(frame["problem"], parts, strict=True)
         ],
         index=frame.index,
         dtype=object,

@@ -9,12 +9,12 @@ plot is bars, one per problem, variant and combination.
 
 from __future__ import annotations
 
-import re
 from dataclasses import dataclass
 
 import pandas as pd
 
-_PART = re.compile(r",(?=[A-Za-z_][\w.]*=)")  # variant "a=1,b=[1, 2]" -> "a=1", "b=[1, 2]"
+from tampbench.report.aggregate import variant_parts
+
 LABEL_PARTS = ("problem", "series", "combo")
 
 
@@ -28,8 +28,9 @@ class Layout:
     points: pd.DataFrame
 
 
-def variant_parts(variant: str) -> dict[str, str]:
-    return dict(part.partition("=")[::2] for part in _PART.split(variant) if part) if variant else {}
+def variant_parameters(variant: str) -> dict[str, str]:
+    """A variant's parameters by key."""
+    return dict(part.partition("=")[::2] for part in variant_parts(variant))
 
 
 def _number(text: str) -> float | None:
@@ -61,9 +62,9 @@ def layout(rows: pd.DataFrame) -> Layout:
         return Layout("lines", "objects", rows.assign(x=rows["n_objects"], label=labels(rows)))
     parameter = _swept_parameter(rows)
     if parameter is not None:
-        values = rows["variant"].map(lambda v: _number(variant_parts(v).get(parameter, "")))
+        values = rows["variant"].map(lambda v: _number(variant_parameters(v).get(parameter, "")))
         rest = rows["variant"].map(
-            lambda v: ",".join(f"{k}={x}" for k, x in variant_parts(v).items() if k != parameter)
+            lambda v: ",".join(f"{k}={x}" for k, x in variant_parameters(v).items() if k != parameter)
         )
         with_rest = rows.assign(series=rest)
         return Layout("lines", parameter, with_rest.assign(x=values, label=labels(with_rest)))
@@ -74,7 +75,7 @@ def layout(rows: pd.DataFrame) -> Layout:
 def _swept_parameter(rows: pd.DataFrame) -> str | None:
     """A parameter of the variants with numbers for values that takes two or more of them within
     one problem and combination (the first such, by name)."""
-    parts = rows["variant"].map(variant_parts)
+    parts = rows["variant"].map(variant_parameters)
     keys = sorted({k for p in parts for k in p})
     for key in keys:
         values = parts.map(lambda p, key=key: _number(p.get(key, "")))

@@ -76,9 +76,10 @@ def write_provenance(
     claim(folder, config.key)
     path = folder / "config.json"
     if not path.is_file():
-        planners = {name: planner_versions(name)["task_planner"] for name in config.task_planners}
         if config.kind == "run":
             planners = planner_versions(config.task_planners[0])
+        else:
+            planners = {name: planner_versions(name)["task_planner"] for name in config.task_planners}
         _first_write(path, resolved, planners, execution)
         return
     stored = _read(path)

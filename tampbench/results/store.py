@@ -153,9 +153,6 @@ class StoredRuns:
         self._records: dict[str, RunRecord] = {}
         self._runs_folder = runs_folder
 
-    def __contains__(self, run_id: object) -> bool:
-        return run_id in self._rows
-
     def outcome(self, run_id: str) -> str | None:
         """The stored outcome of a run (None: none stored), from its row when it has one."""
         if run_id not in self._rows:
@@ -165,6 +162,12 @@ class StoredRuns:
             return str(row["outcome"])
         record = self.get(run_id)
         return None if record is None else record.outcome.value
+
+    def finished(self, run_id: str) -> bool:
+        """Whether a run has a stored result that counts (not `crash` or `unexplained`, which a
+        resumed experiment runs again)."""
+        outcome = self.outcome(run_id)
+        return outcome is not None and outcome not in RETRIED
 
     def get(self, run_id: str) -> RunRecord | None:
         if run_id in self._records:
