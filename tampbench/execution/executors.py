@@ -111,6 +111,11 @@ def run_on_dask(
                 raise error
             else:
                 yield _lost_on_dask(client, scheduler, futures[future], error)
+    except RunsIncompleteError:
+        # the client's event-loop thread may still log the dead connection after close(): the
+        # loggers stay quiet for the rest of this process, which ends the sweep anyway
+        quiet.pop_all()
+        raise
     finally:
         client.close()
         if cluster is not None:
@@ -122,7 +127,13 @@ def _quiet_client_logs() -> contextlib.ExitStack:
     """Dask's client logs a traceback when its scheduler goes away; tampbench says it in one line
     instead. Returns what restores the loggers' levels when closed."""
     stack = contextlib.ExitStack()
-    for name in ("distributed.client", "distributed.comm", "distributed.core"):
+    for name in (
+        "distributed",
+        "distributed.client",
+        "distributed.comm",
+        "distributed.core",
+        "distributed.batched",
+    ):
         logger = logging.getLogger(name)
         stack.callback(logger.setLevel, logger.level)
         logger.setLevel(logging.CRITICAL)
