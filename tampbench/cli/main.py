@@ -25,13 +25,23 @@ def cli(context: click.Context, debug: bool, verbose: int, quiet: bool) -> None:
 
 
 def _register() -> None:
-    from tampbench.cli import check_cmd, export_cmd, list_cmd, render_cmd, report_cmd, run_cmd, sweep_cmd
+    from tampbench.cli import (
+        check_cmd,
+        export_cmd,
+        list_cmd,
+        render_cmd,
+        report_cmd,
+        run_cmd,
+        sweep_cmd,
+        view_cmd,
+    )
 
     cli.add_command(run_cmd.run)
     cli.add_command(sweep_cmd.sweep)
     cli.add_command(report_cmd.report)
     cli.add_command(export_cmd.export)
     cli.add_command(render_cmd.render)
+    cli.add_command(view_cmd.view)
     cli.add_command(check_cmd.check)
     cli.add_command(list_cmd.list_names)
 

@@ -23,15 +23,24 @@ from tampbench.cli.quiet import load_pybullet_quietly
 @click.option(
     "--plots/--no-plots", default=True, help="Draw the plots (the tables alone are written in seconds)."
 )
+@click.option(
+    "--viewers",
+    type=click.IntRange(min=0),
+    default=10,
+    show_default=True,
+    help="Write the 3D viewers of this many runs (unsolved first); runs.html says how to write the rest.",
+)
 @reports_errors
-def report(results: tuple[Path, ...], out: Path | None, thumbnails: bool, plots: bool) -> None:
+def report(results: tuple[Path, ...], out: Path | None, thumbnails: bool, plots: bool, viewers: int) -> None:
     """Report on one results folder, or compare two (A B). Reads results only; never reruns."""
     load_pybullet_quietly()
     from tampbench.errors import ConfigError
     from tampbench.report.document import write_comparison, write_report
 
     if len(results) == 1:
-        path = write_report(results[0], out or results[0] / "report", thumbnails=thumbnails, with_plots=plots)
+        path = write_report(
+            results[0], out or results[0] / "report", thumbnails=thumbnails, with_plots=plots, viewers=viewers
+        )
     elif len(results) == 2:
         path = write_comparison(results[0], results[1], out or results[1] / "comparison")
     else:

@@ -158,6 +158,8 @@ def interface_loop(
                     "cause": failure.message,
                     "facts": [_fact(f) for f in failure.facts],
                 }
+                if failure.geometry is not None:
+                    update["geometry"] = dict(failure.geometry)
                 updates.append(update)
                 if failure.facts:
                     restart = failure.definite and settings.after_definite == "restart"

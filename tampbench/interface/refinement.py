@@ -67,6 +67,8 @@ class StepFailure:
     # no other pose instantiation can avoid it (a stacking the stackability module refuses): the
     # search stops at it instead of backtracking over the poses of earlier actions
     definite: bool = False
+    # where it happened, JSON-ready, for viewers (`trace.json`'s `geometry`; docs/run-folder.md)
+    geometry: Mapping[str, Any] | None = None
 
 
 @dataclass(frozen=True)

@@ -6,7 +6,7 @@ iteration has nothing for are left out (`total=False`)."""
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import Literal, TypedDict
+from typing import Any, Literal, TypedDict
 
 from tampbench.taskplan.pddl import GroundAction
 
@@ -23,6 +23,7 @@ class StateUpdate(TypedDict, total=False):
     replan: str  # the task planner's status, or "no time"
     restart: bool  # the whole problem was planned again (a definite failure, `after_definite: restart`)
     new_plan: list[str]
+    geometry: dict[str, Any]  # where it failed: the robot's configuration, the objects' poses
 
 
 class IterationTrace(TypedDict, total=False):

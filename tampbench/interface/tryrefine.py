@@ -9,9 +9,10 @@ from __future__ import annotations
 
 import time
 import zlib
-from collections.abc import Iterator, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from enum import Enum
+from typing import Any
 
 from tampbench.interface.refinement import Candidate, GeoState, RefinedStep, Refiner, StepSuccess
 from tampbench.taskplan.pddl import Atom, GroundAction
@@ -33,6 +34,7 @@ class PartialRefinement:
     message: str
     definite: bool = False  # no pose of the prefix could avoid it (see `StepFailure.definite`)
     target: Candidate | None = None  # the failed action's instantiation (TargetPose(axn) in Alg. 2)
+    geometry: Mapping[str, Any] | None = None  # where it failed, as the refiner recorded it
 
 
 @dataclass(frozen=True)
@@ -126,7 +128,14 @@ def try_refine(
         elif mode is Mode.PARTIAL:
             facts = tuple(result.explain())
             yield PartialRefinement(
-                tuple(records), state_now(), index, facts, result.message, result.definite, candidate
+                tuple(records),
+                state_now(),
+                index,
+                facts,
+                result.message,
+                result.definite,
+                candidate,
+                result.geometry,
             )
             if result.definite:
                 return

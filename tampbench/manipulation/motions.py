@@ -24,7 +24,7 @@ from tampbench.motion.query import (
 from tampbench.taskplan.pddl import Atom, GroundAction
 from tampbench.world.collision import Attachment
 from tampbench.world.planar_clearance import PlanarClearance
-from tampbench.world.robot import ArmConf
+from tampbench.world.robot import ArmConf, RobotConf
 
 
 @dataclass(frozen=True)
@@ -208,25 +208,30 @@ class Motions(SceneToolkit):
         res = self.settings.check_resolution
         tucked = conf.arm(arm)
         first, second, third = poses
+        names = (*kind.key_poses, kind.key_poses[1])
+
+        def failed(message: str, at: int, after: ManipulationState = state) -> StepFailure:
+            return at_pose(fail(message), conf.with_arm(arm, poses[at]), names[at], after)
+
         self.load(state)
         free_before = self.arm_valid(conf, arm)
-        for name, q in zip(kind.key_poses, (first, second), strict=True):
+        for at, (name, q) in enumerate(zip(kind.key_poses, (first, second), strict=True)):
             if not free_before(q):
-                return fail(f"{name} pose in collision")
+                return failed(f"{name} pose in collision", at)
         if first_invalid(SpaceKind.JOINTS, (first, second), free_before, res) is not None:
-            return fail(f"{kind.straight[0]} blocked")
+            return failed(f"{kind.straight[0]} blocked", 1)
         load_after()
         free_after = self.arm_valid(conf, arm)
         if first_invalid(SpaceKind.JOINTS, (second, third), free_after, res) is not None:
-            return fail(f"{kind.straight[1]} blocked")
+            return failed(f"{kind.straight[1]} blocked", 2, end)
         self.load(state)
         out = self.plan_motion(SpaceKind.JOINTS, lower, upper, tucked, first, free_before)
         if out.path is None:
-            return fail(f"no arm path to {kind.out_to} ({out.failure})")
+            return failed(f"no arm path to {kind.out_to} ({out.failure})", 0)
         load_after()
         back = self.plan_motion(SpaceKind.JOINTS, lower, upper, third, tucked, free_after)
         if back.path is None:
-            return fail(f"no arm path back to {kind.back_to} ({back.failure})")
+            return failed(f"no arm path back to {kind.back_to} ({back.failure})", 2, end)
         takes = {"attach": obj} if kind.takes else {"detach": obj}
         segments = (
             Segment(index, label, kind.segments[0], arm, out.path),
@@ -246,6 +251,31 @@ class Motions(SceneToolkit):
             held=tuple(h for h in state.held if h.arm != data.arm),
             bindings={**state.bindings, **bindings},
         )
+
+
+def at_pose(failure: StepFailure, conf: RobotConf, pose: str, state: ManipulationState) -> StepFailure:
+    """`failure` with where it happened (`geometry` in the trace): the robot at its `pose` (a key pose's
+    name: the pose that collided, or the end of the leg or the goal of the path that failed) and the
+    objects that stood on the table then."""
+    held = {h.obj for h in state.held}
+    failure.geometry = {
+        "pose": pose,
+        "robot": [round(v, 5) for v in conf.as_list()],
+        "objects": {
+            name: [round(v, 5) for v in (*position, *quaternion)]
+            for name, (position, quaternion) in sorted(state.object_poses.items())
+            if name not in held
+        },
+        "held": [
+            {
+                "arm": h.arm,
+                "object": h.obj,
+                "in_tool": [round(v, 5) for v in (*h.tool_to_object[0], *h.tool_to_object[1])],
+            }
+            for h in state.held
+        ],
+    }
+    return failure
 
 
 def fold_first(start: Vector, goal: Vector) -> tuple[Vector, ...]:

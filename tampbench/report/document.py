@@ -16,6 +16,7 @@ from tampbench.outcomes import Outcome
 from tampbench.report import plots
 from tampbench.report.aggregate import aggregate, outcome_counts, records_frame
 from tampbench.report.paired import Paired, between, within
+from tampbench.report.run_index import VIEWERS, write_run_index
 from tampbench.results.record import RunRecord
 from tampbench.results.store import ResultStore, write_atomic
 
@@ -159,9 +160,11 @@ def fmt_p(value: float) -> str:
     return f"{value:.3g}"
 
 
-def write_report(folder: Path, out: Path, thumbnails: bool = True, with_plots: bool = True) -> Path:
-    """Everything for one results folder (without the plots section unless `with_plots`);
-    returns the Markdown file."""
+def write_report(
+    folder: Path, out: Path, thumbnails: bool = True, with_plots: bool = True, viewers: int = VIEWERS
+) -> Path:
+    """Everything for one results folder (without the plots section unless `with_plots`), with the
+    index of runs and the viewers of up to `viewers` of them; returns the Markdown file."""
     records = load_records(folder)
     frame = records_frame(records)
     rows = aggregate(records)
@@ -191,6 +194,12 @@ def write_report(folder: Path, out: Path, thumbnails: bool = True, with_plots: b
         "",
     ]
     lines += summary_table(rows)
+    index, viewable = write_run_index(folder, records, out, viewers)
+    lines += [
+        "",
+        f"Every run, with its 3D viewer (`tampbench view`; {viewable} of {len(records)} written): "
+        f"[{index.name}]({index.name}).",
+    ]
     if pairs:
         lines += ["", "## Paired comparisons (instance by instance)", ""]
         lines += paired_lines(pairs)

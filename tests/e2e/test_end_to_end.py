@@ -262,3 +262,38 @@ def test_run_json_prints_only_the_rows(blocked: Path) -> None:
     assert result.exit_code == 0, result.output
     rows = json.loads(result.output)  # nothing else on standard output
     assert [row["outcome"] for row in rows] == ["solved"] and rows[0]["state_updates"] >= 1
+
+
+def test_view_writes_one_page_and_opens_an_older_folder_too(blocked: Path, tmp_path: Path) -> None:
+    run = only_run(blocked)
+    page = tmp_path / "view.html"
+    result = CliRunner().invoke(cli, ["view", str(run), "--out", str(page)])
+    assert result.exit_code == 0, result.output
+    text = page.read_text(encoding="utf-8")
+    assert "MeshCat" in text and "<script src" not in text and "http" not in text.split("tampbench-data")[0]
+    data = json.loads(text.split("type='application/json'>")[1].split("</script>")[0])
+    assert data["run"]["solved"] and data["frame_count"] > 10 and data["moving"]
+    assert data["learned_facts"] and len(data["failures"]) >= 1  # the pick failure, with where it happened
+    older = tmp_path / "older"
+    older.mkdir()
+    (older / "request.json").write_text((run / "request.json").read_text())  # no trace, no trajectory
+    result = CliRunner().invoke(cli, ["view", str(older)])
+    assert result.exit_code == 0, result.output
+    data = json.loads(
+        (older / "view.html").read_text().split("type='application/json'>")[1].split("</script>")[0]
+    )
+    assert data["frame_count"] == 1 and data["iterations"] == [] and data["run"]["outcome"] == "no result"
+    result = CliRunner().invoke(cli, ["view", str(tmp_path / "older" / "..")])
+    assert result.exit_code == 2 and "not a run folder (no request.json)" in result.output
+
+
+def test_the_report_links_its_runs_to_their_viewers(blocked: Path, tmp_path: Path) -> None:
+    out = tmp_path / "report"
+    result = CliRunner().invoke(
+        cli, ["report", str(blocked), "--out", str(out), "--no-plots", "--no-thumbnails"]
+    )
+    assert result.exit_code == 0, result.output
+    run = only_run(blocked)
+    assert (out / "views" / f"{run.name}.html").is_file()
+    assert f"href='views/{run.name}.html'" in (out / "runs.html").read_text()
+    assert "(runs.html)" in (out / "report.md").read_text()

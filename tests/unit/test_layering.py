@@ -37,6 +37,7 @@ FLOORS: tuple[frozenset[str], ...] = (
     frozenset({"config"}),  # what to run
     frozenset({"results"}),  # where results are kept
     frozenset({"execution"}),  # the experiment spine
+    frozenset({"view"}),  # one run seen (tampbench view)
     frozenset({"report", "export"}),  # reading results
     frozenset({"cli"}),  # parse, call the library, print
     frozenset({"__main__"}),

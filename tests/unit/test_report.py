@@ -14,6 +14,7 @@ from PIL import Image
 
 from tampbench.cli.main import cli
 from tampbench.report.aggregate import aggregate, wilson_interval
+from tampbench.report.document import write_report
 from tampbench.results.record import RunRecord
 from tampbench.results.store import ResultStore
 
@@ -292,3 +293,12 @@ def test_report_errors(tmp_path: Path) -> None:
     (tmp_path / "empty").mkdir()
     result = CliRunner().invoke(cli, ["report", str(tmp_path / "empty")])
     assert result.exit_code == 2 and "no finished runs" in result.output
+
+
+def test_the_index_of_runs_has_a_row_per_run_and_says_how_to_view_each(results: Path, tmp_path: Path) -> None:
+    out = tmp_path / "report"
+    write_report(results, out, thumbnails=False, with_plots=False, viewers=3)
+    page = (out / "runs.html").read_text()
+    assert page.count("<tr><td>") == len(RECORDS)
+    assert page.count("<code>tampbench view ") == len(RECORDS)  # no request.json here: no viewer written
+    assert not (out / "views").exists()
