@@ -17,6 +17,9 @@ from tampbench.results.record import RunRecord
 from tampbench.results.store import write_atomic
 
 VIEWERS = 10  # the report's default: ten pages, well under a minute (docs/benchmarks.md)
+# rows of the index at most (about 300 bytes each: a page a browser opens at once); beyond them the
+# unsolved runs come first and runs.csv holds every run
+INDEX_ROWS = 5000
 COLUMNS = ("run", "problem", "variant", "objects", "combination", "seeds", "outcome", "time s", "updates")
 
 
@@ -52,8 +55,11 @@ def write_run_index(
     many viewers it links that exist."""
     written, why_not = write_viewers(folder, chosen_for_viewers(records, viewers), out)
     existing = {p.stem for p in (out / "views").glob("*.html")} if (out / "views").is_dir() else set()
+    listed = sorted(records, key=lambda r: (r.problem, r.variant, r.n_objects, r.run_id))
+    if len(listed) > INDEX_ROWS:
+        listed = sorted(listed, key=lambda r: r.solved)[:INDEX_ROWS]  # stable: unsolved first
     rows = []
-    for r in sorted(records, key=lambda r: (r.problem, r.variant, r.n_objects, r.run_id)):
+    for r in listed:
         target = f"views/{r.run_id}.html"
         if r.run_id in written or r.run_id in existing:
             viewer = f"<a href='{html.escape(target)}'>view</a>"
@@ -79,11 +85,16 @@ def write_run_index(
         if not why_not
         else f"No viewers written: {html.escape(why_not)}."
     )
+    shown = (
+        f" (the first {len(listed):,} here, unsolved first; every run is in runs.csv)"
+        if len(listed) < len(records)
+        else ""
+    )
     head = "".join(f"<th>{c}</th>" for c in (*COLUMNS, "viewer"))
     page = (
         "<!doctype html><html><head><meta charset='utf-8'>"
         f"<title>runs of {html.escape(folder.name)}</title><style>{STYLE}</style></head><body>"
-        f"<h1>Runs of {html.escape(folder.name)}</h1><p>{len(records)} runs. {note} "
+        f"<h1>Runs of {html.escape(folder.name)}</h1><p>{len(records)} runs{shown}. {note} "
         "<a href='report.html'>Back to the report</a>.</p>"
         f"<div class='scroll'><table><thead><tr>{head}</tr></thead>"
         f"<tbody>{''.join(rows)}</tbody></table></div>"

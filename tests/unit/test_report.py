@@ -302,3 +302,17 @@ def test_the_index_of_runs_has_a_row_per_run_and_says_how_to_view_each(results: 
     assert page.count("<tr><td>") == len(RECORDS)
     assert page.count("<code>tampbench view ") == len(RECORDS)  # no request.json here: no viewer written
     assert not (out / "views").exists()
+
+
+def test_a_long_index_lists_the_unsolved_runs_first(
+    results: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from tampbench.report import run_index
+
+    monkeypatch.setattr(run_index, "INDEX_ROWS", 3)
+    out = tmp_path / "report"
+    write_report(results, out, thumbnails=False, with_plots=False, viewers=0)
+    page = (out / "runs.html").read_text()
+    unsolved = [r for r in RECORDS if not r.solved]
+    assert page.count("<tr><td>") == 3 and "every run is in runs.csv" in page
+    assert all(r.run_id in page for r in unsolved[:3])
