@@ -29,9 +29,6 @@ from tampbench.world.transforms import Pose, invert, multiply, yaw_quat
 APPROACH_HALF_WIDTH = 0.09  # metres either side of a pending approach that put-downs keep clear
 BASE_CHUNK = 30  # raw base-pose draws whose nominal grasps are solved in one IK batch
 BEHIND = (0.12, 0.32)  # metres behind a side grasp where wrist and forearm pass low over the table
-# metres between a put-down location and an object still to be picked (or the goal's) that a put-down
-# keeps when it can: the hand (20 cm wide) comes at those from a side not yet known
-PENDING_CLEARANCE = 0.40
 
 
 class PoseSamplers(SceneToolkit):
@@ -245,15 +242,18 @@ class PoseSamplers(SceneToolkit):
         avoid: Sequence[tuple[float, float]] = (),
     ) -> tuple[float, float] | None:
         """A put-down location for `obj` on the table, clear of the objects resting there now and
-        of the approaches `keep_clear` (segments the hand will sweep later): of 20 draws, one at
-        least PENDING_CLEARANCE from the points `avoid` (objects still to be picked) if any is,
-        and of those the one with the widest gap to its nearest neighbour (the 20 cm hand needs
-        room around it)."""
+        of the approaches `keep_clear` (segments the hand will sweep later): of 20 draws, the one
+        in the fewest ways the hand may come at the points `avoid` (objects still to be picked,
+        the goal's: `expected_approaches`), and of those the one with the widest gap to its
+        nearest neighbour (the 20 cm hand needs room around it)."""
         me = self.scene.instance.obj(obj)
         base = state.conf.base
         resting = self._resting(state, obj)
         x_min, x_max, y_min, y_max = self.location_box(obj)
-        best: tuple[bool, float, tuple[float, float]] | None = None
+        table = getattr(self.scene.instance, "table", None)
+        reach = self.settings.base_radius[1]
+        ways = [w for point in avoid for w in expected_approaches(point, table, reach)] if table else []
+        best: tuple[int, float, tuple[float, float]] | None = None
         for _ in range(20):
             x = float(rng.uniform(x_min, x_max))
             y = float(rng.uniform(y_min, y_max))
@@ -266,9 +266,9 @@ class PoseSamplers(SceneToolkit):
                 continue
             if any(math.hypot(x - rx, y - ry) < me.radius + APPROACH_HALF_WIDTH for rx, ry in self.reserved):
                 continue
-            apart = all(math.hypot(x - px, y - py) >= PENDING_CLEARANCE for px, py in avoid)
-            if best is None or (apart, gap) > best[:2]:
-                best = (apart, gap, (round(x, 4), round(y, 4)))
+            clear = -sum(_segment_distance((x, y), a, b) < me.radius + APPROACH_HALF_WIDTH for a, b in ways)
+            if best is None or (clear, gap) > best[:2]:
+                best = (clear, gap, (round(x, 4), round(y, 4)))
         return None if best is None else best[2]
 
     def _approach_yaws(
@@ -477,6 +477,25 @@ def in_the_way(touched: set[str], later: frozenset[str], goals: frozenset[str]) 
     pick up later anyway, then those it does (a pose in the way of removals the plan makes
     already costs no new one)."""
     return int(bool(touched & goals)), len(touched - later - goals), len(touched & later)
+
+
+def expected_approaches(
+    point: tuple[float, float], table: Any, reach: float
+) -> list[tuple[tuple[float, float], tuple[float, float]]]:
+    """The ways a hand may come at an object standing at `point` whose grasp is not chosen yet: from
+    the object straight out to each edge of the table within `reach` (the arm base stands beyond
+    the edge; the farthest it stands from what it grasps), and to the nearest edge always."""
+    x, y = point
+    cx, cy = table.center[0], table.center[1]
+    hx, hy = table.size[0] / 2, table.size[1] / 2
+    edges = (
+        (x - (cx - hx), (cx - hx, y)),
+        ((cx + hx) - x, (cx + hx, y)),
+        (y - (cy - hy), (x, cy - hy)),
+        ((cy + hy) - y, (x, cy + hy)),
+    )
+    nearest = min(distance for distance, _ in edges)
+    return [(point, end) for distance, end in edges if distance <= reach or distance == nearest]
 
 
 def _segment_distance(point: tuple[float, float], a: tuple[float, float], b: tuple[float, float]) -> float:

@@ -1,5 +1,5 @@
-"""The pick-and-place pose generators and transits: put-downs away from what the plan still picks,
-arm detours tried before a planner call."""
+"""The pick-and-place pose generators and transits: put-downs out of the ways the hand may come at
+what the plan still picks, arm detours tried before a planner call."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ import pytest
 
 from tampbench.domains.cluttered_table.domain import DOMAIN
 from tampbench.manipulation.motions import fold_first
-from tampbench.manipulation.pose_samplers import PENDING_CLEARANCE
+from tampbench.manipulation.pose_samplers import APPROACH_HALF_WIDTH, _segment_distance, expected_approaches
 from tampbench.manipulation.refinement_data import RefinerSettings
 from tampbench.manipulation.refiner import PickPlaceRefiner
 from tampbench.motion.query import SpaceKind
@@ -49,22 +49,37 @@ def test_the_objects_still_to_be_picked_and_the_goals_are_pending(refiner: PickP
     assert set(refiner._pending_objects(rest, state)) == {(1.05, 0.0), (1.05, 0.35)}
 
 
-def test_put_downs_keep_away_from_pending_objects_where_the_table_has_room(refiner: PickPlaceRefiner) -> None:
+def test_the_ways_to_an_object_run_to_the_table_edges_within_reach() -> None:
+    table = DOMAIN.instance_from_dict(INSTANCE).table  # x 0.65..1.45, y -0.6..0.6
+    ways = expected_approaches((1.05, 0.35), table, 0.7)
+    ends = {(round(x, 6), round(y, 6)) for _, (x, y) in ways}
+    assert ends == {(0.65, 0.35), (1.45, 0.35), (1.05, 0.6)}  # the far edge (0.95 m) is out of reach
+    nearest = {(round(x, 6), round(y, 6)) for _, (x, y) in expected_approaches((1.2, 0.0), table, 0.1)}
+    assert nearest == {(1.45, 0.0)}  # no edge within reach: the nearest one
+
+
+def test_put_downs_keep_out_of_the_ways_to_pending_objects_where_the_table_has_room(
+    refiner: PickPlaceRefiner,
+) -> None:
     state = refiner.initial_state()
     pending = ((1.05, 0.0), (1.05, 0.35))
-    near_without, near_with = 0, 0
+    table = refiner.scene.instance.table
+    ways = [
+        w for point in pending for w in expected_approaches(point, table, refiner.settings.base_radius[1])
+    ]
+    in_way_without, in_way_with = 0, 0
     for seed in range(40):
         for avoid, counter in (((), "without"), (pending, "with")):
             spot = refiner._sample_location(state, "b2", np.random.default_rng(seed), (), avoid)
             assert spot is not None
-            near = min(math.hypot(spot[0] - x, spot[1] - y) for x, y in pending) < PENDING_CLEARANCE
+            in_way = any(_segment_distance(spot, a, b) < 0.025 + APPROACH_HALF_WIDTH for a, b in ways)
             if counter == "without":
-                near_without += near
+                in_way_without += in_way
             else:
-                near_with += near
-    # a sixth of this table lies far enough from both: nearly always one of the twenty draws does,
-    # while the widest gap alone lies next to them far more often
-    assert near_with <= 4 < 8 <= near_without, (near_with, near_without)  # 2 and 11 here
+                in_way_with += in_way
+    # the corners of this table lie out of every way: nearly always one of the twenty draws does,
+    # while the widest gap alone lies in a way now and then (0 and 4 of 40 here)
+    assert in_way_with <= 1 < 3 <= in_way_without, (in_way_with, in_way_without)
 
 
 def test_an_arm_transit_takes_the_fold_first_detour_before_calling_the_planner(
