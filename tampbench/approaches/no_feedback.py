@@ -57,7 +57,7 @@ def no_feedback_loop(
             Mode.ERROR_FREE,
             seed=seed,
             epoch=epoch,
-            limits=SearchLimits(deadline, settings.max_refine_attempts),
+            limits=SearchLimits(deadline, settings.max_refine_attempts, settings.backjumping),
             stats=stats,
         )
         found = next(search, None)

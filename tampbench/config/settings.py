@@ -106,6 +106,7 @@ def read_interface(section: Section) -> InterfaceSettings:
         ),
         task_objects=interface_s.take("task_objects", str, d.task_objects, one_of("relevant", "all")),
         merge_moves=interface_s.take("merge_moves", bool, d.merge_moves),
+        backjumping=interface_s.take("backjumping", bool, d.backjumping),
     )
     interface_s.finish()
     return interface

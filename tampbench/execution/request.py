@@ -68,12 +68,20 @@ def _identity(
             "task_planner": task_planner,
             "motion_planner": motion_planner,
             "limits": asdict(limits),
-            "interface": asdict(interface),
+            "interface": {
+                key: value
+                for key, value in asdict(interface).items()
+                if not (key in SINCE and SINCE[key] == value)
+            },
         },
         sort_keys=True,
         default=str,
     )
 
+
+# interface settings added after run ids were first given, with the value every earlier run had: a
+# run with that value keeps the id it had then (results folders of earlier versions resume)
+SINCE = {"backjumping": False}
 
 _INSTANCE_SEED, _PLANNER_SEED = "\x00instance-seed\x00", "\x00planner-seed\x00"
 

@@ -112,7 +112,7 @@ def interface_loop(
             mode,
             seed=seed,
             epoch=epoch,
-            limits=SearchLimits(deadline, settings.max_refine_attempts),
+            limits=SearchLimits(deadline, settings.max_refine_attempts, settings.backjumping),
             stats=stats,
         )
 

@@ -69,6 +69,9 @@ class StepFailure:
     definite: bool = False
     # where it happened, JSON-ready, for viewers (`trace.json`'s `geometry`; docs/run-folder.md)
     geometry: Mapping[str, Any] | None = None
+    # the objects whose poses decide it, beside the pose references its action names (None: not
+    # known, it may depend on anything refined before it); TryRefine's backjumping reads it
+    depends_on: frozenset[str] | None = None
 
 
 @dataclass(frozen=True)

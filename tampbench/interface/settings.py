@@ -25,3 +25,7 @@ class InterfaceSettings:
     task_objects: str = "relevant"
     # True: a task plan's runs of consecutive moves are refined as one move (the domain's `plan_view`)
     merge_moves: bool = True
+    # True: when a step's candidates are used up, TryRefine backtracks to the latest earlier step
+    # whose choice its failures depend on (backjumping; a failure that cannot say depends on every
+    # earlier step); False: to the step just before, always (chronological backtracking)
+    backjumping: bool = True

@@ -46,6 +46,7 @@ class RefinementFound:
 class SearchLimits:
     deadline: float  # time.perf_counter() value
     max_attempts: int  # refine() calls allowed in one TryRefine invocation
+    backjumping: bool = False  # see `InterfaceSettings.backjumping`
 
 
 @dataclass
@@ -79,9 +80,25 @@ def try_refine(
 ) -> Iterator[PartialRefinement | RefinementFound]:
     """Search refinements of plan[step:] from `start`, keeping `prefix` (the refinement of
     plan[:step], which ends in `start`) fixed."""
-    records: list[RefinedStep] = list(prefix)
+    records: list[RefinedStep] = list(prefix)  # records[i] refines plan[i]
     generators: dict[int, Iterator[Candidate]] = {}
     yielded: dict[int, bool] = {}  # per open generator: has it given a candidate yet
+    # per open generator: the earlier positions whose choices its failures (and those of the steps
+    # after it that were given up) depend on; where the search backjumps when it is used up
+    conflicts: dict[int, set[int]] = {}
+
+    def culprits(index: int, depends_on: frozenset[str] | None) -> set[int]:
+        """The positions in [step, index) a failure at `index` depends on: those whose candidate
+        bound a pose reference plan[index] names, and those whose action names an object in
+        `depends_on`; all of them when `depends_on` is not known."""
+        if depends_on is None or not limits.backjumping:
+            return set(range(step, index))
+        names = set(plan[index].args)
+        return {
+            i
+            for i in range(step, index)
+            if names.intersection(records[i].candidate.bindings) or depends_on.intersection(plan[i].args)
+        }
 
     def state_now() -> GeoState:  # `start` is the state at `step`, where the prefix ends
         return records[-1].end if len(records) > len(prefix) else start
@@ -91,6 +108,7 @@ def try_refine(
             plan, index, state_now(), generator_seed(seed, epoch, index, plan[index])
         )
         yielded[index] = False
+        conflicts[index] = set()
 
     if step >= len(plan):
         yield RefinementFound(tuple(records))
@@ -102,13 +120,19 @@ def try_refine(
             return
         began = time.perf_counter()
         candidate = next(generators[index], None)
-        if candidate is None:  # exhausted: backtrack to the previous action's next candidate
+        if candidate is None:  # exhausted: back to the latest step its failures depend on
             if not yielded[index]:
                 stats.empty_generators[index] = stats.empty_generators.get(index, 0) + 1
-            del generators[index]
-            index -= 1
-            if index >= step:
-                records.pop()
+                conflicts[index].update(range(step, index))  # what it drew from, not known
+            depends = conflicts.pop(index)
+            del generators[index], yielded[index]
+            back = max(depends, default=step - 1) if limits.backjumping else index - 1
+            for skipped in range(back + 1, index):  # given up with it
+                del generators[skipped], yielded[skipped], conflicts[skipped]
+            if back >= step:
+                conflicts[back] |= depends - {back}
+            del records[max(back, step) :]
+            index = back
             continue
         yielded[index] = True
         if stats.attempts >= limits.max_attempts:
@@ -125,7 +149,9 @@ def try_refine(
                 yield RefinementFound(tuple(records))
                 return
             open_generator(index)
-        elif mode is Mode.PARTIAL:
+            continue
+        conflicts[index] |= culprits(index, result.depends_on)
+        if mode is Mode.PARTIAL:
             facts = tuple(result.explain())
             yield PartialRefinement(
                 tuple(records),

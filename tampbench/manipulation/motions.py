@@ -217,7 +217,9 @@ class Motions(SceneToolkit):
         free_before = self.arm_valid(conf, arm)
         for at, (name, q) in enumerate(zip(kind.key_poses, (first, second), strict=True)):
             if not free_before(q):
-                return failed(f"{name} pose in collision", at)
+                failure = failed(f"{name} pose in collision", at)
+                failure.depends_on = self.decided_by(conf.with_arm(arm, q), state, obj)
+                return failure
         if first_invalid(SpaceKind.JOINTS, (first, second), free_before, res) is not None:
             return failed(f"{kind.straight[0]} blocked", 1)
         load_after()
@@ -240,6 +242,15 @@ class Motions(SceneToolkit):
             Segment(index, label, kind.segments[3], arm, back.path),
         )
         return StepSuccess(segments, end)
+
+    def decided_by(self, conf: RobotConf, state: ManipulationState, obj: str) -> frozenset[str] | None:
+        """The objects a pose in collision at `conf` (scene as in `state`) depends on: `obj` and the
+        movables resting in the way; None when a held object is in the way (it depends on what the
+        hands hold)."""
+        hits = self.scene.checker.colliding(conf, stop_at_first=False)
+        if hits & {h.obj for h in state.held} - {obj}:
+            return None
+        return frozenset(hits & self.movables) | {obj}
 
     @staticmethod
     def after_putdown(

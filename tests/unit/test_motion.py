@@ -49,6 +49,7 @@ def test_every_registered_ompl_planner_finds_a_valid_path(planner: str) -> None:
 
 
 def test_se2_query_and_yaw_wraps() -> None:
+    configure_ompl(seed=1)  # OMPL's one RNG: what ran before in this process must not decide it
     result = MOTION_PLANNERS.make("ompl-rrtconnect").plan(query(SpaceKind.SE2), 5.0)
     assert result.status is MotionStatus.SOLVED and result.path is not None
     assert first_invalid(SpaceKind.SE2, result.path, wall, 0.005) is None

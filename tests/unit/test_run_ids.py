@@ -38,10 +38,13 @@ def test_fast_ids_are_the_full_identity_ids() -> None:
 
 
 def test_an_id_of_an_earlier_version_is_kept() -> None:
-    """The id tampbench gave this run before the fast path (seed 0, planner seed 1, 30 s)."""
+    """The id tampbench gave this run before the fast path (seed 0, planner seed 1, 30 s), with the
+    search earlier versions made (no backjumping); the default search is another run."""
     problem = load_problem(ROOT / "problems" / "cluttered_table.yaml")
     limits = Limits(time_s=30.0)
-    (request,) = build_requests(
-        problem, "", [0], [1], ["fd-lama-first"], ["ompl-rrtconnect"], limits, InterfaceSettings()
-    )
+    planners = (["fd-lama-first"], ["ompl-rrtconnect"])
+    earlier = InterfaceSettings(backjumping=False)
+    (request,) = build_requests(problem, "", [0], [1], *planners, limits, earlier)
     assert request.run_id == "cluttered-table-s0-p1-interface-layer-fd-lama-first-ompl-rrtconnect-49148df612"
+    (today,) = build_requests(problem, "", [0], [1], *planners, limits, InterfaceSettings())
+    assert today.run_id != request.run_id

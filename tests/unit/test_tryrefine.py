@@ -322,3 +322,69 @@ def test_partial_trajectories_that_teach_nothing_count_towards_max_traj_count(tm
     assert result.failure is Outcome.MOTION_FAILED and result.state_updates == 0
     assert [len(it["updates"]) for it in result.trace] == [2]
     assert all(u["facts"] == [] for u in result.trace[0]["updates"])
+
+
+class Blocked(GridRefiner):
+    """Plan: put x down (binds pdp_x), move (binds bp_t), pick t from bp_t. Every pick fails, saying
+    it depends on `blockers`, unless x is in the way and its third put-down clears it."""
+
+    def __init__(self, blockers: frozenset[str] | None) -> None:
+        super().__init__(set())
+        self.blockers = blockers
+        self.x_in_the_way = blockers is None or "x" in blockers
+
+    def candidates(self, plan, index, state, seed):  # type: ignore[no-untyped-def]
+        action = plan[index]
+        references = [a for a in action.args if "_" in a]  # bp_t, pdp_x: what the candidate binds
+        for value in range(3):
+            yield Candidate({action.name: value, **dict.fromkeys(references, value)}, value)
+
+    def refine(self, action, candidate, state, index):  # type: ignore[no-untyped-def]
+        self.calls.append((action.name, candidate.data))
+        if action.name == "pick" and not (self.x_in_the_way and state.bindings.get("put") == 2):
+            return StepFailure("pick: pregrasp pose in collision", depends_on=self.blockers)
+        return StepSuccess((), state.bind(candidate.bindings))
+
+
+PLAN = (
+    GroundAction("put", ("x", "pdp_x")),
+    GroundAction("move", ("bp_t",)),
+    GroundAction("pick", ("t", "bp_t")),
+)
+
+
+def search_with(refiner: GridRefiner, backjumping: bool) -> list[Any]:
+    return list(
+        try_refine(
+            refiner,
+            PLAN,
+            0,
+            (),
+            START,
+            Mode.ERROR_FREE,
+            seed=0,
+            epoch=0,
+            limits=SearchLimits(time.perf_counter() + 10, 100, backjumping),
+            stats=SearchStats(),
+        )
+    )
+
+
+def test_backjumping_skips_a_step_the_failures_do_not_depend_on() -> None:
+    # the pick is blocked by b7, which no earlier step moves, from every base the move offers: no
+    # put-down of x can help, and once the move's candidates are used up the search ends there
+    jumping = Blocked(frozenset({"t", "b7"}))
+    assert search_with(jumping, backjumping=True) == []
+    assert jumping.calls.count(("put", 0)) == 1 and len(jumping.calls) == 1 + 3 + 9
+    chronological = Blocked(frozenset({"t", "b7"}))
+    assert search_with(chronological, backjumping=False) == []
+    assert ("put", 2) in chronological.calls and len(chronological.calls) == 3 + 9 + 27
+
+
+def test_backjumping_goes_back_to_a_step_the_failures_depend_on() -> None:
+    # x is in the pick's way (or the failure cannot say what it depends on): the put-down is
+    # tried again, and its third candidate clears the way
+    for blockers in (frozenset({"t", "x"}), None):
+        refiner = Blocked(blockers)
+        (found,) = search_with(refiner, backjumping=True)
+        assert isinstance(found, RefinementFound) and found.steps[0].candidate.data == 2
