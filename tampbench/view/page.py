@@ -54,8 +54,14 @@ def page(data: dict[str, Any]) -> str:
 
 
 def write_page(data: dict[str, Any], out: Path) -> Path:
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(page(data), encoding="utf-8")
+    """`out`, written whole or not at all."""
+    from tampbench.results.store import write_atomic
+
+    text = page(data)
+    try:
+        write_atomic(out, text)
+    except OSError as error:
+        raise TampbenchError(f"{out}: cannot write the page ({error.strerror or error})") from None
     return out
 
 

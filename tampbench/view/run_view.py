@@ -65,9 +65,15 @@ def view_data(run_folder: Path) -> dict[str, Any]:
     result = read_json(run_folder / "result.json", {}) or {}
     trace = read_json(run_folder / "trace.json", {}) or {}
     trajectory = read_json(run_folder / "trajectory.json", {}) or {}
-    segments = [Segment.from_dict(s) for s in trajectory.get("segments", [])]
     domain = make_domain(request["domain"])
-    instance = domain.instance_from_dict(request["instance"])
+    try:
+        instance = domain.instance_from_dict(request["instance"])
+        segments = [Segment.from_dict(s) for s in trajectory.get("segments", [])]
+    except (KeyError, TypeError, ValueError, AttributeError) as error:
+        raise TampbenchError(
+            f"{run_folder}: its request.json or trajectory.json is not one this version reads "
+            f"({type(error).__name__}: {error})"
+        ) from None
     scene = domain.build_scene(instance)
     try:
         client = scene.world.client

@@ -242,3 +242,22 @@ def test_a_huge_grid_is_refused_before_anything_is_generated(tmp_path: Path, pro
         result = CliRunner().invoke(cli, command)
         assert result.exit_code == 2, result.output
         assert "problems[0] -> parameters: a grid of 11900 problem variants; at most 10000" in result.output
+
+
+@pytest.mark.parametrize(
+    ("request_text", "expected"),
+    [
+        (None, "not a run folder (no request.json)"),
+        ("{not json", "cannot be read as JSON"),
+        ('{"domain": "nope-v0", "instance": {}}', "unknown domain `nope-v0`"),
+        ('{"domain": "cluttered-table-v0", "instance": {"x": 1}}', "is not one this version reads"),
+    ],
+)
+def test_view_of_a_folder_it_cannot_read(tmp_path: Path, request_text: str | None, expected: str) -> None:
+    run = tmp_path / "run"
+    run.mkdir()
+    if request_text is not None:
+        (run / "request.json").write_text(request_text)
+    result = CliRunner().invoke(cli, ["view", str(run), "--out", str(tmp_path / "out" / "view.html")])
+    assert result.exit_code == 2 and expected in result.output, result.output
+    assert "Traceback" not in result.output and not (tmp_path / "out").exists()
