@@ -26,7 +26,9 @@ from tampbench.world.collision import Attachment
 from tampbench.world.robot import ArmConf
 from tampbench.world.transforms import Pose, invert, multiply, yaw_quat
 
-APPROACH_HALF_WIDTH = 0.09  # metres either side of a pending approach that put-downs keep clear
+# metres either side of a pending approach that put-downs keep clear: about half the Panda hand's
+# width (its collision mesh spans 0.204 m across the fingers), less the margin a touch may have
+APPROACH_HALF_WIDTH = 0.09
 BASE_CHUNK = 30  # raw base-pose draws whose nominal grasps are solved in one IK batch
 BEHIND = (0.12, 0.32)  # metres behind a side grasp where wrist and forearm pass low over the table
 

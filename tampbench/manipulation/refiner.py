@@ -56,7 +56,9 @@ from tampbench.world.collision import Attachment
 from tampbench.world.robot import RobotConf
 from tampbench.world.transforms import Pose
 
-FAILED_CORRIDOR = 0.35  # metres behind an object, along its failed grasp's approach, kept clear
+# metres behind an object, along its failed grasp's approach, kept clear: as far back as the wrist
+# and forearm pass low over the table (`pose_samplers.BEHIND`'s far end, 0.32 m), and 3 cm
+FAILED_CORRIDOR = 0.35
 
 
 class PickPlaceRefiner(PoseSamplers, BlockerSearch):
