@@ -1,9 +1,9 @@
 """The report's index of runs (`runs.html`): one row per run, each leading to its viewer.
 
-Viewers (`tampbench view` pages, 1-2 MB and about 1-5 s each) are written in bulk for at most
-`viewers` runs: the unsolved ones first (what a user opens a viewer for), then the solved runs that
-replanned most. Every other row names the command that writes its page where the link points, so
-a report of 10^4 runs costs the same few viewers, and the rest are made on demand."""
+Viewers (`tampbench view` pages, 1-2 MB and 0.5-1.1 s each on 20-object tables) are written in
+bulk for at most `viewers` runs: the unsolved ones first (what a user opens a viewer for), then the
+solved runs that replanned most. Every other row names the command that writes its page where the
+link points, so a report of 10^4 runs costs the same few viewers, and the rest are made on demand."""
 
 from __future__ import annotations
 
@@ -16,7 +16,7 @@ from tampbench.errors import TampbenchError
 from tampbench.results.record import RunRecord
 from tampbench.results.store import write_atomic
 
-VIEWERS = 10  # the report's default: ten pages, well under a minute (docs/benchmarks.md)
+VIEWERS = 10  # the report's default: ten pages, 5-10 s (docs/benchmarks.md, the harness at 10^5 runs)
 # rows of the index at most (about 300 bytes each: a page a browser opens at once); beyond them the
 # unsolved runs come first and runs.csv holds every run
 INDEX_ROWS = 5000
