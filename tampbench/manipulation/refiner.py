@@ -31,6 +31,7 @@ from tampbench.manipulation.failure_facts import grasp_obstructions, putdown_obs
 from tampbench.manipulation.pose_references import (
     INIT_BASE,
     grasp_ref,
+    placement_location,
     reference_subject,
 )
 from tampbench.manipulation.pose_samplers import PoseSamplers
@@ -176,6 +177,13 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
         )
         bound = state.bindings.get(target_ref)
         fresh = obj is None or state.bindings.get(f"_for_{target_ref}") == state.object_poses.get(obj)
+        loc = placement_location(target_ref)
+        if (
+            placing is not None
+            and loc in state.bindings
+            and self._bound_location(state, placing, loc) is None
+        ):
+            fresh = False  # put down at `loc` before and moved again: that spot did not serve, nor its base
         # a grasp base was sampled for one arm's reach: another arm's pick samples its own
         same_arm = user is None or state.bindings.get(f"_arm_{target_ref}", user.args[1]) == user.args[1]
         if bound is not None and fresh and same_arm:

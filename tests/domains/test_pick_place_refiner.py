@@ -99,3 +99,35 @@ def test_an_arm_transit_takes_the_fold_first_detour_before_calling_the_planner(
     planned = refiner.plan_motion(SpaceKind.JOINTS, lower, upper, tucked, reach, valid)
     assert planned.path == (tucked, turn_first, reach) and planned.failure == ""
     assert refiner.counters.motion_planner_calls == 0
+
+
+def test_an_object_moved_again_from_where_it_was_put_down_gets_a_new_place_and_base(
+    refiner: PickPlaceRefiner,
+) -> None:
+    """The plan picks b2 up again from the place pdp_b2 it was put down at (it stood in a later
+    pick's way): the put-down base bpd_b2 bound then is not offered again, nor that place."""
+    from dataclasses import replace
+
+    from tampbench.world.collision import Attachment
+
+    start = refiner.initial_state()
+    spot, base = (1.30, 0.40), (0.55, 0.40, 0.0)
+    (_, quaternion) = start.object_poses["b2"]
+    z = start.object_poses["b2"][0][2]
+    bound = {"pdp_b2": spot, "bpd_b2": base}
+    plan = (
+        GroundAction("move", ("bp_b1", "bpd_b2")),
+        GroundAction("putdown", ("b2", "left", "bpd_b2", "pdp_b2")),
+    )
+    held = (Attachment("left", "b2", ((0.0, 0.0, 0.1), (0.0, 0.0, 0.0, 1.0))),)
+    again = replace(
+        start,
+        object_poses={**start.object_poses, "b2": ((*spot, z), quaternion)},
+        held=held,
+        bindings={**start.bindings, **bound},
+    )
+    first = next(refiner.candidates(plan, 0, again, seed=0), None)
+    assert first is not None and first.bindings["bpd_b2"] != base and first.bindings["pdp_b2"] != spot
+    elsewhere = replace(again, object_poses=start.object_poses)  # picked from where it started
+    (kept,) = list(refiner.candidates(plan, 0, elsewhere, seed=0))
+    assert kept.bindings == {"bpd_b2": base}
