@@ -288,20 +288,18 @@ def _provenance(folder: Path) -> list[str]:
 
 def _thumbnails(folder: Path, records: Sequence[RunRecord], out: Path) -> dict[str, Path]:
     """One picture of an instance per problem (the first run's)."""
-    from tampbench.contract.registry import make_domain
     from tampbench.report.render import render_instance
+    from tampbench.view.run_folder import read_request
 
     pictures: dict[str, Path] = {}
     for record in records:
         label = f"{record.problem} {record.variant}".strip()
         if label in pictures:
             continue
-        request = folder / "runs" / record.run_id / "request.json"
-        if not request.is_file():
+        run_folder = folder / "runs" / record.run_id
+        if not (run_folder / "request.json").is_file():
             continue
-        data = json.loads(request.read_text(encoding="utf-8"))
-        domain = make_domain(data["domain"])
-        instance = domain.instance_from_dict(data["instance"])
+        domain, instance = read_request(run_folder)
         safe = "".join(c if c.isalnum() or c in "-_." else "_" for c in label)
         pictures[label] = render_instance(
             domain, instance, out / f"instance-{safe}.png", width=400, height=300

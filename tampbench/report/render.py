@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import math
 from pathlib import Path
 from typing import Any
@@ -58,19 +57,13 @@ def render_run(
     run_folder: Path, out: Path, gif: bool = True, frame_step: float = 0.05, max_frames: int = 90
 ) -> list[Path]:
     """Key frames (the start, then the end of every action) of a run, and a GIF of the whole of it."""
-    from tampbench.contract.registry import make_domain
-    from tampbench.interface.trajectory import Segment
     from tampbench.manipulation.replay import ReplayError, replay
+    from tampbench.view.run_folder import read_request, read_segments
 
-    request_file, trajectory_file = run_folder / "request.json", run_folder / "trajectory.json"
-    if not request_file.is_file():
-        raise TampbenchError(f"{run_folder}: not a run folder (no request.json)")
-    if not trajectory_file.is_file():
+    domain, instance = read_request(run_folder)
+    if not (run_folder / "trajectory.json").is_file():
         raise TampbenchError(f"{run_folder}: the run has no trajectory (it was not refined)")
-    request = json.loads(request_file.read_text(encoding="utf-8"))
-    domain = make_domain(request["domain"])
-    instance = domain.instance_from_dict(request["instance"])
-    segments = [Segment.from_dict(s) for s in json.loads(trajectory_file.read_text())["segments"]]
+    segments = read_segments(run_folder)
     scene = domain.build_scene(instance)
     written: list[Path] = []
     frames: list[Any] = []

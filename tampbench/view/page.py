@@ -4,6 +4,7 @@ written; nothing third-party is kept in this repository). The page needs no serv
 
 from __future__ import annotations
 
+import functools
 import html
 import json
 from importlib import resources
@@ -15,6 +16,7 @@ from tampbench.errors import TampbenchError
 MESHCAT_CLIENT = "meshcat/viewer/dist/main.min.js"  # in the `meshcat` wheel
 
 
+@functools.cache
 def meshcat_client() -> str:
     """The text of meshcat's browser bundle (three.js, its orbit controls, a scene tree), read from
     the installed distribution without importing the package (it would start loading its servers)."""

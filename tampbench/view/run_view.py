@@ -10,7 +10,6 @@ trajectory was kept) shows its start state; without a trace, no iterations. docs
 from __future__ import annotations
 
 import base64
-import json
 import math
 from pathlib import Path
 from typing import Any
@@ -18,6 +17,7 @@ from typing import Any
 import numpy as np
 
 from tampbench.errors import TampbenchError
+from tampbench.view.run_folder import read_json, read_request, read_segments
 from tampbench.view.scene_geometry import SceneGeometry, node_poses, scene_geometry
 
 FORMAT = 1
@@ -45,35 +45,12 @@ RESULT_KEYS = (
 )
 
 
-def read_json(path: Path, default: Any = None) -> Any:
-    if not path.is_file():
-        return default
-    try:
-        return json.loads(path.read_text(encoding="utf-8"))
-    except (OSError, ValueError) as error:
-        raise TampbenchError(f"{path}: cannot be read as JSON ({error})") from None
-
-
 def view_data(run_folder: Path) -> dict[str, Any]:
     """Everything the viewer page needs of `run_folder`."""
-    from tampbench.contract.registry import make_domain
-    from tampbench.interface.trajectory import Segment
-
-    request = read_json(run_folder / "request.json")
-    if not isinstance(request, dict) or "domain" not in request:
-        raise TampbenchError(f"{run_folder}: not a run folder (no request.json)")
+    domain, instance = read_request(run_folder)
+    segments = read_segments(run_folder)
     result = read_json(run_folder / "result.json", {}) or {}
     trace = read_json(run_folder / "trace.json", {}) or {}
-    trajectory = read_json(run_folder / "trajectory.json", {}) or {}
-    domain = make_domain(request["domain"])
-    try:
-        instance = domain.instance_from_dict(request["instance"])
-        segments = [Segment.from_dict(s) for s in trajectory.get("segments", [])]
-    except (KeyError, TypeError, ValueError, AttributeError) as error:
-        raise TampbenchError(
-            f"{run_folder}: its request.json or trajectory.json is not one this version reads "
-            f"({type(error).__name__}: {error})"
-        ) from None
     scene = domain.build_scene(instance)
     try:
         client = scene.world.client
@@ -83,6 +60,7 @@ def view_data(run_folder: Path) -> dict[str, Any]:
         failures = _failures(scene, trace, geometry)
         camera = _camera(scene)
         robot_name = names.get(scene.robot.body, "robot")
+        movable = sorted(name for name, info in scene.world.bodies.items() if info.movable)
     finally:
         scene.close()
     poses = np.asarray(states, dtype=np.float32)  # frames x nodes x 7
@@ -95,7 +73,7 @@ def view_data(run_folder: Path) -> dict[str, Any]:
         "nodes": geometry.nodes,
         "meshes": geometry.meshes,
         "robot": robot_name,
-        "movable": sorted({n["body"] for n in geometry.nodes if _movable(scene, n["body"])}),
+        "movable": movable,
         "start": [[round(float(v), 5) for v in pose] for pose in poses[0]],
         "moving": moving,
         "frames": _b64(poses[:, moving, :]) if moving else "",
@@ -110,11 +88,6 @@ def view_data(run_folder: Path) -> dict[str, Any]:
         "failures": failures,
         "camera": camera,
     }
-
-
-def _movable(scene: Any, body: str) -> bool:
-    info = scene.world.bodies.get(body)
-    return bool(info is not None and info.movable)
 
 
 def _replayed(
@@ -158,7 +131,7 @@ def _failures(scene: Any, trace: dict[str, Any], geometry: SceneGeometry) -> lis
             if not isinstance(where, dict) or "robot" not in where:
                 continue
             values = [float(v) for v in where["robot"]]
-            conf = RobotConf(tuple(values[:3]), tuple(values[3:10]), tuple(values[10:17]))  # type: ignore[arg-type]
+            conf = RobotConf.from_list(values)
             poses = {name: (tuple(v[:3]), tuple(v[3:7])) for name, v in where.get("objects", {}).items()}
             held = [
                 Attachment(h["arm"], h["object"], (tuple(h["in_tool"][:3]), tuple(h["in_tool"][3:7])))

@@ -27,9 +27,6 @@ class SceneGeometry:
     meshes: dict[str, dict[str, list[float] | list[int]]] = field(default_factory=dict)
     ids: list[NodeId] = field(default_factory=list)
 
-    def index(self, node: NodeId) -> int:
-        return self.ids.index(node)
-
 
 def scene_geometry(client: int, names: dict[int, str]) -> SceneGeometry:
     """Every body of the pybullet `client` with a collision shape; `names` names bodies (others are
@@ -66,24 +63,21 @@ def scene_geometry(client: int, names: dict[int, str]) -> SceneGeometry:
 
 def node_poses(client: int, nodes: Iterable[NodeId]) -> list[list[float]]:
     """Each node's pose now, `[x, y, z, qx, qy, qz, qw]`, in the frame its shapes are given in."""
-    poses: list[list[float]] = []
-    by_body: dict[int, list[int]] = {}
     order = list(nodes)
+    links_of: dict[int, list[int]] = {}
     for body, link in order:
-        by_body.setdefault(body, []).append(link)
+        links_of.setdefault(body, []).append(link)
     found: dict[NodeId, list[float]] = {}
-    for body, links in by_body.items():
-        arm_links = [link for link in links if link >= 0]
+    for body, links in links_of.items():
         if -1 in links:
             position, quaternion = p.getBasePositionAndOrientation(body, physicsClientId=client)
             found[(body, -1)] = [*position, *quaternion]
+        arm_links = [link for link in links if link >= 0]
         if arm_links:
             states = p.getLinkStates(body, arm_links, computeForwardKinematics=1, physicsClientId=client)
             for link, state in zip(arm_links, states, strict=True):
                 found[(body, link)] = [*state[0], *state[1]]
-    for node in order:
-        poses.append(found[node])
-    return poses
+    return [found[node] for node in order]
 
 
 def _link_colours(client: int, body: int) -> dict[int, tuple[float, ...]]:

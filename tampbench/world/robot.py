@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import itertools
+from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
 import pybullet as p
@@ -54,6 +55,12 @@ class RobotConf:
 
     def as_list(self) -> list[float]:
         return [*self.base, *self.left, *self.right]
+
+    @staticmethod
+    def from_list(values: Sequence[float]) -> RobotConf:
+        """The configuration `as_list` gave."""
+        base, left, right = values[:3], values[3 : 3 + ARM_DOF], values[3 + ARM_DOF : 3 + 2 * ARM_DOF]
+        return RobotConf(tuple(base), tuple(left), tuple(right))  # type: ignore[arg-type]
 
     @staticmethod
     def tucked(base: Base) -> RobotConf:
