@@ -9,8 +9,6 @@ from __future__ import annotations
 import html
 import json
 import re
-import shutil
-import subprocess
 from pathlib import Path
 
 import pytest
@@ -19,29 +17,13 @@ from click.testing import CliRunner
 from tampbench.cli.main import cli
 from tampbench.report.aggregate import aggregate
 from tampbench.report.plot_layout import layout
+from tests.e2e.browser import chromium as run_chromium
+from tests.e2e.browser import needs_chromium
 from tests.unit.test_report import MIXED, record, store_of
 
-CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
-pytestmark = [
-    pytest.mark.slow,
-    pytest.mark.skipif(
-        CHROMIUM is None, reason="needs Debian's chromium (apt-get install -y chromium; .ci/run installs it)"
-    ),
-]
+pytestmark = [pytest.mark.slow, needs_chromium]
 WIDTH = 1280
-# what Chromium needs here: no sandbox as root, and no attempts to reach the network
-FLAGS = [
-    "--headless",
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-quic",
-    "--no-first-run",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    f"--window-size={WIDTH},1000",
-    "--virtual-time-budget=10000",
-]
+FLAGS = ["--disable-gpu", f"--window-size={WIDTH},1000", "--virtual-time-budget=10000"]
 MEASURE = (
     "<script>window.addEventListener('load', () => {"
     "document.body.setAttribute('data-measure', JSON.stringify({"
@@ -55,9 +37,7 @@ RECORDS = [
 
 
 def chromium(tmp_path: Path, *args: str) -> str:
-    profile = tmp_path / "chromium-profile"
-    command = [str(CHROMIUM), *FLAGS, f"--user-data-dir={profile}", *args]
-    return subprocess.run(command, capture_output=True, text=True, timeout=120, check=True).stdout
+    return run_chromium(tmp_path / "chromium-profile", FLAGS, *args)
 
 
 def test_the_report_fits_the_window_and_every_plot_loads(tmp_path: Path) -> None:

@@ -10,8 +10,6 @@ from __future__ import annotations
 import html
 import json
 import re
-import shutil
-import subprocess
 from pathlib import Path
 
 import numpy as np
@@ -19,23 +17,13 @@ import pytest
 from click.testing import CliRunner
 
 from tampbench.cli.main import cli
+from tests.e2e.browser import chromium as run_chromium
+from tests.e2e.browser import needs_chromium
+from tests.e2e.test_end_to_end import only_run
 from tests.paths import ROOT
 
-CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
-pytestmark = [
-    pytest.mark.slow,
-    pytest.mark.skipif(
-        CHROMIUM is None, reason="needs Debian's chromium (apt-get install -y chromium; .ci/run installs it)"
-    ),
-]
+pytestmark = [pytest.mark.slow, needs_chromium]
 FLAGS = [
-    "--headless",
-    "--no-sandbox",
-    "--disable-quic",
-    "--no-first-run",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
     "--use-angle=swiftshader",  # WebGL in software: no GPU here
     "--enable-unsafe-swiftshader",
     "--window-size=1280,800",
@@ -62,11 +50,6 @@ UNSOLVED = "interface: {max_refine_attempts: 2}\nlimits: {time_s: 6, task_planne
 SOLVED = "limits: {time_s: 90, task_planner_time_s: 30}\n"
 
 
-def only_run(output: Path, name: str) -> Path:
-    (run,) = sorted((output / name / "runs").iterdir())
-    return run
-
-
 @pytest.fixture(scope="module")
 def pages(tmp_path_factory: pytest.TempPathFactory) -> dict[str, tuple[Path, Path]]:
     """Per domain and outcome ("cluttered-solved", ...): the run folder and its viewer page."""
@@ -82,7 +65,7 @@ def pages(tmp_path_factory: pytest.TempPathFactory) -> dict[str, tuple[Path, Pat
             )
             result = CliRunner().invoke(cli, ["run", str(config), "--output", str(output)])
             assert result.exit_code == 0, result.output
-            run = only_run(output, name)
+            run = only_run(output / name)
             record = json.loads((run / "result.json").read_text())
             assert record["solved"] == (outcome == "solved"), (name, record["outcome"], record["reason"])
             page = output / "pages" / f"{name}.html"
@@ -94,8 +77,7 @@ def pages(tmp_path_factory: pytest.TempPathFactory) -> dict[str, tuple[Path, Pat
 
 
 def chromium(profile: Path, *args: str) -> str:
-    command = [str(CHROMIUM), *FLAGS, f"--user-data-dir={profile}", *args]
-    return subprocess.run(command, capture_output=True, text=True, timeout=120, check=True).stdout
+    return run_chromium(profile, FLAGS, *args)
 
 
 def screenshot(profile: Path, page: Path, fragment: str, out: Path) -> np.ndarray:
