@@ -61,7 +61,7 @@ def write_run_index(
     rows = []
     for r in listed:
         target = f"views/{r.run_id}.html"
-        if r.run_id in written or r.run_id in existing:
+        if r.run_id in existing:  # written now, or by `tampbench view` before
             viewer = f"<a href='{html.escape(target)}'>view</a>"
         else:
             run_folder, page = shlex.quote(str(folder / "runs" / r.run_id)), shlex.quote(str(out / target))
@@ -102,7 +102,7 @@ def write_run_index(
     )
     path = out / "runs.html"
     write_atomic(path, page)
-    return path, len(set(written) | existing)
+    return path, len(existing)
 
 
 STYLE = (
