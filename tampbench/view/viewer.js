@@ -88,9 +88,10 @@
   const frames = data.frames ? new Float32Array(Uint8Array.from(atob(data.frames), (c) => c.charCodeAt(0)).buffer) : new Float32Array(0);
   const moving = data.moving;
   const stride = moving.length * 7;
+  const slot = new Map(moving.map((node, k) => [node, k])); // node -> its place in a frame
   function poseAt(frame, node) {
-    const k = moving.indexOf(node);
-    if (k < 0) return data.start[node];
+    const k = slot.get(node);
+    if (k === undefined) return data.start[node];
     const at = frame * stride + k * 7;
     return Array.from(frames.subarray(at, at + 7));
   }
