@@ -13,6 +13,13 @@ import numpy as np
 
 from tampbench.interface.refinement import Candidate
 from tampbench.manipulation import grasps
+from tampbench.manipulation.approaches import (
+    APPROACH_HALF_WIDTH,
+    approach_of,
+    expected_approaches,
+    in_the_way,
+    segment_distance,
+)
 from tampbench.manipulation.pose_references import (
     grasp_ref,
     placement_location,
@@ -26,9 +33,6 @@ from tampbench.world.collision import Attachment
 from tampbench.world.robot import ArmConf
 from tampbench.world.transforms import Pose, invert, multiply, yaw_quat
 
-# metres either side of a pending approach that put-downs keep clear: about half the Panda hand's
-# width (its collision mesh spans 0.204 m across the fingers), less the margin a touch may have
-APPROACH_HALF_WIDTH = 0.09
 BASE_CHUNK = 30  # raw base-pose draws whose nominal grasps are solved in one IK batch
 BEHIND = (0.12, 0.32)  # metres behind a side grasp where wrist and forearm pass low over the table
 
@@ -145,7 +149,7 @@ class PoseSamplers(SceneToolkit):
         return {
             other
             for other, ox, oy, radius in self._resting(state, obj)
-            if _segment_distance((ox, oy), a, b) < APPROACH_HALF_WIDTH + radius
+            if segment_distance((ox, oy), a, b) < APPROACH_HALF_WIDTH + radius
         }
 
     def sample_base_near(
@@ -264,11 +268,11 @@ class PoseSamplers(SceneToolkit):
             gap = min((math.hypot(x - ox, y - oy) - me.radius - r for _, ox, oy, r in resting), default=1.0)
             if gap < self.settings.putdown_clearance:
                 continue
-            if any(_segment_distance((x, y), a, b) < me.radius + APPROACH_HALF_WIDTH for a, b in keep_clear):
+            if any(segment_distance((x, y), a, b) < me.radius + APPROACH_HALF_WIDTH for a, b in keep_clear):
                 continue
             if any(math.hypot(x - rx, y - ry) < me.radius + APPROACH_HALF_WIDTH for rx, ry in self.reserved):
                 continue
-            clear = -sum(_segment_distance((x, y), a, b) < me.radius + APPROACH_HALF_WIDTH for a, b in ways)
+            clear = -sum(segment_distance((x, y), a, b) < me.radius + APPROACH_HALF_WIDTH for a, b in ways)
             if best is None or (clear, gap) > best[:2]:
                 best = (clear, gap, (round(x, 4), round(y, 4)))
         return None if best is None else best[2]
@@ -425,7 +429,7 @@ class PoseSamplers(SceneToolkit):
         center = resting_pose(instance.table, instance.obj(obj), *location)[0]
         others = self.movables - {obj}
         # rotate the held object about its axis so that the gripper approaches along each approach
-        held_approach = _approach_of(invert(held.tool_to_object))
+        held_approach = approach_of(invert(held.tool_to_object))
         approaches = [approach for approach, _roll in self._approach_yaws(arm_base, center, rng)]
         tools = [
             multiply((center, yaw_quat(approach - held_approach)), invert(held.tool_to_object))
@@ -436,7 +440,7 @@ class PoseSamplers(SceneToolkit):
         waypoints = [
             pose
             for i in reached
-            for pose in (grasps.raised(tools[i]), grasps.backed_off(tools[i], _approach_of(tools[i])))
+            for pose in (grasps.raised(tools[i]), grasps.backed_off(tools[i], approach_of(tools[i])))
         ]
         q_ways = self.ik_many([arm_base], waypoints, [[q_places[i]] for i in reached for _ in (0, 1)], rng)
         for k, i in enumerate(reached):
@@ -471,47 +475,3 @@ class PoseSamplers(SceneToolkit):
                     f"put {obj} at {loc}: approach {approach:.2f} rad",
                 ),
             )
-
-
-def in_the_way(touched: set[str], later: frozenset[str], goals: frozenset[str]) -> tuple[int, int, int]:
-    """A candidate's rank: whether a goal's object is in its way (every other pick is there to
-    clear the goal's way, so that is a cycle), then the movables in its way that the plan does not
-    pick up later anyway, then those it does (a pose in the way of removals the plan makes
-    already costs no new one)."""
-    return int(bool(touched & goals)), len(touched - later - goals), len(touched & later)
-
-
-def expected_approaches(
-    point: tuple[float, float], table: Any, reach: float
-) -> list[tuple[tuple[float, float], tuple[float, float]]]:
-    """The ways a hand may come at an object standing at `point` whose grasp is not chosen yet: from
-    the object straight out to each edge of the table within `reach` (the arm base stands beyond
-    the edge; the farthest it stands from what it grasps), and to the nearest edge always."""
-    x, y = point
-    cx, cy = table.center[0], table.center[1]
-    hx, hy = table.size[0] / 2, table.size[1] / 2
-    edges = (
-        (x - (cx - hx), (cx - hx, y)),
-        ((cx + hx) - x, (cx + hx, y)),
-        (y - (cy - hy), (x, cy - hy)),
-        ((cy + hy) - y, (x, cy + hy)),
-    )
-    nearest = min(distance for distance, _ in edges)
-    return [(point, end) for distance, end in edges if distance <= reach or distance == nearest]
-
-
-def _segment_distance(point: tuple[float, float], a: tuple[float, float], b: tuple[float, float]) -> float:
-    """Distance from `point` to the segment a-b in the plane."""
-    ax, ay = b[0] - a[0], b[1] - a[1]
-    length2 = ax * ax + ay * ay
-    along = ((point[0] - a[0]) * ax + (point[1] - a[1]) * ay) / length2 if length2 else 0.0
-    t = max(0.0, min(1.0, along))
-    return math.hypot(point[0] - (a[0] + t * ax), point[1] - (a[1] + t * ay))
-
-
-def _approach_of(tool: Pose) -> float:
-    """The yaw of a tool frame's z axis (its approach direction) projected on the floor."""
-    x, y, z, w = tool[1]
-    zx = 2 * (x * z + w * y)
-    zy = 2 * (y * z - w * x)
-    return math.atan2(zy, zx)

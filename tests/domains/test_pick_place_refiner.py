@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from tampbench.domains.cluttered_table.domain import DOMAIN
+from tampbench.manipulation.approaches import APPROACH_HALF_WIDTH, expected_approaches, segment_distance
 from tampbench.manipulation.motions import fold_first
-from tampbench.manipulation.pose_samplers import APPROACH_HALF_WIDTH, _segment_distance, expected_approaches
 from tampbench.manipulation.refinement_data import RefinerSettings
 from tampbench.manipulation.refiner import PickPlaceRefiner
 from tampbench.motion.query import SpaceKind
@@ -72,7 +72,7 @@ def test_put_downs_keep_out_of_the_ways_to_pending_objects_where_the_table_has_r
         for avoid, counter in (((), "without"), (pending, "with")):
             spot = refiner._sample_location(state, "b2", np.random.default_rng(seed), (), avoid)
             assert spot is not None
-            in_way = any(_segment_distance(spot, a, b) < 0.025 + APPROACH_HALF_WIDTH for a, b in ways)
+            in_way = any(segment_distance(spot, a, b) < 0.025 + APPROACH_HALF_WIDTH for a, b in ways)
             if counter == "without":
                 in_way_without += in_way
             else:

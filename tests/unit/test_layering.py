@@ -167,3 +167,16 @@ def test_the_floors_name_every_package() -> None:
     modules = {p.stem for p in PACKAGE.glob("*.py") if p.stem != "__init__"}
     for name in packages | modules:
         floor_of(name)
+
+
+MAX_LINES = 500
+
+
+def test_modules_are_small_or_say_why() -> None:
+    """No module over MAX_LINES lines unless the first lines of its docstring say why it is one."""
+    too_long = []
+    for path in sorted(PACKAGE.rglob("*.py")):
+        text = path.read_text(encoding="utf-8")
+        if text.count("\n") > MAX_LINES and "longer than" not in text[:600]:
+            too_long.append(f"{path.relative_to(ROOT)}: {text.count(chr(10))} lines")
+    assert not too_long, too_long
