@@ -30,6 +30,12 @@ DOMAINS.register(
     "objects to their goals past others that must leave theirs and come back (non-monotonic)",
 )
 
+DOMAINS.register(
+    "tabletop-v0",
+    "tampbench.domains.tabletop.domain:DOMAIN",
+    "a scene as a problem file: boxes on tables, regions, obstacles (the field's published problems)",
+)
+
 
 def make_domain(name: str, *, source: str | None = None, key: str | None = None) -> DomainSpec:
     """The declaration of the domain registered as `name` (an unknown name: a located error)."""

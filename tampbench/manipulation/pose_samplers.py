@@ -74,7 +74,7 @@ class PoseSamplers(SceneToolkit):
                     loc = placement_location(target_ref)
                     assert placing is not None and loc is not None
                     focus_xy = self._bound_location(state, placing, loc)
-                    focus_xy = focus_xy or self._sample_location(state, placing, rng, keep_clear, avoid)
+                    focus_xy = focus_xy or self._sample_location(state, placing, rng, keep_clear, avoid, loc)
                     if focus_xy is None:
                         continue
                     bindings[loc] = focus_xy
@@ -246,8 +246,11 @@ class PoseSamplers(SceneToolkit):
         rng: np.random.Generator,
         keep_clear: Sequence[tuple[tuple[float, float], tuple[float, float]]] = (),
         avoid: Sequence[tuple[float, float]] = (),
+        loc: str | None = None,
     ) -> tuple[float, float] | None:
-        """A put-down location for `obj` on the table, clear of the objects resting there now and
+        """A put-down location for `obj` on the table (within `location_boxes[loc]` when the
+        location has a box of its own, a goal region, however far from the base; else within
+        `location_box(obj)` near the base), clear of the objects resting there now and
         of the approaches `keep_clear` (segments the hand will sweep later): of 20 draws, the one
         in the fewest ways the hand may come at the points `avoid` (objects still to be picked,
         the goal's: `expected_approaches`), and of those the one with the widest gap to its
@@ -255,7 +258,8 @@ class PoseSamplers(SceneToolkit):
         me = self.scene.instance.obj(obj)
         base = state.conf.base
         resting = self._resting(state, obj)
-        x_min, x_max, y_min, y_max = self.location_box(obj)
+        own_box = self.location_boxes.get(loc) if loc is not None else None
+        x_min, x_max, y_min, y_max = own_box or self.location_box(obj)
         table = getattr(self.scene.instance, "table", None)
         reach = self.settings.base_radius[1]
         ways = [w for point in avoid for w in expected_approaches(point, table, reach)] if table else []
@@ -263,7 +267,7 @@ class PoseSamplers(SceneToolkit):
         for _ in range(20):
             x = float(rng.uniform(x_min, x_max))
             y = float(rng.uniform(y_min, y_max))
-            if math.hypot(x - base[0], y - base[1]) > self.settings.putdown_radius + 0.6:
+            if own_box is None and math.hypot(x - base[0], y - base[1]) > self.settings.putdown_radius + 0.6:
                 continue
             gap = min((math.hypot(x - ox, y - oy) - me.radius - r for _, ox, oy, r in resting), default=1.0)
             if gap < self.settings.putdown_clearance:
@@ -278,9 +282,22 @@ class PoseSamplers(SceneToolkit):
         return None if best is None else best[2]
 
     def _approach_yaws(
-        self, arm_base: Pose, focus: tuple[float, float, float], rng: np.random.Generator
+        self,
+        arm_base: Pose,
+        focus: tuple[float, float, float],
+        rng: np.random.Generator,
+        faces: Sequence[float] = (),
     ) -> Iterator[tuple[float, float]]:
+        """(approach, roll) of side grasps: around the arm-to-object direction, or, when the
+        object can be held by some `faces` only (a box's), each such approach within a right angle
+        of that direction, nearest first, with either roll."""
         direction = math.atan2(focus[1] - arm_base[0][1], focus[0] - arm_base[0][0])
+        if faces:
+            near = [f for f in faces if abs(math.remainder(f - direction, math.tau)) < math.pi / 2]
+            for face in sorted(near, key=lambda f: abs(math.remainder(f - direction, math.tau))):
+                for roll in grasps.ROLLS:
+                    yield (round(math.remainder(face, math.tau), 6), float(roll))
+            return
         spread = self.settings.approach_spread
         for _ in range(self.settings.raw_samples):
             yield (
@@ -333,7 +350,8 @@ class PoseSamplers(SceneToolkit):
         (grasps, then the pregrasps and raises of those that have one), then checked in order."""
         arm_base = self.arm_base(state.conf.base, arm)
         point = self.grasp_point(state, obj)
-        approaches = list(self._approach_yaws(arm_base, point, rng))
+        faces = self.grasp_yaws(state, obj) if self.grasp_yaws is not None else ()
+        approaches = list(self._approach_yaws(arm_base, point, rng, faces))
         tools = [grasps.side_grasp_tool_pose(point, approach, roll) for approach, roll in approaches]
         q_grasps = self.ik_many([arm_base], tools, [REACH_SEEDS] * len(tools), rng)
         reached = [i for i, q in enumerate(q_grasps) if q is not None]

@@ -74,6 +74,9 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
     `grasp_point` where the fingers close on an object (default: its centre); `reach_tool` the
     nominal grasp a base-pose generator checks (default: a side grasp facing the arm);
     `location_box` where an object's axis may be put down (default: the whole table top);
+    `location_boxes` where a location reference of its own is drawn (goal regions), far from the
+    base or not; `grasp_yaws` the approach directions (world frame) a side grasp of an object in a
+    state may take (a box's faces; default: any, around the direction from the arm);
     `generator_ignore` what a grasp's pose generator may ignore (default: every other movable);
     `pick_facts` what a failed pick teaches (default: `(obstructs b gp_o)` for each movable b in
     its way); `goal_objects` the objects the goal names (default: the instance's `target`), whose own
@@ -108,6 +111,8 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
         location_box: Callable[[str], Box] | None = None,
         generator_ignore: Callable[[str], frozenset[str]] | None = None,
         pick_facts: PickFacts | None = None,
+        location_boxes: Mapping[str, Box] | None = None,
+        grasp_yaws: Callable[[ManipulationState, str], Sequence[float]] | None = None,
     ) -> None:
         self.scene = scene
         self.planner = motion_planner
@@ -125,6 +130,8 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
         self.grasp_point = grasp_point or centre_point
         self.reach_tool = reach_tool or side_reach
         self.location_box = location_box or (lambda obj: table_top_box(instance.table, instance.obj(obj)))
+        self.location_boxes = dict(location_boxes or {})
+        self.grasp_yaws = grasp_yaws
         self.generator_ignore = generator_ignore or (lambda obj: self.movables - {obj})
         self.pick_facts = pick_facts or grasp_obstructions
         target = getattr(scene.instance, "target", None)

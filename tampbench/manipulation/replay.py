@@ -49,16 +49,18 @@ def validate(
     articulation_of: Callable[[Any], Articulation] | None = None,
     take: Grip | None = None,
     let_go: Grip | None = None,
+    robot_check: Callable[[RobotConf], str | None] | None = None,
 ) -> ValidationReport:
     """Validate a solution of `instance` (which has `table`, `objects` and `robot_start`): the
     domain's `problem_of(instance)`, `scene_of(instance, margin=...)`, moving parts, and final
-    geometric goal check (poses and held objects at the end -> what is wrong, or None)."""
+    geometric goal check (poses and held objects at the end -> what is wrong, or None; and, with
+    `robot_check`, the robot's configuration at the end)."""
     if not reaches_goal(problem_of(instance), plan):
         return ValidationReport(False, "the symbolic plan does not reach the goal", 0)
     scene = scene_of(instance, margin=0.0)
     try:
         articulation = articulation_of(scene) if articulation_of else None
-        return _replay(scene, instance, segments, resolution, articulation, goal_check, take, let_go)
+        return _replay(scene, instance, segments, resolution, articulation, goal_check, take, let_go, robot_check)
     finally:
         scene.close()
 
@@ -198,14 +200,16 @@ def _replay(  # type: ignore[no-untyped-def]
     goal_check: Callable[[dict[str, Pose], dict[str, Attachment]], str | None],
     take: Grip | None = None,
     let_go: Grip | None = None,
+    robot_check: Callable[[RobotConf], str | None] | None = None,
 ) -> ValidationReport:
     checked = 0
+    conf: RobotConf | None = None
     held: dict[str, Attachment] = {}
     poses: dict[str, Pose] = {}
     try:
         for state in replay(scene, instance, segments, resolution, articulation, take, let_go):
             checked += 1
-            held, poses = state.held, state.poses
+            held, poses, conf = state.held, state.poses, state.conf
             hits = scene.checker.colliding(state.conf, stop_at_first=False)
             if hits:
                 where = (
@@ -220,6 +224,8 @@ def _replay(  # type: ignore[no-untyped-def]
     except ReplayError as error:
         return ValidationReport(False, str(error), checked)
     problem = goal_check(poses, held)
+    if not problem and robot_check is not None and conf is not None:
+        problem = robot_check(conf)
     if problem:
         return ValidationReport(False, problem, checked)
     return ValidationReport(True, "every state collision-free and the goal reached", checked)

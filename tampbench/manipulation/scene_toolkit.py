@@ -39,6 +39,8 @@ class SceneToolkit:
     grasp_point: Callable[[ManipulationState, str], Point]
     reach_tool: Callable[[Point, float, str | None, ManipulationState], Pose]
     location_box: Callable[[str], Box]
+    location_boxes: dict[str, Box]
+    grasp_yaws: Callable[[ManipulationState, str], Sequence[float]] | None
     generator_ignore: Callable[[str], frozenset[str]]
     goal_objects: frozenset[str]
     fixed_locations: dict[str, tuple[float, float]]

@@ -1,0 +1,64 @@
+"""The tabletop's refiner: the shared pick-and-place refiner over the whole room (the base goes
+anywhere inside the walls), boxes grasped across their faces only, each goal place drawn in its
+goal region, put-downs to clear the way on the surface the object stands on, and the base goal
+bound from the start."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+from tampbench.domains.tabletop.model import BASE_GOAL
+from tampbench.domains.tabletop.spec import Box, TabletopInstance
+from tampbench.manipulation.pose_references import goal_ref
+from tampbench.manipulation.refinement_data import RefinerSettings
+from tampbench.manipulation.refiner import PickPlaceRefiner
+from tampbench.manipulation.state import ManipulationState
+from tampbench.manipulation.table import Scene
+from tampbench.motion.query import MotionPlanner, Vector
+
+__all__ = ["RefinerSettings", "make_refiner"]
+
+EDGE = 0.02  # metres an object's footprint keeps from its surface's edge
+
+
+def make_refiner(
+    scene: Scene, motion_planner: MotionPlanner, settings: RefinerSettings, deadline: float
+) -> PickPlaceRefiner:
+    instance: TabletopInstance = scene.instance
+
+    def grasp_yaws(state: ManipulationState, obj: str) -> Sequence[float]:
+        faces = instance.obj(obj).grasp_faces()
+        quat = state.object_poses[obj][1]
+        yaw = 2 * math.atan2(quat[2], quat[3])  # upright: a turn about z only
+        return tuple(math.remainder(yaw + face, math.tau) for face in faces)
+
+    def location_box(obj: str) -> Box:
+        o = instance.obj(obj)
+        x_min, x_max, y_min, y_max = instance.surface(o.surface).box
+        margin = o.radius + EDGE
+        return (x_min + margin, x_max - margin, y_min + margin, y_max - margin)
+
+    boxes = {goal_ref(name): instance.goal_box(name) for name, _ in instance.goal.regions}
+    starts = {goal_ref(o.name): (o.x, o.y) for o in instance.objects if instance.starts_in_goal(o.name)}
+    bindings: dict[str, object] = {**starts}
+    if instance.goal.config is not None and tuple(instance.goal.config) != tuple(instance.robot_start):
+        bindings[BASE_GOAL] = tuple(instance.goal.config)
+    goal_objects = frozenset(name for name, _ in instance.goal.regions) | frozenset(instance.goal.holding)
+    return PickPlaceRefiner(
+        scene,
+        motion_planner,
+        settings,
+        deadline,
+        goal_objects=goal_objects,
+        base_bounds=room_bounds(instance),
+        location_box=location_box,
+        location_boxes={ref: box for ref, box in boxes.items() if box is not None},
+        grasp_yaws=grasp_yaws,
+        initial_bindings=bindings,
+    )
+
+
+def room_bounds(instance: TabletopInstance) -> tuple[Vector, Vector]:
+    x_min, x_max, y_min, y_max = instance.room
+    return (x_min, y_min, -math.pi), (x_max, y_max, math.pi)

@@ -1,0 +1,101 @@
+"""Independent validation of a tabletop solution: the shared replay
+(`tampbench.manipulation.replay`) with the tabletop's problem and scene; an object is let go only
+upright, resting on a surface, whole; at the end every region goal's object stands inside its
+region, the object (or one object of the class) to hold is held, and the base is where the goal
+puts it."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from typing import Any
+
+from tampbench.domains.tabletop.model import initial_problem
+from tampbench.domains.tabletop.scene import build_scene
+from tampbench.domains.tabletop.spec import TabletopInstance
+from tampbench.interface.trajectory import Segment
+from tampbench.manipulation.replay import ValidationReport
+from tampbench.manipulation.replay import validate as validate_replay
+from tampbench.manipulation.table import REST_GAP
+from tampbench.motion.query import CHECK_RESOLUTION
+from tampbench.taskplan.pddl import GroundAction
+from tampbench.world.collision import Attachment
+from tampbench.world.robot import RobotConf
+from tampbench.world.transforms import Pose, multiply
+
+BASE_TOLERANCE = (0.01, 0.02)  # metres and radians: the base at its goal configuration
+
+
+def let_go(  # type: ignore[no-untyped-def]
+    scene, instance: TabletopInstance, conf: RobotConf, arm: str, obj: str, poses, held
+) -> str | None:
+    """Let `obj` go from `arm`'s gripper: upright, its bottom on a surface it stands on whole."""
+    attachment = held.get(obj)
+    if attachment is None or attachment.arm != arm:
+        return f"the {arm} gripper does not hold `{obj}`"
+    scene.robot.set_conf(conf)
+    placed = multiply(scene.robot.tool_pose(arm), attachment.tool_to_object)
+    o = instance.obj(obj)
+    (x, y, z), (qx, qy, _, _) = placed
+    tilt = math.acos(max(-1.0, min(1.0, 1 - 2 * (qx * qx + qy * qy))))
+    if tilt > 0.05:
+        return f"`{obj}` let go tilted by {tilt:.2f} rad"
+    surface = instance.surface_under(x, y, o.radius)
+    if surface is None:
+        return f"`{obj}` let go at ({x:.2f}, {y:.2f}), not standing whole on a surface"
+    bottom = z - o.height / 2
+    if not (surface.height - 1e-4 <= bottom <= surface.height + REST_GAP + 0.01):
+        return f"`{obj}` let go {100 * (bottom - surface.height):.1f} cm above `{surface.name}`"
+    del held[obj]
+    poses[obj] = placed
+    return None
+
+
+def goal_check(instance: TabletopInstance) -> Any:
+    def check(poses: dict[str, Pose], held: dict[str, Attachment]) -> str | None:
+        for name, where in instance.goal.regions:
+            if name in held:
+                return f"`{name}` is held at the end, not in `{where}`"
+            (x, y, _), _ = poses[name]
+            if not instance.in_goal(name, x, y):
+                return f"`{name}` ends at ({x:.3f}, {y:.3f}), not inside `{where}`"
+        if instance.goal.holding and not set(instance.goal.holding) & set(held):
+            what = instance.goal.holding_class or instance.goal.holding[0]
+            return f"`{what}` is not held at the end"
+        return None
+
+    return check
+
+
+def base_check(instance: TabletopInstance) -> Any:
+    def check(conf: RobotConf) -> str | None:
+        goal = instance.goal.config
+        if goal is None:
+            return None
+        x, y, yaw = conf.base
+        away = math.hypot(x - goal[0], y - goal[1])
+        turn = abs(math.remainder(yaw - goal[2], math.tau))
+        if away > BASE_TOLERANCE[0] or turn > BASE_TOLERANCE[1]:
+            return f"the base ends {away * 100:.1f} cm and {turn:.2f} rad from its goal configuration"
+        return None
+
+    return check
+
+
+def validate(
+    instance: TabletopInstance,
+    plan: Sequence[GroundAction],
+    segments: Sequence[Segment],
+    resolution: float = CHECK_RESOLUTION,
+) -> ValidationReport:
+    return validate_replay(
+        instance,
+        plan,
+        segments,
+        resolution,
+        problem_of=initial_problem,
+        scene_of=build_scene,
+        goal_check=goal_check(instance),
+        let_go=let_go,
+        robot_check=base_check(instance),
+    )

@@ -1,0 +1,1 @@
+"""Importers of problems published elsewhere, as tampbench problem files."""

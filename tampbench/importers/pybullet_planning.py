@@ -1,0 +1,347 @@
+"""`tampbench import pybullet-planning`: a pybullet-planning JSON problem as a `tabletop-v0` problem
+file, or a one-line reason why not.
+
+What is converted: the tables (and sinks, stoves) as surfaces, axis-aligned once turned (every
+table of the published corpus is turned by a multiple of 90 degrees); the regions (their hulls are
+rectangles); every other body as fixed boxes and cylinders; the movable boxes and cylinders
+standing on a surface; the goals this domain has (on a region or a surface, holding an object or
+any object of a class, the base back at its start or at a pose). Every approximation made is
+written at the top of the file and in its `approximations` list.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from tampbench.importers.scene_json import Body, FormatError, Shape, quat_wxyz, read_body, yaw_of
+
+REPOSITORY = "caelan/pybullet-planning"
+FOLDER = "problems/json"
+COMMIT = "d536384dca2c890bbbdb5c14f07a3b7580201d8a"  # of the corpus in ../shared/corpora (its README)
+LICENCE = "MIT (Copyright (c) 2019 Caelan Garrett)"
+GRIPPER_LIMIT = 0.07  # metres: the widest face a side grasp closes on (the Panda's 8 cm less 1 cm)
+REST_TOLERANCE = 0.02  # metres between an object's bottom and the surface it stands on
+FLOOR_TOP = 0.01  # metres: a flat body with its top below this is the floor, not an obstacle
+UNSUPPORTED_GOALS = {
+    "goal_poses": "a goal pose",
+    "goal_cleaned": "a `cleaned` goal",
+    "goal_cooked": "a `cooked` goal",
+    "goal_stackings": "a stacking goal",
+}
+
+
+@dataclass(frozen=True)
+class Converted:
+    name: str
+    text: str  # the problem file
+    approximations: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class Refused:
+    name: str
+    reason: str
+
+
+@dataclass
+class _Scene:
+    surfaces: dict[str, tuple[float, float, float, float, float]] = field(default_factory=dict)
+    obstacles: dict[str, list[Shape]] = field(default_factory=dict)
+    objects: dict[str, tuple[Shape, str]] = field(default_factory=dict)  # its shape, its surface
+    approximations: list[str] = field(default_factory=list)
+
+
+class Refusal(Exception):
+    """Why a file cannot be converted (one line)."""
+
+
+def convert_file(path: Path, commit: str = COMMIT) -> Converted | Refused:
+    """The problem file of one JSON problem, or why it is refused (never raises on bad input)."""
+    name = path.stem
+    try:
+        raw = path.read_bytes()
+        data = json.loads(raw)
+        return Converted(name, *_convert(name, data, path.name, hashlib.sha256(raw).hexdigest(), commit))
+    except OSError as error:
+        return Refused(name, f"cannot read it: {error.strerror}")
+    except (UnicodeDecodeError, json.JSONDecodeError) as error:
+        return Refused(name, f"not JSON: {error}")
+    except FormatError as error:
+        return Refused(name, f"not a pybullet-planning problem: {error}")
+    except Refusal as error:
+        return Refused(name, str(error))
+
+
+def _convert(name: str, data: Any, file: str, sha256: str, commit: str) -> tuple[str, tuple[str, ...]]:
+    if not isinstance(data, dict) or not isinstance(data.get("task"), dict):
+        raise FormatError("expected a mapping with `bodies`, `robots` and `task`")
+    task = data["task"]
+    bodies = data.get("bodies")
+    if not isinstance(bodies, list):
+        raise FormatError("`bodies`: expected a list")
+    by_name = {b.name: b for b in (read_body(body, i) for i, body in enumerate(bodies))}
+    movables = _names(task, "object_names")
+    if task.get("floor_object_names"):
+        raise Refusal("objects to push along the floor (navigation among movable obstacles): not pick and place")
+    for key, what in UNSUPPORTED_GOALS.items():
+        if task.get(key):
+            raise Refusal(f"{what} (`{key}`): not supported by tabletop-v0 yet")
+    goal_regions = task.get("goal_regions") or {}
+    holding = _holding(task.get("goal_holding"), movables)
+    config = task.get("goal_config")
+    if not goal_regions and holding is None and config is None:
+        raise Refusal("no goal")
+
+    scene = _Scene()
+    surface_names = _names(task, "table_names") + _names(task, "sink_names") + _names(task, "stove_names")
+    for surface in surface_names:
+        if surface not in by_name:
+            raise FormatError(f"`task` names the surface `{surface}`, which is no body")
+        scene.surfaces[surface] = _surface(by_name[surface])
+    for obj in movables:
+        if obj not in by_name:
+            raise FormatError(f"`task -> object_names` names `{obj}`, which is no body")
+    named = set(goal_regions) | set(holding[1] if holding else ())
+    for body in by_name.values():
+        if body.name not in movables:
+            _obstacle(scene, body)
+    for body in by_name.values():
+        if body.name in movables:
+            _movable(scene, body, body.name in named)
+    heights = sorted({round(s[4], 3) for s in scene.surfaces.values()})
+    if len(heights) > 1:
+        raise Refusal(f"surfaces at different heights ({', '.join(f'{h} m' for h in heights)}): not supported yet")
+    robot = _robot(data.get("robots"))
+    regions = _regions(task, scene)
+    goals = _goal_regions(goal_regions, regions, scene)
+    base_goal = _config(config, robot)
+    header = [
+        f"# {name}: converted from {REPOSITORY}, {FOLDER}/{file} (commit {commit[:7]}; {LICENCE})",
+        "# by `tampbench import pybullet-planning`. The robot is tampbench's (a holonomic base with two",
+        "# Panda arms, side grasps) standing where the file's PR2 stands.",
+    ]
+    if scene.approximations:
+        header.append("# Approximations:")
+        header += [f"#   - {a}" for a in scene.approximations]
+    lines = [*header, "domain: tabletop-v0", f"name: {name}", "source:"]
+    lines += [
+        f"  repository: {REPOSITORY}",
+        f"  path: {FOLDER}/{file}",
+        f"  commit: {commit}",
+        f"  licence: {LICENCE}",
+        f"  sha256: {sha256}",
+    ]
+    lines.append("approximations:" + ("" if scene.approximations else " []"))
+    lines += [f"  - {json.dumps(a)}" for a in scene.approximations]
+    lines.append(f"robot_start: {_list(robot)}  # base x, y, yaw (m, m, rad)")
+    lines.append("surfaces:  # table tops: centre x, y, sides along x and y, top height (m)")
+    for surface, (cx, cy, sx, sy, top) in scene.surfaces.items():
+        lines.append(f"  {surface}: {{center: {_list((cx, cy))}, size: {_list((sx, sy))}, height: {_num(top)}}}")
+    lines.append("regions:" + ("  # on a surface: x_min, x_max, y_min, y_max (m)" if regions else " {}"))
+    for region, (surface, box) in regions.items():
+        lines.append(f"  {region}: {{surface: {surface}, box: {_list(box)}}}")
+    lines.append("obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h, x, y, z, yaw]")
+    for body, shapes in scene.obstacles.items():
+        lines.append(f"  {body}:")
+        for kind in ("box", "cylinder"):
+            rows = [_shape_row(s) for s in shapes if s.kind == kind]
+            if rows:
+                lines.append(f"    {kind}es:" if kind == "box" else f"    {kind}s:")
+                lines += [f"      - {row}" for row in rows]
+    lines.append("objects:  # movable, standing on a surface: box [half x, y, z] or cylinder [r, h]; at [x, y, yaw]")
+    for obj, (shape, surface) in scene.objects.items():
+        dims = _list(shape.dims)
+        at = _list((shape.position[0], shape.position[1], shape.yaw or 0.0))
+        lines.append(f"  {obj}: {{{shape.kind}: {dims}, at: {at}, surface: {surface}}}")
+    lines.append("goal:")
+    lines.append("  regions: " + ("{}" if not goals else ""))
+    lines += [f"    {obj}: {where}" for obj, where in goals.items()]
+    if holding is not None:
+        kind, members = holding
+        if kind is None:
+            lines.append(f"  holding: {members[0]}")
+        else:
+            lines.append(f"  holding: {{class: {kind}, objects: {_list(members)}}}  # any one of them")
+    if base_goal is not None:
+        lines.append(f"  config: {base_goal}")
+    lines.append("seeds: [0]  # the scene is fixed: a seed seeds the pose generators")
+    return "\n".join(lines) + "\n", tuple(scene.approximations)
+
+
+def _names(task: dict[str, Any], key: str) -> list[str]:
+    value = task.get(key) or []
+    if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
+        raise FormatError(f"`task -> {key}`: expected a list of names")
+    return list(value)
+
+
+def _holding(value: Any, movables: list[str]) -> tuple[str | None, list[str]] | None:
+    """(None, [object]) or (class, its objects) of a `goal_holding`, or None for no such goal."""
+    if value in (None, False, [], {}):
+        return None
+    names = value if isinstance(value, list) else [value]
+    if len(names) != 1 or not isinstance(names[0], str):
+        raise Refusal(f"`goal_holding` {value!r}: expected one object or class")
+    wanted = names[0]
+    if wanted in movables:
+        return None, [wanted]
+    members = sorted(m for m in movables if re.sub(r"\d+$", "", m) == wanted)
+    if not members:
+        raise Refusal(f"`goal_holding` names `{wanted}`: no movable object and no class of them")
+    return wanted, members
+
+
+def _surface(body: Body) -> tuple[float, float, float, float, float]:
+    """(centre x, y, size x, y, top height) of the highest box of a surface's body, axis-aligned."""
+    boxes = [s for s in body.shapes if s.kind == "box"]
+    if not boxes:
+        raise Refusal(f"surface `{body.name}` has no box for a top")
+    top = max(boxes, key=lambda s: s.top)
+    if top.yaw is None:
+        raise Refusal(f"surface `{body.name}` is tilted")
+    return _top_of(top, body.name)
+
+
+def _top_of(top: Shape, name: str = "") -> tuple[float, float, float, float, float]:
+    """(centre x, y, size x, y, top height) of an upright box turned by a multiple of 90 degrees."""
+    yaw = top.yaw or 0.0
+    quarter = round(yaw / (math.pi / 2))
+    if abs(yaw - quarter * math.pi / 2) > 1e-3:
+        raise Refusal(f"surface `{name}` is turned by {math.degrees(yaw):.0f} deg: not supported yet")
+    hx, hy = (top.dims[0], top.dims[1]) if quarter % 2 == 0 else (top.dims[1], top.dims[0])
+    return (top.position[0], top.position[1], 2 * hx, 2 * hy, top.top)
+
+
+def _movable(scene: _Scene, body: Body, named: bool) -> None:
+    """A movable body as an object on a surface, or (too wide to grasp, named by no goal) as an obstacle."""
+    if len(body.shapes) != 1 or body.shapes[0].kind not in ("box", "cylinder"):
+        raise Refusal(f"movable `{body.name}` is not one box or cylinder")
+    shape = body.shapes[0]
+    if shape.yaw is None:
+        raise Refusal(f"movable `{body.name}` does not stand upright")
+    width = 2 * min(shape.dims[:2]) if shape.kind == "box" else 2 * shape.dims[0]
+    if width > GRIPPER_LIMIT + 1e-6:
+        if named:
+            raise Refusal(
+                f"`{body.name}` is {width * 100:.1f} cm wide; the gripper closes on at most "
+                f"{GRIPPER_LIMIT * 100:.1f} cm"
+            )
+        scene.approximations.append(
+            f"`{body.name}` ({width * 100:.1f} cm wide, more than the gripper holds, named by no goal) is fixed"
+        )
+        scene.obstacles[body.name] = [shape]
+        return
+    bottom = shape.position[2] - shape.half_height
+    for surface, (cx, cy, sx, sy, top) in scene.surfaces.items():
+        inside = abs(shape.position[0] - cx) <= sx / 2 and abs(shape.position[1] - cy) <= sy / 2
+        if inside and abs(bottom - top) <= REST_TOLERANCE:
+            scene.objects[body.name] = (shape, surface)
+            return
+    for other, shapes in scene.obstacles.items():
+        for top in shapes:
+            if top.kind == "box" and top.yaw is not None and abs(bottom - top.top) <= REST_TOLERANCE:
+                cx, cy, sx, sy, height = _top_of(top)
+                if abs(shape.position[0] - cx) <= sx / 2 and abs(shape.position[1] - cy) <= sy / 2:
+                    scene.surfaces[other] = (cx, cy, sx, sy, height)
+                    scene.approximations.append(f"`{other}` is a surface: `{body.name}` stands on it")
+                    scene.objects[body.name] = (shape, other)
+                    return
+    raise Refusal(f"movable `{body.name}` stands on no surface (its bottom at {bottom:.3f} m)")
+
+
+def _obstacle(scene: _Scene, body: Body) -> None:
+    shapes = []
+    for shape in body.shapes:
+        if shape.kind == "box" and shape.top <= FLOOR_TOP and shape.half_height <= FLOOR_TOP:
+            scene.approximations.append(f"`{body.name}`: its floor slab left out (the robot stands on z = 0)")
+            continue
+        shapes.append(shape)
+    if body.mesh_replaced:
+        scene.approximations.append(f"`{body.name}`: a mesh that is not shipped, replaced by its bounding box")
+    if body.spheres_dropped:
+        scene.approximations.append(f"`{body.name}`: {body.spheres_dropped} sphere(s) of radius 0 left out")
+    if shapes:
+        scene.obstacles[body.name] = shapes
+
+
+def _robot(robots: Any) -> tuple[float, float, float]:
+    if not isinstance(robots, list) or len(robots) != 1 or not isinstance(robots[0], dict):
+        raise FormatError("`robots`: expected one robot")
+    robot = robots[0]
+    point = robot.get("point")
+    if not isinstance(point, dict):
+        raise FormatError("`robots[0] -> point`: expected a point {x, y, z}")
+    return (float(point["x"]), float(point["y"]), yaw_of(quat_wxyz(robot.get("quat"), "robots[0] -> quat")))
+
+
+def _regions(task: dict[str, Any], scene: _Scene) -> dict[str, tuple[str, tuple[float, float, float, float]]]:
+    """Each region as (its surface, x_min, x_max, y_min, y_max); the hulls are rectangles."""
+    regions = {}
+    for number, region in enumerate(task.get("regions") or []):
+        where = f"`task -> regions[{number}]`"
+        if not isinstance(region, dict) or not isinstance(region.get("name"), str):
+            raise FormatError(f"{where}: expected a region with a `name`")
+        hull = region.get("hull")
+        if not isinstance(hull, list) or len(hull) < 3:
+            raise FormatError(f"{where} -> hull: expected a list of points")
+        offset = region.get("point") or {"x": 0, "y": 0, "z": 0}
+        xs = [float(p[0]) + float(offset["x"]) for p in hull]
+        ys = [float(p[1]) + float(offset["y"]) for p in hull]
+        box = (min(xs), max(xs), min(ys), max(ys))
+        if not all(
+            (abs(x - box[0]) < 1e-6 or abs(x - box[1]) < 1e-6) and (abs(y - box[2]) < 1e-6 or abs(y - box[3]) < 1e-6)
+            for x, y in zip(xs, ys, strict=True)
+        ):
+            raise Refusal(f"region `{region['name']}` is not a rectangle")
+        mid = ((box[0] + box[1]) / 2, (box[2] + box[3]) / 2)
+        under = [
+            s
+            for s, (cx, cy, sx, sy, _) in scene.surfaces.items()
+            if abs(mid[0] - cx) <= sx / 2 and abs(mid[1] - cy) <= sy / 2
+        ]
+        if not under:
+            raise Refusal(f"region `{region['name']}` lies on no surface")
+        regions[region["name"]] = (under[0], box)
+    return regions
+
+
+def _goal_regions(goals: Any, regions: dict[str, Any], scene: _Scene) -> dict[str, str]:
+    if not isinstance(goals, dict):
+        raise FormatError("`task -> goal_regions`: expected a mapping of objects to regions")
+    for obj, where in goals.items():
+        if obj not in scene.objects:
+            raise Refusal(f"`goal_regions` names `{obj}`, which is no movable object")
+        if where not in regions and where not in scene.surfaces:
+            raise Refusal(f"`goal_regions` puts `{obj}` on `{where}`, which is no region or surface")
+    return dict(goals)
+
+
+def _config(value: Any, robot: tuple[float, float, float]) -> str | None:
+    if value is None:
+        return None
+    if value == "initial":
+        return "initial  # the base back where it started"
+    if isinstance(value, list) and len(value) == 3 and all(isinstance(v, (int, float)) for v in value):
+        return f"{_list(value)}  # base x, y, yaw"
+    raise Refusal(f"`goal_config` {value!r}: expected `initial` or a base pose [x, y, yaw]")
+
+
+def _shape_row(shape: Shape) -> str:
+    yaw = shape.yaw
+    tail: tuple[float, ...] = (yaw,) if yaw is not None else shape.quat
+    return _list((*shape.dims, *shape.position, *tail))
+
+
+def _num(value: float) -> str:
+    text = f"{value:.5f}".rstrip("0").rstrip(".")
+    return "0.0" if text in ("-0", "0") else text
+
+
+def _list(values: Any) -> str:
+    return "[" + ", ".join(_num(float(v)) if not isinstance(v, str) else v for v in values) + "]"

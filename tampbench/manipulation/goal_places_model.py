@@ -1,0 +1,66 @@
+"""The pick-and-place model with goal places: the shared model (the paper's Fig. 2) where an object
+may be put down at several locations, each with its own base pose.
+
+Each object o has, besides the shared references, its goal location `gl_<o>` and a base pose
+`bgl_<o>` for putting it down there; `(is-bpfl p l)` ties a put-down base pose to the location it
+serves, `(at o l)` says o stands at location l. A put-down obstructed by an object standing at its
+goal may teach, besides `(pdobstructs b l)` (which goes when b is picked up, as in the paper),
+`(loc-obstructs gl_b l)`: whatever stands at b's goal is in the way of putting down at l, a fact of
+the fixed geometry. Putting b back at its goal then brings `(pdobstructs b l)` back (a conditional
+addition), so the task planner knows that b must stay away until l is filled: the non-monotonic
+case. Shared by the rearrangement and the tabletop domains.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from tampbench.manipulation import pick_place_model as shared
+from tampbench.manipulation.action_names import MOVE, PICK, PUTDOWN
+from tampbench.manipulation.pose_references import goal_base_ref, goal_ref, putdown_base_ref, putdown_ref
+from tampbench.taskplan.pddl import Atom, Domain, Quantified, WhenAdd
+
+_PICK = shared.DOMAIN.action(PICK)
+_PUTDOWN = shared.DOMAIN.action(PUTDOWN)
+
+
+def goal_places_domain(name: str) -> Domain:
+    """The model, named `name` (the name its PDDL files carry)."""
+    return Domain(
+        name=name,
+        types=shared.DOMAIN.types,
+        predicates=(
+            *(p for p in shared.DOMAIN.predicates if p[0] != "is-bpfpd"),
+            ("at", (("?o", "obj"), ("?l", "loc"))),
+            ("is-bpfl", (("?p", "bpose"), ("?l", "loc"))),
+            ("loc-obstructs", (("?m", "loc"), ("?l", "loc"))),
+        ),
+        actions=(
+            shared.DOMAIN.action(MOVE),
+            replace(
+                _PICK,
+                delete_forall=(*_PICK.delete_forall, Quantified((("?l", "loc"),), ("at", "?o", "?l"))),
+            ),
+            replace(
+                _PUTDOWN,
+                pre=(("in", "?o", "?g"), ("robot-at", "?p"), ("is-bpfl", "?p", "?l"), ("is-pdp", "?l", "?o")),
+                add=(*_PUTDOWN.add, ("at", "?o", "?l")),
+                add_forall_when=(
+                    WhenAdd((("?m", "loc"),), ("loc-obstructs", "?l", "?m"), ("pdobstructs", "?o", "?m")),
+                ),
+            ),
+        ),
+    )
+
+
+def goal_place_facts(obj: str) -> tuple[dict[str, str], set[Atom]]:
+    """The PDDL objects and static facts of object `obj`'s goal place: `gl_<o>` and `bgl_<o>`, and
+    which base pose serves which location (for its goal and its ordinary put-down)."""
+    objects = {goal_ref(obj): "loc", goal_base_ref(obj): "bpose"}
+    init: set[Atom] = {
+        ("on-table", obj),
+        ("is-pdp", goal_ref(obj), obj),
+        ("is-bpfl", goal_base_ref(obj), goal_ref(obj)),
+        ("is-bpfl", putdown_base_ref(obj), putdown_ref(obj)),
+    }
+    return objects, init
