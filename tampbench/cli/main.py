@@ -28,6 +28,7 @@ def _register() -> None:
     from tampbench.cli import (
         check_cmd,
         export_cmd,
+        import_cmd,
         list_cmd,
         render_cmd,
         report_cmd,
@@ -43,6 +44,7 @@ def _register() -> None:
     cli.add_command(render_cmd.render)
     cli.add_command(view_cmd.view)
     cli.add_command(check_cmd.check)
+    cli.add_command(import_cmd.import_group)
     cli.add_command(list_cmd.list_names)
 
 

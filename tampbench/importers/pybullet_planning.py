@@ -15,7 +15,7 @@ import hashlib
 import json
 import math
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -85,7 +85,10 @@ def _convert(name: str, data: Any, file: str, sha256: str, commit: str) -> tuple
     bodies = data.get("bodies")
     if not isinstance(bodies, list):
         raise FormatError("`bodies`: expected a list")
-    by_name = {b.name: b for b in (read_body(body, i) for i, body in enumerate(bodies))}
+    read = [read_body(body, i) for i, body in enumerate(bodies)]
+    rename = _pddl_names([b.name for b in read])
+    by_name = {rename[b.name]: replace(b, name=rename[b.name]) for b in read}
+    task = _renamed_task(task, rename)
     movables = _names(task, "object_names")
     if task.get("floor_object_names"):
         raise Refusal("objects to push along the floor (navigation among movable obstacles): not pick and place")
@@ -121,6 +124,8 @@ def _convert(name: str, data: Any, file: str, sha256: str, commit: str) -> tuple
     regions = _regions(task, scene)
     goals = _goal_regions(goal_regions, regions, scene)
     base_goal = _config(config, robot)
+    if any(old != new for old, new in rename.items()):
+        scene.approximations.append("names lowercased (and other characters made `_`) for PDDL")
     header = [
         f"# {name}: converted from {REPOSITORY}, {FOLDER}/{file} (commit {commit[:7]}; {LICENCE})",
         "# by `tampbench import pybullet-planning`. The robot is tampbench's (a holonomic base with two",
@@ -140,7 +145,7 @@ def _convert(name: str, data: Any, file: str, sha256: str, commit: str) -> tuple
     lines.append("approximations:" + ("" if scene.approximations else " []"))
     lines += [f"  - {json.dumps(a)}" for a in scene.approximations]
     lines.append(f"robot_start: {_list(robot)}  # base x, y, yaw (m, m, rad)")
-    lines.append("surfaces:  # table tops: centre x, y, sides along x and y, top height (m)")
+    lines.append("surfaces:" + ("  # table tops: centre x, y, sides along x and y, top height (m)" if scene.surfaces else " {}"))
     for surface, (cx, cy, sx, sy, top) in scene.surfaces.items():
         lines.append(f"  {surface}: {{center: {_list((cx, cy))}, size: {_list((sx, sy))}, height: {_num(top)}}}")
     lines.append("regions:" + ("  # on a surface: x_min, x_max, y_min, y_max (m)" if regions else " {}"))
@@ -154,7 +159,7 @@ def _convert(name: str, data: Any, file: str, sha256: str, commit: str) -> tuple
             if rows:
                 lines.append(f"    {kind}es:" if kind == "box" else f"    {kind}s:")
                 lines += [f"      - {row}" for row in rows]
-    lines.append("objects:  # movable, standing on a surface: box [half x, y, z] or cylinder [r, h]; at [x, y, yaw]")
+    lines.append("objects:" + ("  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x, y, yaw]" if scene.objects else " {}"))
     for obj, (shape, surface) in scene.objects.items():
         dims = _list(shape.dims)
         at = _list((shape.position[0], shape.position[1], shape.yaw or 0.0))
@@ -172,6 +177,48 @@ def _convert(name: str, data: Any, file: str, sha256: str, commit: str) -> tuple
         lines.append(f"  config: {base_goal}")
     lines.append("seeds: [0]  # the scene is fixed: a seed seeds the pose generators")
     return "\n".join(lines) + "\n", tuple(scene.approximations)
+
+
+def _pddl_names(names: list[str]) -> dict[str, str]:
+    """Each body's name as a PDDL name (lowercase; other characters `_`), distinct."""
+    rename = {}
+    for name in names:
+        new = re.sub(r"[^a-z0-9_-]", "_", name.lower())
+        if not new[:1].isalpha():
+            new = f"b{new}"
+        rename[name] = new[:40]
+    if len(set(rename.values())) != len(rename):
+        raise Refusal("two bodies' names are the same once lowercased")
+    return rename
+
+
+def _renamed_task(task: dict[str, Any], rename: dict[str, str]) -> dict[str, Any]:
+    """`task` with every body named as `rename` says (in lists, keys and values of goals)."""
+
+    names = {
+        r["name"]: re.sub(r"[^a-z0-9_-]", "_", r["name"].lower())
+        for r in task.get("regions") or []
+        if isinstance(r, dict) and isinstance(r.get("name"), str)
+    }
+    names.update(rename)
+
+    def new(value: Any) -> Any:
+        if isinstance(value, str):
+            return names.get(value, value)
+        if isinstance(value, list):
+            return [new(v) for v in value]
+        if isinstance(value, dict):
+            return {new(k): new(v) for k, v in value.items()}
+        return value
+
+    renamed = {key: new(value) for key, value in task.items() if key != "regions"}
+    regions = []
+    for region in task.get("regions") or []:
+        if isinstance(region, dict) and isinstance(region.get("name"), str):
+            region = {**region, "name": re.sub(r"[^a-z0-9_-]", "_", region["name"].lower())}
+        regions.append(region)
+    renamed["regions"] = regions
+    return renamed
 
 
 def _names(task: dict[str, Any], key: str) -> list[str]:

@@ -38,7 +38,7 @@ FLOORS: tuple[frozenset[str], ...] = (
     frozenset({"results"}),  # where results are kept
     frozenset({"execution"}),  # the experiment spine
     frozenset({"view"}),  # one run seen (tampbench view)
-    frozenset({"report", "export"}),  # reading results
+    frozenset({"report", "export", "importers"}),  # reading results; writing problems read elsewhere
     frozenset({"cli"}),  # parse, call the library, print
     frozenset({"__main__"}),
 )

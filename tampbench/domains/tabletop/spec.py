@@ -26,6 +26,7 @@ from tampbench.manipulation.table import (
 )
 
 GRIPPER_LIMIT = 0.07  # metres: the widest face a side grasp closes on (the Panda's 8 cm less 1 cm)
+NO_SURFACE_HEIGHT = 0.64  # metres: the torso of a problem with no surface stands as for the paper's table
 BASE_MARGIN = 0.3  # metres: the base's centre stays this far inside the room's walls
 Box = tuple[float, float, float, float]  # x_min, x_max, y_min, y_max
 
@@ -194,7 +195,7 @@ def read_spec(section: Section, name: str) -> TabletopSpec:
     approximations = tuple(str(a) for a in section.take("approximations", list, []))
     start = tuple(section.take("robot_start", list, check=numbers(3)))
     surfaces = []
-    surf_s = section.section("surfaces")
+    surf_s = section.section("surfaces", required=False)
     for key in list(surf_s.data):
         s = surf_s.section(key)
         surfaces.append(
@@ -207,9 +208,7 @@ def read_spec(section: Section, name: str) -> TabletopSpec:
         )
         s.finish()
     surf_s.finish()
-    if not surfaces:
-        raise section.error("surfaces", "expected at least one surface")
-    if max(s.height for s in surfaces) - min(s.height for s in surfaces) > 0.005:
+    if surfaces and max(s.height for s in surfaces) - min(s.height for s in surfaces) > 0.005:
         raise section.error("surfaces", "surfaces at different heights are not supported yet")
     by_surface = {s.name: s for s in surfaces}
     regions = []
@@ -372,7 +371,7 @@ def _room(surfaces: list[Surface], obstacles: list[Obstacle], start: tuple[float
 def generate(spec: TabletopSpec, seed: int) -> TabletopInstance:
     """The instance of `seed`: the scene as it is (the seed goes to the pose generators)."""
     x_min, x_max, y_min, y_max = spec.room
-    height = max(s.height for s in spec.surfaces)
+    height = max((s.height for s in spec.surfaces), default=NO_SURFACE_HEIGHT)
     table = TableSpec(center=((x_min + x_max) / 2, (y_min + y_max) / 2), size=(x_max - x_min, y_max - y_min), height=height)
     return TabletopInstance(
         problem=spec.name,
