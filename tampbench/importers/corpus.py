@@ -14,7 +14,9 @@ from tampbench.results.store import write_atomic
 MARK = "by `tampbench import pybullet-planning`"  # in the header of every file it writes
 
 
-def import_files(paths: Iterable[Path], out: Path, commit: str) -> list[tuple[Converted | Refused, Path | None]]:
+def import_files(
+    paths: Iterable[Path], out: Path, commit: str
+) -> list[tuple[Converted | Refused, Path | None]]:
     """Convert each file into `out/<name>.yaml`; each result with the file written (None if refused)."""
     if out.exists() and not out.is_dir():
         raise ConfigError(f"{out} is a file, not a folder to write problems into")
@@ -29,7 +31,11 @@ def import_files(paths: Iterable[Path], out: Path, commit: str) -> list[tuple[Co
         if isinstance(result, Converted) and name in seen:
             result = Refused(name, "another file of the same name was converted in this call")
         target = out / f"{name}.yaml"
-        if isinstance(result, Converted) and target.exists() and MARK not in target.read_text(encoding="utf-8")[:600]:
+        if (
+            isinstance(result, Converted)
+            and target.exists()
+            and MARK not in target.read_text(encoding="utf-8")[:600]
+        ):
             result = Refused(name, f"{target} exists and was not written by this importer: left as it is")
         if isinstance(result, Refused):
             results.append((result, None))

@@ -19,7 +19,17 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
-from tampbench.importers.scene_json import Body, FormatError, Shape, quat_wxyz, read_body, yaw_of
+from tampbench.importers.scene_json import (
+    Body,
+    FormatError,
+    Shape,
+    invert_quat,
+    multiply_quat,
+    quat_wxyz,
+    read_body,
+    rotate,
+    yaw_of,
+)
 
 REPOSITORY = "caelan/pybullet-planning"
 FOLDER = "problems/json"
@@ -29,7 +39,6 @@ GRIPPER_LIMIT = 0.07  # metres: the widest face a side grasp closes on (the Pand
 REST_TOLERANCE = 0.02  # metres between an object's bottom and the surface it stands on
 FLOOR_TOP = 0.01  # metres: a flat body with its top below this is the floor, not an obstacle
 UNSUPPORTED_GOALS = {
-    "goal_poses": "a goal pose",
     "goal_cleaned": "a `cleaned` goal",
     "goal_cooked": "a `cooked` goal",
     "goal_stackings": "a stacking goal",
@@ -91,14 +100,19 @@ def _convert(name: str, data: Any, file: str, sha256: str, commit: str) -> tuple
     task = _renamed_task(task, rename)
     movables = _names(task, "object_names")
     if task.get("floor_object_names"):
-        raise Refusal("objects to push along the floor (navigation among movable obstacles): not pick and place")
+        raise Refusal(
+            "objects to push along the floor (navigation among movable obstacles): not pick and place"
+        )
     for key, what in UNSUPPORTED_GOALS.items():
         if task.get(key):
             raise Refusal(f"{what} (`{key}`): not supported by tabletop-v0 yet")
     goal_regions = task.get("goal_regions") or {}
+    goal_poses = task.get("goal_poses") or {}
+    if not isinstance(goal_poses, dict):
+        raise FormatError("`task -> goal_poses`: expected a mapping of objects to poses")
     holding = _holding(task.get("goal_holding"), movables)
     config = task.get("goal_config")
-    if not goal_regions and holding is None and config is None:
+    if not goal_regions and not goal_poses and holding is None and config is None:
         raise Refusal("no goal")
 
     scene = _Scene()
@@ -110,7 +124,7 @@ def _convert(name: str, data: Any, file: str, sha256: str, commit: str) -> tuple
     for obj in movables:
         if obj not in by_name:
             raise FormatError(f"`task -> object_names` names `{obj}`, which is no body")
-    named = set(goal_regions) | set(holding[1] if holding else ())
+    named = set(goal_regions) | set(goal_poses) | set(holding[1] if holding else ())
     for body in by_name.values():
         if body.name not in movables:
             _obstacle(scene, body)
@@ -119,10 +133,13 @@ def _convert(name: str, data: Any, file: str, sha256: str, commit: str) -> tuple
             _movable(scene, body, body.name in named)
     heights = sorted({round(s[4], 3) for s in scene.surfaces.values()})
     if len(heights) > 1:
-        raise Refusal(f"surfaces at different heights ({', '.join(f'{h} m' for h in heights)}): not supported yet")
+        raise Refusal(
+            f"surfaces at different heights ({', '.join(f'{h} m' for h in heights)}): not supported yet"
+        )
     robot = _robot(data.get("robots"))
     regions = _regions(task, scene)
     goals = _goal_regions(goal_regions, regions, scene)
+    poses = {obj: _goal_pose(obj, value, scene, by_name) for obj, value in goal_poses.items()}
     base_goal = _config(config, robot)
     if any(old != new for old, new in rename.items()):
         scene.approximations.append("names lowercased (and other characters made `_`) for PDDL")
@@ -134,7 +151,12 @@ def _convert(name: str, data: Any, file: str, sha256: str, commit: str) -> tuple
     if scene.approximations:
         header.append("# Approximations:")
         header += [f"#   - {a}" for a in scene.approximations]
-    lines = [*header, "domain: tabletop-v0", f"name: {name}", "source:"]
+    family = family_of(name)
+    lines = [*header, "domain: tabletop-v0"]
+    lines.append(
+        f"name: {family}  # the family's name: a report plots its files against their number of objects"
+    )
+    lines.append("source:")
     lines += [
         f"  repository: {REPOSITORY}",
         f"  path: {FOLDER}/{file}",
@@ -145,13 +167,20 @@ def _convert(name: str, data: Any, file: str, sha256: str, commit: str) -> tuple
     lines.append("approximations:" + ("" if scene.approximations else " []"))
     lines += [f"  - {json.dumps(a)}" for a in scene.approximations]
     lines.append(f"robot_start: {_list(robot)}  # base x, y, yaw (m, m, rad)")
-    lines.append("surfaces:" + ("  # table tops: centre x, y, sides along x and y, top height (m)" if scene.surfaces else " {}"))
+    lines.append(
+        "surfaces:"
+        + ("  # table tops: centre x, y, sides along x and y, top height (m)" if scene.surfaces else " {}")
+    )
     for surface, (cx, cy, sx, sy, top) in scene.surfaces.items():
-        lines.append(f"  {surface}: {{center: {_list((cx, cy))}, size: {_list((sx, sy))}, height: {_num(top)}}}")
+        lines.append(
+            f"  {surface}: {{center: {_list((cx, cy))}, size: {_list((sx, sy))}, height: {_num(top)}}}"
+        )
     lines.append("regions:" + ("  # on a surface: x_min, x_max, y_min, y_max (m)" if regions else " {}"))
     for region, (surface, box) in regions.items():
         lines.append(f"  {region}: {{surface: {surface}, box: {_list(box)}}}")
-    lines.append("obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h, x, y, z, yaw]")
+    lines.append(
+        "obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h, x, y, z, yaw]"
+    )
     for body, shapes in scene.obstacles.items():
         lines.append(f"  {body}:")
         for kind in ("box", "cylinder"):
@@ -159,14 +188,24 @@ def _convert(name: str, data: Any, file: str, sha256: str, commit: str) -> tuple
             if rows:
                 lines.append(f"    {kind}es:" if kind == "box" else f"    {kind}s:")
                 lines += [f"      - {row}" for row in rows]
-    lines.append("objects:" + ("  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x, y, yaw]" if scene.objects else " {}"))
+    lines.append(
+        "objects:"
+        + (
+            "  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x, y, yaw]"
+            if scene.objects
+            else " {}"
+        )
+    )
     for obj, (shape, surface) in scene.objects.items():
         dims = _list(shape.dims)
         at = _list((shape.position[0], shape.position[1], shape.yaw or 0.0))
         lines.append(f"  {obj}: {{{shape.kind}: {dims}, at: {at}, surface: {surface}}}")
     lines.append("goal:")
-    lines.append("  regions: " + ("{}" if not goals else ""))
+    lines.append("  regions:" + (" {}" if not goals else ""))
     lines += [f"    {obj}: {where}" for obj, where in goals.items()]
+    if poses:
+        lines.append("  poses:  # the object's centre x, y and its yaw at the end (m, m, rad)")
+        lines += [f"    {obj}: {_list(pose)}{note}" for obj, (pose, note) in poses.items()]
     if holding is not None:
         kind, members = holding
         if kind is None:
@@ -177,6 +216,16 @@ def _convert(name: str, data: Any, file: str, sha256: str, commit: str) -> tuple
         lines.append(f"  config: {base_goal}")
     lines.append("seeds: [0]  # the scene is fixed: a seed seeds the pose generators")
     return "\n".join(lines) + "\n", tuple(scene.approximations)
+
+
+def class_of(name: str) -> str:
+    """An object's class: its name up to its first digit (green2 -> green, blue1-1 -> blue)."""
+    return re.sub(r"\d.*$", "", name)
+
+
+def family_of(name: str) -> str:
+    """A file's family: its name without the sizes at its end (distract_4 -> distract)."""
+    return re.sub(r"(_\d+)+$", "", name) or name
 
 
 def _pddl_names(names: list[str]) -> dict[str, str]:
@@ -238,7 +287,7 @@ def _holding(value: Any, movables: list[str]) -> tuple[str | None, list[str]] | 
     wanted = names[0]
     if wanted in movables:
         return None, [wanted]
-    members = sorted(m for m in movables if re.sub(r"\d+$", "", m) == wanted)
+    members = sorted(m for m in movables if class_of(m) == wanted)
     if not members:
         raise Refusal(f"`goal_holding` names `{wanted}`: no movable object and no class of them")
     return wanted, members
@@ -280,7 +329,7 @@ def _movable(scene: _Scene, body: Body, named: bool) -> None:
                 f"{GRIPPER_LIMIT * 100:.1f} cm"
             )
         scene.approximations.append(
-            f"`{body.name}` ({width * 100:.1f} cm wide, more than the gripper holds, named by no goal) is fixed"
+            f"`{body.name}` ({width * 100:.1f} cm wide, wider than the gripper holds, in no goal) is fixed"
         )
         scene.obstacles[body.name] = [shape]
         return
@@ -310,7 +359,9 @@ def _obstacle(scene: _Scene, body: Body) -> None:
             continue
         shapes.append(shape)
     if body.mesh_replaced:
-        scene.approximations.append(f"`{body.name}`: a mesh that is not shipped, replaced by its bounding box")
+        scene.approximations.append(
+            f"`{body.name}`: a mesh that is not shipped, replaced by its bounding box"
+        )
     if body.spheres_dropped:
         scene.approximations.append(f"`{body.name}`: {body.spheres_dropped} sphere(s) of radius 0 left out")
     if shapes:
@@ -342,7 +393,8 @@ def _regions(task: dict[str, Any], scene: _Scene) -> dict[str, tuple[str, tuple[
         ys = [float(p[1]) + float(offset["y"]) for p in hull]
         box = (min(xs), max(xs), min(ys), max(ys))
         if not all(
-            (abs(x - box[0]) < 1e-6 or abs(x - box[1]) < 1e-6) and (abs(y - box[2]) < 1e-6 or abs(y - box[3]) < 1e-6)
+            (abs(x - box[0]) < 1e-6 or abs(x - box[1]) < 1e-6)
+            and (abs(y - box[2]) < 1e-6 or abs(y - box[3]) < 1e-6)
             for x, y in zip(xs, ys, strict=True)
         ):
             raise Refusal(f"region `{region['name']}` is not a rectangle")
@@ -367,6 +419,51 @@ def _goal_regions(goals: Any, regions: dict[str, Any], scene: _Scene) -> dict[st
         if where not in regions and where not in scene.surfaces:
             raise Refusal(f"`goal_regions` puts `{obj}` on `{where}`, which is no region or surface")
     return dict(goals)
+
+
+def _goal_pose(
+    obj: str, value: Any, scene: _Scene, bodies: dict[str, Body]
+) -> tuple[tuple[float, float, float], str]:
+    """An object's goal pose as (x, y, yaw) of its centre, standing on a surface, and a comment:
+    `initial` is where it starts, another object's name that object's place."""
+    if obj not in scene.objects:
+        raise Refusal(f"`goal_poses` names `{obj}`, which is no movable object")
+    shape, _ = scene.objects[obj]
+    if value == "initial":
+        return (shape.position[0], shape.position[1], shape.yaw or 0.0), "  # where it starts"
+    if isinstance(value, str):
+        if value not in scene.objects:
+            raise Refusal(f"`goal_poses` puts `{obj}` at the place of `{value}`, which is no movable object")
+        other, _ = scene.objects[value]
+        return (other.position[0], other.position[1], other.yaw or 0.0), f"  # where `{value}` starts"
+    if not (isinstance(value, list) and len(value) == 7 and all(isinstance(v, (int, float)) for v in value)):
+        raise FormatError(
+            f"`task -> goal_poses -> {obj}`: expected [qw, qx, qy, qz, x, y, z], `initial` or a name"
+        )
+    qw, qx, qy, qz, x, y, z = (float(v) for v in value)
+    turn = quat_wxyz({"w": qw, "x": qx, "y": qy, "z": qz}, f"`goal_poses -> {obj}`")
+    body = bodies[obj]
+    # the goal poses the body's frame; its shape stands at an offset from it
+    (p0, q0), shape = body.origin, body.shapes[0]
+    local = rotate(
+        invert_quat(q0), (shape.position[0] - p0[0], shape.position[1] - p0[1], shape.position[2] - p0[2])
+    )
+    offset = rotate(turn, local)
+    centre = (x + offset[0], y + offset[1], z + offset[2])
+    placed = Shape(
+        shape.kind, shape.dims, centre, multiply_quat(turn, multiply_quat(invert_quat(q0), shape.quat))
+    )
+    if placed.yaw is None:
+        raise Refusal(f"the goal pose of `{obj}` does not stand it upright")
+    bottom = centre[2] - placed.half_height
+    if not any(
+        abs(centre[0] - cx) <= sx / 2
+        and abs(centre[1] - cy) <= sy / 2
+        and abs(bottom - top) <= REST_TOLERANCE
+        for cx, cy, sx, sy, top in scene.surfaces.values()
+    ):
+        raise Refusal(f"the goal pose of `{obj}` stands on no surface (its bottom at {bottom:.3f} m)")
+    return (centre[0], centre[1], placed.yaw), ""
 
 
 def _config(value: Any, robot: tuple[float, float, float]) -> str | None:

@@ -54,6 +54,7 @@ class Body:
     shapes: tuple[Shape, ...]
     mesh_replaced: bool  # a trimesh's body, now its axis-aligned box
     spheres_dropped: int
+    origin: tuple[Vec3, Quat] = ((0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0))  # the body's frame in the world
 
 
 def quat_wxyz(data: Any, where: str) -> Quat:
@@ -86,6 +87,10 @@ def multiply_quat(a: Quat, b: Quat) -> Quat:
     )
 
 
+def invert_quat(q: Quat) -> Quat:
+    return (-q[0], -q[1], -q[2], q[3])
+
+
 def rotate(q: Quat, v: Vec3) -> Vec3:
     x, y, z, w = q
     vx, vy, vz = v
@@ -106,19 +111,25 @@ def read_body(data: Any, index: int) -> Body:
     if not isinstance(data, dict) or not isinstance(data.get("name"), str):
         raise FormatError(f"{where}: expected a body with a `name`")
     where = f"body `{data['name']}`"
-    origin, turn = point(data.get("point"), f"{where} -> point"), quat_wxyz(data.get("quat"), f"{where} -> quat")
+    origin, turn = (
+        point(data.get("point"), f"{where} -> point"),
+        quat_wxyz(data.get("quat"), f"{where} -> quat"),
+    )
     links = data.get("links")
     if not isinstance(links, list) or not all(isinstance(link, list) for link in links):
         raise FormatError(f"{where} -> links: expected a list of lists of shapes")
     raw = [shape for link in links for shape in link]
     if any(isinstance(s, dict) and s.get("type") == "trimesh" for s in raw):
-        return Body(data["name"], (_aabb_box(data, origin, turn, where),), True, 0)
+        return Body(data["name"], (_aabb_box(data, origin, turn, where),), True, 0, (origin, turn))
     shapes, dropped = [], 0
     for number, shape in enumerate(raw):
         at = f"{where} -> shape {number}"
         if not isinstance(shape, dict):
             raise FormatError(f"{at}: expected a mapping")
-        local, local_turn = point(shape.get("point"), f"{at} -> point"), quat_wxyz(shape.get("quat"), f"{at} -> quat")
+        local, local_turn = (
+            point(shape.get("point"), f"{at} -> point"),
+            quat_wxyz(shape.get("quat"), f"{at} -> quat"),
+        )
         offset = rotate(turn, local)
         position = (origin[0] + offset[0], origin[1] + offset[1], origin[2] + offset[2])
         quat = multiply_quat(turn, local_turn)
@@ -126,7 +137,10 @@ def read_body(data: Any, index: int) -> Body:
         if kind == "box":
             dims = _numbers(shape.get("extents"), 3, f"{at} -> extents")
         elif kind == "cylinder":
-            dims = (_number(shape.get("radius"), f"{at} -> radius"), _number(shape.get("height"), f"{at} -> height"))
+            dims = (
+                _number(shape.get("radius"), f"{at} -> radius"),
+                _number(shape.get("height"), f"{at} -> height"),
+            )
         elif kind == "sphere":
             radius = _number(shape.get("radius"), f"{at} -> radius")
             if radius <= 0:
@@ -138,7 +152,7 @@ def read_body(data: Any, index: int) -> Body:
         if min(dims) <= 0:
             raise FormatError(f"{at}: sizes must be > 0, got {list(dims)}")
         shapes.append(Shape(kind, tuple(round(d, 6) for d in dims), position, quat))
-    return Body(data["name"], tuple(shapes), False, dropped)
+    return Body(data["name"], tuple(shapes), False, dropped, (origin, turn))
 
 
 def _aabb_box(data: dict[str, Any], origin: Vec3, turn: Quat, where: str) -> Shape:

@@ -10,6 +10,7 @@ through the refiner's `pick_facts` and `putdown_facts` arguments.
 
 from __future__ import annotations
 
+from collections.abc import Callable, Mapping
 from typing import Any
 
 from tampbench.manipulation.state import ManipulationState
@@ -22,6 +23,27 @@ def grasp_obstructions(
     """What a failed pick (`action`: pick o g p gp_o ...) teaches: `(obstructs b gp_o)` for each blocker."""
     grasp = action.args[3]
     return [("obstructs", b, grasp) for b in sorted(blockers)]
+
+
+def goal_place_obstructions(
+    goals: Mapping[str, str],
+    at_goal: Callable[[str, Any], bool],
+    state: ManipulationState,
+    blockers: set[str],
+    loc: str,
+) -> list[Atom]:
+    """`(loc-obstructs gl_b loc)` for each blocker b standing at its goal place (`at_goal(b, pose)`;
+    `goals`: each object's goal place reference), when `loc` is a fixed goal place too (a drawn
+    put-down location is drawn again later: a fact about it would not stay true). Goes with the
+    goal-places model (`manipulation/goal_places_model.py`)."""
+    if loc not in goals.values():
+        return []
+    facts: list[Atom] = []
+    for b in sorted(blockers):
+        pose = state.object_poses.get(b)
+        if b in goals and pose is not None and at_goal(b, pose):
+            facts.append(("loc-obstructs", goals[b], loc))
+    return facts
 
 
 def putdown_obstructions(state: ManipulationState, blockers: set[str], loc: str) -> list[Atom]:

@@ -448,7 +448,14 @@ class PoseSamplers(SceneToolkit):
         others = self.movables - {obj}
         # rotate the held object about its axis so that the gripper approaches along each approach
         held_approach = approach_of(invert(held.tool_to_object))
-        approaches = [approach for approach, _roll in self._approach_yaws(arm_base, center, rng)]
+        yaws = self.placement_yaws(obj, loc) if self.placement_yaws is not None else ()
+        if yaws:  # the object must stand at one of these yaws: the approach that puts it so
+            direction = math.atan2(center[1] - arm_base[0][1], center[0] - arm_base[0][0])
+            turns = [math.remainder(yaw + held_approach, math.tau) for yaw in yaws]
+            near = [t for t in turns if abs(math.remainder(t - direction, math.tau)) < math.pi / 2]
+            approaches = sorted(near, key=lambda t: abs(math.remainder(t - direction, math.tau)))
+        else:
+            approaches = [approach for approach, _roll in self._approach_yaws(arm_base, center, rng)]
         tools = [
             multiply((center, yaw_quat(approach - held_approach)), invert(held.tool_to_object))
             for approach in approaches

@@ -77,6 +77,8 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
     `location_boxes` where a location reference of its own is drawn (goal regions), far from the
     base or not; `grasp_yaws` the approach directions (world frame) a side grasp of an object in a
     state may take (a box's faces; default: any, around the direction from the arm);
+    `placement_yaws` the yaws (world frame) an object must stand at when put down at a location
+    (a goal pose's, with the object's symmetries; empty or default: any);
     `generator_ignore` what a grasp's pose generator may ignore (default: every other movable);
     `pick_facts` what a failed pick teaches (default: `(obstructs b gp_o)` for each movable b in
     its way); `goal_objects` the objects the goal names (default: the instance's `target`), whose own
@@ -113,6 +115,7 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
         pick_facts: PickFacts | None = None,
         location_boxes: Mapping[str, Box] | None = None,
         grasp_yaws: Callable[[ManipulationState, str], Sequence[float]] | None = None,
+        placement_yaws: Callable[[str, str], Sequence[float]] | None = None,
     ) -> None:
         self.scene = scene
         self.planner = motion_planner
@@ -132,6 +135,7 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
         self.location_box = location_box or (lambda obj: table_top_box(instance.table, instance.obj(obj)))
         self.location_boxes = dict(location_boxes or {})
         self.grasp_yaws = grasp_yaws
+        self.placement_yaws = placement_yaws
         self.generator_ignore = generator_ignore or (lambda obj: self.movables - {obj})
         self.pick_facts = pick_facts or grasp_obstructions
         target = getattr(scene.instance, "target", None)

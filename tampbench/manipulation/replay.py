@@ -60,7 +60,9 @@ def validate(
     scene = scene_of(instance, margin=0.0)
     try:
         articulation = articulation_of(scene) if articulation_of else None
-        return _replay(scene, instance, segments, resolution, articulation, goal_check, take, let_go, robot_check)
+        return _replay(
+            scene, instance, segments, resolution, articulation, goal_check, take, let_go, robot_check
+        )
     finally:
         scene.close()
 

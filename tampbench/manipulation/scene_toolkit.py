@@ -41,6 +41,7 @@ class SceneToolkit:
     location_box: Callable[[str], Box]
     location_boxes: dict[str, Box]
     grasp_yaws: Callable[[ManipulationState, str], Sequence[float]] | None
+    placement_yaws: Callable[[str, str], Sequence[float]] | None
     generator_ignore: Callable[[str], frozenset[str]]
     goal_objects: frozenset[str]
     fixed_locations: dict[str, tuple[float, float]]

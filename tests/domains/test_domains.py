@@ -16,6 +16,7 @@ SMALL: dict[str, tuple[Path, dict[str, Any]]] = {  # a small problem per domain:
     "cluttered-table-v0": (ROOT / "problems" / "cluttered_table.yaml", {"objects": {"count": 4}}),
     "drawer-v0": (ROOT / "problems" / "drawer.yaml", {}),
     "dinner-layout-v0": (ROOT / "problems" / "dinner_layout.yaml", {"pairs": 1}),
+    "tabletop-v0": (ROOT / "problems" / "published" / "simple.yaml", {}),
     "rearrangement-v0": (
         ROOT / "problems" / "rearrangement.yaml",
         {"objects": {"green": 1, "red": 1, "blocked": 1}},

@@ -14,7 +14,8 @@ from click.testing import CliRunner
 from tampbench.cli.main import cli
 from tampbench.contract.reader import Section
 from tampbench.domains.rearrangement import model, spec
-from tampbench.domains.rearrangement.refiner import aisle, standing_facts
+from tampbench.domains.rearrangement.refiner import aisle
+from tampbench.manipulation.failure_facts import goal_place_obstructions
 from tampbench.manipulation.pose_references import goal_ref
 from tampbench.manipulation.state import ManipulationState
 from tampbench.taskplan.pddl import GroundAction, apply, render_domain
@@ -76,17 +77,23 @@ def test_putting_an_object_back_at_its_goal_brings_back_what_it_obstructs_there(
 
 def test_a_blocker_at_its_goal_teaches_a_fact_of_the_goal_places() -> None:
     instance = spec.generate(spec_of({"green": 1, "red": 1, "blocked": 1}), 0)
-    goals = {goal_ref(g.name): (g.x, g.y) for g in instance.goals}
+    goals = {g.name: goal_ref(g.name) for g in instance.goals}
     red = instance.obj("r1")
+
+    def standing(state: ManipulationState, loc: str) -> list:  # type: ignore[type-arg]
+        return goal_place_obstructions(
+            goals, lambda b, pose: instance.at_goal(b, pose[0][0], pose[0][1]), state, {"r1"}, loc
+        )
+
     at_goal = ManipulationState(
         RobotConf.tucked((0.0, 0.0, 0.0)), {"r1": ((red.x, red.y, 0.7), (0, 0, 0, 1))}
     )
     moved = ManipulationState(
         RobotConf.tucked((0.0, 0.0, 0.0)), {"r1": ((red.x - 0.2, red.y, 0.7), (0, 0, 0, 1))}
     )
-    assert standing_facts(instance, goals, at_goal, {"r1"}, "gl_g1") == [("loc-obstructs", "gl_r1", "gl_g1")]
-    assert standing_facts(instance, goals, moved, {"r1"}, "gl_g1") == []  # not at its goal
-    assert standing_facts(instance, goals, at_goal, {"r1"}, "pdp_g1") == []  # a drawn location
+    assert standing(at_goal, "gl_g1") == [("loc-obstructs", "gl_r1", "gl_g1")]
+    assert standing(moved, "gl_g1") == []  # not at its goal
+    assert standing(at_goal, "pdp_g1") == []  # a drawn location
 
 
 def test_the_base_stays_in_the_aisle_in_front_of_the_table() -> None:

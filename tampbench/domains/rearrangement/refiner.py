@@ -5,10 +5,9 @@ table, and put-down failures that also teach what stands at a goal (`loc-obstruc
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
 
 from tampbench.domains.rearrangement.spec import AISLE, RearrangementInstance
-from tampbench.manipulation.failure_facts import putdown_obstructions
+from tampbench.manipulation.failure_facts import goal_place_obstructions, putdown_obstructions
 from tampbench.manipulation.pose_references import goal_ref
 from tampbench.manipulation.refinement_data import RefinerSettings
 from tampbench.manipulation.refiner import PickPlaceRefiner
@@ -16,6 +15,7 @@ from tampbench.manipulation.state import ManipulationState
 from tampbench.manipulation.table import Scene
 from tampbench.motion.query import MotionPlanner, Vector
 from tampbench.taskplan.pddl import Atom
+from tampbench.world.transforms import Pose
 
 __all__ = ["RefinerSettings", "make_refiner"]
 
@@ -30,8 +30,13 @@ def make_refiner(
     instance: RearrangementInstance = scene.instance
     goals = {goal_ref(g.name): (g.x, g.y) for g in instance.goals}
 
+    refs = {g.name: goal_ref(g.name) for g in instance.goals}
+
+    def at_goal(obj: str, pose: Pose) -> bool:
+        return instance.at_goal(obj, pose[0][0], pose[0][1])
+
     def putdown_facts(state: ManipulationState, blockers: set[str], loc: str) -> list[Atom]:
-        standing = standing_facts(instance, goals, state, blockers, loc)
+        standing = goal_place_obstructions(refs, at_goal, state, blockers, loc)
         return putdown_obstructions(state, blockers, loc) + standing
 
     return PickPlaceRefiner(
@@ -46,25 +51,6 @@ def make_refiner(
         base_redraws=AISLE_REDRAWS,
         putdown_facts=putdown_facts,
     )
-
-
-def standing_facts(
-    instance: RearrangementInstance,
-    goals: Mapping[str, tuple[float, float]],
-    state: ManipulationState,
-    blockers: set[str],
-    loc: str,
-) -> list[Atom]:
-    """`(loc-obstructs gl_b loc)` for each blocker b standing at its goal, when `loc` is a goal too
-    (a drawn put-down location is drawn again later: a fact about it would not stay true)."""
-    if loc not in goals:
-        return []
-    facts = []
-    for b in sorted(blockers):
-        pose = state.object_poses.get(b)
-        if pose is not None and instance.at_goal(b, pose[0][0], pose[0][1]):
-            facts.append(("loc-obstructs", goal_ref(b), loc))
-    return facts
 
 
 def aisle(instance: RearrangementInstance) -> tuple[Vector, Vector]:

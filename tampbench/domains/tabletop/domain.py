@@ -31,6 +31,10 @@ DOMAIN = DomainSpec(
     plan_view=direct_moves,
     solution_metrics=solution_metrics,
     result_columns=(
-        ResultColumn("objects_picked", int, "solved runs of tabletop-v0: how many distinct objects the solution picks up (goal objects too)"),
+        ResultColumn(
+            "objects_picked",
+            int,
+            "solved runs of tabletop-v0: how many distinct objects the solution picks up (goal objects too)",
+        ),
     ),
 )

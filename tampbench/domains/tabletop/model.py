@@ -1,6 +1,8 @@
 """The tabletop's task model: the pick-and-place model with goal places
 (`manipulation/goal_places_model.py`), where an object's goal place `gl_<o>` is any location in
-its goal region (drawn there by the pose generator), and goals of holding: an object, or any
+its goal region (drawn there by the pose generator) or its goal pose (fixed; an object standing at
+another's goal pose and in the way of putting it there teaches `loc-obstructs`, so that it stays
+away until that place is filled: the non-monotonic case), and goals of holding: an object, or any
 object of a class (`(class-held c)`, added by picking a member, gone with any put-down: true at the
 end only if a member was picked after the last put-down, so it is still held), and the base at a
 pose (`base_goal`, bound from the start) or back at `base_init`.
@@ -41,7 +43,8 @@ DOMAIN = Domain(
         )
         if a.name == PICK
         else replace(
-            _PUTDOWN, delete_forall=(*_PUTDOWN.delete_forall, Quantified((("?c", CLASS_TYPE),), ("class-held", "?c")))
+            _PUTDOWN,
+            delete_forall=(*_PUTDOWN.delete_forall, Quantified((("?c", CLASS_TYPE),), ("class-held", "?c"))),
         )
         if a.name == PUTDOWN
         else a
@@ -59,7 +62,8 @@ def initial_problem(instance: TabletopInstance) -> Problem:
     objects, init = shared.robot_and_object_references(instance.arms, instance.object_names)
     init = {atom for atom in init if atom[0] != "is-bpfpd"}
     goal: list[Atom] = []
-    for name, _where in instance.goal.regions:
+    placed = [name for name, _ in instance.goal.regions] + [p[0] for p in instance.goal.poses]
+    for name in placed:
         place_objects, place_init = goal_place_facts(name)
         objects.update(place_objects)
         init |= place_init
@@ -68,7 +72,7 @@ def initial_problem(instance: TabletopInstance) -> Problem:
         goal.append(("at", name, goal_ref(name)))
     for o in instance.objects:
         init.add(("on-table", o.name))
-        if o.name not in dict(instance.goal.regions):
+        if o.name not in placed:
             init.add(("is-bpfl", putdown_base_ref(o.name), putdown_ref(o.name)))
     if instance.goal.holding_class is not None:
         objects[instance.goal.holding_class] = CLASS_TYPE

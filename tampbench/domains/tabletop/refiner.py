@@ -10,12 +10,15 @@ from collections.abc import Sequence
 
 from tampbench.domains.tabletop.model import BASE_GOAL
 from tampbench.domains.tabletop.spec import Box, TabletopInstance
+from tampbench.manipulation.failure_facts import goal_place_obstructions, putdown_obstructions
 from tampbench.manipulation.pose_references import goal_ref
 from tampbench.manipulation.refinement_data import RefinerSettings
 from tampbench.manipulation.refiner import PickPlaceRefiner
 from tampbench.manipulation.state import ManipulationState
 from tampbench.manipulation.table import Scene
 from tampbench.motion.query import MotionPlanner, Vector
+from tampbench.taskplan.pddl import Atom
+from tampbench.world.transforms import Pose
 
 __all__ = ["RefinerSettings", "make_refiner"]
 
@@ -40,11 +43,33 @@ def make_refiner(
         return (x_min + margin, x_max - margin, y_min + margin, y_max - margin)
 
     boxes = {goal_ref(name): instance.goal_box(name) for name, _ in instance.goal.regions}
-    starts = {goal_ref(o.name): (o.x, o.y) for o in instance.objects if instance.starts_in_goal(o.name)}
+    starts = {
+        goal_ref(name): (instance.obj(name).x, instance.obj(name).y)
+        for name, _ in instance.goal.regions
+        if instance.starts_in_goal(name)
+    }
+    fixed = {goal_ref(name): (x, y) for name, x, y, _ in instance.goal.poses}
+    refs = {name: goal_ref(name) for name, *_ in instance.goal.poses}
+
+    def placement_yaws(obj: str, loc: str) -> Sequence[float]:
+        return instance.goal_yaws(obj) if refs.get(obj) == loc else ()
+
+    def at_goal(obj: str, pose: Pose) -> bool:
+        (x, y, _), q = pose
+        return instance.at_goal_pose(obj, x, y, 2 * math.atan2(q[2], q[3]))
+
+    def putdown_facts(state: ManipulationState, blockers: set[str], loc: str) -> list[Atom]:
+        standing = goal_place_obstructions(refs, at_goal, state, blockers, loc)
+        return putdown_obstructions(state, blockers, loc) + standing
+
     bindings: dict[str, object] = {**starts}
     if instance.goal.config is not None and tuple(instance.goal.config) != tuple(instance.robot_start):
         bindings[BASE_GOAL] = tuple(instance.goal.config)
-    goal_objects = frozenset(name for name, _ in instance.goal.regions) | frozenset(instance.goal.holding)
+    goal_objects = (
+        frozenset(name for name, _ in instance.goal.regions)
+        | frozenset(p[0] for p in instance.goal.poses)
+        | frozenset(instance.goal.holding)
+    )
     return PickPlaceRefiner(
         scene,
         motion_planner,
@@ -54,7 +79,11 @@ def make_refiner(
         base_bounds=room_bounds(instance),
         location_box=location_box,
         location_boxes={ref: box for ref, box in boxes.items() if box is not None},
+        fixed_locations=fixed,
+        reserved=tuple(fixed.values()),
+        putdown_facts=putdown_facts,
         grasp_yaws=grasp_yaws,
+        placement_yaws=placement_yaws,
         initial_bindings=bindings,
     )
 

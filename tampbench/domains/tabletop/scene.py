@@ -61,7 +61,13 @@ def build_scene(instance: TabletopInstance, margin: float = 0.004) -> TabletopSc
                 if len(parts) == 1:
                     world.add_box(obstacle.name, parts[0][0], origin, movable=False, rgba=rgba)  # type: ignore[arg-type]
                 else:
-                    world.add_boxes(obstacle.name, parts, ((0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0)), movable=False, rgba=rgba)  # type: ignore[arg-type]
+                    world.add_boxes(
+                        obstacle.name,
+                        parts,
+                        ((0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0)),
+                        movable=False,
+                        rgba=rgba,
+                    )  # type: ignore[arg-type]
             for number, row in enumerate(obstacle.cylinders):
                 name = f"{obstacle.name}.{number}"
                 world.add_cylinder(name, row[0], row[1], shape_pose(row, 2), movable=False, rgba=rgba)
@@ -71,7 +77,13 @@ def build_scene(instance: TabletopInstance, margin: float = 0.004) -> TabletopSc
             mark = (((x_min + x_max) / 2, (y_min + y_max) / 2, top + 0.0005), (0.0, 0.0, 0.0, 1.0))
             world.add_visual_box(((x_max - x_min) / 2, (y_max - y_min) / 2, 0.0005), mark, REGION_RGBA)
         for o in instance.objects:
-            rgba = GOAL_RGBA if o.name in goal_objects else HELD_GOAL_RGBA if o.name in held_goal else OBJECT_RGBA
+            rgba = (
+                GOAL_RGBA
+                if o.name in goal_objects
+                else HELD_GOAL_RGBA
+                if o.name in held_goal
+                else OBJECT_RGBA
+            )
             pose = resting(instance, o, o.x, o.y, o.yaw)
             if o.shape == "box":
                 world.add_box(o.name, o.dims, pose, movable=True, rgba=rgba)  # type: ignore[arg-type]

@@ -27,6 +27,7 @@ from tampbench.manipulation.table import (
 
 GRIPPER_LIMIT = 0.07  # metres: the widest face a side grasp closes on (the Panda's 8 cm less 1 cm)
 NO_SURFACE_HEIGHT = 0.64  # metres: the torso of a problem with no surface stands as for the paper's table
+POSE_TOLERANCE = (0.01, 0.05)  # metres and radians: an object at its goal pose
 BASE_MARGIN = 0.3  # metres: the base's centre stays this far inside the room's walls
 Box = tuple[float, float, float, float]  # x_min, x_max, y_min, y_max
 
@@ -76,6 +77,15 @@ class Movable:
         """Its footprint's circumscribed radius: the clearance put-downs and samplers keep."""
         return math.hypot(self.dims[0], self.dims[1]) if self.shape == "box" else self.dims[0]
 
+    def symmetries(self) -> tuple[float, ...] | None:
+        """The turns about z that leave it as it is (a box: a half turn, a square one: quarter
+        turns); None for a cylinder (any turn)."""
+        if self.shape == "cylinder":
+            return None
+        if abs(self.dims[0] - self.dims[1]) < 1e-6:
+            return (0.0, math.pi / 2, math.pi, -math.pi / 2)
+        return (0.0, math.pi)
+
     def grasp_faces(self) -> tuple[float, ...]:
         """Approach directions of a side grasp in the object's frame (rad): along each axis whose
         crossing face the gripper can close on; any direction for a cylinder (empty tuple)."""
@@ -102,6 +112,7 @@ class Obstacle:
 @dataclass(frozen=True)
 class Goal:
     regions: tuple[tuple[str, str], ...] = ()  # (object, region or surface)
+    poses: tuple[tuple[str, float, float, float], ...] = ()  # (object, x, y, yaw) at the end
     holding: tuple[str, ...] = ()  # one object, or a class's objects (any one of them)
     holding_class: str | None = None
     config: tuple[float, float, float] | None = None  # the base at the end; the start for `initial`
@@ -174,7 +185,28 @@ class TabletopInstance(CylinderObjects):
 
     def starts_in_goal(self, obj: str) -> bool:
         o = self.obj(obj)
-        return self.in_goal(obj, o.x, o.y)
+        return self.in_goal(obj, o.x, o.y) or self.at_goal_pose(obj, o.x, o.y, o.yaw)
+
+    def goal_pose(self, obj: str) -> tuple[float, float, float] | None:
+        for name, x, y, yaw in self.goal.poses:
+            if name == obj:
+                return (x, y, yaw)
+        return None
+
+    def goal_yaws(self, obj: str) -> tuple[float, ...]:
+        """The yaws `obj` may stand at on its goal pose (with its symmetries; () for any)."""
+        goal = self.goal_pose(obj)
+        turns = self.obj(obj).symmetries()
+        if goal is None or turns is None:
+            return ()
+        return tuple(math.remainder(goal[2] + t, math.tau) for t in turns)
+
+    def at_goal_pose(self, obj: str, x: float, y: float, yaw: float) -> bool:
+        goal = self.goal_pose(obj)
+        if goal is None or math.hypot(x - goal[0], y - goal[1]) > POSE_TOLERANCE[0]:
+            return False
+        yaws = self.goal_yaws(obj)
+        return not yaws or min(abs(math.remainder(yaw - y0, math.tau)) for y0 in yaws) <= POSE_TOLERANCE[1]
 
     def surface_under(self, x: float, y: float, radius: float) -> Surface | None:
         """The surface a footprint of `radius` at (x, y) stands on whole, if any."""
@@ -267,7 +299,11 @@ def _box(value: Any) -> str | None:
     problem = numbers(4)(value)
     if problem:
         return problem
-    return None if value[0] < value[1] and value[2] < value[3] else f"expected x_min < x_max, y_min < y_max, got {value}"
+    return (
+        None
+        if value[0] < value[1] and value[2] < value[3]
+        else f"expected x_min < x_max, y_min < y_max, got {value}"
+    )
 
 
 def _rows(sizes: int) -> Any:
@@ -291,7 +327,9 @@ def _read_object(section: Section, key: Any, surfaces: dict[str, Surface]) -> Mo
     o = section.section(key)
     shapes = [k for k in ("box", "cylinder") if o.has(k)]
     if len(shapes) != 1:
-        raise section.error(name, "expected exactly one of `box` (half extents) or `cylinder` ([radius, height])")
+        raise section.error(
+            name, "expected exactly one of `box` (half extents) or `cylinder` ([radius, height])"
+        )
     shape = shapes[0]
     dims = tuple(float(v) for v in o.take(shape, list, check=numbers(3 if shape == "box" else 2)))
     if min(dims) <= 0:
@@ -309,7 +347,9 @@ def _read_object(section: Section, key: Any, surfaces: dict[str, Surface]) -> Mo
             f"at most {GRIPPER_LIMIT * 100:.1f} cm)",
         )
     if shape == "cylinder" and 2 * dims[0] > GRIPPER_LIMIT + 1e-6:
-        raise o.error(shape, f"`{name}` is {2 * dims[0] * 100:.1f} cm wide; at most {GRIPPER_LIMIT * 100:.1f} cm")
+        raise o.error(
+            shape, f"`{name}` is {2 * dims[0] * 100:.1f} cm wide; at most {GRIPPER_LIMIT * 100:.1f} cm"
+        )
     return movable
 
 
@@ -327,6 +367,18 @@ def _read_goal(
             raise g.error("regions", f"`{obj}` is no object of this problem")
         if where not in places:
             raise g.error("regions", f"`{obj}`: no region or surface `{where}`")
+    poses = []
+    for obj, pose in g.take("poses", dict, {}).items():
+        if obj not in objects:
+            raise g.error("poses", f"`{obj}` is no object of this problem")
+        problem = numbers(3)(pose)
+        if problem:
+            raise g.error("poses", f"`{obj}`: {problem}")
+        if not any(
+            s.box[0] <= pose[0] <= s.box[1] and s.box[2] <= pose[1] <= s.box[3] for s in surfaces.values()
+        ):
+            raise g.error("poses", f"`{obj}`: ({pose[0]}, {pose[1]}) lies on no surface")
+        poses.append((str(obj), float(pose[0]), float(pose[1]), float(pose[2])))
     holding: tuple[str, ...] = ()
     holding_class = None
     value = g.take("holding", (str, dict), None)
@@ -352,9 +404,12 @@ def _read_goal(
     elif config_value is not None:
         raise g.error("config", f"expected `initial` or a base pose [x, y, yaw], got {config_value!r}")
     g.finish()
-    if not goal_regions and not holding and config is None:
-        raise g.error("regions", "the goal is empty: expected regions, holding or config")
-    return Goal(tuple(sorted(goal_regions.items())), holding, holding_class, config)  # type: ignore[arg-type]
+    if not goal_regions and not poses and not holding and config is None:
+        raise g.error("regions", "the goal is empty: expected regions, poses, holding or config")
+    both = set(goal_regions) & {p[0] for p in poses}
+    if both:
+        raise g.error("poses", f"`{sorted(both)[0]}` has a goal region and a goal pose")
+    return Goal(tuple(sorted(goal_regions.items())), tuple(sorted(poses)), holding, holding_class, config)  # type: ignore[arg-type]
 
 
 def _room(surfaces: list[Surface], obstacles: list[Obstacle], start: tuple[float, ...]) -> Box:
@@ -372,7 +427,9 @@ def generate(spec: TabletopSpec, seed: int) -> TabletopInstance:
     """The instance of `seed`: the scene as it is (the seed goes to the pose generators)."""
     x_min, x_max, y_min, y_max = spec.room
     height = max((s.height for s in spec.surfaces), default=NO_SURFACE_HEIGHT)
-    table = TableSpec(center=((x_min + x_max) / 2, (y_min + y_max) / 2), size=(x_max - x_min, y_max - y_min), height=height)
+    table = TableSpec(
+        center=((x_min + x_max) / 2, (y_min + y_max) / 2), size=(x_max - x_min, y_max - y_min), height=height
+    )
     return TabletopInstance(
         problem=spec.name,
         seed=seed,
@@ -405,7 +462,9 @@ def instance_from_dict(data: Any) -> TabletopInstance:
         problem=data["problem"],
         seed=int(data["seed"]),
         robot_start=tuple(data["robot_start"]),  # type: ignore[arg-type]
-        surfaces=tuple(Surface(s["name"], tuple(s["center"]), tuple(s["size"]), s["height"]) for s in data["surfaces"]),  # type: ignore[arg-type]
+        surfaces=tuple(
+            Surface(s["name"], tuple(s["center"]), tuple(s["size"]), s["height"]) for s in data["surfaces"]
+        ),  # type: ignore[arg-type]
         regions=tuple(Region(r["name"], r["surface"], tuple(r["box"])) for r in data["regions"]),  # type: ignore[arg-type]
         obstacles=tuple(
             Obstacle(o["name"], tuple(map(tuple, o["boxes"])), tuple(map(tuple, o["cylinders"])))
@@ -417,6 +476,7 @@ def instance_from_dict(data: Any) -> TabletopInstance:
         ),
         goal=Goal(
             tuple(map(tuple, goal["regions"])),  # type: ignore[arg-type]
+            tuple(map(tuple, goal.get("poses", ()))),  # type: ignore[arg-type]
             tuple(goal["holding"]),
             goal["holding_class"],
             None if goal["config"] is None else tuple(goal["config"]),  # type: ignore[arg-type]

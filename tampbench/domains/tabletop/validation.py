@@ -59,6 +59,13 @@ def goal_check(instance: TabletopInstance) -> Any:
             (x, y, _), _ = poses[name]
             if not instance.in_goal(name, x, y):
                 return f"`{name}` ends at ({x:.3f}, {y:.3f}), not inside `{where}`"
+        for name, x0, y0, _ in instance.goal.poses:
+            if name in held:
+                return f"`{name}` is held at the end, not at its goal pose"
+            (x, y, _), q = poses[name]
+            if not instance.at_goal_pose(name, x, y, 2 * math.atan2(q[2], q[3])):
+                away = math.hypot(x - x0, y - y0) * 100
+                return f"`{name}` ends {away:.1f} cm from its goal pose (or turned away from it)"
         if instance.goal.holding and not set(instance.goal.holding) & set(held):
             what = instance.goal.holding_class or instance.goal.holding[0]
             return f"`{what}` is not held at the end"

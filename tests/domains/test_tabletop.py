@@ -1,0 +1,80 @@
+"""tabletop-v0's parts that need no planner: its model's goals, its validator's goal checks, grasp
+faces of boxes, and located errors in its problem files."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import pytest
+
+from tampbench.config.problem import load_problem
+from tampbench.domains.tabletop import model, spec
+from tampbench.domains.tabletop.validation import base_check, goal_check
+from tampbench.errors import ConfigError
+from tampbench.taskplan.pddl import GroundAction, apply
+from tampbench.world.robot import RobotConf
+from tests.paths import ROOT
+
+PUBLISHED = ROOT / "problems" / "published"
+
+
+def instance(name: str) -> spec.TabletopInstance:
+    problem = load_problem(PUBLISHED / f"{name}.yaml")
+    return spec.generate(problem.spec, 0)
+
+
+def test_boxes_are_grasped_across_faces_the_gripper_closes_on() -> None:
+    box = spec.Movable("b", "box", (0.035, 0.025, 0.1), 0.0, 0.0, 0.0, "t")
+    assert box.grasp_faces() == (0.0, math.pi, math.pi / 2, -math.pi / 2)  # 5 cm and 7 cm faces
+    wide = spec.Movable("w", "box", (0.05, 0.025, 0.1), 0.0, 0.0, 0.0, "t")
+    assert wide.grasp_faces() == (0.0, math.pi)  # across its 5 cm only: approach along its 10 cm side
+    assert spec.Movable("c", "cylinder", (0.03, 0.1), 0.0, 0.0, 0.0, "t").grasp_faces() == ()
+
+
+def test_region_goal_is_checked_at_the_end() -> None:
+    inst = instance("simple")
+    scene_poses = {o.name: ((o.x, o.y, 0.8), (0.0, 0.0, 0.0, 1.0)) for o in inst.objects}
+    problem = goal_check(inst)(scene_poses, {})
+    assert problem is not None and "not inside `blue_goal`" in problem  # blue_box starts outside it
+    x_min, x_max, y_min, y_max = inst.goal_box("blue_box")  # type: ignore[misc]
+    scene_poses["blue_box"] = (((x_min + x_max) / 2, (y_min + y_max) / 2, 0.8), (0.0, 0.0, 0.0, 1.0))
+    assert goal_check(inst)(scene_poses, {}) is None
+
+
+def test_base_goal_and_class_holding() -> None:
+    inst = instance("exists_hold_obs_0")
+    assert inst.goal.holding_class == "green" and set(inst.goal.holding) == {"green1", "green2"}
+    assert base_check(inst)(RobotConf.tucked(inst.robot_start)) is None
+    moved = (inst.robot_start[0] + 0.5, inst.robot_start[1], inst.robot_start[2])
+    assert "from its goal configuration" in base_check(inst)(RobotConf.tucked(moved))
+    poses = {o.name: ((o.x, o.y, 0.8), (0.0, 0.0, 0.0, 1.0)) for o in inst.objects}
+    assert "`green` is not held" in goal_check(inst)(poses, {})
+
+
+def test_class_held_goes_with_a_put_down() -> None:
+    """Picking a member adds (class-held c); any put-down takes it away again (sound: true at the end
+    only when a member was picked after the last put-down)."""
+    inst = instance("exists_hold_obs_0")
+    problem = model.initial_problem(inst)
+    state = (problem.init - {("robot-at", "base_init")}) | {("robot-at", "bp_green1")}
+    state = apply(problem, state, GroundAction("pick", ("green1", "left", "bp_green1", "gp_green1")))
+    assert ("class-held", "green") in state
+    state = (state - {("robot-at", "bp_green1")}) | {("robot-at", "bpd_green1")}
+    state = apply(problem, state, GroundAction("putdown", ("green1", "left", "bpd_green1", "pdp_green1")))
+    assert ("class-held", "green") not in state
+
+
+@pytest.mark.parametrize(
+    ("edit", "key", "message"),
+    [
+        ({"objects": {"blue_box": {"box": [0.05, 0.05, 0.1]}}}, "objects -> blue_box -> box", "no face"),
+        ({"regions": {"blue_goal": {"surface": "nowhere"}}}, "regions -> blue_goal -> surface", "no surface"),
+        ({"goal": {"regions": {"ghost": "blue_goal"}}}, "goal -> regions", "`ghost` is no object"),
+        ({"goal": {"config": "home"}}, "goal -> config", "expected `initial` or a base pose"),
+    ],
+)
+def test_bad_problem_files_are_located(tmp_path: Path, edit: dict, key: str, message: str) -> None:  # type: ignore[type-arg]
+    with pytest.raises(ConfigError) as raised:
+        load_problem(PUBLISHED / "simple.yaml", edit, "the test")
+    assert raised.value.key == key and message in str(raised.value)

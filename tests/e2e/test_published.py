@@ -1,0 +1,53 @@
+"""The published corpus end to end: a pybullet-planning file imported, checked and run with the
+real planners (Fast Downward, OMPL, pybullet) in tabletop-v0, and the result validated."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+from click.testing import CliRunner
+
+from tampbench.cli.main import cli
+from tampbench.results.record import RunRecord
+from tests.paths import ROOT
+
+pytestmark = pytest.mark.slow
+
+DATA = ROOT / "tests" / "data" / "pybullet_planning"
+
+
+def imported_and_run(tmp_path: Path, name: str) -> tuple[RunRecord, dict]:  # type: ignore[type-arg]
+    problems = tmp_path / "problems"
+    result = CliRunner().invoke(cli, ["import", "pybullet-planning", str(DATA / f"{name}.json"), "--out", str(problems)])
+    assert result.exit_code == 0 and "1 converted" in result.output, result.output
+    config = tmp_path / "run.yaml"
+    config.write_text(
+        f"experiment: {name}\nproblem: problems/{name}.yaml\ninstance_seeds: [0]\nplanner_seed: 0\n"
+        "task_planner: fd-lama-first\nmotion_planner: ompl-rrtconnect\n"
+        "limits: {time_s: 120, task_planner_time_s: 20, motion_planner_iterations: 100, motion_planner_time_s: 10.0}\n",
+        encoding="utf-8",
+    )
+    checked = CliRunner().invoke(cli, ["check", str(config)])
+    assert checked.exit_code == 0, checked.output
+    ran = CliRunner().invoke(cli, ["run", str(config), "--output", str(tmp_path / "out")])
+    assert ran.exit_code == 0, ran.output
+    (run,) = sorted((tmp_path / "out" / name / "runs").iterdir())
+    record = RunRecord.from_dict(json.loads((run / "result.json").read_text()))
+    return record, json.loads((run / "trace.json").read_text())
+
+
+def test_blocked_is_solved_by_learning_what_surrounds_the_box(tmp_path: Path) -> None:
+    record, trace = imported_and_run(tmp_path, "blocked")
+    assert record.outcome == "solved" and record.solved, record.reason
+    assert record.domain == "tabletop-v0" and record.n_objects == 5
+    facts = [f for it in trace["iterations"] for u in it.get("updates", []) for f in u["facts"]]
+    # the green box stands among four red ones: a failure names some of them as obstructions
+    assert record.state_updates >= 1 and any(f.startswith("(obstructs red_box") for f in facts), facts
+
+
+def test_holding_any_green_object_and_the_base_back_at_its_start(tmp_path: Path) -> None:
+    record, _ = imported_and_run(tmp_path, "exists_hold_obs_0")
+    assert record.outcome == "solved" and record.solved, record.reason
+    assert record.objects_picked >= 1  # type: ignore[attr-defined]
