@@ -23,6 +23,7 @@ from tampbench.importers.scene_json import (
     Body,
     FormatError,
     Shape,
+    axis_aligned,
     invert_quat,
     multiply_quat,
     quat_wxyz,
@@ -39,8 +40,6 @@ GRIPPER_LIMIT = 0.07  # metres: the widest face a side grasp closes on (the Pand
 REST_TOLERANCE = 0.02  # metres between an object's bottom and the surface it stands on
 FLOOR_TOP = 0.01  # metres: a flat body with its top below this is the floor, not an obstacle
 UNSUPPORTED_GOALS = {
-    "goal_cleaned": "a `cleaned` goal",
-    "goal_cooked": "a `cooked` goal",
     "goal_stackings": "a stacking goal",
 }
 
@@ -112,7 +111,8 @@ def _convert(name: str, data: Any, file: str, sha256: str, commit: str) -> tuple
         raise FormatError("`task -> goal_poses`: expected a mapping of objects to poses")
     holding = _holding(task.get("goal_holding"), movables)
     config = task.get("goal_config")
-    if not goal_regions and not goal_poses and holding is None and config is None:
+    cleaned, cooked = _names(task, "goal_cleaned"), _names(task, "goal_cooked")
+    if not goal_regions and not goal_poses and holding is None and config is None and not cleaned + cooked:
         raise Refusal("no goal")
 
     scene = _Scene()
@@ -124,18 +124,13 @@ def _convert(name: str, data: Any, file: str, sha256: str, commit: str) -> tuple
     for obj in movables:
         if obj not in by_name:
             raise FormatError(f"`task -> object_names` names `{obj}`, which is no body")
-    named = set(goal_regions) | set(goal_poses) | set(holding[1] if holding else ())
+    named = set(goal_regions) | set(goal_poses) | set(holding[1] if holding else ()) | set(cleaned + cooked)
     for body in by_name.values():
         if body.name not in movables:
             _obstacle(scene, body)
     for body in by_name.values():
         if body.name in movables:
             _movable(scene, body, body.name in named)
-    heights = sorted({round(s[4], 3) for s in scene.surfaces.values()})
-    if len(heights) > 1:
-        raise Refusal(
-            f"surfaces at different heights ({', '.join(f'{h} m' for h in heights)}): not supported yet"
-        )
     robot = _robot(data.get("robots"))
     regions = _regions(task, scene)
     goals = _goal_regions(goal_regions, regions, scene)
@@ -171,10 +166,13 @@ def _convert(name: str, data: Any, file: str, sha256: str, commit: str) -> tuple
         "surfaces:"
         + ("  # table tops: centre x, y, sides along x and y, top height (m)" if scene.surfaces else " {}")
     )
+    kinds = {s: "sink" for s in _names(task, "sink_names")} | {
+        s: "stove" for s in _names(task, "stove_names")
+    }
     for surface, (cx, cy, sx, sy, top) in scene.surfaces.items():
-        lines.append(
-            f"  {surface}: {{center: {_list((cx, cy))}, size: {_list((sx, sy))}, height: {_num(top)}}}"
-        )
+        kind = f", kind: {kinds[surface]}" if surface in kinds else ""
+        size = f"center: {_list((cx, cy))}, size: {_list((sx, sy))}, height: {_num(top)}{kind}"
+        lines.append(f"  {surface}: {{{size}}}")
     lines.append("regions:" + ("  # on a surface: x_min, x_max, y_min, y_max (m)" if regions else " {}"))
     for region, (surface, box) in regions.items():
         lines.append(f"  {region}: {{surface: {surface}, box: {_list(box)}}}")
@@ -206,6 +204,10 @@ def _convert(name: str, data: Any, file: str, sha256: str, commit: str) -> tuple
     if poses:
         lines.append("  poses:  # the object's centre x, y and its yaw at the end (m, m, rad)")
         lines += [f"    {obj}: {_list(pose)}{note}" for obj, (pose, note) in poses.items()]
+    if cleaned:
+        lines.append(f"  cleaned: {_list(cleaned)}  # put down on a sink")
+    if cooked:
+        lines.append(f"  cooked: {_list(cooked)}  # put down on a stove once cleaned")
     if holding is not None:
         kind, members = holding
         if kind is None:
@@ -295,7 +297,7 @@ def _holding(value: Any, movables: list[str]) -> tuple[str | None, list[str]] | 
 
 def _surface(body: Body) -> tuple[float, float, float, float, float]:
     """(centre x, y, size x, y, top height) of the highest box of a surface's body, axis-aligned."""
-    boxes = [s for s in body.shapes if s.kind == "box"]
+    boxes = [axis_aligned(s) for s in body.shapes if s.kind == "box"]
     if not boxes:
         raise Refusal(f"surface `{body.name}` has no box for a top")
     top = max(boxes, key=lambda s: s.top)
@@ -323,16 +325,11 @@ def _movable(scene: _Scene, body: Body, named: bool) -> None:
         raise Refusal(f"movable `{body.name}` does not stand upright")
     width = 2 * min(shape.dims[:2]) if shape.kind == "box" else 2 * shape.dims[0]
     if width > GRIPPER_LIMIT + 1e-6:
-        if named:
-            raise Refusal(
-                f"`{body.name}` is {width * 100:.1f} cm wide; the gripper closes on at most "
-                f"{GRIPPER_LIMIT * 100:.1f} cm"
-            )
+        shape = _narrowed(shape)
         scene.approximations.append(
-            f"`{body.name}` ({width * 100:.1f} cm wide, wider than the gripper holds, in no goal) is fixed"
+            f"`{body.name}` narrowed from {width * 100:.1f} to {GRIPPER_LIMIT * 100:.1f} cm across its "
+            "narrowest side, what the gripper closes on (the PR2's opens wider)"
         )
-        scene.obstacles[body.name] = [shape]
-        return
     bottom = shape.position[2] - shape.half_height
     for surface, (cx, cy, sx, sy, top) in scene.surfaces.items():
         inside = abs(shape.position[0] - cx) <= sx / 2 and abs(shape.position[1] - cy) <= sy / 2
@@ -351,6 +348,17 @@ def _movable(scene: _Scene, body: Body, named: bool) -> None:
     raise Refusal(f"movable `{body.name}` stands on no surface (its bottom at {bottom:.3f} m)")
 
 
+def _narrowed(shape: Shape) -> Shape:
+    """A box or cylinder too wide to grasp, narrowed to GRIPPER_LIMIT across its narrowest side."""
+    half = GRIPPER_LIMIT / 2
+    if shape.kind == "cylinder":
+        return replace(shape, dims=(half, shape.dims[1]))
+    axis = 0 if shape.dims[0] <= shape.dims[1] else 1
+    dims = list(shape.dims)
+    dims[axis] = half
+    return replace(shape, dims=tuple(dims))
+
+
 def _obstacle(scene: _Scene, body: Body) -> None:
     shapes = []
     for shape in body.shapes:
@@ -358,6 +366,7 @@ def _obstacle(scene: _Scene, body: Body) -> None:
             scene.approximations.append(f"`{body.name}`: its floor slab left out (the robot stands on z = 0)")
             continue
         shapes.append(shape)
+    shapes = [axis_aligned(s) for s in shapes]
     if body.mesh_replaced:
         scene.approximations.append(
             f"`{body.name}`: a mesh that is not shipped, replaced by its bounding box"

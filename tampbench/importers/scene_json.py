@@ -48,6 +48,23 @@ class Shape:
         return self.dims[2] if self.kind == "box" else self.dims[1] / 2
 
 
+def axis_aligned(shape: Shape) -> Shape:
+    """A box turned so that its axes lie along the world's (a quarter turn about x, say, as a
+    mesh's frame has it) as the same box unturned, its extents permuted; any other shape as it is."""
+    if shape.kind != "box":
+        return shape
+    extents = [0.0, 0.0, 0.0]
+    for axis, half in enumerate(shape.dims):
+        unit = [0.0, 0.0, 0.0]
+        unit[axis] = 1.0
+        turned = rotate(shape.quat, (unit[0], unit[1], unit[2]))
+        along = max(range(3), key=lambda i: abs(turned[i]))
+        if abs(abs(turned[along]) - 1.0) > 1e-6:
+            return shape
+        extents[along] = half
+    return Shape("box", (extents[0], extents[1], extents[2]), shape.position, (0.0, 0.0, 0.0, 1.0))
+
+
 @dataclass(frozen=True)
 class Body:
     name: str

@@ -27,7 +27,6 @@ from tampbench.manipulation.pose_references import (
 from tampbench.manipulation.refinement_data import REACH_SEEDS, PickData, PutdownData
 from tampbench.manipulation.scene_toolkit import SceneToolkit
 from tampbench.manipulation.state import ManipulationState
-from tampbench.manipulation.table import resting_pose
 from tampbench.taskplan.pddl import GroundAction
 from tampbench.world.collision import Attachment
 from tampbench.world.robot import ArmConf
@@ -78,8 +77,7 @@ class PoseSamplers(SceneToolkit):
                     if focus_xy is None:
                         continue
                     bindings[loc] = focus_xy
-                    instance = self.scene.instance
-                    focus = resting_pose(instance.table, instance.obj(placing), *focus_xy)[0]
+                    focus = self.resting_point(placing, focus_xy)
                 facing = None
                 if failed is not None and len(proposals) % 2 == 0:
                     facing = failed[0]  # the arm behind the failed grasp, so that it reaches it again
@@ -442,9 +440,8 @@ class PoseSamplers(SceneToolkit):
         direction; IK of all raw samples in two batches (places, then the raises and retreats of
         those that have one), then checked in order, as `_grasp_samples` does."""
         robot = self.scene.robot
-        instance = self.scene.instance
         arm_base = self.arm_base(state.conf.base, arm)
-        center = resting_pose(instance.table, instance.obj(obj), *location)[0]
+        center = self.resting_point(obj, location)
         others = self.movables - {obj}
         # rotate the held object about its axis so that the gripper approaches along each approach
         held_approach = approach_of(invert(held.tool_to_object))

@@ -47,7 +47,7 @@ from tampbench.manipulation.refinement_data import (
 )
 from tampbench.manipulation.scene_toolkit import centre_point, side_reach, table_bounds, table_top_box
 from tampbench.manipulation.state import ManipulationState
-from tampbench.manipulation.table import Scene
+from tampbench.manipulation.table import Scene, resting_pose
 from tampbench.motion.query import (
     MotionPlanner,
     Vector,
@@ -78,7 +78,8 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
     base or not; `grasp_yaws` the approach directions (world frame) a side grasp of an object in a
     state may take (a box's faces; default: any, around the direction from the arm);
     `placement_yaws` the yaws (world frame) an object must stand at when put down at a location
-    (a goal pose's, with the object's symmetries; empty or default: any);
+    (a goal pose's, with the object's symmetries; empty or default: any); `resting_point` where an
+    object's centre stands when put down at a location (default: on the one table);
     `generator_ignore` what a grasp's pose generator may ignore (default: every other movable);
     `pick_facts` what a failed pick teaches (default: `(obstructs b gp_o)` for each movable b in
     its way); `goal_objects` the objects the goal names (default: the instance's `target`), whose own
@@ -116,6 +117,7 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
         location_boxes: Mapping[str, Box] | None = None,
         grasp_yaws: Callable[[ManipulationState, str], Sequence[float]] | None = None,
         placement_yaws: Callable[[str, str], Sequence[float]] | None = None,
+        resting_point: Callable[[str, tuple[float, float]], Point] | None = None,
     ) -> None:
         self.scene = scene
         self.planner = motion_planner
@@ -136,6 +138,9 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
         self.location_boxes = dict(location_boxes or {})
         self.grasp_yaws = grasp_yaws
         self.placement_yaws = placement_yaws
+        self.resting_point = resting_point or (
+            lambda obj, xy: resting_pose(instance.table, instance.obj(obj), *xy)[0]
+        )
         self.generator_ignore = generator_ignore or (lambda obj: self.movables - {obj})
         self.pick_facts = pick_facts or grasp_obstructions
         target = getattr(scene.instance, "target", None)

@@ -42,6 +42,7 @@ class SceneToolkit:
     location_boxes: dict[str, Box]
     grasp_yaws: Callable[[ManipulationState, str], Sequence[float]] | None
     placement_yaws: Callable[[str, str], Sequence[float]] | None
+    resting_point: Callable[[str, tuple[float, float]], Point]
     generator_ignore: Callable[[str], frozenset[str]]
     goal_objects: frozenset[str]
     fixed_locations: dict[str, tuple[float, float]]

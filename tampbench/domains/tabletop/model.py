@@ -5,7 +5,9 @@ another's goal pose and in the way of putting it there teaches `loc-obstructs`, 
 away until that place is filled: the non-monotonic case), and goals of holding: an object, or any
 object of a class (`(class-held c)`, added by picking a member, gone with any put-down: true at the
 end only if a member was picked after the last put-down, so it is still held), and the base at a
-pose (`base_goal`, bound from the start) or back at `base_init`.
+pose (`base_goal`, bound from the start) or back at `base_init`; and, in a kitchen, objects
+cleaned (put down on a sink) and cooked (put down on a stove, once cleaned), as in PDDLStream's
+kitchen problems.
 """
 
 from __future__ import annotations
@@ -16,44 +18,57 @@ from tampbench.domains.tabletop.spec import TabletopInstance
 from tampbench.manipulation import pick_place_model as shared
 from tampbench.manipulation.action_names import PICK, PUTDOWN
 from tampbench.manipulation.goal_places_model import goal_place_facts, goal_places_domain
-from tampbench.manipulation.pose_references import INIT_BASE, goal_ref, putdown_base_ref, putdown_ref
+from tampbench.manipulation.pose_references import (
+    INIT_BASE,
+    clean_base_ref,
+    clean_ref,
+    cook_base_ref,
+    cook_ref,
+    goal_ref,
+    putdown_base_ref,
+    putdown_ref,
+)
 from tampbench.taskplan.pddl import Atom, Domain, Problem, Quantified, WhenAdd
 
 BASE_GOAL = "base_goal"
 CLASS_TYPE = "cls"
 
 _PLACES = goal_places_domain("tabletop")
-_PICK = _PLACES.action(PICK)
-_PUTDOWN = _PLACES.action(PUTDOWN)
-DOMAIN = Domain(
-    name="tabletop",
-    types=(*_PLACES.types, CLASS_TYPE),
-    predicates=(
-        *_PLACES.predicates,
-        ("member", (("?o", "obj"), ("?c", CLASS_TYPE))),
-        ("class-held", (("?c", CLASS_TYPE),)),
-    ),
-    actions=tuple(
-        replace(
-            _PICK,
-            add_forall_when=(
-                *_PICK.add_forall_when,
-                WhenAdd((("?c", CLASS_TYPE),), ("member", "?o", "?c"), ("class-held", "?c")),
-            ),
-        )
-        if a.name == PICK
-        else replace(
-            _PUTDOWN,
-            delete_forall=(*_PUTDOWN.delete_forall, Quantified((("?c", CLASS_TYPE),), ("class-held", "?c"))),
-        )
-        if a.name == PUTDOWN
-        else a
-        for a in _PLACES.actions
-    ),
-)
 
 
-PLAIN = replace(_PLACES, name="tabletop")  # without classes (planners refuse a type with no objects)
+def tabletop_domain(classes: bool, kitchen: bool) -> Domain:
+    """The model with what a problem's goals need: `classes` (holding any object of a class),
+    `kitchen` (cleaned at a sink place `cl_<o>`; that makes o's stove place `ck_<o>` one to put it
+    down at; cooked there): each a predicate or two and conditional effects, left out when not
+    needed (planners refuse a type without objects; every conditional effect is grounded)."""
+    types = _PLACES.types + ((CLASS_TYPE,) if classes else ())
+    predicates = list(_PLACES.predicates)
+    pick, putdown = _PLACES.action(PICK), _PLACES.action(PUTDOWN)
+    if classes:
+        predicates += [("member", (("?o", "obj"), ("?c", CLASS_TYPE))), ("class-held", (("?c", CLASS_TYPE),))]
+        member = WhenAdd((("?c", CLASS_TYPE),), ("member", "?o", "?c"), ("class-held", "?c"))
+        pick = replace(pick, add_forall_when=(*pick.add_forall_when, member))
+        held = Quantified((("?c", CLASS_TYPE),), ("class-held", "?c"))
+        putdown = replace(putdown, delete_forall=(*putdown.delete_forall, held))
+    if kitchen:
+        predicates += [
+            ("cleans", (("?l", "loc"), ("?o", "obj"))),
+            ("cooks", (("?l", "loc"), ("?o", "obj"))),
+            ("opens", (("?l", "loc"), ("?o", "obj"), ("?m", "loc"))),
+            ("cleaned", (("?o", "obj"),)),
+            ("cooked", (("?o", "obj"),)),
+        ]
+        effects = (
+            WhenAdd((("?x", "obj"),), ("cleans", "?l", "?x"), ("cleaned", "?x")),
+            WhenAdd((("?x", "obj"), ("?m", "loc")), ("opens", "?l", "?x", "?m"), ("is-pdp", "?m", "?x")),
+            WhenAdd((("?x", "obj"),), ("cooks", "?l", "?x"), ("cooked", "?x")),
+        )
+        putdown = replace(putdown, add_forall_when=(*putdown.add_forall_when, *effects))
+    actions = tuple(pick if a.name == PICK else putdown if a.name == PUTDOWN else a for a in _PLACES.actions)
+    return Domain(name="tabletop", types=types, predicates=tuple(predicates), actions=actions)
+
+
+DOMAIN = tabletop_domain(classes=True, kitchen=True)  # every feature any tabletop problem needs
 
 
 def initial_problem(instance: TabletopInstance) -> Problem:
@@ -74,6 +89,19 @@ def initial_problem(instance: TabletopInstance) -> Problem:
         init.add(("on-table", o.name))
         if o.name not in placed:
             init.add(("is-bpfl", putdown_base_ref(o.name), putdown_ref(o.name)))
+    for name in instance.to_clean:  # the objects to clean or cook (cooking needs them clean)
+        objects[clean_ref(name)], objects[clean_base_ref(name)] = "loc", "bpose"
+        init |= {
+            ("is-pdp", clean_ref(name), name),
+            ("is-bpfl", clean_base_ref(name), clean_ref(name)),
+            ("cleans", clean_ref(name), name),
+        }
+    goal += [("cleaned", name) for name in instance.goal.cleaned]
+    for name in instance.goal.cooked:
+        objects[cook_ref(name)], objects[cook_base_ref(name)] = "loc", "bpose"
+        init |= {("is-bpfl", cook_base_ref(name), cook_ref(name)), ("cooks", cook_ref(name), name)}
+        init.add(("opens", clean_ref(name), name, cook_ref(name)))  # cooked once cleaned
+        goal.append(("cooked", name))
     if instance.goal.holding_class is not None:
         objects[instance.goal.holding_class] = CLASS_TYPE
         init |= {("member", o, instance.goal.holding_class) for o in instance.goal.holding}
@@ -88,7 +116,10 @@ def initial_problem(instance: TabletopInstance) -> Problem:
             goal.append(("robot-at", BASE_GOAL))
     return Problem(
         name=f"{instance.problem}-seed{instance.seed}",
-        domain=DOMAIN if instance.goal.holding_class is not None else PLAIN,
+        domain=tabletop_domain(
+            classes=instance.goal.holding_class is not None,
+            kitchen=bool(instance.goal.cleaned or instance.goal.cooked),
+        ),
         objects=objects,
         init=frozenset(init),
         goal=tuple(goal),

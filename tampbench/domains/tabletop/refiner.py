@@ -1,7 +1,8 @@
 """The tabletop's refiner: the shared pick-and-place refiner over the whole room (the base goes
 anywhere inside the walls), boxes grasped across their faces only, each goal place drawn in its
-goal region, put-downs to clear the way on the surface the object stands on, and the base goal
-bound from the start."""
+goal region (or fixed at its goal pose, at the yaws the object may stand at there), sink and stove
+places drawn on a sink and a stove, put-downs to clear the way on the surface the object stands
+on, and the base goal bound from the start."""
 
 from __future__ import annotations
 
@@ -11,11 +12,11 @@ from collections.abc import Sequence
 from tampbench.domains.tabletop.model import BASE_GOAL
 from tampbench.domains.tabletop.spec import Box, TabletopInstance
 from tampbench.manipulation.failure_facts import goal_place_obstructions, putdown_obstructions
-from tampbench.manipulation.pose_references import goal_ref
+from tampbench.manipulation.pose_references import clean_ref, cook_ref, goal_ref
 from tampbench.manipulation.refinement_data import RefinerSettings
 from tampbench.manipulation.refiner import PickPlaceRefiner
 from tampbench.manipulation.state import ManipulationState
-from tampbench.manipulation.table import Scene
+from tampbench.manipulation.table import REST_GAP, Scene
 from tampbench.motion.query import MotionPlanner, Vector
 from tampbench.taskplan.pddl import Atom
 from tampbench.world.transforms import Pose
@@ -43,6 +44,8 @@ def make_refiner(
         return (x_min + margin, x_max - margin, y_min + margin, y_max - margin)
 
     boxes = {goal_ref(name): instance.goal_box(name) for name, _ in instance.goal.regions}
+    boxes |= {clean_ref(name): instance.kitchen_box(name, "sink") for name in instance.to_clean}
+    boxes |= {cook_ref(name): instance.kitchen_box(name, "stove") for name in instance.goal.cooked}
     starts = {
         goal_ref(name): (instance.obj(name).x, instance.obj(name).y)
         for name, _ in instance.goal.regions
@@ -70,6 +73,12 @@ def make_refiner(
         | frozenset(p[0] for p in instance.goal.poses)
         | frozenset(instance.goal.holding)
     )
+
+    def resting_point(obj: str, xy: tuple[float, float]) -> tuple[float, float, float]:
+        o = instance.obj(obj)
+        surface = instance.surface_under(xy[0], xy[1], 0.0) or instance.surface(o.surface)
+        return (xy[0], xy[1], surface.height + o.height / 2 + REST_GAP)
+
     return PickPlaceRefiner(
         scene,
         motion_planner,
@@ -84,6 +93,7 @@ def make_refiner(
         putdown_facts=putdown_facts,
         grasp_yaws=grasp_yaws,
         placement_yaws=placement_yaws,
+        resting_point=resting_point,
         initial_bindings=bindings,
     )
 

@@ -14,7 +14,7 @@ from dataclasses import asdict, dataclass, field
 from typing import Any
 
 from tampbench.contract.names import pddl_name_problem
-from tampbench.contract.reader import Section, numbers, positive
+from tampbench.contract.reader import Section, numbers, one_of, positive
 from tampbench.errors import ConfigError
 from tampbench.manipulation.table import (
     CylinderObjects,
@@ -29,6 +29,7 @@ GRIPPER_LIMIT = 0.07  # metres: the widest face a side grasp closes on (the Pand
 NO_SURFACE_HEIGHT = 0.64  # metres: the torso of a problem with no surface stands as for the paper's table
 POSE_TOLERANCE = (0.01, 0.05)  # metres and radians: an object at its goal pose
 BASE_MARGIN = 0.3  # metres: the base's centre stays this far inside the room's walls
+REACH = 1.0  # metres around the surfaces (and the start) where the base may stand
 Box = tuple[float, float, float, float]  # x_min, x_max, y_min, y_max
 
 
@@ -38,6 +39,7 @@ class Surface:
     center: tuple[float, float]
     size: tuple[float, float]
     height: float
+    kind: str = "table"  # table | sink (cleans what is put on it) | stove (cooks what is clean)
 
     @property
     def box(self) -> Box:
@@ -116,6 +118,8 @@ class Goal:
     holding: tuple[str, ...] = ()  # one object, or a class's objects (any one of them)
     holding_class: str | None = None
     config: tuple[float, float, float] | None = None  # the base at the end; the start for `initial`
+    cleaned: tuple[str, ...] = ()  # put down on a sink once at least
+    cooked: tuple[str, ...] = ()  # put down on a stove once at least, after being cleaned
 
 
 @dataclass(frozen=True)
@@ -169,6 +173,18 @@ class TabletopInstance(CylinderObjects):
             if region.name == where:
                 return region.box
         return self.surface(where).box
+
+    @property
+    def to_clean(self) -> tuple[str, ...]:
+        """The objects the goal wants cleaned or cooked (cooking needs them clean)."""
+        return tuple(sorted(set(self.goal.cleaned) | set(self.goal.cooked)))
+
+    def kitchen_box(self, obj: str, kind: str) -> Box:
+        """Where the axis of `obj` may be put down on the first surface of `kind` (sink, stove)."""
+        surface = next(s for s in self.surfaces if s.kind == kind)
+        x_min, x_max, y_min, y_max = surface.box
+        r = self.obj(obj).radius + 0.02
+        return (x_min + r, max(x_min + r, x_max - r), y_min + r, max(y_min + r, y_max - r))
 
     def goal_box(self, obj: str) -> Box | None:
         """Where the axis of `obj` must end (its goal region, less its radius), or None."""
@@ -236,12 +252,11 @@ def read_spec(section: Section, name: str) -> TabletopSpec:
                 tuple(s.take("center", list, check=numbers(2))),  # type: ignore[arg-type]
                 tuple(s.take("size", list, check=_pair)),  # type: ignore[arg-type]
                 s.take("height", float, check=positive),
+                s.take("kind", str, "table", one_of("table", "sink", "stove")),
             )
         )
         s.finish()
     surf_s.finish()
-    if surfaces and max(s.height for s in surfaces) - min(s.height for s in surfaces) > 0.005:
-        raise section.error("surfaces", "surfaces at different heights are not supported yet")
     by_surface = {s.name: s for s in surfaces}
     regions = []
     reg_s = section.section("regions", required=False)
@@ -392,6 +407,15 @@ def _read_goal(
     for obj in holding:
         if obj not in objects:
             raise g.error("holding", f"`{obj}` is no object of this problem")
+    kitchen = {}
+    for key, kind in (("cleaned", "sink"), ("cooked", "stove")):
+        names = g.take(key, list, [])
+        for obj in names:
+            if obj not in objects:
+                raise g.error(key, f"`{obj}` is no object of this problem")
+        if names and not any(s.kind == kind for s in surfaces.values()):
+            raise g.error(key, f"no surface of kind `{kind}` to put them on")
+        kitchen[key] = tuple(str(n) for n in names)
     config_value = g.take("config", (str, list), None)
     config = None
     if config_value == "initial":
@@ -404,23 +428,50 @@ def _read_goal(
     elif config_value is not None:
         raise g.error("config", f"expected `initial` or a base pose [x, y, yaw], got {config_value!r}")
     g.finish()
-    if not goal_regions and not poses and not holding and config is None:
-        raise g.error("regions", "the goal is empty: expected regions, poses, holding or config")
+    if not goal_regions and not poses and not holding and config is None and not any(kitchen.values()):
+        raise g.error(
+            "regions", "the goal is empty: expected regions, poses, holding, cleaned, cooked or config"
+        )
     both = set(goal_regions) & {p[0] for p in poses}
     if both:
         raise g.error("poses", f"`{sorted(both)[0]}` has a goal region and a goal pose")
-    return Goal(tuple(sorted(goal_regions.items())), tuple(sorted(poses)), holding, holding_class, config)  # type: ignore[arg-type]
+    return Goal(
+        tuple(sorted(goal_regions.items())),  # type: ignore[arg-type]
+        tuple(sorted(poses)),
+        holding,
+        holding_class,
+        config,  # type: ignore[arg-type]
+        kitchen["cleaned"],
+        kitchen["cooked"],
+    )
 
 
 def _room(surfaces: list[Surface], obstacles: list[Obstacle], start: tuple[float, ...]) -> Box:
-    """Where the base may go: the box around every shape of the scene and the start, BASE_MARGIN in."""
+    """Where the base may go: REACH around the surfaces and the start, within the walls (BASE_MARGIN
+    inside the box of every obstacle, when that box encloses the surfaces and the start)."""
     xs = [start[0]] + [x for s in surfaces for x in s.box[:2]]
     ys = [start[1]] + [y for s in surfaces for y in s.box[2:]]
+    room = [min(xs) - REACH, max(xs) + REACH, min(ys) - REACH, max(ys) + REACH]
+    wx, wy = [], []
     for o in obstacles:
         for row in o.boxes:
-            xs += [row[3] - row[0], row[3] + row[0]]
-            ys += [row[4] - row[1], row[4] + row[1]]
-    return (min(xs) + BASE_MARGIN, max(xs) - BASE_MARGIN, min(ys) + BASE_MARGIN, max(ys) - BASE_MARGIN)
+            wx += [row[3] - row[0], row[3] + row[0]]
+            wy += [row[4] - row[1], row[4] + row[1]]
+    gap = 0.2  # metres: walls at least this far out enclose the surfaces
+    if (
+        wx
+        and min(wx) < min(xs) - gap
+        and max(wx) > max(xs) + gap
+        and min(wy) < min(ys) - gap
+        and max(wy) > max(ys) + gap
+    ):
+        room = [
+            max(room[0], min(wx) + BASE_MARGIN),
+            min(room[1], max(wx) - BASE_MARGIN),
+            max(room[2], min(wy) + BASE_MARGIN),
+            min(room[3], max(wy) - BASE_MARGIN),
+        ]
+    return (room[0], room[1], room[2], room[3])
 
 
 def generate(spec: TabletopSpec, seed: int) -> TabletopInstance:
@@ -463,8 +514,9 @@ def instance_from_dict(data: Any) -> TabletopInstance:
         seed=int(data["seed"]),
         robot_start=tuple(data["robot_start"]),  # type: ignore[arg-type]
         surfaces=tuple(
-            Surface(s["name"], tuple(s["center"]), tuple(s["size"]), s["height"]) for s in data["surfaces"]
-        ),  # type: ignore[arg-type]
+            Surface(s["name"], tuple(s["center"]), tuple(s["size"]), s["height"], s.get("kind", "table"))  # type: ignore[arg-type]
+            for s in data["surfaces"]
+        ),
         regions=tuple(Region(r["name"], r["surface"], tuple(r["box"])) for r in data["regions"]),  # type: ignore[arg-type]
         obstacles=tuple(
             Obstacle(o["name"], tuple(map(tuple, o["boxes"])), tuple(map(tuple, o["cylinders"])))
@@ -480,6 +532,8 @@ def instance_from_dict(data: Any) -> TabletopInstance:
             tuple(goal["holding"]),
             goal["holding_class"],
             None if goal["config"] is None else tuple(goal["config"]),  # type: ignore[arg-type]
+            tuple(goal.get("cleaned", ())),
+            tuple(goal.get("cooked", ())),
         ),
         room=tuple(data["room"]),  # type: ignore[arg-type]
         table=table_from_dict(data["table"]),

@@ -27,9 +27,10 @@ BASE_TOLERANCE = (0.01, 0.02)  # metres and radians: the base at its goal config
 
 
 def let_go(  # type: ignore[no-untyped-def]
-    scene, instance: TabletopInstance, conf: RobotConf, arm: str, obj: str, poses, held
+    scene, instance: TabletopInstance, conf: RobotConf, arm: str, obj: str, poses, held, kitchen=None
 ) -> str | None:
-    """Let `obj` go from `arm`'s gripper: upright, its bottom on a surface it stands on whole."""
+    """Let `obj` go from `arm`'s gripper: upright, its bottom on a surface it stands on whole (and,
+    in `kitchen`, {object: set of "cleaned", "cooked"}, what that surface does to it)."""
     attachment = held.get(obj)
     if attachment is None or attachment.arm != arm:
         return f"the {arm} gripper does not hold `{obj}`"
@@ -48,11 +49,22 @@ def let_go(  # type: ignore[no-untyped-def]
         return f"`{obj}` let go {100 * (bottom - surface.height):.1f} cm above `{surface.name}`"
     del held[obj]
     poses[obj] = placed
+    if kitchen is not None:
+        done = kitchen.setdefault(obj, set())
+        if surface.kind == "sink":
+            done.add("cleaned")
+        elif surface.kind == "stove" and "cleaned" in done:
+            done.add("cooked")
     return None
 
 
-def goal_check(instance: TabletopInstance) -> Any:
+def goal_check(instance: TabletopInstance, kitchen: dict[str, set[str]] | None = None) -> Any:
     def check(poses: dict[str, Pose], held: dict[str, Attachment]) -> str | None:
+        for what, names in (("cleaned", instance.goal.cleaned), ("cooked", instance.goal.cooked)):
+            for name in names:
+                if what not in (kitchen or {}).get(name, set()):
+                    where = "a sink" if what == "cleaned" else "a stove after a sink"
+                    return f"`{name}` is not {what}: never let go on {where}"
         for name, where in instance.goal.regions:
             if name in held:
                 return f"`{name}` is held at the end, not in `{where}`"
@@ -95,6 +107,11 @@ def validate(
     segments: Sequence[Segment],
     resolution: float = CHECK_RESOLUTION,
 ) -> ValidationReport:
+    kitchen: dict[str, set[str]] = {}
+
+    def released(scene, instance, conf, arm, obj, poses, held) -> str | None:  # type: ignore[no-untyped-def]
+        return let_go(scene, instance, conf, arm, obj, poses, held, kitchen)
+
     return validate_replay(
         instance,
         plan,
@@ -102,7 +119,7 @@ def validate(
         resolution,
         problem_of=initial_problem,
         scene_of=build_scene,
-        goal_check=goal_check(instance),
-        let_go=let_go,
+        goal_check=goal_check(instance, kitchen),
+        let_go=released,
         robot_check=base_check(instance),
     )
