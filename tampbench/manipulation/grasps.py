@@ -12,11 +12,13 @@ RAISE_HEIGHT = 0.10  # the object is lifted this much straight up after the gras
 ROLLS = (0.0, math.pi)  # the gripper is symmetric about its approach axis
 
 
-def side_grasp_tool_pose(center: Vec3, approach_yaw: float, roll: float) -> Pose:
-    """The tool pose that holds an upright cylinder at `center`, approaching horizontally."""
+def side_grasp_tool_pose(center: Vec3, approach_yaw: float, roll: float, pitch: float = 0.0) -> Pose:
+    """The tool pose that holds an upright object at `center`, approaching horizontally (or
+    `pitch` rad downward, about the fingers' closing axis: the wrist then passes higher above a
+    surface close below the grasp)."""
     horizontal = multiply(
         ((0.0, 0.0, 0.0), yaw_quat(approach_yaw)),
-        ((0.0, 0.0, 0.0), quat_from_euler(0.0, math.pi / 2, 0.0)),
+        ((0.0, 0.0, 0.0), quat_from_euler(0.0, math.pi / 2 + pitch, 0.0)),
     )
     rolled = multiply(horizontal, ((0.0, 0.0, 0.0), quat_from_euler(0.0, 0.0, roll)))
     return (tuple(center), rolled[1])  # type: ignore[return-value]

@@ -81,7 +81,7 @@ class PoseSamplers(SceneToolkit):
                 facing = None
                 if failed is not None and len(proposals) % 2 == 0:
                     facing = failed[0]  # the arm behind the failed grasp, so that it reaches it again
-                proposal = self._propose_base(focus, arm, state, rng, obj, facing)
+                proposal = self._propose_base(focus, arm, state, rng, obj, facing, placing)
                 if proposal is not None:
                     proposals.append((arm, focus, bindings, *proposal))
             answers = self.ik_many(
@@ -176,6 +176,7 @@ class PoseSamplers(SceneToolkit):
         rng: np.random.Generator,
         obj: str | None,
         facing: float | None = None,
+        placing: str | None = None,
     ) -> tuple[tuple[float, float, float], Pose] | None:
         """A base pose facing `focus` within bounds and free of the scene, with the nominal grasp
         its arm must reach (a side grasp facing the arm); None when the draw fails. `facing`: an
@@ -206,6 +207,8 @@ class PoseSamplers(SceneToolkit):
         if not self.free(state.conf.with_base(base)):
             return None
         approach = math.atan2(focus[1] - arm_xy[1], focus[0] - arm_xy[0])
+        if placing is not None and self.place_reach is not None:
+            return base, self.place_reach(focus, approach, placing, state)
         return base, self.reach_tool(focus, approach, obj, state)
 
     def _settled_base(
@@ -252,12 +255,34 @@ class PoseSamplers(SceneToolkit):
         of the approaches `keep_clear` (segments the hand will sweep later): of 20 draws, the one
         in the fewest ways the hand may come at the points `avoid` (objects still to be picked,
         the goal's: `expected_approaches`), and of those the one with the widest gap to its
-        nearest neighbour (the 20 cm hand needs room around it)."""
+        nearest neighbour (the 20 cm hand needs room around it). When none of the 20 fits, 20 more
+        are drawn on each of the `spare_boxes` (other surfaces), however far from the base."""
+        own_box = self.location_boxes.get(loc) if loc is not None else None
+        found = self._draw_location(
+            state, obj, rng, own_box or self.location_box(obj), own_box is None, keep_clear, avoid
+        )
+        if found is None and own_box is None and self.spare_boxes is not None:
+            for box in self.spare_boxes(obj):
+                found = self._draw_location(state, obj, rng, box, False, keep_clear, avoid)
+                if found is not None:
+                    break
+        return found
+
+    def _draw_location(
+        self,
+        state: ManipulationState,
+        obj: str,
+        rng: np.random.Generator,
+        box: tuple[float, float, float, float],
+        near: bool,
+        keep_clear: Sequence[tuple[tuple[float, float], tuple[float, float]]],
+        avoid: Sequence[tuple[float, float]],
+    ) -> tuple[float, float] | None:
+        """The best of 20 draws in `box` (`near`: within reach of the base only): `_sample_location`."""
         me = self.scene.instance.obj(obj)
         base = state.conf.base
         resting = self._resting(state, obj)
-        own_box = self.location_boxes.get(loc) if loc is not None else None
-        x_min, x_max, y_min, y_max = own_box or self.location_box(obj)
+        x_min, x_max, y_min, y_max = box
         table = getattr(self.scene.instance, "table", None)
         reach = self.settings.base_radius[1]
         ways = [w for point in avoid for w in expected_approaches(point, table, reach)] if table else []
@@ -265,7 +290,7 @@ class PoseSamplers(SceneToolkit):
         for _ in range(20):
             x = float(rng.uniform(x_min, x_max))
             y = float(rng.uniform(y_min, y_max))
-            if own_box is None and math.hypot(x - base[0], y - base[1]) > self.settings.putdown_radius + 0.6:
+            if near and math.hypot(x - base[0], y - base[1]) > self.settings.putdown_radius + 0.6:
                 continue
             gap = min((math.hypot(x - ox, y - oy) - me.radius - r for _, ox, oy, r in resting), default=1.0)
             if gap < self.settings.putdown_clearance:
@@ -278,6 +303,23 @@ class PoseSamplers(SceneToolkit):
             if best is None or (clear, gap) > best[:2]:
                 best = (clear, gap, (round(x, 4), round(y, 4)))
         return None if best is None else best[2]
+
+    def side_tool(
+        self,
+        state: ManipulationState,
+        obj: str,
+        point: tuple[float, float, float],
+        approach: float,
+        roll: float,
+    ) -> Pose:
+        """The side grasp of `obj` at `point` from `approach`: moved back toward the gripper by
+        `grasp_setback` (an object deeper than the fingers are long is held near its face), tilted
+        down by `grasp_pitch` (an object low above its surface)."""
+        back = self.grasp_setback(state, obj, approach) if self.grasp_setback is not None else 0.0
+        if back > 0.0:
+            point = (point[0] - back * math.cos(approach), point[1] - back * math.sin(approach), point[2])
+        pitch = self.grasp_pitch(state, obj) if self.grasp_pitch is not None else 0.0
+        return grasps.side_grasp_tool_pose(point, approach, roll, pitch)
 
     def _approach_yaws(
         self,
@@ -316,7 +358,7 @@ class PoseSamplers(SceneToolkit):
         context = (arm, state.conf.base, state.object_poses[obj])
         approach, roll = value
         point = self.grasp_point(state, obj)
-        tool = grasps.side_grasp_tool_pose(point, approach, roll)
+        tool = self.side_tool(state, obj, point, approach, roll)
         pregrasp = grasps.backed_off(tool, approach)
         checked = self.checked_grasp(state, obj, arm, tool, pregrasp, REACH_SEEDS, rng)
         if checked is None:
@@ -350,7 +392,7 @@ class PoseSamplers(SceneToolkit):
         point = self.grasp_point(state, obj)
         faces = self.grasp_yaws(state, obj) if self.grasp_yaws is not None else ()
         approaches = list(self._approach_yaws(arm_base, point, rng, faces))
-        tools = [grasps.side_grasp_tool_pose(point, approach, roll) for approach, roll in approaches]
+        tools = [self.side_tool(state, obj, point, approach, roll) for approach, roll in approaches]
         q_grasps = self.ik_many([arm_base], tools, [REACH_SEEDS] * len(tools), rng)
         reached = [i for i, q in enumerate(q_grasps) if q is not None]
         waypoints = [

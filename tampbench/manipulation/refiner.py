@@ -80,6 +80,11 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
     `placement_yaws` the yaws (world frame) an object must stand at when put down at a location
     (a goal pose's, with the object's symmetries; empty or default: any); `resting_point` where an
     object's centre stands when put down at a location (default: on the one table);
+    `grasp_setback` how far short of the grasp point the tool closes on an object from an approach
+    (default: none: at the point); `grasp_pitch` how far down a side grasp of an object is tilted
+    (default: none: horizontal); `place_reach` the nominal put-down a base-pose generator checks
+    for an object (default: `reach_tool`'s); `spare_boxes` where else an object may be put down
+    out of the way when `location_box` has no room (other surfaces; default: nowhere);
     `generator_ignore` what a grasp's pose generator may ignore (default: every other movable);
     `pick_facts` what a failed pick teaches (default: `(obstructs b gp_o)` for each movable b in
     its way); `goal_objects` the objects the goal names (default: the instance's `target`), whose own
@@ -118,6 +123,10 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
         grasp_yaws: Callable[[ManipulationState, str], Sequence[float]] | None = None,
         placement_yaws: Callable[[str, str], Sequence[float]] | None = None,
         resting_point: Callable[[str, tuple[float, float]], Point] | None = None,
+        grasp_setback: Callable[[ManipulationState, str, float], float] | None = None,
+        grasp_pitch: Callable[[ManipulationState, str], float] | None = None,
+        place_reach: Callable[[Point, float, str, ManipulationState], Pose] | None = None,
+        spare_boxes: Callable[[str], Sequence[Box]] | None = None,
     ) -> None:
         self.scene = scene
         self.planner = motion_planner
@@ -138,6 +147,10 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
         self.location_boxes = dict(location_boxes or {})
         self.grasp_yaws = grasp_yaws
         self.placement_yaws = placement_yaws
+        self.grasp_setback = grasp_setback
+        self.grasp_pitch = grasp_pitch
+        self.place_reach = place_reach
+        self.spare_boxes = spare_boxes
         self.resting_point = resting_point or (
             lambda obj, xy: resting_pose(instance.table, instance.obj(obj), *xy)[0]
         )

@@ -43,6 +43,10 @@ class SceneToolkit:
     grasp_yaws: Callable[[ManipulationState, str], Sequence[float]] | None
     placement_yaws: Callable[[str, str], Sequence[float]] | None
     resting_point: Callable[[str, tuple[float, float]], Point]
+    grasp_setback: Callable[[ManipulationState, str, float], float] | None
+    grasp_pitch: Callable[[ManipulationState, str], float] | None
+    place_reach: Callable[[Point, float, str, ManipulationState], Pose] | None
+    spare_boxes: Callable[[str], Sequence[Box]] | None
     generator_ignore: Callable[[str], frozenset[str]]
     goal_objects: frozenset[str]
     fixed_locations: dict[str, tuple[float, float]]

@@ -10,20 +10,30 @@ import math
 from collections.abc import Sequence
 
 from tampbench.domains.tabletop.model import BASE_GOAL
-from tampbench.domains.tabletop.spec import Box, TabletopInstance
+from tampbench.domains.tabletop.spec import Box, Surface, TabletopInstance
+from tampbench.manipulation.approaches import approach_of
 from tampbench.manipulation.failure_facts import goal_place_obstructions, putdown_obstructions
 from tampbench.manipulation.pose_references import clean_ref, cook_ref, goal_ref
-from tampbench.manipulation.refinement_data import RefinerSettings
+from tampbench.manipulation.refinement_data import Point, RefinerSettings
 from tampbench.manipulation.refiner import PickPlaceRefiner
+from tampbench.manipulation.scene_toolkit import side_reach
 from tampbench.manipulation.state import ManipulationState
 from tampbench.manipulation.table import REST_GAP, Scene
 from tampbench.motion.query import MotionPlanner, Vector
 from tampbench.taskplan.pddl import Atom
-from tampbench.world.transforms import Pose
+from tampbench.world.transforms import Pose, invert, multiply, yaw_quat
 
 __all__ = ["RefinerSettings", "make_refiner"]
 
 EDGE = 0.02  # metres an object's footprint keeps from its surface's edge
+# metres of an object the closed fingers take in from its face: the Panda's palm stands about 4 cm
+# behind the tool point (measured against its collision meshes), less a centimetre
+GRASP_DEPTH = 0.03
+# a side grasp this low above the surface (metres, the tool point) tilts down by LOW_PITCH rad: the
+# wrist (the Panda's links 6 and 7) passes higher (measured: 12 x 4 x 8 cm blocks, reached from
+# 0 of 50 base poses horizontally, 63 of 66 at 0.3 rad, none at 0.5 rad: the palm then meets the top)
+LOW_GRASP = 0.06
+LOW_PITCH = 0.3
 
 
 def make_refiner(
@@ -37,11 +47,55 @@ def make_refiner(
         yaw = 2 * math.atan2(quat[2], quat[3])  # upright: a turn about z only
         return tuple(math.remainder(yaw + face, math.tau) for face in faces)
 
-    def location_box(obj: str) -> Box:
+    def grasp_setback(state: ManipulationState, obj: str, approach: float) -> float:
+        """A box deeper than GRASP_DEPTH along `approach` is held GRASP_DEPTH in from its face."""
+        quat = state.object_poses[obj][1]
+        yaw = 2 * math.atan2(quat[2], quat[3])
+        return max(0.0, instance.obj(obj).depth(approach - yaw) - GRASP_DEPTH)
+
+    def grasp_pitch(state: ManipulationState, obj: str) -> float:
+        (x, y, z), _ = state.object_poses[obj]
         o = instance.obj(obj)
-        x_min, x_max, y_min, y_max = instance.surface(o.surface).box
-        margin = o.radius + EDGE
-        return (x_min + margin, x_max - margin, y_min + margin, y_max - margin)
+        surface = instance.surface_under(x, y, 0.0) or instance.surface(o.surface)
+        return LOW_PITCH if z - surface.height < LOW_GRASP else 0.0
+
+    def reach_tool(focus: Point, approach: float, obj: str | None, state: ManipulationState) -> Pose:
+        """The nominal grasp of a base pose: the side grasp facing the arm, or, of a box, across
+        the face nearest that direction."""
+        if obj is None:
+            return side_reach(focus, approach, obj, state)
+        faces = grasp_yaws(state, obj) or (approach,)
+        face = min(faces, key=lambda f: abs(math.remainder(f - approach, math.tau)))
+        return refiner.side_tool(state, obj, focus, face, 0.0)
+
+    def place_reach(focus: Point, approach: float, obj: str, state: ManipulationState) -> Pose:
+        """The nominal put-down of a base pose: the held object at `focus`, turned so that the
+        hand comes at it from the arm (as it is held); the grasp facing the arm if not held."""
+        held = next((h for h in state.held if h.obj == obj), None)
+        if held is None:
+            return reach_tool(focus, approach, obj, state)
+        turn = approach - approach_of(invert(held.tool_to_object))
+        return multiply((tuple(focus), yaw_quat(turn)), invert(held.tool_to_object))  # type: ignore[arg-type]
+
+    def on_surface(obj: str, surface: Surface) -> Box:
+        margin = instance.obj(obj).radius + EDGE
+        x_min, x_max, y_min, y_max = surface.box
+        return (
+            x_min + margin,
+            max(x_min + margin, x_max - margin),
+            y_min + margin,
+            max(y_min + margin, y_max - margin),
+        )
+
+    def location_box(obj: str) -> Box:
+        return on_surface(obj, instance.surface(instance.obj(obj).surface))
+
+    def spare_boxes(obj: str) -> list[Box]:
+        """The other tables (not sinks or stoves, which would clean or cook), nearest first."""
+        own = instance.surface(instance.obj(obj).surface)
+        others = [s for s in instance.surfaces if s.name != own.name and s.kind == "table"]
+        others.sort(key=lambda s: math.hypot(s.center[0] - own.center[0], s.center[1] - own.center[1]))
+        return [on_surface(obj, s) for s in others]
 
     boxes = {goal_ref(name): instance.goal_box(name) for name, _ in instance.goal.regions}
     boxes |= {clean_ref(name): instance.kitchen_box(name, "sink") for name in instance.to_clean}
@@ -79,7 +133,7 @@ def make_refiner(
         surface = instance.surface_under(xy[0], xy[1], 0.0) or instance.surface(o.surface)
         return (xy[0], xy[1], surface.height + o.height / 2 + REST_GAP)
 
-    return PickPlaceRefiner(
+    refiner = PickPlaceRefiner(
         scene,
         motion_planner,
         settings,
@@ -94,8 +148,14 @@ def make_refiner(
         grasp_yaws=grasp_yaws,
         placement_yaws=placement_yaws,
         resting_point=resting_point,
+        grasp_setback=grasp_setback,
+        grasp_pitch=grasp_pitch,
+        reach_tool=reach_tool,
+        place_reach=place_reach,
+        spare_boxes=spare_boxes,
         initial_bindings=bindings,
     )
+    return refiner
 
 
 def room_bounds(instance: TabletopInstance) -> tuple[Vector, Vector]:

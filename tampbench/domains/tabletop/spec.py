@@ -88,6 +88,12 @@ class Movable:
             return (0.0, math.pi / 2, math.pi, -math.pi / 2)
         return (0.0, math.pi)
 
+    def depth(self, approach: float) -> float:
+        """Half the object's depth along a horizontal `approach` in its own frame (rad)."""
+        if self.shape == "cylinder":
+            return self.dims[0]
+        return abs(math.cos(approach)) * self.dims[0] + abs(math.sin(approach)) * self.dims[1]
+
     def grasp_faces(self) -> tuple[float, ...]:
         """Approach directions of a side grasp in the object's frame (rad): along each axis whose
         crossing face the gripper can close on; any direction for a cylinder (empty tuple)."""

@@ -14,16 +14,49 @@ from tampbench.domains.tabletop.model import initial_problem
 from tampbench.domains.tabletop.scene import build_scene
 from tampbench.domains.tabletop.spec import TabletopInstance
 from tampbench.interface.trajectory import Segment
-from tampbench.manipulation.replay import ValidationReport
+from tampbench.manipulation.approaches import approach_of
+from tampbench.manipulation.replay import FINGER_HALF_HEIGHT, ValidationReport
 from tampbench.manipulation.replay import validate as validate_replay
 from tampbench.manipulation.table import REST_GAP
 from tampbench.motion.query import CHECK_RESOLUTION
 from tampbench.taskplan.pddl import GroundAction
 from tampbench.world.collision import Attachment
 from tampbench.world.robot import RobotConf
-from tampbench.world.transforms import Pose, multiply
+from tampbench.world.transforms import Pose, invert, multiply
 
 BASE_TOLERANCE = (0.01, 0.02)  # metres and radians: the base at its goal configuration
+FACE_TOLERANCE = 0.05  # radians between a side grasp's approach and a box face's normal
+
+
+def take(  # type: ignore[no-untyped-def]
+    scene, instance: TabletopInstance, conf: RobotConf, arm: str, obj: str, poses, held
+) -> str | None:
+    """Take `obj` with `arm`'s gripper: the tool point inside the object, between its top and
+    bottom, the fingers closing across a face narrow enough (a box's) or around it (a cylinder)."""
+    if arm not in ("left", "right"):
+        return f"the base cannot take `{obj}`"
+    if obj in held or any(a.arm == arm for a in held.values()):
+        return f"cannot take `{obj}`: it or the {arm} gripper is already busy"
+    scene.robot.set_conf(conf)
+    tool = scene.robot.tool_pose(arm)
+    o = instance.obj(obj)
+    (x, y, z), _ = in_frame = multiply(invert(poses[obj]), tool)
+    inside = (
+        math.hypot(x, y) <= o.dims[0]
+        if o.shape == "cylinder"
+        else abs(x) <= o.dims[0] and abs(y) <= o.dims[1]
+    )
+    if not inside:
+        return f"the {arm} gripper's tool point is not inside `{obj}`"
+    if abs(z) > o.height / 2 - FINGER_HALF_HEIGHT:
+        return f"the {arm} gripper's fingers are {abs(z) * 100:.1f} cm from `{obj}`'s middle"
+    faces = o.grasp_faces()
+    if faces:
+        approach = approach_of(in_frame)  # the tool's z axis in the object's plane
+        if min(abs(math.remainder(approach - f, math.tau)) for f in faces) > FACE_TOLERANCE:
+            return f"the {arm} gripper does not close across a face of `{obj}` it can hold"
+    held[obj] = Attachment(arm, obj, multiply(invert(tool), poses[obj]))
+    return None
 
 
 def let_go(  # type: ignore[no-untyped-def]
@@ -120,6 +153,7 @@ def validate(
         problem_of=initial_problem,
         scene_of=build_scene,
         goal_check=goal_check(instance, kitchen),
+        take=take,
         let_go=released,
         robot_check=base_check(instance),
     )
