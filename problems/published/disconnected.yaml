@@ -28,7 +28,7 @@ obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h,
       - [0.01, 2.5, 0.2, -2.5, 0.0, 0.2, 0.0]
   table1:
     boxes:
-      - [0.7515, 0.305, 0.02, 0.0, 1.75, 0.7479, 1.5708]
+      - [0.305, 0.7515, 0.02, 0.0, 1.75, 0.7479, 0.0]
     cylinders:
       - [0.02, 0.75, -0.25, 2.45, 0.3729, 1.5708]
       - [0.02, 0.75, -0.25, 1.05, 0.3729, 1.5708]
@@ -36,7 +36,7 @@ obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h,
       - [0.02, 0.75, 0.25, 1.05, 0.3729, 1.5708]
   table2:
     boxes:
-      - [0.7515, 0.305, 0.02, 0.0, 0.0, 0.7479, 1.5708]
+      - [0.305, 0.7515, 0.02, 0.0, 0.0, 0.7479, 0.0]
     cylinders:
       - [0.02, 0.75, -0.25, 0.7, 0.3729, 1.5708]
       - [0.02, 0.75, -0.25, -0.7, 0.3729, 1.5708]
@@ -44,7 +44,7 @@ obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h,
       - [0.02, 0.75, 0.25, -0.7, 0.3729, 1.5708]
   table3:
     boxes:
-      - [0.7515, 0.305, 0.02, 0.0, -1.75, 0.7479, 1.5708]
+      - [0.305, 0.7515, 0.02, 0.0, -1.75, 0.7479, 0.0]
     cylinders:
       - [0.02, 0.75, -0.25, -1.05, 0.3729, 1.5708]
       - [0.02, 0.75, -0.25, -2.45, 0.3729, 1.5708]
@@ -53,6 +53,6 @@ obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h,
 objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x, y, yaw]
   blue_box: {box: [0.035, 0.025, 0.1], at: [0.0, 0.0, 0.0], surface: table2}
 goal:
-  regions: 
+  regions:
     blue_box: table3
 seeds: [0]  # the scene is fixed: a seed seeds the pose generators

@@ -28,7 +28,7 @@ obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h,
       - [0.01, 2.5, 0.2, -2.5, 0.0, 0.2, 0.0]
   table1:
     boxes:
-      - [0.7515, 0.305, 0.02, 1.75, 0.0, 0.7479, 1.5708]
+      - [0.305, 0.7515, 0.02, 1.75, 0.0, 0.7479, 0.0]
     cylinders:
       - [0.02, 0.75, 1.5, 0.7, 0.3729, 1.5708]
       - [0.02, 0.75, 1.5, -0.7, 0.3729, 1.5708]
@@ -120,6 +120,6 @@ objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x,
   red_box47: {box: [0.025, 0.025, 0.075], at: [0.7, -1.65, 0.0], surface: table2}
   red_box48: {box: [0.025, 0.025, 0.075], at: [0.7, -1.5, 0.0], surface: table2}
 goal:
-  regions: 
+  regions:
     green_box: green_goal
 seeds: [0]  # the scene is fixed: a seed seeds the pose generators

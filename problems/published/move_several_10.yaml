@@ -44,6 +44,6 @@ objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x,
   red5: {box: [0.035, 0.035, 0.1], at: [0.04788, -0.17751, 0.86934], surface: table1}
   red9: {box: [0.035, 0.035, 0.1], at: [-0.13731, -0.06776, 0.70893], surface: table1}
 goal:
-  regions: 
+  regions:
     blue: table2
 seeds: [0]  # the scene is fixed: a seed seeds the pose generators

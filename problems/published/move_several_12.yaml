@@ -46,6 +46,6 @@ objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x,
   red10: {box: [0.035, 0.035, 0.1], at: [0.00271, 0.08175, -1.8411], surface: table1}
   red2: {box: [0.035, 0.035, 0.1], at: [0.24261, -0.23914, -2.42675], surface: table1}
 goal:
-  regions: 
+  regions:
     blue: table2
 seeds: [0]  # the scene is fixed: a seed seeds the pose generators

@@ -48,6 +48,6 @@ objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x,
   red14: {box: [0.035, 0.035, 0.1], at: [0.18102, 0.10871, 1.4219], surface: table1}
   red13: {box: [0.035, 0.035, 0.1], at: [-0.12676, 0.06007, -1.21405], surface: table1}
 goal:
-  regions: 
+  regions:
     blue: table2
 seeds: [0]  # the scene is fixed: a seed seeds the pose generators

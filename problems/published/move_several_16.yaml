@@ -50,6 +50,6 @@ objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x,
   red9: {box: [0.035, 0.035, 0.1], at: [0.26422, -0.27593, 2.60179], surface: table1}
   red15: {box: [0.035, 0.035, 0.1], at: [0.11332, 0.185, -2.58973], surface: table1}
 goal:
-  regions: 
+  regions:
     blue: table2
 seeds: [0]  # the scene is fixed: a seed seeds the pose generators

@@ -52,6 +52,6 @@ objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x,
   red4: {box: [0.035, 0.035, 0.1], at: [-0.27541, -0.10535, -1.40035], surface: table1}
   red11: {box: [0.035, 0.035, 0.1], at: [0.13061, 0.28923, -0.96658], surface: table1}
 goal:
-  regions: 
+  regions:
     blue: table2
 seeds: [0]  # the scene is fixed: a seed seeds the pose generators

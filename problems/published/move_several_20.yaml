@@ -54,6 +54,6 @@ objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x,
   red7: {box: [0.035, 0.035, 0.1], at: [-0.03239, 0.15495, -0.21962], surface: table1}
   red4: {box: [0.035, 0.035, 0.1], at: [-0.30749, 0.06697, -1.42465], surface: table1}
 goal:
-  regions: 
+  regions:
     blue: table2
 seeds: [0]  # the scene is fixed: a seed seeds the pose generators

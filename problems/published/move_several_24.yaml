@@ -58,6 +58,6 @@ objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x,
   red1: {box: [0.035, 0.035, 0.1], at: [-0.2638, 0.33716, 1.73174], surface: table1}
   red14: {box: [0.035, 0.035, 0.1], at: [-0.11823, 0.24924, 0.69051], surface: table1}
 goal:
-  regions: 
+  regions:
     blue: table2
 seeds: [0]  # the scene is fixed: a seed seeds the pose generators

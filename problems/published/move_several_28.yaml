@@ -62,6 +62,6 @@ objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x,
   red26: {box: [0.035, 0.035, 0.1], at: [-0.06673, 0.10442, 0.45208], surface: table1}
   red20: {box: [0.035, 0.035, 0.1], at: [-0.3868, -0.35357, -0.31623], surface: table1}
 goal:
-  regions: 
+  regions:
     blue: table2
 seeds: [0]  # the scene is fixed: a seed seeds the pose generators

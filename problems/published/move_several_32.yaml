@@ -66,6 +66,6 @@ objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x,
   red2: {box: [0.035, 0.035, 0.1], at: [0.02281, -0.16714, -1.95265], surface: table1}
   red4: {box: [0.035, 0.035, 0.1], at: [-0.13247, -0.21763, -1.51094], surface: table1}
 goal:
-  regions: 
+  regions:
     blue: table2
 seeds: [0]  # the scene is fixed: a seed seeds the pose generators

@@ -38,6 +38,6 @@ objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x,
   red1: {box: [0.035, 0.035, 0.1], at: [-0.10235, 0.11097, 1.38251], surface: table1}
   red3: {box: [0.035, 0.035, 0.1], at: [-0.12534, -0.10624, -2.44315], surface: table1}
 goal:
-  regions: 
+  regions:
     blue: table2
 seeds: [0]  # the scene is fixed: a seed seeds the pose generators

@@ -42,6 +42,6 @@ objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x,
   red5: {box: [0.035, 0.035, 0.1], at: [-0.11368, -0.06941, -1.82756], surface: table1}
   red4: {box: [0.035, 0.035, 0.1], at: [0.12232, -0.10264, -2.4513], surface: table1}
 goal:
-  regions: 
+  regions:
     blue: table2
 seeds: [0]  # the scene is fixed: a seed seeds the pose generators

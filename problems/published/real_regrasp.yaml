@@ -29,22 +29,22 @@ obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h,
       - [1.9375, 0.0625, 0.1, 0.0, 1.875, 0.1, 0.0]
   wall2:
     boxes:
-      - [1.9375, 0.0625, 0.1, -1.875, 0.0, 0.1, 1.5708]
+      - [0.0625, 1.9375, 0.1, -1.875, 0.0, 0.1, 0.0]
   wall3:
     boxes:
-      - [1.9375, 0.0625, 0.1, 1.875, 0.0, 0.1, 1.5708]
+      - [0.0625, 1.9375, 0.1, 1.875, 0.0, 0.1, 0.0]
   bottom_table:
     boxes:
-      - [0.25, 0.25, 0.375, 0.0, -1.5, 0.375, -3.14159]
+      - [0.25, 0.25, 0.375, 0.0, -1.5, 0.375, 0.0]
   floor:
     boxes:
-      - [1.875, 1.875, 0.04995, 0.0, 0.0, -0.05005, -3.14159]
+      - [1.875, 1.875, 0.04995, 0.0, 0.0, -0.05005, 0.0]
   left_table:
     boxes:
-      - [0.25, 0.0625, 0.375, -1.6875, 0.0, 0.375, 1.5708]
+      - [0.0625, 0.25, 0.375, -1.6875, 0.0, 0.375, 0.0]
   right_table:
     boxes:
-      - [0.1875, 0.125, 0.375, 1.625, 0.0, 0.375, 1.5708]
+      - [0.125, 0.1875, 0.375, 1.625, 0.0, 0.375, 0.0]
   obst4:
     boxes:
       - [0.025, 0.025, 0.125, -1.6875, 0.1875, 0.875, 0.0]
@@ -60,6 +60,6 @@ obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h,
 objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x, y, yaw]
   objtarget: {box: [0.1, 0.025, 0.05], at: [1.625, 0.0, 0.0], surface: right_table}
 goal:
-  regions: 
+  regions:
     objtarget: goal
 seeds: [0]  # the scene is fixed: a seed seeds the pose generators

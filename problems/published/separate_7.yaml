@@ -29,7 +29,7 @@ obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h,
       - [0.01, 2.5, 0.2, -2.5, 0.0, 0.2, 0.0]
   table1:
     boxes:
-      - [0.7515, 0.305, 0.02, 1.75, 0.0, 0.7479, 1.5708]
+      - [0.305, 0.7515, 0.02, 1.75, 0.0, 0.7479, 0.0]
     cylinders:
       - [0.02, 0.75, 1.5, 0.7, 0.3729, 1.5708]
       - [0.02, 0.75, 1.5, -0.7, 0.3729, 1.5708]
@@ -45,7 +45,7 @@ obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h,
       - [0.02, 0.75, -0.7, -2, 0.3729, 0.0]
   table3:
     boxes:
-      - [0.7515, 0.305, 0.02, -1.75, 0.0, 0.7479, 1.5708]
+      - [0.305, 0.7515, 0.02, -1.75, 0.0, 0.7479, 0.0]
     cylinders:
       - [0.02, 0.75, -2, 0.7, 0.3729, 1.5708]
       - [0.02, 0.75, -2, -0.7, 0.3729, 1.5708]
@@ -89,7 +89,7 @@ objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x,
   red5: {box: [0.035, 0.035, 0.1], at: [0.63552, -1.56943, 0.68315], surface: table2}
   red6: {box: [0.035, 0.035, 0.1], at: [-0.25907, 1.50365, -1.9382], surface: table4}
 goal:
-  regions: 
+  regions:
     blue1: table3
     blue2: table3
     blue3: table3

@@ -29,7 +29,7 @@ obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h,
       - [0.01, 2.5, 0.2, -2.5, 0.0, 0.2, 0.0]
   table1:
     boxes:
-      - [0.7515, 0.305, 0.02, 1.75, 0.0, 0.7479, 1.5708]
+      - [0.305, 0.7515, 0.02, 1.75, 0.0, 0.7479, 0.0]
     cylinders:
       - [0.02, 0.75, 1.5, 0.7, 0.3729, 1.5708]
       - [0.02, 0.75, 1.5, -0.7, 0.3729, 1.5708]
@@ -74,7 +74,7 @@ objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x,
   blue_box: {box: [0.035, 0.025, 0.1], at: [1.65, 0.115, 1.0472], surface: table1}
   green_box: {box: [0.035, 0.025, 0.1], at: [1.55, -0.215, -2.61799], surface: table1}
 goal:
-  regions: 
+  regions:
     blue_box: blue_goal
     green_box: green_goal
 seeds: [0]  # the scene is fixed: a seed seeds the pose generators

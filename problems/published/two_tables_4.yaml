@@ -27,7 +27,7 @@ obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h,
       - [0.01, 2.5, 0.2, -2.5, 0.0, 0.2, 0.0]
   table1:
     boxes:
-      - [0.7515, 0.305, 0.02, 2, 0.0, 0.7479, 1.5708]
+      - [0.305, 0.7515, 0.02, 2, 0.0, 0.7479, 0.0]
     cylinders:
       - [0.02, 0.75, 1.75, 0.7, 0.3729, 1.5708]
       - [0.02, 0.75, 1.75, -0.7, 0.3729, 1.5708]
@@ -35,7 +35,7 @@ obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h,
       - [0.02, 0.75, 2.25, -0.7, 0.3729, 1.5708]
   table2:
     boxes:
-      - [0.7515, 0.305, 0.02, -2, 0.0, 0.7479, 1.5708]
+      - [0.305, 0.7515, 0.02, -2, 0.0, 0.7479, 0.0]
     cylinders:
       - [0.02, 0.75, -2.25, 0.7, 0.3729, 1.5708]
       - [0.02, 0.75, -2.25, -0.7, 0.3729, 1.5708]
@@ -84,6 +84,6 @@ objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x,
   red34: {box: [0.035, 0.035, 0.1], at: [2.16126, 0.49292, -0.46668], surface: table1}
   red17: {box: [0.035, 0.035, 0.1], at: [2.13102, -0.33638, -3.12834], surface: table1}
 goal:
-  regions: 
+  regions:
     blue1: table2
 seeds: [0]  # the scene is fixed: a seed seeds the pose generators

@@ -16,7 +16,6 @@ from tampbench.manipulation import grasps
 from tampbench.manipulation.approaches import (
     APPROACH_HALF_WIDTH,
     approach_of,
-    expected_approaches,
     in_the_way,
     segment_distance,
 )
@@ -24,8 +23,8 @@ from tampbench.manipulation.pose_references import (
     grasp_ref,
     placement_location,
 )
+from tampbench.manipulation.putdown_locations import PutdownLocations
 from tampbench.manipulation.refinement_data import REACH_SEEDS, PickData, PutdownData
-from tampbench.manipulation.scene_toolkit import SceneToolkit
 from tampbench.manipulation.state import ManipulationState
 from tampbench.taskplan.pddl import GroundAction
 from tampbench.world.collision import Attachment
@@ -36,7 +35,7 @@ BASE_CHUNK = 30  # raw base-pose draws whose nominal grasps are solved in one IK
 BEHIND = (0.12, 0.32)  # metres behind a side grasp where wrist and forearm pass low over the table
 
 
-class PoseSamplers(SceneToolkit):
+class PoseSamplers(PutdownLocations):
     """The pose generators of base poses, grasps and put-down locations."""
 
     def _base_samples(
@@ -239,70 +238,6 @@ class PoseSamplers(SceneToolkit):
         if not self.free(conf.with_arm(arm, q), ignore):
             return None
         return self._touched(conf.with_arm(arm, q))
-
-    def _sample_location(
-        self,
-        state: ManipulationState,
-        obj: str,
-        rng: np.random.Generator,
-        keep_clear: Sequence[tuple[tuple[float, float], tuple[float, float]]] = (),
-        avoid: Sequence[tuple[float, float]] = (),
-        loc: str | None = None,
-    ) -> tuple[float, float] | None:
-        """A put-down location for `obj` on the table (within `location_boxes[loc]` when the
-        location has a box of its own, a goal region, however far from the base; else within
-        `location_box(obj)` near the base), clear of the objects resting there now and
-        of the approaches `keep_clear` (segments the hand will sweep later): of 20 draws, the one
-        in the fewest ways the hand may come at the points `avoid` (objects still to be picked,
-        the goal's: `expected_approaches`), and of those the one with the widest gap to its
-        nearest neighbour (the 20 cm hand needs room around it). When none of the 20 fits, 20 more
-        are drawn on each of the `spare_boxes` (other surfaces), however far from the base."""
-        own_box = self.location_boxes.get(loc) if loc is not None else None
-        found = self._draw_location(
-            state, obj, rng, own_box or self.location_box(obj), own_box is None, keep_clear, avoid
-        )
-        if found is None and own_box is None and self.spare_boxes is not None:
-            for box in self.spare_boxes(obj):
-                found = self._draw_location(state, obj, rng, box, False, keep_clear, avoid)
-                if found is not None:
-                    break
-        return found
-
-    def _draw_location(
-        self,
-        state: ManipulationState,
-        obj: str,
-        rng: np.random.Generator,
-        box: tuple[float, float, float, float],
-        near: bool,
-        keep_clear: Sequence[tuple[tuple[float, float], tuple[float, float]]],
-        avoid: Sequence[tuple[float, float]],
-    ) -> tuple[float, float] | None:
-        """The best of 20 draws in `box` (`near`: within reach of the base only): `_sample_location`."""
-        me = self.scene.instance.obj(obj)
-        base = state.conf.base
-        resting = self._resting(state, obj)
-        x_min, x_max, y_min, y_max = box
-        table = getattr(self.scene.instance, "table", None)
-        reach = self.settings.base_radius[1]
-        ways = [w for point in avoid for w in expected_approaches(point, table, reach)] if table else []
-        best: tuple[int, float, tuple[float, float]] | None = None
-        for _ in range(20):
-            x = float(rng.uniform(x_min, x_max))
-            y = float(rng.uniform(y_min, y_max))
-            if near and math.hypot(x - base[0], y - base[1]) > self.settings.putdown_radius + 0.6:
-                continue
-            gap = min((math.hypot(x - ox, y - oy) - me.radius - r for _, ox, oy, r in resting), default=1.0)
-            if gap < self.settings.putdown_clearance:
-                continue
-            if any(segment_distance((x, y), a, b) < me.radius + APPROACH_HALF_WIDTH for a, b in keep_clear):
-                continue
-            if any(math.hypot(x - rx, y - ry) < me.radius + APPROACH_HALF_WIDTH for rx, ry in self.reserved):
-                continue
-            clear = -sum(segment_distance((x, y), a, b) < me.radius + APPROACH_HALF_WIDTH for a, b in ways)
-            if best is None or (clear, gap) > best[:2]:
-                best = (clear, gap, (round(x, 4), round(y, 4)))
-        return None if best is None else best[2]
 
     def side_tool(
         self,

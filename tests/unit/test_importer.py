@@ -56,7 +56,6 @@ def test_a_holding_goal_of_a_class_names_its_objects() -> None:
 @pytest.mark.parametrize(
     ("name", "reason"),
     [
-        ("move", "`objb` is 10.0 cm wide; the gripper closes on at most 7.0 cm"),
         ("simple_namo", "objects to push along the floor"),
         ("stacking", "a stacking goal (`goal_stackings`): not supported by tabletop-v0 yet"),
     ],
@@ -64,6 +63,16 @@ def test_a_holding_goal_of_a_class_names_its_objects() -> None:
 def test_refusals_say_why(name: str, reason: str) -> None:
     result = convert_file(DATA / f"{name}.json")
     assert isinstance(result, Refused) and reason in result.reason
+
+
+def test_an_object_too_wide_for_the_gripper_is_narrowed_and_says_so(tmp_path: Path) -> None:
+    result = convert_file(DATA / "move.json")
+    assert isinstance(result, Converted)
+    assert any("`objb` narrowed from 10.0 to 7.0 cm" in a for a in result.approximations)
+    path = tmp_path / "move.yaml"
+    path.write_text(result.text, encoding="utf-8")
+    objb = next(o for o in load_problem(path).spec.objects if o.name == "objb")
+    assert 2 * min(objb.dims[:2]) == pytest.approx(0.07)
 
 
 def test_bad_files_are_refused_not_raised(tmp_path: Path) -> None:
@@ -89,7 +98,7 @@ def test_the_shipped_problems_are_what_the_importer_writes() -> None:
 def test_a_file_not_written_by_the_importer_is_left_alone(tmp_path: Path) -> None:
     mine = tmp_path / "simple.yaml"
     mine.write_text("# my own notes\n", encoding="utf-8")
-    results = import_files([DATA / "simple.json", DATA / "move.json"], tmp_path, COMMIT)
+    results = import_files([DATA / "simple.json", DATA / "stacking.json"], tmp_path, COMMIT)
     assert mine.read_text(encoding="utf-8") == "# my own notes\n"
     assert [type(r).__name__ for r, _ in results] == ["Refused", "Refused"]
     assert sorted(p.name for p in tmp_path.iterdir()) == ["simple.yaml"]
@@ -97,11 +106,11 @@ def test_a_file_not_written_by_the_importer_is_left_alone(tmp_path: Path) -> Non
 
 def test_the_command_writes_or_refuses_every_file_and_exits_0(tmp_path: Path) -> None:
     out = tmp_path / "published"
-    files = [str(DATA / f"{n}.json") for n in ("simple", "move", "stacking")]
+    files = [str(DATA / f"{n}.json") for n in ("simple", "simple_namo", "stacking")]
     result = CliRunner().invoke(cli, ["import", "pybullet-planning", *files, "--out", str(out)])
     assert result.exit_code == 0, result.output
     assert "1 converted, 2 refused, of 3 files" in result.output
-    assert "refused  move: `objb` is 10.0 cm wide" in result.output
+    assert "refused  simple_namo: objects to push along the floor" in result.output
     assert sorted(p.name for p in out.iterdir()) == ["simple.yaml"]
     again = CliRunner().invoke(cli, ["import", "pybullet-planning", files[0], "--out", str(out)])
     assert again.exit_code == 0 and "1 converted" in again.output  # its own file, written again

@@ -6,7 +6,7 @@ from typing import Any
 
 from tampbench.contract.columns import ResultColumn
 from tampbench.contract.domain import DomainSpec, checked_generation
-from tampbench.domains.tabletop import model, spec
+from tampbench.domains.tabletop import model, reading, spec
 from tampbench.manipulation.action_names import PICK
 from tampbench.manipulation.direct_moves import direct_moves
 
@@ -19,7 +19,7 @@ def solution_metrics(instance: spec.TabletopInstance, steps: Any) -> dict[str, A
 DOMAIN = DomainSpec(
     name="tabletop-v0",
     features=model.DOMAIN.features,
-    read_spec=spec.read_spec,
+    read_spec=reading.read_spec,
     generate=checked_generation(spec),
     instance_from_dict=spec.instance_from_dict,
     initial_problem=model.initial_problem,

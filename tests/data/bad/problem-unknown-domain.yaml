@@ -1,2 +1,2 @@
-# expect: domain: unknown domain `clutered-table-v0` (did you mean `cluttered-table-v0`?)
+# expect: domain: unknown domain `clutered-table-v0` (did you mean `cluttered-table-v0`
 domain: clutered-table-v0

@@ -1,0 +1,99 @@
+# cook: converted from caelan/pybullet-planning, problems/json/cook.json (commit d536384; MIT (Copyright (c) 2019 Caelan Garrett))
+# by `tampbench import pybullet-planning`. The robot is tampbench's (a holonomic base with two
+# Panda arms, side grasps) standing where the file's PR2 stands.
+# Approximations:
+#   - `obja1` narrowed from 8.2 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
+#   - `objb1` narrowed from 9.4 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
+#   - `obje` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
+#   - `objd` narrowed from 8.2 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
+#   - `objg` narrowed from 8.8 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
+#   - `objf` narrowed from 10.6 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
+#   - `obji` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
+#   - `objh` narrowed from 8.2 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
+#   - names lowercased (and other characters made `_`) for PDDL
+domain: tabletop-v0
+name: cook  # the family's name: a report plots its files against their number of objects
+source:
+  repository: caelan/pybullet-planning
+  path: problems/json/cook.json
+  commit: d536384dca2c890bbbdb5c14f07a3b7580201d8a
+  licence: MIT (Copyright (c) 2019 Caelan Garrett)
+  sha256: df8bd775e3ad161d1fc34f6885b052174d64be90d1881fb50a6f3b80c61386a5
+approximations:
+  - "`obja1` narrowed from 8.2 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
+  - "`objb1` narrowed from 9.4 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
+  - "`obje` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
+  - "`objd` narrowed from 8.2 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
+  - "`objg` narrowed from 8.8 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
+  - "`objf` narrowed from 10.6 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
+  - "`obji` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
+  - "`objh` narrowed from 8.2 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
+  - "names lowercased (and other characters made `_`) for PDDL"
+robot_start: [0.0, 0.0, 0.0]  # base x, y, yaw (m, m, rad)
+surfaces:  # table tops: centre x, y, sides along x and y, top height (m)
+  table1: {center: [1.4375, 0.0], size: [0.375, 1.875], height: 0.75}
+  table4: {center: [-1.4375, 0.0], size: [0.375, 1.575], height: 0.75}
+  dishwasher: {center: [0.0, 1.375], size: [0.5, 0.5], height: 0.75, kind: sink}
+  stove: {center: [0.0, -1.375], size: [0.5, 0.5], height: 0.75, kind: stove}
+regions:  # on a surface: x_min, x_max, y_min, y_max (m)
+  plate: {surface: table1, box: [1.25, 1.625, -0.3125, 0.3125]}
+obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h, x, y, z, yaw]
+  wall0:
+    boxes:
+      - [1.9375, 0.0625, 0.1, 0.0, -1.875, 0.1, 0.0]
+  wall1:
+    boxes:
+      - [1.9375, 0.0625, 0.1, 0.0, 1.875, 0.1, 0.0]
+  wall2:
+    boxes:
+      - [0.0625, 1.9375, 0.1, -1.875, 0.0, 0.1, 0.0]
+  wall3:
+    boxes:
+      - [0.0625, 1.9375, 0.1, 1.875, 0.0, 0.1, 0.0]
+  dishwasher:
+    boxes:
+      - [0.25, 0.25, 0.375, 0.0, 1.375, 0.375, 0.0]
+  table1:
+    boxes:
+      - [0.1875, 0.9375, 0.375, 1.4375, 0.0, 0.375, 0.0]
+  table4:
+    boxes:
+      - [0.1875, 0.7875, 0.375, -1.4375, 0.0, 0.375, 0.0]
+  floor:
+    boxes:
+      - [1.875, 1.875, 0.04995, 0.0, 0.0, -0.05005, 0.0]
+  stove:
+    boxes:
+      - [0.25, 0.25, 0.375, 0.0, -1.375, 0.375, 0.0]
+  obst4:
+    boxes:
+      - [0.1875, 0.0375, 0.125, -1.4375, 0.75, 0.875, 0.0]
+  obst3:
+    boxes:
+      - [0.1875, 0.0375, 0.125, -1.4375, -0.75, 0.875, 0.0]
+  obst2:
+    boxes:
+      - [0.1875, 0.0375, 0.125, -1.4375, 0.25, 0.875, 0.0]
+  obst1:
+    boxes:
+      - [0.1875, 0.0375, 0.125, -1.4375, -0.25, 0.875, 0.0]
+objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x, y, yaw]
+  obja1: {box: [0.035, 0.04106, 0.05], at: [-1.3625, -0.4625, 3.14159], surface: table4}
+  obja2: {box: [0.0375, 0.025, 0.05], at: [-1.4, 0.0875, 1.5908], surface: table4}
+  objb2: {box: [0.0375, 0.025, 0.05], at: [-1.4375, -0.0625, 1.9708], surface: table4}
+  objb1: {box: [0.035, 0.04691, 0.05], at: [-1.4125, -0.5875, 1.5708], surface: table4}
+  obje: {box: [0.035, 0.0375, 0.05], at: [-1.3375, -0.15, 0.0], surface: table4}
+  objd: {box: [0.035, 0.04106, 0.05], at: [-1.3125, 0.0, 3.14159], surface: table4}
+  objg: {box: [0.035, 0.0442, 0.05], at: [-1.4375, -0.35, 3.14159], surface: table4}
+  objf: {box: [0.035, 0.05303, 0.05], at: [-1.3125, -0.5625, -3.14159], surface: table4}
+  obji: {box: [0.035, 0.0375, 0.05], at: [-1.375, 0.625, 0.0], surface: table4}
+  objh: {box: [0.035, 0.04106, 0.05], at: [-1.4375, 0.4375, 3.14159], surface: table4}
+goal:
+  regions:
+    obja1: plate
+    obja2: plate
+    objb1: plate
+    objb2: plate
+  cleaned: [obja1, objb1]  # put down on a sink
+  cooked: [obja2, objb2]  # put down on a stove once cleaned
+seeds: [0]  # the scene is fixed: a seed seeds the pose generators

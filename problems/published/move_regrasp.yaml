@@ -1,0 +1,70 @@
+# move_regrasp: converted from caelan/pybullet-planning, problems/json/move_regrasp.json (commit d536384; MIT (Copyright (c) 2019 Caelan Garrett))
+# by `tampbench import pybullet-planning`. The robot is tampbench's (a holonomic base with two
+# Panda arms, side grasps) standing where the file's PR2 stands.
+# Approximations:
+#   - `floorwalls`: its floor slab left out (the robot stands on z = 0)
+domain: tabletop-v0
+name: move_regrasp  # the family's name: a report plots its files against their number of objects
+source:
+  repository: caelan/pybullet-planning
+  path: problems/json/move_regrasp.json
+  commit: d536384dca2c890bbbdb5c14f07a3b7580201d8a
+  licence: MIT (Copyright (c) 2019 Caelan Garrett)
+  sha256: b3a9ddb7dca3dc227207522881ae380bc5bb93707441bae8d8f509b0c1f5dd30
+approximations:
+  - "`floorwalls`: its floor slab left out (the robot stands on z = 0)"
+robot_start: [0.0, 0.0, 0.0]  # base x, y, yaw (m, m, rad)
+surfaces:  # table tops: centre x, y, sides along x and y, top height (m)
+  table1: {center: [1.75, 0.0], size: [0.61, 1.503], height: 0.7679}
+  table2: {center: [0.0, -1.75], size: [1.503, 0.61], height: 0.7679}
+regions: {}
+obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h, x, y, z, yaw]
+  floorwalls:
+    boxes:
+      - [2.5, 0.01, 0.2, 0.0, -2.5, 0.2, 0.0]
+      - [2.5, 0.01, 0.2, 0.0, 2.5, 0.2, 0.0]
+      - [0.01, 2.5, 0.2, 2.5, 0.0, 0.2, 0.0]
+      - [0.01, 2.5, 0.2, -2.5, 0.0, 0.2, 0.0]
+  table1:
+    boxes:
+      - [0.305, 0.7515, 0.02, 1.75, 0.0, 0.7479, 0.0]
+    cylinders:
+      - [0.02, 0.75, 1.5, 0.7, 0.3729, 1.5708]
+      - [0.02, 0.75, 1.5, -0.7, 0.3729, 1.5708]
+      - [0.02, 0.75, 2, 0.7, 0.3729, 1.5708]
+      - [0.02, 0.75, 2, -0.7, 0.3729, 1.5708]
+  table2:
+    boxes:
+      - [0.7515, 0.305, 0.02, 0.0, -1.75, 0.7479, 0.0]
+    cylinders:
+      - [0.02, 0.75, 0.7, -1.5, 0.3729, 0.0]
+      - [0.02, 0.75, -0.7, -1.5, 0.3729, 0.0]
+      - [0.02, 0.75, 0.7, -2, 0.3729, 0.0]
+      - [0.02, 0.75, -0.7, -2, 0.3729, 0.0]
+  obst1:
+    boxes:
+      - [0.15, 0.025, 0.15, 1.65, 0.075, 0.9189, 0.0]
+  obst2:
+    boxes:
+      - [0.15, 0.025, 0.15, 1.65, 0.425, 0.9189, 0.0]
+  obst3:
+    boxes:
+      - [0.025, 0.2, 0.15, 1.825, 0.25, 0.9189, 0.0]
+  obst4:
+    boxes:
+      - [0.15, 0.025, 0.15, 1.65, -0.125, 0.9189, 0.0]
+  obst5:
+    boxes:
+      - [0.15, 0.025, 0.15, 1.65, -0.375, 0.9189, 0.0]
+  obst6:
+    boxes:
+      - [0.025, 0.15, 0.15, 1.825, -0.25, 0.9189, 0.0]
+objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x, y, yaw]
+  green: {box: [0.015, 0.05, 0.1], at: [1.55, 0.25, 0.0], surface: table1}
+  blue: {box: [0.015, 0.05, 0.1], at: [1.5, 0.25, 0.0], surface: table1}
+goal:
+  regions: {}
+  poses:  # the object's centre x, y and its yaw at the end (m, m, rad)
+    blue: [1.5, 0.25, 0.0]  # where it starts
+    green: [1.55, -0.25, 1.5708]
+seeds: [0]  # the scene is fixed: a seed seeds the pose generators

@@ -1,0 +1,46 @@
+# rearrangement_6: converted from caelan/pybullet-planning, problems/json/rearrangement_6.json (commit d536384; MIT (Copyright (c) 2019 Caelan Garrett))
+# by `tampbench import pybullet-planning`. The robot is tampbench's (a holonomic base with two
+# Panda arms, side grasps) standing where the file's PR2 stands.
+# Approximations:
+#   - `floorwalls`: its floor slab left out (the robot stands on z = 0)
+domain: tabletop-v0
+name: rearrangement  # the family's name: a report plots its files against their number of objects
+source:
+  repository: caelan/pybullet-planning
+  path: problems/json/rearrangement_6.json
+  commit: d536384dca2c890bbbdb5c14f07a3b7580201d8a
+  licence: MIT (Copyright (c) 2019 Caelan Garrett)
+  sha256: 1af9b42c561810458008a335e64fa2ff7e8a636f41c7549e6fa010989f4092f2
+approximations:
+  - "`floorwalls`: its floor slab left out (the robot stands on z = 0)"
+robot_start: [-1.5, 0.0, 0.0]  # base x, y, yaw (m, m, rad)
+surfaces:  # table tops: centre x, y, sides along x and y, top height (m)
+  table: {center: [0.0, 0.0], size: [0.48, 0.48], height: 0.7}
+regions: {}
+obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h, x, y, z, yaw]
+  floorwalls:
+    boxes:
+      - [2.5, 0.01, 0.2, 0.0, -2.5, 0.2, 0.0]
+      - [2.5, 0.01, 0.2, 0.0, 2.5, 0.2, 0.0]
+      - [0.01, 2.5, 0.2, 2.5, 0.0, 0.2, 0.0]
+      - [0.01, 2.5, 0.2, -2.5, 0.0, 0.2, 0.0]
+  table:
+    boxes:
+      - [0.24, 0.24, 0.35, 0.0, 0.0, 0.35, 0.0]
+objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x, y, yaw]
+  block1-1: {box: [0.06, 0.02, 0.04], at: [-0.0594, -0.01364, -1.47379], surface: table}
+  block0-1: {box: [0.06, 0.02, 0.04], at: [-0.073, 0.13612, -0.90584], surface: table}
+  block0-0: {box: [0.06, 0.02, 0.04], at: [0.01837, -0.13785, -0.46702], surface: table}
+  block1-2: {box: [0.06, 0.02, 0.04], at: [0.14949, -0.19784, 0.15802], surface: table}
+  block1-0: {box: [0.06, 0.02, 0.04], at: [-0.11575, -0.17641, 0.64689], surface: table}
+  block0-2: {box: [0.06, 0.02, 0.04], at: [-0.15785, 0.0142, 1.44302], surface: table}
+goal:
+  regions: {}
+  poses:  # the object's centre x, y and its yaw at the end (m, m, rad)
+    block0-0: [-0.12, -0.16, 0.0]
+    block0-1: [-0.12, 0.0, 0.0]
+    block0-2: [-0.12, 0.16, 0.0]
+    block1-0: [0.12, -0.16, 0.0]
+    block1-1: [0.12, 0.0, 0.0]
+    block1-2: [0.12, 0.16, 0.0]
+seeds: [0]  # the scene is fixed: a seed seeds the pose generators

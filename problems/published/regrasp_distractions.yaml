@@ -1,0 +1,81 @@
+# regrasp_distractions: converted from caelan/pybullet-planning, problems/json/regrasp_distractions.json (commit d536384; MIT (Copyright (c) 2019 Caelan Garrett))
+# by `tampbench import pybullet-planning`. The robot is tampbench's (a holonomic base with two
+# Panda arms, side grasps) standing where the file's PR2 stands.
+# Approximations:
+#   - `sided` narrowed from 8.2 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
+#   - `sideb` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
+#   - `obje` narrowed from 7.9 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
+#   - `objg` narrowed from 10.0 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
+#   - `objc` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
+#   - names lowercased (and other characters made `_`) for PDDL
+domain: tabletop-v0
+name: regrasp_distractions  # the family's name: a report plots its files against their number of objects
+source:
+  repository: caelan/pybullet-planning
+  path: problems/json/regrasp_distractions.json
+  commit: d536384dca2c890bbbdb5c14f07a3b7580201d8a
+  licence: MIT (Copyright (c) 2019 Caelan Garrett)
+  sha256: 7eb659c2bd69784b78a2ca72bb46cc2f5ec7a3296eda388f69d5856596933380
+approximations:
+  - "`sided` narrowed from 8.2 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
+  - "`sideb` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
+  - "`obje` narrowed from 7.9 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
+  - "`objg` narrowed from 10.0 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
+  - "`objc` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
+  - "names lowercased (and other characters made `_`) for PDDL"
+robot_start: [0.0, 0.0, 0.0]  # base x, y, yaw (m, m, rad)
+surfaces:  # table tops: centre x, y, sides along x and y, top height (m)
+  table2: {center: [-0.3125, -1.4375], size: [1.25, 0.375], height: 0.6}
+  table1: {center: [1.0625, 0.0], size: [0.375, 1.375], height: 0.75}
+regions:  # on a surface: x_min, x_max, y_min, y_max (m)
+  middle: {surface: table1, box: [0.875, 1.25, -0.1875, 0.1875]}
+  left: {surface: table1, box: [0.875, 1.25, 0.1875, 0.6875]}
+obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h, x, y, z, yaw]
+  wall0:
+    boxes:
+      - [1.9375, 0.0625, 0.1, 0.0, -1.875, 0.1, 0.0]
+  wall1:
+    boxes:
+      - [1.9375, 0.0625, 0.1, 0.0, 1.875, 0.1, 0.0]
+  wall2:
+    boxes:
+      - [0.0625, 1.9375, 0.1, -1.875, 0.0, 0.1, 0.0]
+  wall3:
+    boxes:
+      - [0.0625, 1.9375, 0.1, 1.875, 0.0, 0.1, 0.0]
+  table2:
+    boxes:
+      - [0.625, 0.1875, 0.3, -0.3125, -1.4375, 0.3, 0.0]
+  cabinet1:
+    boxes:
+      - [0.625, 0.3125, 0.6, -0.9375, 0.9375, 0.6, -2.35619]
+  table1:
+    boxes:
+      - [0.1875, 0.6875, 0.375, 1.0625, 0.0, 0.375, 0.0]
+  floor:
+    boxes:
+      - [1.875, 1.875, 0.04995, 0.0, 0.0, -0.05005, 0.0]
+  obst2:
+    boxes:
+      - [0.1875, 0.03125, 0.125, 1.0625, 0.1875, 0.875, 0.0]
+  obst1:
+    boxes:
+      - [0.1875, 0.03125, 0.125, 1.0625, -0.1875, 0.875, 0.0]
+objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x, y, yaw]
+  sided: {box: [0.035, 0.04106, 0.05], at: [-0.4375, -1.4375, 1.5708], surface: table2}
+  sideb: {box: [0.0625, 0.035, 0.05], at: [-0.8125, -1.5625, -3.04159], surface: table2}
+  sidec: {box: [0.1, 0.025, 0.05], at: [-0.3125, -1.35, 2.24159], surface: table2}
+  sidea: {box: [0.0375, 0.03125, 0.05], at: [0.1875, -1.5, -2.94159], surface: table2}
+  obja: {box: [0.0375, 0.03125, 0.05], at: [0.9375, 0.0, 0.0], surface: table1}
+  objb: {box: [0.0375, 0.03125, 0.05], at: [1.0625, 0.0, 0.0], surface: table1}
+  obje: {box: [0.035, 0.03933, 0.05], at: [1.075, -0.575, 3.14159], surface: table1}
+  objd: {box: [0.0375, 0.03125, 0.05], at: [1.1875, -0.375, 0.0], surface: table1}
+  objg: {box: [0.1, 0.035, 0.05], at: [1.025, -0.4125, -3.04159], surface: table1}
+  objf: {box: [0.0375, 0.03125, 0.05], at: [1.15, -0.275, -2.44159], surface: table1}
+  objh: {box: [0.0375, 0.03125, 0.05], at: [0.9375, 0.5625, -2.94159], surface: table1}
+  objc: {box: [0.0625, 0.035, 0.05], at: [1.1625, 0.3125, 1.6708], surface: table1}
+goal:
+  regions:
+    obja: middle
+    objb: left
+seeds: [0]  # the scene is fixed: a seed seeds the pose generators

@@ -1,0 +1,56 @@
+# sink_stove_2_4: converted from caelan/pybullet-planning, problems/json/sink_stove_2_4.json (commit d536384; MIT (Copyright (c) 2019 Caelan Garrett))
+# by `tampbench import pybullet-planning`. The robot is tampbench's (a holonomic base with two
+# Panda arms, side grasps) standing where the file's PR2 stands.
+# Approximations:
+#   - `floorwalls`: its floor slab left out (the robot stands on z = 0)
+domain: tabletop-v0
+name: sink_stove  # the family's name: a report plots its files against their number of objects
+source:
+  repository: caelan/pybullet-planning
+  path: problems/json/sink_stove_2_4.json
+  commit: d536384dca2c890bbbdb5c14f07a3b7580201d8a
+  licence: MIT (Copyright (c) 2019 Caelan Garrett)
+  sha256: 087e3cb00b347d952ee3953aaab5ddd03678cacaad980df54ae5ba23198a1e1a
+approximations:
+  - "`floorwalls`: its floor slab left out (the robot stands on z = 0)"
+robot_start: [0.0, 0.0, 0.0]  # base x, y, yaw (m, m, rad)
+surfaces:  # table tops: centre x, y, sides along x and y, top height (m)
+  table1: {center: [2, 0.0], size: [0.61, 1.503], height: 0.77}
+  table2: {center: [-2, 0.0], size: [0.61, 1.503], height: 0.77}
+  sink1: {center: [-0.5, 2], size: [0.6, 0.6], height: 0.8, kind: sink}
+  stove1: {center: [0.5, 2], size: [0.6, 0.6], height: 0.8, kind: stove}
+regions: {}
+obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h, x, y, z, yaw]
+  floorwalls:
+    boxes:
+      - [2.5, 0.01, 0.2, 0.0, -2.5, 0.2, 0.0]
+      - [2.5, 0.01, 0.2, 0.0, 2.5, 0.2, 0.0]
+      - [0.01, 2.5, 0.2, 2.5, 0.0, 0.2, 0.0]
+      - [0.01, 2.5, 0.2, -2.5, 0.0, 0.2, 0.0]
+  table1:
+    boxes:
+      - [0.305, 0.7515, 0.385, 2, 0.0, 0.385, 0.0]
+  table2:
+    boxes:
+      - [0.305, 0.7515, 0.385, -2, 0.0, 0.385, 0.0]
+  sink1:
+    boxes:
+      - [0.3, 0.3, 0.4, -0.5, 2, 0.4, 0.0]
+  stove1:
+    boxes:
+      - [0.3, 0.3, 0.4, 0.5, 2, 0.4, 0.0]
+objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x, y, yaw]
+  blue0: {box: [0.0355, 0.025, 0.075], at: [2.13029, -0.30016, 1.51427], surface: table1}
+  green0: {box: [0.0355, 0.025, 0.075], at: [-1.87841, -0.15395, 2.07663], surface: table2}
+  red0: {box: [0.0355, 0.025, 0.075], at: [-0.7349, 2.12261, 2.99681], surface: sink1}
+  red1: {box: [0.0355, 0.025, 0.075], at: [-0.31789, 1.76953, -1.43234], surface: sink1}
+  red2: {box: [0.0355, 0.025, 0.075], at: [-0.53609, 1.7486, -1.40014], surface: sink1}
+  red3: {box: [0.0355, 0.025, 0.075], at: [-0.69441, 1.9191, 2.91371], surface: sink1}
+goal:
+  regions: {}
+  poses:  # the object's centre x, y and its yaw at the end (m, m, rad)
+    blue0: [2.13029, -0.30016, 1.51427]  # where it starts
+    green0: [-1.87841, -0.15395, 2.07663]  # where it starts
+  cleaned: [blue0]  # put down on a sink
+  cooked: [green0]  # put down on a stove once cleaned
+seeds: [0]  # the scene is fixed: a seed seeds the pose generators

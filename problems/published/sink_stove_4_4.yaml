@@ -1,0 +1,60 @@
+# sink_stove_4_4: converted from caelan/pybullet-planning, problems/json/sink_stove_4_4.json (commit d536384; MIT (Copyright (c) 2019 Caelan Garrett))
+# by `tampbench import pybullet-planning`. The robot is tampbench's (a holonomic base with two
+# Panda arms, side grasps) standing where the file's PR2 stands.
+# Approximations:
+#   - `floorwalls`: its floor slab left out (the robot stands on z = 0)
+domain: tabletop-v0
+name: sink_stove  # the family's name: a report plots its files against their number of objects
+source:
+  repository: caelan/pybullet-planning
+  path: problems/json/sink_stove_4_4.json
+  commit: d536384dca2c890bbbdb5c14f07a3b7580201d8a
+  licence: MIT (Copyright (c) 2019 Caelan Garrett)
+  sha256: 3fc7a029c9c422b33f84856af8fa4d3b9dfa7bb541e111721ad4afd86d779d9b
+approximations:
+  - "`floorwalls`: its floor slab left out (the robot stands on z = 0)"
+robot_start: [0.0, 0.0, 0.0]  # base x, y, yaw (m, m, rad)
+surfaces:  # table tops: centre x, y, sides along x and y, top height (m)
+  table1: {center: [2, 0.0], size: [0.61, 1.503], height: 0.77}
+  table2: {center: [-2, 0.0], size: [0.61, 1.503], height: 0.77}
+  sink1: {center: [-0.5, 2], size: [0.6, 0.6], height: 0.8, kind: sink}
+  stove1: {center: [0.5, 2], size: [0.6, 0.6], height: 0.8, kind: stove}
+regions: {}
+obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h, x, y, z, yaw]
+  floorwalls:
+    boxes:
+      - [2.5, 0.01, 0.2, 0.0, -2.5, 0.2, 0.0]
+      - [2.5, 0.01, 0.2, 0.0, 2.5, 0.2, 0.0]
+      - [0.01, 2.5, 0.2, 2.5, 0.0, 0.2, 0.0]
+      - [0.01, 2.5, 0.2, -2.5, 0.0, 0.2, 0.0]
+  table1:
+    boxes:
+      - [0.305, 0.7515, 0.385, 2, 0.0, 0.385, 0.0]
+  table2:
+    boxes:
+      - [0.305, 0.7515, 0.385, -2, 0.0, 0.385, 0.0]
+  sink1:
+    boxes:
+      - [0.3, 0.3, 0.4, -0.5, 2, 0.4, 0.0]
+  stove1:
+    boxes:
+      - [0.3, 0.3, 0.4, 0.5, 2, 0.4, 0.0]
+objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x, y, yaw]
+  blue0: {box: [0.0355, 0.025, 0.075], at: [2.25388, 0.1571, -0.37037], surface: table1}
+  blue1: {box: [0.0355, 0.025, 0.075], at: [2.01285, 0.09853, 2.51815], surface: table1}
+  green0: {box: [0.0355, 0.025, 0.075], at: [-2.21653, 0.51781, 0.509], surface: table2}
+  green1: {box: [0.0355, 0.025, 0.075], at: [-2.00285, 0.18072, -2.42985], surface: table2}
+  red0: {box: [0.0355, 0.025, 0.075], at: [-0.73826, 1.89264, 1.36313], surface: sink1}
+  red1: {box: [0.0355, 0.025, 0.075], at: [-0.51098, 1.80657, -1.07206], surface: sink1}
+  red2: {box: [0.0355, 0.025, 0.075], at: [-0.43653, 1.92192, 0.92156], surface: sink1}
+  red3: {box: [0.0355, 0.025, 0.075], at: [-0.63046, 2.03787, -1.08603], surface: sink1}
+goal:
+  regions: {}
+  poses:  # the object's centre x, y and its yaw at the end (m, m, rad)
+    blue0: [2.25388, 0.1571, -0.37037]  # where it starts
+    blue1: [2.01285, 0.09853, 2.51815]  # where it starts
+    green0: [-2.21653, 0.51781, 0.509]  # where it starts
+    green1: [-2.00285, 0.18072, -2.42985]  # where it starts
+  cleaned: [blue0, blue1]  # put down on a sink
+  cooked: [green0, green1]  # put down on a stove once cleaned
+seeds: [0]  # the scene is fixed: a seed seeds the pose generators
