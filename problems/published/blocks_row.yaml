@@ -2,37 +2,37 @@
 # by `tampbench import pybullet-planning`. The robot is tampbench's (a holonomic base with two
 # Panda arms, side grasps) standing where the file's PR2 stands.
 # Approximations:
-#   - `objtarget` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `obj20` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `obj21` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `obj22` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `obj23` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `obj24` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `obj25` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `obj26` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `obj28` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `objblock2` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `objblock1` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `obj1` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `obj3` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `obj2` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `obj5` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `obj4` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `obj7` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `obj6` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `obj9` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `obj8` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `obj27` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `obj19` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `obj18` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `obj11` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `obj10` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `obj13` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `obj12` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `obj15` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `obj14` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `obj17` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `obj16` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
+#   - `objtarget` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obj20` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obj21` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obj22` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obj23` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obj24` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obj25` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obj26` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obj28` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `objblock2` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `objblock1` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obj1` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obj3` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obj2` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obj5` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obj4` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obj7` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obj6` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obj9` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obj8` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obj27` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obj19` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obj18` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obj11` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obj10` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obj13` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obj12` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obj15` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obj14` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obj17` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obj16` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 #   - names lowercased (and other characters made `_`) for PDDL
 domain: tabletop-v0
 name: blocks_row  # the family's name: a report plots its files against their number of objects
@@ -43,37 +43,37 @@ source:
   licence: MIT (Copyright (c) 2019 Caelan Garrett)
   sha256: 8d11d6debb907bfa3e0fe367ee54f5b0bcc377b664000dca23e6dc3278cc58b8
 approximations:
-  - "`objtarget` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`obj20` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`obj21` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`obj22` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`obj23` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`obj24` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`obj25` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`obj26` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`obj28` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`objblock2` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`objblock1` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`obj1` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`obj3` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`obj2` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`obj5` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`obj4` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`obj7` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`obj6` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`obj9` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`obj8` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`obj27` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`obj19` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`obj18` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`obj11` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`obj10` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`obj13` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`obj12` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`obj15` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`obj14` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`obj17` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`obj16` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
+  - "`objtarget` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obj20` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obj21` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obj22` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obj23` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obj24` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obj25` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obj26` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obj28` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`objblock2` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`objblock1` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obj1` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obj3` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obj2` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obj5` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obj4` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obj7` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obj6` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obj9` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obj8` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obj27` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obj19` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obj18` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obj11` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obj10` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obj13` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obj12` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obj15` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obj14` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obj17` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obj16` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
   - "names lowercased (and other characters made `_`) for PDDL"
 robot_start: [0.0, 0.0, 0.0]  # base x, y, yaw (m, m, rad)
 surfaces:  # table tops: centre x, y, sides along x and y, top height (m)
@@ -114,37 +114,37 @@ obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h,
     boxes:
       - [0.125, 0.25, 0.375, 1.625, 0.0, 0.375, 0.0]
 objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x, y, yaw]
-  objtarget: {box: [0.035, 0.0375, 0.05], at: [1.6875, 0.0, 0.0], surface: table1}
-  obj20: {box: [0.035, 0.0375, 0.05], at: [0.6875, -1.6875, 0.0], surface: table3}
-  obj21: {box: [0.035, 0.0375, 0.05], at: [0.8125, -1.6875, 0.0], surface: table3}
-  obj22: {box: [0.035, 0.0375, 0.05], at: [0.9375, -1.6875, 0.0], surface: table3}
-  obj23: {box: [0.035, 0.0375, 0.05], at: [1.0625, -1.6875, 0.0], surface: table3}
-  obj24: {box: [0.035, 0.0375, 0.05], at: [1.1875, -1.6875, 0.0], surface: table3}
-  obj25: {box: [0.035, 0.0375, 0.05], at: [1.3125, -1.6875, 0.0], surface: table3}
-  obj26: {box: [0.035, 0.0375, 0.05], at: [1.4375, -1.6875, 0.0], surface: table3}
-  obj28: {box: [0.035, 0.0375, 0.05], at: [1.6875, -1.6875, 0.0], surface: table3}
-  objblock2: {box: [0.035, 0.0375, 0.05], at: [1.5625, -0.0625, 0.0], surface: table1}
-  objblock1: {box: [0.035, 0.0375, 0.05], at: [1.5625, 0.0625, 0.0], surface: table1}
-  obj1: {box: [0.035, 0.0375, 0.05], at: [-1.6875, -1.6875, 0.0], surface: table3}
-  obj3: {box: [0.035, 0.0375, 0.05], at: [-1.4375, -1.6875, 0.0], surface: table3}
-  obj2: {box: [0.035, 0.0375, 0.05], at: [-1.5625, -1.6875, 0.0], surface: table3}
-  obj5: {box: [0.035, 0.0375, 0.05], at: [-1.1875, -1.6875, 0.0], surface: table3}
-  obj4: {box: [0.035, 0.0375, 0.05], at: [-1.3125, -1.6875, 0.0], surface: table3}
-  obj7: {box: [0.035, 0.0375, 0.05], at: [-0.9375, -1.6875, 0.0], surface: table3}
-  obj6: {box: [0.035, 0.0375, 0.05], at: [-1.0625, -1.6875, 0.0], surface: table3}
-  obj9: {box: [0.035, 0.0375, 0.05], at: [-0.6875, -1.6875, 0.0], surface: table3}
-  obj8: {box: [0.035, 0.0375, 0.05], at: [-0.8125, -1.6875, 0.0], surface: table3}
-  obj27: {box: [0.035, 0.0375, 0.05], at: [1.5625, -1.6875, 0.0], surface: table3}
-  obj19: {box: [0.035, 0.0375, 0.05], at: [0.5625, -1.6875, 0.0], surface: table3}
-  obj18: {box: [0.035, 0.0375, 0.05], at: [0.4375, -1.6875, 0.0], surface: table3}
-  obj11: {box: [0.035, 0.0375, 0.05], at: [-0.4375, -1.6875, 0.0], surface: table3}
-  obj10: {box: [0.035, 0.0375, 0.05], at: [-0.5625, -1.6875, 0.0], surface: table3}
-  obj13: {box: [0.035, 0.0375, 0.05], at: [-0.1875, -1.6875, 0.0], surface: table3}
-  obj12: {box: [0.035, 0.0375, 0.05], at: [-0.3125, -1.6875, 0.0], surface: table3}
-  obj15: {box: [0.035, 0.0375, 0.05], at: [0.0625, -1.6875, 0.0], surface: table3}
-  obj14: {box: [0.035, 0.0375, 0.05], at: [-0.0625, -1.6875, 0.0], surface: table3}
-  obj17: {box: [0.035, 0.0375, 0.05], at: [0.3125, -1.6875, 0.0], surface: table3}
-  obj16: {box: [0.035, 0.0375, 0.05], at: [0.1875, -1.6875, 0.0], surface: table3}
+  objtarget: {box: [0.035, 0.035, 0.05], at: [1.6875, 0.0, 0.0], surface: table1}
+  obj20: {box: [0.035, 0.035, 0.05], at: [0.6875, -1.6875, 0.0], surface: table3}
+  obj21: {box: [0.035, 0.035, 0.05], at: [0.8125, -1.6875, 0.0], surface: table3}
+  obj22: {box: [0.035, 0.035, 0.05], at: [0.9375, -1.6875, 0.0], surface: table3}
+  obj23: {box: [0.035, 0.035, 0.05], at: [1.0625, -1.6875, 0.0], surface: table3}
+  obj24: {box: [0.035, 0.035, 0.05], at: [1.1875, -1.6875, 0.0], surface: table3}
+  obj25: {box: [0.035, 0.035, 0.05], at: [1.3125, -1.6875, 0.0], surface: table3}
+  obj26: {box: [0.035, 0.035, 0.05], at: [1.4375, -1.6875, 0.0], surface: table3}
+  obj28: {box: [0.035, 0.035, 0.05], at: [1.6875, -1.6875, 0.0], surface: table3}
+  objblock2: {box: [0.035, 0.035, 0.05], at: [1.5625, -0.0625, 0.0], surface: table1}
+  objblock1: {box: [0.035, 0.035, 0.05], at: [1.5625, 0.0625, 0.0], surface: table1}
+  obj1: {box: [0.035, 0.035, 0.05], at: [-1.6875, -1.6875, 0.0], surface: table3}
+  obj3: {box: [0.035, 0.035, 0.05], at: [-1.4375, -1.6875, 0.0], surface: table3}
+  obj2: {box: [0.035, 0.035, 0.05], at: [-1.5625, -1.6875, 0.0], surface: table3}
+  obj5: {box: [0.035, 0.035, 0.05], at: [-1.1875, -1.6875, 0.0], surface: table3}
+  obj4: {box: [0.035, 0.035, 0.05], at: [-1.3125, -1.6875, 0.0], surface: table3}
+  obj7: {box: [0.035, 0.035, 0.05], at: [-0.9375, -1.6875, 0.0], surface: table3}
+  obj6: {box: [0.035, 0.035, 0.05], at: [-1.0625, -1.6875, 0.0], surface: table3}
+  obj9: {box: [0.035, 0.035, 0.05], at: [-0.6875, -1.6875, 0.0], surface: table3}
+  obj8: {box: [0.035, 0.035, 0.05], at: [-0.8125, -1.6875, 0.0], surface: table3}
+  obj27: {box: [0.035, 0.035, 0.05], at: [1.5625, -1.6875, 0.0], surface: table3}
+  obj19: {box: [0.035, 0.035, 0.05], at: [0.5625, -1.6875, 0.0], surface: table3}
+  obj18: {box: [0.035, 0.035, 0.05], at: [0.4375, -1.6875, 0.0], surface: table3}
+  obj11: {box: [0.035, 0.035, 0.05], at: [-0.4375, -1.6875, 0.0], surface: table3}
+  obj10: {box: [0.035, 0.035, 0.05], at: [-0.5625, -1.6875, 0.0], surface: table3}
+  obj13: {box: [0.035, 0.035, 0.05], at: [-0.1875, -1.6875, 0.0], surface: table3}
+  obj12: {box: [0.035, 0.035, 0.05], at: [-0.3125, -1.6875, 0.0], surface: table3}
+  obj15: {box: [0.035, 0.035, 0.05], at: [0.0625, -1.6875, 0.0], surface: table3}
+  obj14: {box: [0.035, 0.035, 0.05], at: [-0.0625, -1.6875, 0.0], surface: table3}
+  obj17: {box: [0.035, 0.035, 0.05], at: [0.3125, -1.6875, 0.0], surface: table3}
+  obj16: {box: [0.035, 0.035, 0.05], at: [0.1875, -1.6875, 0.0], surface: table3}
 goal:
   regions:
     objtarget: goal

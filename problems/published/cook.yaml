@@ -2,14 +2,15 @@
 # by `tampbench import pybullet-planning`. The robot is tampbench's (a holonomic base with two
 # Panda arms, side grasps) standing where the file's PR2 stands.
 # Approximations:
-#   - `obja1` narrowed from 8.2 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `objb1` narrowed from 9.4 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `obje` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `objd` narrowed from 8.2 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `objg` narrowed from 8.8 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `objf` narrowed from 10.6 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `obji` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `objh` narrowed from 8.2 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
+#   - `obja1` narrowed from 8.2 x 8.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obja2` narrowed from 7.5 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `objb2` narrowed from 7.5 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `objb1` narrowed from 9.4 x 9.4 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obje` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `objd` narrowed from 8.2 x 8.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `objg` narrowed from 8.8 x 8.8 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obji` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `objh` narrowed from 8.2 x 8.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 #   - names lowercased (and other characters made `_`) for PDDL
 domain: tabletop-v0
 name: cook  # the family's name: a report plots its files against their number of objects
@@ -20,14 +21,15 @@ source:
   licence: MIT (Copyright (c) 2019 Caelan Garrett)
   sha256: df8bd775e3ad161d1fc34f6885b052174d64be90d1881fb50a6f3b80c61386a5
 approximations:
-  - "`obja1` narrowed from 8.2 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`objb1` narrowed from 9.4 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`obje` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`objd` narrowed from 8.2 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`objg` narrowed from 8.8 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`objf` narrowed from 10.6 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`obji` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`objh` narrowed from 8.2 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
+  - "`obja1` narrowed from 8.2 x 8.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obja2` narrowed from 7.5 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`objb2` narrowed from 7.5 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`objb1` narrowed from 9.4 x 9.4 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obje` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`objd` narrowed from 8.2 x 8.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`objg` narrowed from 8.8 x 8.8 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obji` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`objh` narrowed from 8.2 x 8.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
   - "names lowercased (and other characters made `_`) for PDDL"
 robot_start: [0.0, 0.0, 0.0]  # base x, y, yaw (m, m, rad)
 surfaces:  # table tops: centre x, y, sides along x and y, top height (m)
@@ -78,16 +80,16 @@ obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h,
     boxes:
       - [0.1875, 0.0375, 0.125, -1.4375, -0.25, 0.875, 0.0]
 objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x, y, yaw]
-  obja1: {box: [0.035, 0.04106, 0.05], at: [-1.3625, -0.4625, 3.14159], surface: table4}
-  obja2: {box: [0.0375, 0.025, 0.05], at: [-1.4, 0.0875, 1.5908], surface: table4}
-  objb2: {box: [0.0375, 0.025, 0.05], at: [-1.4375, -0.0625, 1.9708], surface: table4}
-  objb1: {box: [0.035, 0.04691, 0.05], at: [-1.4125, -0.5875, 1.5708], surface: table4}
-  obje: {box: [0.035, 0.0375, 0.05], at: [-1.3375, -0.15, 0.0], surface: table4}
-  objd: {box: [0.035, 0.04106, 0.05], at: [-1.3125, 0.0, 3.14159], surface: table4}
-  objg: {box: [0.035, 0.0442, 0.05], at: [-1.4375, -0.35, 3.14159], surface: table4}
-  objf: {box: [0.035, 0.05303, 0.05], at: [-1.3125, -0.5625, -3.14159], surface: table4}
-  obji: {box: [0.035, 0.0375, 0.05], at: [-1.375, 0.625, 0.0], surface: table4}
-  objh: {box: [0.035, 0.04106, 0.05], at: [-1.4375, 0.4375, 3.14159], surface: table4}
+  obja1: {box: [0.035, 0.035, 0.05], at: [-1.3625, -0.4625, 3.14159], surface: table4}
+  obja2: {box: [0.035, 0.025, 0.05], at: [-1.4, 0.0875, 1.5908], surface: table4}
+  objb2: {box: [0.035, 0.025, 0.05], at: [-1.4375, -0.0625, 1.9708], surface: table4}
+  objb1: {box: [0.035, 0.035, 0.05], at: [-1.4125, -0.5875, 1.5708], surface: table4}
+  obje: {box: [0.035, 0.035, 0.05], at: [-1.3375, -0.15, 0.0], surface: table4}
+  objd: {box: [0.035, 0.035, 0.05], at: [-1.3125, 0.0, 3.14159], surface: table4}
+  objg: {box: [0.035, 0.035, 0.05], at: [-1.4375, -0.35, 3.14159], surface: table4}
+  objf: {box: [0.05303, 0.05303, 0.05], at: [-1.3125, -0.5625, -3.14159], surface: table4}
+  obji: {box: [0.035, 0.035, 0.05], at: [-1.375, 0.625, 0.0], surface: table4}
+  objh: {box: [0.035, 0.035, 0.05], at: [-1.4375, 0.4375, 3.14159], surface: table4}
 goal:
   regions:
     obja1: plate

@@ -10,8 +10,8 @@
 #   - `chair2`: a mesh that is not shipped, replaced by its bounding box
 #   - `washer`: a mesh that is not shipped, replaced by its bounding box
 #   - `microwave`: a mesh that is not shipped, replaced by its bounding box
-#   - `green1` narrowed from 10.0 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `green2` narrowed from 10.0 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
+#   - `green1` narrowed from 10.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `green2` narrowed from 10.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 domain: tabletop-v0
 name: dinner  # the family's name: a report plots its files against their number of objects
 source:
@@ -29,8 +29,8 @@ approximations:
   - "`chair2`: a mesh that is not shipped, replaced by its bounding box"
   - "`washer`: a mesh that is not shipped, replaced by its bounding box"
   - "`microwave`: a mesh that is not shipped, replaced by its bounding box"
-  - "`green1` narrowed from 10.0 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`green2` narrowed from 10.0 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
+  - "`green1` narrowed from 10.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`green2` narrowed from 10.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
 robot_start: [0.0, 0.0, 0.0]  # base x, y, yaw (m, m, rad)
 surfaces:  # table tops: centre x, y, sides along x and y, top height (m)
   table1: {center: [1.75, 0.0], size: [0.8, 1.2], height: 0.69997}
@@ -91,8 +91,8 @@ objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x,
   blue1: {box: [0.035, 0.035, 0.1], at: [1.6, -0.1, 1.0472], surface: table1}
   blue2: {box: [0.035, 0.035, 0.1], at: [1.5, 0.15, 0.5236], surface: table1}
   cyan2: {box: [0.035, 0.035, 0.1], at: [1.7, 0.0, 0.7854], surface: table1}
-  green1: {box: [0.035, 0.05, 0.05], at: [-1.7, 1.8, 0.0], surface: shelves}
-  green2: {box: [0.035, 0.05, 0.05], at: [-1.3, 1.8, 0.0], surface: shelves}
+  green1: {box: [0.035, 0.035, 0.05], at: [-1.7, 1.8, 0.0], surface: shelves}
+  green2: {box: [0.035, 0.035, 0.05], at: [-1.3, 1.8, 0.0], surface: shelves}
   pink1: {box: [0.035, 0.035, 0.035], at: [-1.7, 1.7, 0.0], surface: shelves}
   pink2: {box: [0.035, 0.035, 0.035], at: [-1.3, 1.7, 0.0], surface: shelves}
   pink3: {box: [0.035, 0.035, 0.035], at: [-1.8, 1.8, 0.0], surface: shelves}

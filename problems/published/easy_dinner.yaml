@@ -10,7 +10,7 @@
 #   - `chair2`: a mesh that is not shipped, replaced by its bounding box
 #   - `washer`: a mesh that is not shipped, replaced by its bounding box
 #   - `microwave`: a mesh that is not shipped, replaced by its bounding box
-#   - `green1` narrowed from 10.0 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
+#   - `green1` narrowed from 10.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 domain: tabletop-v0
 name: easy_dinner  # the family's name: a report plots its files against their number of objects
 source:
@@ -28,7 +28,7 @@ approximations:
   - "`chair2`: a mesh that is not shipped, replaced by its bounding box"
   - "`washer`: a mesh that is not shipped, replaced by its bounding box"
   - "`microwave`: a mesh that is not shipped, replaced by its bounding box"
-  - "`green1` narrowed from 10.0 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
+  - "`green1` narrowed from 10.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
 robot_start: [0.0, 0.0, 0.0]  # base x, y, yaw (m, m, rad)
 surfaces:  # table tops: centre x, y, sides along x and y, top height (m)
   table1: {center: [1.75, 0.0], size: [0.8, 1.2], height: 0.69997}
@@ -86,7 +86,7 @@ obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h,
       - [0.3025, 0.1935, 0.1775, 0.5, 1.77, 0.8975, 0.0]
 objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x, y, yaw]
   cyan2: {box: [0.035, 0.035, 0.1], at: [1.7, 0.0, 0.7854], surface: table1}
-  green1: {box: [0.035, 0.05, 0.05], at: [-1.7, 1.8, 0.0], surface: shelves}
+  green1: {box: [0.035, 0.035, 0.05], at: [-1.7, 1.8, 0.0], surface: shelves}
 goal:
   regions:
     green1: plate1

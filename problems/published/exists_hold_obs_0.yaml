@@ -3,6 +3,9 @@
 # Panda arms, side grasps) standing where the file's PR2 stands.
 # Approximations:
 #   - `floor`: its floor slab left out (the robot stands on z = 0)
+#   - `green1` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red1` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `green2` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 #   - `table2` is a surface: `green2` stands on it
 domain: tabletop-v0
 name: exists_hold_obs  # the family's name: a report plots its files against their number of objects
@@ -14,6 +17,9 @@ source:
   sha256: e16fc8e6e15d5ec47dd7c7c9c07f601cf1aa5056be3bf0d8a249ab6377d1aa60
 approximations:
   - "`floor`: its floor slab left out (the robot stands on z = 0)"
+  - "`green1` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red1` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`green2` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
   - "`table2` is a surface: `green2` stands on it"
 robot_start: [-0.5, 1.75, 3.14159]  # base x, y, yaw (m, m, rad)
 surfaces:  # table tops: centre x, y, sides along x and y, top height (m)
@@ -53,9 +59,9 @@ obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h,
       - [0.027, 0.71, 3.78, 2.27, 0.3629, 0.0]
       - [0.027, 0.71, 4.22, 2.27, 0.3629, 0.0]
 objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x, y, yaw]
-  green1: {box: [0.0355, 0.025, 0.075], at: [-2.2, 1.75, 0.0], surface: table1}
-  red1: {box: [0.0355, 0.025, 0.075], at: [-2.1, 1.75, 0.0], surface: table1}
-  green2: {box: [0.0355, 0.025, 0.075], at: [0.3, 1.75, 0.0], surface: table2}
+  green1: {box: [0.035, 0.025, 0.075], at: [-2.2, 1.75, 0.0], surface: table1}
+  red1: {box: [0.035, 0.025, 0.075], at: [-2.1, 1.75, 0.0], surface: table1}
+  green2: {box: [0.035, 0.025, 0.075], at: [0.3, 1.75, 0.0], surface: table2}
 goal:
   regions: {}
   holding: {class: green, objects: [green1, green2]}  # any one of them

@@ -3,7 +3,11 @@
 # Panda arms, side grasps) standing where the file's PR2 stands.
 # Approximations:
 #   - `floor`: its floor slab left out (the robot stands on z = 0)
+#   - `green1` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red1` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `green2` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 #   - `table2` is a surface: `green2` stands on it
+#   - `green3` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 #   - `table3` is a surface: `green3` stands on it
 domain: tabletop-v0
 name: exists_hold_obs  # the family's name: a report plots its files against their number of objects
@@ -15,7 +19,11 @@ source:
   sha256: 4e63162ca6399e15cb77f3c2ba22c55701c94f4a778dd51ce21c92adbae201ea
 approximations:
   - "`floor`: its floor slab left out (the robot stands on z = 0)"
+  - "`green1` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red1` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`green2` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
   - "`table2` is a surface: `green2` stands on it"
+  - "`green3` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
   - "`table3` is a surface: `green3` stands on it"
 robot_start: [-0.5, 1.75, 3.14159]  # base x, y, yaw (m, m, rad)
 surfaces:  # table tops: centre x, y, sides along x and y, top height (m)
@@ -56,10 +64,10 @@ obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h,
       - [0.027, 0.71, 3.78, 2.27, 0.3629, 0.0]
       - [0.027, 0.71, 4.22, 2.27, 0.3629, 0.0]
 objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x, y, yaw]
-  green1: {box: [0.0355, 0.025, 0.075], at: [-2.2, 1.75, 0.0], surface: table1}
-  red1: {box: [0.0355, 0.025, 0.075], at: [-2.1, 1.75, 0.0], surface: table1}
-  green2: {box: [0.0355, 0.025, 0.075], at: [0.3, 1.75, 0.0], surface: table2}
-  green3: {box: [0.0355, 0.025, 0.075], at: [3.89475, 1.53847, 1.74417], surface: table3}
+  green1: {box: [0.035, 0.025, 0.075], at: [-2.2, 1.75, 0.0], surface: table1}
+  red1: {box: [0.035, 0.025, 0.075], at: [-2.1, 1.75, 0.0], surface: table1}
+  green2: {box: [0.035, 0.025, 0.075], at: [0.3, 1.75, 0.0], surface: table2}
+  green3: {box: [0.035, 0.025, 0.075], at: [3.89475, 1.53847, 1.74417], surface: table3}
 goal:
   regions: {}
   holding: {class: green, objects: [green1, green2, green3]}  # any one of them

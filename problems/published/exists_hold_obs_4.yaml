@@ -3,8 +3,15 @@
 # Panda arms, side grasps) standing where the file's PR2 stands.
 # Approximations:
 #   - `floor`: its floor slab left out (the robot stands on z = 0)
+#   - `green1` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red1` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `green2` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 #   - `table2` is a surface: `green2` stands on it
+#   - `green3` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 #   - `table3` is a surface: `green3` stands on it
+#   - `green4` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `green5` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `green6` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 domain: tabletop-v0
 name: exists_hold_obs  # the family's name: a report plots its files against their number of objects
 source:
@@ -15,8 +22,15 @@ source:
   sha256: 8b63740d227da5e42812c3595af9f03ed9c769657a8efb82642fbc82f6539a17
 approximations:
   - "`floor`: its floor slab left out (the robot stands on z = 0)"
+  - "`green1` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red1` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`green2` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
   - "`table2` is a surface: `green2` stands on it"
+  - "`green3` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
   - "`table3` is a surface: `green3` stands on it"
+  - "`green4` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`green5` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`green6` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
 robot_start: [-0.5, 1.75, 3.14159]  # base x, y, yaw (m, m, rad)
 surfaces:  # table tops: centre x, y, sides along x and y, top height (m)
   table1: {center: [-2, 1.75], size: [0.6, 1.2], height: 0.7479}
@@ -56,13 +70,13 @@ obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h,
       - [0.027, 0.71, 3.78, 2.27, 0.3629, 0.0]
       - [0.027, 0.71, 4.22, 2.27, 0.3629, 0.0]
 objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x, y, yaw]
-  green1: {box: [0.0355, 0.025, 0.075], at: [-2.2, 1.75, 0.0], surface: table1}
-  red1: {box: [0.0355, 0.025, 0.075], at: [-2.1, 1.75, 0.0], surface: table1}
-  green2: {box: [0.0355, 0.025, 0.075], at: [0.3, 1.75, 0.0], surface: table2}
-  green3: {box: [0.0355, 0.025, 0.075], at: [4.03959, 2.22127, 2.80281], surface: table3}
-  green4: {box: [0.0355, 0.025, 0.075], at: [4.11893, 1.68791, -0.37425], surface: table3}
-  green5: {box: [0.0355, 0.025, 0.075], at: [4.19464, 1.43893, -2.08227], surface: table3}
-  green6: {box: [0.0355, 0.025, 0.075], at: [3.84289, 2.14191, 0.11305], surface: table3}
+  green1: {box: [0.035, 0.025, 0.075], at: [-2.2, 1.75, 0.0], surface: table1}
+  red1: {box: [0.035, 0.025, 0.075], at: [-2.1, 1.75, 0.0], surface: table1}
+  green2: {box: [0.035, 0.025, 0.075], at: [0.3, 1.75, 0.0], surface: table2}
+  green3: {box: [0.035, 0.025, 0.075], at: [4.03959, 2.22127, 2.80281], surface: table3}
+  green4: {box: [0.035, 0.025, 0.075], at: [4.11893, 1.68791, -0.37425], surface: table3}
+  green5: {box: [0.035, 0.025, 0.075], at: [4.19464, 1.43893, -2.08227], surface: table3}
+  green6: {box: [0.035, 0.025, 0.075], at: [3.84289, 2.14191, 0.11305], surface: table3}
 goal:
   regions: {}
   holding: {class: green, objects: [green1, green2, green3, green4, green5, green6]}  # any one of them

@@ -2,7 +2,8 @@
 # by `tampbench import pybullet-planning`. The robot is tampbench's (a holonomic base with two
 # Panda arms, side grasps) standing where the file's PR2 stands.
 # Approximations:
-#   - `objb` narrowed from 10.0 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
+#   - `obja` narrowed from 7.5 x 6.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `objb` narrowed from 10.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 #   - names lowercased (and other characters made `_`) for PDDL
 domain: tabletop-v0
 name: move  # the family's name: a report plots its files against their number of objects
@@ -13,7 +14,8 @@ source:
   licence: MIT (Copyright (c) 2019 Caelan Garrett)
   sha256: 2900b45c341afd7a108207261a46aee0e6bd09b683b02170dc54ef1a6e2ddff1
 approximations:
-  - "`objb` narrowed from 10.0 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
+  - "`obja` narrowed from 7.5 x 6.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`objb` narrowed from 10.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
   - "names lowercased (and other characters made `_`) for PDDL"
 robot_start: [0.0, 0.0, 0.0]  # base x, y, yaw (m, m, rad)
 surfaces:  # table tops: centre x, y, sides along x and y, top height (m)
@@ -46,8 +48,8 @@ obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h,
     boxes:
       - [0.1875, 0.03125, 0.125, 1.0625, -0.1875, 0.875, 0.0]
 objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x, y, yaw]
-  obja: {box: [0.0375, 0.03125, 0.05], at: [0.9125, -0.4375, 1.5708], surface: table1}
-  objb: {box: [0.035, 0.05, 0.05], at: [1.025, -0.375, 0.0], surface: table1}
+  obja: {box: [0.035, 0.03125, 0.05], at: [0.9125, -0.4375, 1.5708], surface: table1}
+  objb: {box: [0.035, 0.035, 0.05], at: [1.025, -0.375, 0.0], surface: table1}
 goal:
   regions:
     objb: left

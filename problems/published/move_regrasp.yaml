@@ -3,6 +3,8 @@
 # Panda arms, side grasps) standing where the file's PR2 stands.
 # Approximations:
 #   - `floorwalls`: its floor slab left out (the robot stands on z = 0)
+#   - `green` narrowed from 3.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `blue` narrowed from 3.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 domain: tabletop-v0
 name: move_regrasp  # the family's name: a report plots its files against their number of objects
 source:
@@ -13,6 +15,8 @@ source:
   sha256: b3a9ddb7dca3dc227207522881ae380bc5bb93707441bae8d8f509b0c1f5dd30
 approximations:
   - "`floorwalls`: its floor slab left out (the robot stands on z = 0)"
+  - "`green` narrowed from 3.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`blue` narrowed from 3.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
 robot_start: [0.0, 0.0, 0.0]  # base x, y, yaw (m, m, rad)
 surfaces:  # table tops: centre x, y, sides along x and y, top height (m)
   table1: {center: [1.75, 0.0], size: [0.61, 1.503], height: 0.7679}
@@ -60,8 +64,8 @@ obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h,
     boxes:
       - [0.025, 0.15, 0.15, 1.825, -0.25, 0.9189, 0.0]
 objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x, y, yaw]
-  green: {box: [0.015, 0.05, 0.1], at: [1.55, 0.25, 0.0], surface: table1}
-  blue: {box: [0.015, 0.05, 0.1], at: [1.5, 0.25, 0.0], surface: table1}
+  green: {box: [0.015, 0.035, 0.1], at: [1.55, 0.25, 0.0], surface: table1}
+  blue: {box: [0.015, 0.035, 0.1], at: [1.5, 0.25, 0.0], surface: table1}
 goal:
   regions: {}
   poses:  # the object's centre x, y and its yaw at the end (m, m, rad)

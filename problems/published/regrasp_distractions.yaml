@@ -2,11 +2,17 @@
 # by `tampbench import pybullet-planning`. The robot is tampbench's (a holonomic base with two
 # Panda arms, side grasps) standing where the file's PR2 stands.
 # Approximations:
-#   - `sided` narrowed from 8.2 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `sideb` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `obje` narrowed from 7.9 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `objg` narrowed from 10.0 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `objc` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
+#   - `sided` narrowed from 8.2 x 8.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `sideb` narrowed from 12.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `sidea` narrowed from 7.5 x 6.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obja` narrowed from 7.5 x 6.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `objb` narrowed from 7.5 x 6.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obje` narrowed from 7.9 x 7.9 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `objd` narrowed from 7.5 x 6.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `objg` narrowed from 20.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `objf` narrowed from 7.5 x 6.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `objh` narrowed from 7.5 x 6.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `objc` narrowed from 12.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 #   - names lowercased (and other characters made `_`) for PDDL
 domain: tabletop-v0
 name: regrasp_distractions  # the family's name: a report plots its files against their number of objects
@@ -17,11 +23,17 @@ source:
   licence: MIT (Copyright (c) 2019 Caelan Garrett)
   sha256: 7eb659c2bd69784b78a2ca72bb46cc2f5ec7a3296eda388f69d5856596933380
 approximations:
-  - "`sided` narrowed from 8.2 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`sideb` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`obje` narrowed from 7.9 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`objg` narrowed from 10.0 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`objc` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
+  - "`sided` narrowed from 8.2 x 8.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`sideb` narrowed from 12.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`sidea` narrowed from 7.5 x 6.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obja` narrowed from 7.5 x 6.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`objb` narrowed from 7.5 x 6.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obje` narrowed from 7.9 x 7.9 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`objd` narrowed from 7.5 x 6.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`objg` narrowed from 20.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`objf` narrowed from 7.5 x 6.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`objh` narrowed from 7.5 x 6.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`objc` narrowed from 12.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
   - "names lowercased (and other characters made `_`) for PDDL"
 robot_start: [0.0, 0.0, 0.0]  # base x, y, yaw (m, m, rad)
 surfaces:  # table tops: centre x, y, sides along x and y, top height (m)
@@ -62,17 +74,17 @@ obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h,
     boxes:
       - [0.1875, 0.03125, 0.125, 1.0625, -0.1875, 0.875, 0.0]
 objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x, y, yaw]
-  sided: {box: [0.035, 0.04106, 0.05], at: [-0.4375, -1.4375, 1.5708], surface: table2}
+  sided: {box: [0.035, 0.035, 0.05], at: [-0.4375, -1.4375, 1.5708], surface: table2}
   sideb: {box: [0.0625, 0.035, 0.05], at: [-0.8125, -1.5625, -3.04159], surface: table2}
   sidec: {box: [0.1, 0.025, 0.05], at: [-0.3125, -1.35, 2.24159], surface: table2}
-  sidea: {box: [0.0375, 0.03125, 0.05], at: [0.1875, -1.5, -2.94159], surface: table2}
-  obja: {box: [0.0375, 0.03125, 0.05], at: [0.9375, 0.0, 0.0], surface: table1}
-  objb: {box: [0.0375, 0.03125, 0.05], at: [1.0625, 0.0, 0.0], surface: table1}
-  obje: {box: [0.035, 0.03933, 0.05], at: [1.075, -0.575, 3.14159], surface: table1}
-  objd: {box: [0.0375, 0.03125, 0.05], at: [1.1875, -0.375, 0.0], surface: table1}
+  sidea: {box: [0.035, 0.03125, 0.05], at: [0.1875, -1.5, -2.94159], surface: table2}
+  obja: {box: [0.035, 0.03125, 0.05], at: [0.9375, 0.0, 0.0], surface: table1}
+  objb: {box: [0.035, 0.03125, 0.05], at: [1.0625, 0.0, 0.0], surface: table1}
+  obje: {box: [0.035, 0.035, 0.05], at: [1.075, -0.575, 3.14159], surface: table1}
+  objd: {box: [0.035, 0.03125, 0.05], at: [1.1875, -0.375, 0.0], surface: table1}
   objg: {box: [0.1, 0.035, 0.05], at: [1.025, -0.4125, -3.04159], surface: table1}
-  objf: {box: [0.0375, 0.03125, 0.05], at: [1.15, -0.275, -2.44159], surface: table1}
-  objh: {box: [0.0375, 0.03125, 0.05], at: [0.9375, 0.5625, -2.94159], surface: table1}
+  objf: {box: [0.035, 0.03125, 0.05], at: [1.15, -0.275, -2.44159], surface: table1}
+  objh: {box: [0.035, 0.03125, 0.05], at: [0.9375, 0.5625, -2.94159], surface: table1}
   objc: {box: [0.0625, 0.035, 0.05], at: [1.1625, 0.3125, 1.6708], surface: table1}
 goal:
   regions:

@@ -3,6 +3,8 @@
 # Panda arms, side grasps) standing where the file's PR2 stands.
 # Approximations:
 #   - `floorwalls`: its floor slab left out (the robot stands on z = 0)
+#   - `blue0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `green0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 domain: tabletop-v0
 name: sink_stove  # the family's name: a report plots its files against their number of objects
 source:
@@ -13,6 +15,8 @@ source:
   sha256: 2ef464529db31a34d94a99e5b983873454e490e2746bedd6f7db1e9384c3fa93
 approximations:
   - "`floorwalls`: its floor slab left out (the robot stands on z = 0)"
+  - "`blue0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`green0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
 robot_start: [0.0, 0.0, 0.0]  # base x, y, yaw (m, m, rad)
 surfaces:  # table tops: centre x, y, sides along x and y, top height (m)
   table1: {center: [2, 0.0], size: [0.61, 1.503], height: 0.77}
@@ -40,8 +44,8 @@ obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h,
     boxes:
       - [0.3, 0.3, 0.4, 0.5, 2, 0.4, 0.0]
 objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x, y, yaw]
-  blue0: {box: [0.0355, 0.025, 0.075], at: [1.93538, 0.07237, -2.09793], surface: table1}
-  green0: {box: [0.0355, 0.025, 0.075], at: [-2.04613, 0.65671, 1.08997], surface: table2}
+  blue0: {box: [0.035, 0.025, 0.075], at: [1.93538, 0.07237, -2.09793], surface: table1}
+  green0: {box: [0.035, 0.025, 0.075], at: [-2.04613, 0.65671, 1.08997], surface: table2}
 goal:
   regions: {}
   poses:  # the object's centre x, y and its yaw at the end (m, m, rad)

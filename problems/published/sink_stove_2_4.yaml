@@ -3,6 +3,12 @@
 # Panda arms, side grasps) standing where the file's PR2 stands.
 # Approximations:
 #   - `floorwalls`: its floor slab left out (the robot stands on z = 0)
+#   - `blue0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `green0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red1` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red2` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red3` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 domain: tabletop-v0
 name: sink_stove  # the family's name: a report plots its files against their number of objects
 source:
@@ -13,6 +19,12 @@ source:
   sha256: 087e3cb00b347d952ee3953aaab5ddd03678cacaad980df54ae5ba23198a1e1a
 approximations:
   - "`floorwalls`: its floor slab left out (the robot stands on z = 0)"
+  - "`blue0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`green0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red1` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red2` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red3` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
 robot_start: [0.0, 0.0, 0.0]  # base x, y, yaw (m, m, rad)
 surfaces:  # table tops: centre x, y, sides along x and y, top height (m)
   table1: {center: [2, 0.0], size: [0.61, 1.503], height: 0.77}
@@ -40,12 +52,12 @@ obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h,
     boxes:
       - [0.3, 0.3, 0.4, 0.5, 2, 0.4, 0.0]
 objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x, y, yaw]
-  blue0: {box: [0.0355, 0.025, 0.075], at: [2.13029, -0.30016, 1.51427], surface: table1}
-  green0: {box: [0.0355, 0.025, 0.075], at: [-1.87841, -0.15395, 2.07663], surface: table2}
-  red0: {box: [0.0355, 0.025, 0.075], at: [-0.7349, 2.12261, 2.99681], surface: sink1}
-  red1: {box: [0.0355, 0.025, 0.075], at: [-0.31789, 1.76953, -1.43234], surface: sink1}
-  red2: {box: [0.0355, 0.025, 0.075], at: [-0.53609, 1.7486, -1.40014], surface: sink1}
-  red3: {box: [0.0355, 0.025, 0.075], at: [-0.69441, 1.9191, 2.91371], surface: sink1}
+  blue0: {box: [0.035, 0.025, 0.075], at: [2.13029, -0.30016, 1.51427], surface: table1}
+  green0: {box: [0.035, 0.025, 0.075], at: [-1.87841, -0.15395, 2.07663], surface: table2}
+  red0: {box: [0.035, 0.025, 0.075], at: [-0.7349, 2.12261, 2.99681], surface: sink1}
+  red1: {box: [0.035, 0.025, 0.075], at: [-0.31789, 1.76953, -1.43234], surface: sink1}
+  red2: {box: [0.035, 0.025, 0.075], at: [-0.53609, 1.7486, -1.40014], surface: sink1}
+  red3: {box: [0.035, 0.025, 0.075], at: [-0.69441, 1.9191, 2.91371], surface: sink1}
 goal:
   regions: {}
   poses:  # the object's centre x, y and its yaw at the end (m, m, rad)

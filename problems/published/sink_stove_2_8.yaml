@@ -3,6 +3,16 @@
 # Panda arms, side grasps) standing where the file's PR2 stands.
 # Approximations:
 #   - `floorwalls`: its floor slab left out (the robot stands on z = 0)
+#   - `blue0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `green0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red1` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red2` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red3` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red4` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red5` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red6` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red7` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 domain: tabletop-v0
 name: sink_stove  # the family's name: a report plots its files against their number of objects
 source:
@@ -13,6 +23,16 @@ source:
   sha256: 656ea58287226d602a43a5d8621e015131e93689a505f7f67c0c4c1129b5ec9a
 approximations:
   - "`floorwalls`: its floor slab left out (the robot stands on z = 0)"
+  - "`blue0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`green0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red1` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red2` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red3` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red4` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red5` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red6` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red7` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
 robot_start: [0.0, 0.0, 0.0]  # base x, y, yaw (m, m, rad)
 surfaces:  # table tops: centre x, y, sides along x and y, top height (m)
   table1: {center: [2, 0.0], size: [0.61, 1.503], height: 0.77}
@@ -40,16 +60,16 @@ obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h,
     boxes:
       - [0.3, 0.3, 0.4, 0.5, 2, 0.4, 0.0]
 objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x, y, yaw]
-  blue0: {box: [0.0355, 0.025, 0.075], at: [1.86696, 0.6479, 0.5356], surface: table1}
-  green0: {box: [0.0355, 0.025, 0.075], at: [-1.89079, 0.5786, 2.59003], surface: table2}
-  red0: {box: [0.0355, 0.025, 0.075], at: [-0.69772, 2.07928, -3.06962], surface: sink1}
-  red1: {box: [0.0355, 0.025, 0.075], at: [-0.30479, 2.00122, -2.07167], surface: sink1}
-  red2: {box: [0.0355, 0.025, 0.075], at: [-0.25308, 2.20296, 1.81906], surface: sink1}
-  red3: {box: [0.0355, 0.025, 0.075], at: [-0.51401, 2.23718, -2.22004], surface: sink1}
-  red4: {box: [0.0355, 0.025, 0.075], at: [-0.67313, 1.91334, -0.48314], surface: sink1}
-  red5: {box: [0.0355, 0.025, 0.075], at: [0.48733, 1.76581, 0.67983], surface: stove1}
-  red6: {box: [0.0355, 0.025, 0.075], at: [0.42831, 2.18648, 3.04863], surface: stove1}
-  red7: {box: [0.0355, 0.025, 0.075], at: [0.45197, 1.8857, -0.11025], surface: stove1}
+  blue0: {box: [0.035, 0.025, 0.075], at: [1.86696, 0.6479, 0.5356], surface: table1}
+  green0: {box: [0.035, 0.025, 0.075], at: [-1.89079, 0.5786, 2.59003], surface: table2}
+  red0: {box: [0.035, 0.025, 0.075], at: [-0.69772, 2.07928, -3.06962], surface: sink1}
+  red1: {box: [0.035, 0.025, 0.075], at: [-0.30479, 2.00122, -2.07167], surface: sink1}
+  red2: {box: [0.035, 0.025, 0.075], at: [-0.25308, 2.20296, 1.81906], surface: sink1}
+  red3: {box: [0.035, 0.025, 0.075], at: [-0.51401, 2.23718, -2.22004], surface: sink1}
+  red4: {box: [0.035, 0.025, 0.075], at: [-0.67313, 1.91334, -0.48314], surface: sink1}
+  red5: {box: [0.035, 0.025, 0.075], at: [0.48733, 1.76581, 0.67983], surface: stove1}
+  red6: {box: [0.035, 0.025, 0.075], at: [0.42831, 2.18648, 3.04863], surface: stove1}
+  red7: {box: [0.035, 0.025, 0.075], at: [0.45197, 1.8857, -0.11025], surface: stove1}
 goal:
   regions: {}
   poses:  # the object's centre x, y and its yaw at the end (m, m, rad)

@@ -3,6 +3,10 @@
 # Panda arms, side grasps) standing where the file's PR2 stands.
 # Approximations:
 #   - `floorwalls`: its floor slab left out (the robot stands on z = 0)
+#   - `blue0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `blue1` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `green0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `green1` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 domain: tabletop-v0
 name: sink_stove  # the family's name: a report plots its files against their number of objects
 source:
@@ -13,6 +17,10 @@ source:
   sha256: 1fc871cf4da9b55765c87ae369e7d269fe478b048a6078fc94e362664e07d72d
 approximations:
   - "`floorwalls`: its floor slab left out (the robot stands on z = 0)"
+  - "`blue0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`blue1` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`green0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`green1` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
 robot_start: [0.0, 0.0, 0.0]  # base x, y, yaw (m, m, rad)
 surfaces:  # table tops: centre x, y, sides along x and y, top height (m)
   table1: {center: [2, 0.0], size: [0.61, 1.503], height: 0.77}
@@ -40,10 +48,10 @@ obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h,
     boxes:
       - [0.3, 0.3, 0.4, 0.5, 2, 0.4, 0.0]
 objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x, y, yaw]
-  blue0: {box: [0.0355, 0.025, 0.075], at: [2.17296, -0.45261, -0.04555], surface: table1}
-  blue1: {box: [0.0355, 0.025, 0.075], at: [2.20493, 0.63108, -2.95074], surface: table1}
-  green0: {box: [0.0355, 0.025, 0.075], at: [-1.94871, -0.45614, -2.0028], surface: table2}
-  green1: {box: [0.0355, 0.025, 0.075], at: [-1.99884, -0.16658, -3.10207], surface: table2}
+  blue0: {box: [0.035, 0.025, 0.075], at: [2.17296, -0.45261, -0.04555], surface: table1}
+  blue1: {box: [0.035, 0.025, 0.075], at: [2.20493, 0.63108, -2.95074], surface: table1}
+  green0: {box: [0.035, 0.025, 0.075], at: [-1.94871, -0.45614, -2.0028], surface: table2}
+  green1: {box: [0.035, 0.025, 0.075], at: [-1.99884, -0.16658, -3.10207], surface: table2}
 goal:
   regions: {}
   poses:  # the object's centre x, y and its yaw at the end (m, m, rad)

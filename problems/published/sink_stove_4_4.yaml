@@ -3,6 +3,14 @@
 # Panda arms, side grasps) standing where the file's PR2 stands.
 # Approximations:
 #   - `floorwalls`: its floor slab left out (the robot stands on z = 0)
+#   - `blue0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `blue1` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `green0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `green1` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red1` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red2` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red3` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 domain: tabletop-v0
 name: sink_stove  # the family's name: a report plots its files against their number of objects
 source:
@@ -13,6 +21,14 @@ source:
   sha256: 3fc7a029c9c422b33f84856af8fa4d3b9dfa7bb541e111721ad4afd86d779d9b
 approximations:
   - "`floorwalls`: its floor slab left out (the robot stands on z = 0)"
+  - "`blue0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`blue1` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`green0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`green1` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red1` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red2` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red3` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
 robot_start: [0.0, 0.0, 0.0]  # base x, y, yaw (m, m, rad)
 surfaces:  # table tops: centre x, y, sides along x and y, top height (m)
   table1: {center: [2, 0.0], size: [0.61, 1.503], height: 0.77}
@@ -40,14 +56,14 @@ obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h,
     boxes:
       - [0.3, 0.3, 0.4, 0.5, 2, 0.4, 0.0]
 objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x, y, yaw]
-  blue0: {box: [0.0355, 0.025, 0.075], at: [2.25388, 0.1571, -0.37037], surface: table1}
-  blue1: {box: [0.0355, 0.025, 0.075], at: [2.01285, 0.09853, 2.51815], surface: table1}
-  green0: {box: [0.0355, 0.025, 0.075], at: [-2.21653, 0.51781, 0.509], surface: table2}
-  green1: {box: [0.0355, 0.025, 0.075], at: [-2.00285, 0.18072, -2.42985], surface: table2}
-  red0: {box: [0.0355, 0.025, 0.075], at: [-0.73826, 1.89264, 1.36313], surface: sink1}
-  red1: {box: [0.0355, 0.025, 0.075], at: [-0.51098, 1.80657, -1.07206], surface: sink1}
-  red2: {box: [0.0355, 0.025, 0.075], at: [-0.43653, 1.92192, 0.92156], surface: sink1}
-  red3: {box: [0.0355, 0.025, 0.075], at: [-0.63046, 2.03787, -1.08603], surface: sink1}
+  blue0: {box: [0.035, 0.025, 0.075], at: [2.25388, 0.1571, -0.37037], surface: table1}
+  blue1: {box: [0.035, 0.025, 0.075], at: [2.01285, 0.09853, 2.51815], surface: table1}
+  green0: {box: [0.035, 0.025, 0.075], at: [-2.21653, 0.51781, 0.509], surface: table2}
+  green1: {box: [0.035, 0.025, 0.075], at: [-2.00285, 0.18072, -2.42985], surface: table2}
+  red0: {box: [0.035, 0.025, 0.075], at: [-0.73826, 1.89264, 1.36313], surface: sink1}
+  red1: {box: [0.035, 0.025, 0.075], at: [-0.51098, 1.80657, -1.07206], surface: sink1}
+  red2: {box: [0.035, 0.025, 0.075], at: [-0.43653, 1.92192, 0.92156], surface: sink1}
+  red3: {box: [0.035, 0.025, 0.075], at: [-0.63046, 2.03787, -1.08603], surface: sink1}
 goal:
   regions: {}
   poses:  # the object's centre x, y and its yaw at the end (m, m, rad)

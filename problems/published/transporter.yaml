@@ -2,13 +2,13 @@
 # by `tampbench import pybullet-planning`. The robot is tampbench's (a holonomic base with two
 # Panda arms, side grasps) standing where the file's PR2 stands.
 # Approximations:
-#   - `objc` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `obja` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `objb` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `obje` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `objd` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `objg` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
-#   - `objf` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)
+#   - `objc` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obja` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `objb` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obje` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `objd` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `objg` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `objf` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 #   - names lowercased (and other characters made `_`) for PDDL
 domain: tabletop-v0
 name: transporter  # the family's name: a report plots its files against their number of objects
@@ -19,13 +19,13 @@ source:
   licence: MIT (Copyright (c) 2019 Caelan Garrett)
   sha256: 983a84d87dde8f19b086608e629c7ada527a06a737d31e91d22e0aa0200b9c59
 approximations:
-  - "`objc` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`obja` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`objb` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`obje` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`objd` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`objg` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
-  - "`objf` narrowed from 7.5 to 7.0 cm across its narrowest side, what the gripper closes on (the PR2's opens wider)"
+  - "`objc` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obja` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`objb` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obje` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`objd` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`objg` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`objf` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
   - "names lowercased (and other characters made `_`) for PDDL"
 robot_start: [0.0, 0.0, 0.0]  # base x, y, yaw (m, m, rad)
 surfaces:  # table tops: centre x, y, sides along x and y, top height (m)
@@ -83,13 +83,13 @@ obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h,
     boxes:
       - [0.0625, 0.0625, 0.375, -1.6875, 0.0, 0.375, 0.0]
 objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x, y, yaw]
-  objc: {box: [0.035, 0.0375, 0.05], at: [-1.6875, -1.6875, 0.0], surface: table4}
-  obja: {box: [0.035, 0.0375, 0.05], at: [1.6875, -1.6875, 0.0], surface: table3}
-  objb: {box: [0.035, 0.0375, 0.05], at: [0.0, -1.6875, 0.0], surface: table7}
-  obje: {box: [0.035, 0.0375, 0.05], at: [-1.6875, 1.6875, 0.0], surface: table2}
-  objd: {box: [0.035, 0.0375, 0.05], at: [-1.6875, 0.0, 0.0], surface: table5}
-  objg: {box: [0.035, 0.0375, 0.05], at: [1.6875, 1.6875, 0.0], surface: table1}
-  objf: {box: [0.035, 0.0375, 0.05], at: [0.0, 1.6875, 0.0], surface: table8}
+  objc: {box: [0.035, 0.035, 0.05], at: [-1.6875, -1.6875, 0.0], surface: table4}
+  obja: {box: [0.035, 0.035, 0.05], at: [1.6875, -1.6875, 0.0], surface: table3}
+  objb: {box: [0.035, 0.035, 0.05], at: [0.0, -1.6875, 0.0], surface: table7}
+  obje: {box: [0.035, 0.035, 0.05], at: [-1.6875, 1.6875, 0.0], surface: table2}
+  objd: {box: [0.035, 0.035, 0.05], at: [-1.6875, 0.0, 0.0], surface: table5}
+  objg: {box: [0.035, 0.035, 0.05], at: [1.6875, 1.6875, 0.0], surface: table1}
+  objf: {box: [0.035, 0.035, 0.05], at: [0.0, 1.6875, 0.0], surface: table8}
 goal:
   regions:
     obja: bottom

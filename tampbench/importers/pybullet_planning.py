@@ -37,6 +37,9 @@ FOLDER = "problems/json"
 COMMIT = "d536384dca2c890bbbdb5c14f07a3b7580201d8a"  # of the corpus in ../shared/corpora (its README)
 LICENCE = "MIT (Copyright (c) 2019 Caelan Garrett)"
 GRIPPER_LIMIT = 0.07  # metres: the widest face a side grasp closes on (the Panda's 8 cm less 1 cm)
+# metres: sides wider than GRIPPER_LIMIT up to this are narrowed to it (an approximation each file
+# states): the corpus's goal objects are up to 10 cm wide, held by the PR2 it was written for
+NARROWED = 0.105
 REST_TOLERANCE = 0.02  # metres between an object's bottom and the surface it stands on
 FLOOR_TOP = 0.01  # metres: a flat body with its top below this is the floor, not an obstacle
 UNSUPPORTED_GOALS = {
@@ -323,12 +326,13 @@ def _movable(scene: _Scene, body: Body, named: bool) -> None:
     shape = body.shapes[0]
     if shape.yaw is None:
         raise Refusal(f"movable `{body.name}` does not stand upright")
-    width = 2 * min(shape.dims[:2]) if shape.kind == "box" else 2 * shape.dims[0]
-    if width > GRIPPER_LIMIT + 1e-6:
+    widths = [2 * d for d in shape.dims[:2]] if shape.kind == "box" else [2 * shape.dims[0]]
+    if any(GRIPPER_LIMIT + 1e-6 < w <= NARROWED + 1e-6 for w in widths):
         shape = _narrowed(shape)
+        was = " x ".join(f"{w * 100:.1f}" for w in widths)
         scene.approximations.append(
-            f"`{body.name}` narrowed from {width * 100:.1f} to {GRIPPER_LIMIT * 100:.1f} cm across its "
-            "narrowest side, what the gripper closes on (the PR2's opens wider)"
+            f"`{body.name}` narrowed from {was} cm: each side of up to {NARROWED * 100:.1f} cm to "
+            f"{GRIPPER_LIMIT * 100:.1f} cm, what the gripper closes on (the PR2's opens wider)"
         )
     bottom = shape.position[2] - shape.half_height
     for surface, (cx, cy, sx, sy, top) in scene.surfaces.items():
@@ -349,14 +353,13 @@ def _movable(scene: _Scene, body: Body, named: bool) -> None:
 
 
 def _narrowed(shape: Shape) -> Shape:
-    """A box or cylinder too wide to grasp, narrowed to GRIPPER_LIMIT across its narrowest side."""
-    half = GRIPPER_LIMIT / 2
+    """A box or cylinder narrowed to GRIPPER_LIMIT across each side from there up to NARROWED (so
+    that the side grasps of the file's PR2 are grasps here too); wider sides are left as they are."""
+    half, most = GRIPPER_LIMIT / 2, NARROWED / 2 + 1e-9
     if shape.kind == "cylinder":
         return replace(shape, dims=(half, shape.dims[1]))
-    axis = 0 if shape.dims[0] <= shape.dims[1] else 1
-    dims = list(shape.dims)
-    dims[axis] = half
-    return replace(shape, dims=tuple(dims))
+    x, y, z = shape.dims
+    return replace(shape, dims=(half if half < x <= most else x, half if half < y <= most else y, z))
 
 
 def _obstacle(scene: _Scene, body: Body) -> None:

@@ -246,7 +246,7 @@ def _room(surfaces: list[Surface], obstacles: list[Obstacle], start: tuple[float
         for row in o.boxes:
             wx += [row[3] - row[0], row[3] + row[0]]
             wy += [row[4] - row[1], row[4] + row[1]]
-    gap = 0.2  # metres: walls at least this far out enclose the surfaces
+    gap = 0.05  # metres: walls at least this far out enclose the surfaces
     if (
         wx
         and min(wx) < min(xs) - gap
