@@ -68,11 +68,11 @@ def test_refusals_say_why(name: str, reason: str) -> None:
 def test_an_object_too_wide_for_the_gripper_is_narrowed_and_says_so(tmp_path: Path) -> None:
     result = convert_file(DATA / "move.json")
     assert isinstance(result, Converted)
-    assert any("`objb` narrowed from 10.0 to 7.0 cm" in a for a in result.approximations)
+    assert any("`objb` narrowed from 10.0 x 10.0 cm" in a for a in result.approximations)
     path = tmp_path / "move.yaml"
     path.write_text(result.text, encoding="utf-8")
     objb = next(o for o in load_problem(path).spec.objects if o.name == "objb")
-    assert 2 * min(objb.dims[:2]) == pytest.approx(0.07)
+    assert [2 * d for d in objb.dims[:2]] == pytest.approx([0.07, 0.07])
 
 
 def test_bad_files_are_refused_not_raised(tmp_path: Path) -> None:
