@@ -52,12 +52,13 @@ def quartiles(values: list[float]) -> tuple[float, float, float]:
 
 
 def run_experiment(
-    config_text: str, config_path: Path, jobs: int, on_record: Callable[[Any], None]
+    config_text: str, config_path: Path, jobs: int, on_record: Callable[[Any], None], sweep: bool = False
 ) -> list[Any]:
-    """Write the run config (kept beside its results as the record of what ran), run it on the
-    experiment spine `jobs` at once (runs already stored are reused), return the records in the
-    config's order."""
+    """Write the run config (or, `sweep`, the sweep file; kept beside its results as the record of
+    what ran), run it on the experiment spine `jobs` at once (runs already stored are reused),
+    return the records in the config's order."""
     from tampbench.config.run_config import load_run_config
+    from tampbench.config.sweep_config import load_sweep
     from tampbench.execution.executors import local_executor
     from tampbench.execution.experiment import Experiment, Listener
 
@@ -67,7 +68,7 @@ def run_experiment(
 
     config_path.parent.mkdir(parents=True, exist_ok=True)
     config_path.write_text(config_text, encoding="utf-8")
-    config = load_run_config(config_path, config_path.parent)
+    config = (load_sweep if sweep else load_run_config)(config_path, config_path.parent)
     command = "python " + " ".join(sys.argv)
     experiment = Experiment(
         config, local_executor(jobs), {"executor": "threads", "workers": jobs}, resume=command

@@ -2,15 +2,16 @@
 # by `tampbench import pybullet-planning`. The robot is tampbench's (a holonomic base with two
 # Panda arms, side grasps) standing where the file's PR2 stands.
 # Approximations:
-#   - `obja1` narrowed from 8.2 x 8.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `obja2` narrowed from 7.5 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `objb2` narrowed from 7.5 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `objb1` narrowed from 9.4 x 9.4 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `obje` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `objd` narrowed from 8.2 x 8.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `objg` narrowed from 8.8 x 8.8 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `obji` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `objh` narrowed from 8.2 x 8.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obja1` narrowed from 8.2 x 8.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obja2` narrowed from 7.5 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `objb2` narrowed from 7.5 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `objb1` narrowed from 9.4 x 9.4 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obje` narrowed from 7.5 x 7.5 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `objd` narrowed from 8.2 x 8.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `objg` narrowed from 8.8 x 8.8 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `objf` narrowed from 10.6 x 10.6 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obji` narrowed from 7.5 x 7.5 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `objh` narrowed from 8.2 x 8.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 #   - names lowercased (and other characters made `_`) for PDDL
 domain: tabletop-v0
 name: cook  # the family's name: a report plots its files against their number of objects
@@ -21,15 +22,16 @@ source:
   licence: MIT (Copyright (c) 2019 Caelan Garrett)
   sha256: df8bd775e3ad161d1fc34f6885b052174d64be90d1881fb50a6f3b80c61386a5
 approximations:
-  - "`obja1` narrowed from 8.2 x 8.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`obja2` narrowed from 7.5 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`objb2` narrowed from 7.5 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`objb1` narrowed from 9.4 x 9.4 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`obje` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`objd` narrowed from 8.2 x 8.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`objg` narrowed from 8.8 x 8.8 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`obji` narrowed from 7.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`objh` narrowed from 8.2 x 8.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obja1` narrowed from 8.2 x 8.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obja2` narrowed from 7.5 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`objb2` narrowed from 7.5 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`objb1` narrowed from 9.4 x 9.4 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obje` narrowed from 7.5 x 7.5 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`objd` narrowed from 8.2 x 8.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`objg` narrowed from 8.8 x 8.8 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`objf` narrowed from 10.6 x 10.6 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obji` narrowed from 7.5 x 7.5 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`objh` narrowed from 8.2 x 8.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
   - "names lowercased (and other characters made `_`) for PDDL"
 robot_start: [0.0, 0.0, 0.0]  # base x, y, yaw (m, m, rad)
 surfaces:  # table tops: centre x, y, sides along x and y, top height (m)
@@ -87,7 +89,7 @@ objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x,
   obje: {box: [0.035, 0.035, 0.05], at: [-1.3375, -0.15, 0.0], surface: table4}
   objd: {box: [0.035, 0.035, 0.05], at: [-1.3125, 0.0, 3.14159], surface: table4}
   objg: {box: [0.035, 0.035, 0.05], at: [-1.4375, -0.35, 3.14159], surface: table4}
-  objf: {box: [0.05303, 0.05303, 0.05], at: [-1.3125, -0.5625, -3.14159], surface: table4}
+  objf: {box: [0.035, 0.035, 0.05], at: [-1.3125, -0.5625, -3.14159], surface: table4}
   obji: {box: [0.035, 0.035, 0.05], at: [-1.375, 0.625, 0.0], surface: table4}
   objh: {box: [0.035, 0.035, 0.05], at: [-1.4375, 0.4375, 3.14159], surface: table4}
 goal:

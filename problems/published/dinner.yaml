@@ -10,8 +10,8 @@
 #   - `chair2`: a mesh that is not shipped, replaced by its bounding box
 #   - `washer`: a mesh that is not shipped, replaced by its bounding box
 #   - `microwave`: a mesh that is not shipped, replaced by its bounding box
-#   - `green1` narrowed from 10.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `green2` narrowed from 10.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `green1` narrowed from 10.0 x 10.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `green2` narrowed from 10.0 x 10.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 domain: tabletop-v0
 name: dinner  # the family's name: a report plots its files against their number of objects
 source:
@@ -29,8 +29,8 @@ approximations:
   - "`chair2`: a mesh that is not shipped, replaced by its bounding box"
   - "`washer`: a mesh that is not shipped, replaced by its bounding box"
   - "`microwave`: a mesh that is not shipped, replaced by its bounding box"
-  - "`green1` narrowed from 10.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`green2` narrowed from 10.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`green1` narrowed from 10.0 x 10.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`green2` narrowed from 10.0 x 10.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
 robot_start: [0.0, 0.0, 0.0]  # base x, y, yaw (m, m, rad)
 surfaces:  # table tops: centre x, y, sides along x and y, top height (m)
   table1: {center: [1.75, 0.0], size: [0.8, 1.2], height: 0.69997}

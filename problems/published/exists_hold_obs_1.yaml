@@ -3,11 +3,11 @@
 # Panda arms, side grasps) standing where the file's PR2 stands.
 # Approximations:
 #   - `floor`: its floor slab left out (the robot stands on z = 0)
-#   - `green1` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `red1` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `green2` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `green1` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red1` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `green2` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 #   - `table2` is a surface: `green2` stands on it
-#   - `green3` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `green3` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 #   - `table3` is a surface: `green3` stands on it
 domain: tabletop-v0
 name: exists_hold_obs  # the family's name: a report plots its files against their number of objects
@@ -19,11 +19,11 @@ source:
   sha256: 4e63162ca6399e15cb77f3c2ba22c55701c94f4a778dd51ce21c92adbae201ea
 approximations:
   - "`floor`: its floor slab left out (the robot stands on z = 0)"
-  - "`green1` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`red1` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`green2` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`green1` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red1` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`green2` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
   - "`table2` is a surface: `green2` stands on it"
-  - "`green3` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`green3` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
   - "`table3` is a surface: `green3` stands on it"
 robot_start: [-0.5, 1.75, 3.14159]  # base x, y, yaw (m, m, rad)
 surfaces:  # table tops: centre x, y, sides along x and y, top height (m)

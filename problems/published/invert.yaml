@@ -2,18 +2,19 @@
 # by `tampbench import pybullet-planning`. The robot is tampbench's (a holonomic base with two
 # Panda arms, side grasps) standing where the file's PR2 stands.
 # Approximations:
-#   - `sided` narrowed from 8.2 x 8.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `sideb` narrowed from 12.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `sidea` narrowed from 7.5 x 6.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `obja` narrowed from 10.0 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `objb` narrowed from 10.0 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `objd` narrowed from 7.5 x 6.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `objg` narrowed from 7.5 x 6.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `objf` narrowed from 7.5 x 6.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `obji` narrowed from 7.5 x 6.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `objh` narrowed from 10.0 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `objj` narrowed from 7.5 x 6.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `objc` narrowed from 7.5 x 6.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `sided` narrowed from 8.2 x 8.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `sideb` narrowed from 12.5 x 7.5 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `sidea` narrowed from 7.5 x 6.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obja` narrowed from 10.0 x 7.5 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `objb` narrowed from 10.0 x 7.5 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obje` (15.6 cm on every side, in no goal) is fixed
+#   - `objd` narrowed from 7.5 x 6.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `objg` narrowed from 7.5 x 6.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `objf` narrowed from 7.5 x 6.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obji` narrowed from 7.5 x 6.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `objh` narrowed from 10.0 x 7.5 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `objj` narrowed from 7.5 x 6.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `objc` narrowed from 7.5 x 6.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 #   - names lowercased (and other characters made `_`) for PDDL
 domain: tabletop-v0
 name: invert  # the family's name: a report plots its files against their number of objects
@@ -24,18 +25,19 @@ source:
   licence: MIT (Copyright (c) 2019 Caelan Garrett)
   sha256: ebf03c927158613a410160f36bf174ad1f950117fe44d3f3e6c052566f3f6e63
 approximations:
-  - "`sided` narrowed from 8.2 x 8.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`sideb` narrowed from 12.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`sidea` narrowed from 7.5 x 6.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`obja` narrowed from 10.0 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`objb` narrowed from 10.0 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`objd` narrowed from 7.5 x 6.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`objg` narrowed from 7.5 x 6.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`objf` narrowed from 7.5 x 6.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`obji` narrowed from 7.5 x 6.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`objh` narrowed from 10.0 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`objj` narrowed from 7.5 x 6.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`objc` narrowed from 7.5 x 6.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`sided` narrowed from 8.2 x 8.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`sideb` narrowed from 12.5 x 7.5 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`sidea` narrowed from 7.5 x 6.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obja` narrowed from 10.0 x 7.5 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`objb` narrowed from 10.0 x 7.5 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obje` (15.6 cm on every side, in no goal) is fixed"
+  - "`objd` narrowed from 7.5 x 6.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`objg` narrowed from 7.5 x 6.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`objf` narrowed from 7.5 x 6.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obji` narrowed from 7.5 x 6.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`objh` narrowed from 10.0 x 7.5 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`objj` narrowed from 7.5 x 6.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`objc` narrowed from 7.5 x 6.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
   - "names lowercased (and other characters made `_`) for PDDL"
 robot_start: [0.0, 0.0, 0.0]  # base x, y, yaw (m, m, rad)
 surfaces:  # table tops: centre x, y, sides along x and y, top height (m)
@@ -75,6 +77,9 @@ obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h,
   obst1:
     boxes:
       - [0.1875, 0.03125, 0.125, 1.0625, -0.1875, 0.875, 0.0]
+  obje:
+    boxes:
+      - [0.07818, 0.07818, 0.05, 1, 0.3375, 0.801, 1.5708]
 objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x, y, yaw]
   sided: {box: [0.035, 0.035, 0.05], at: [-0.4375, -1.4375, 1.5708], surface: table2}
   sideb: {box: [0.0625, 0.035, 0.05], at: [-0.8125, -1.5625, -3.04159], surface: table2}
@@ -82,7 +87,6 @@ objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x,
   sidea: {box: [0.035, 0.03125, 0.05], at: [0.1875, -1.5, -2.94159], surface: table2}
   obja: {box: [0.035, 0.035, 0.05], at: [1.0625, 0.0, 1.5708], surface: table1}
   objb: {box: [0.035, 0.035, 0.05], at: [0.9375, 0.0, 1.5708], surface: table1}
-  obje: {box: [0.07818, 0.07818, 0.05], at: [1, 0.3375, 1.5708], surface: table1}
   objd: {box: [0.035, 0.03125, 0.05], at: [1.125, -0.6, 0.0], surface: table1}
   objg: {box: [0.035, 0.03125, 0.05], at: [1, -0.6, 0.0], surface: table1}
   objf: {box: [0.035, 0.03125, 0.05], at: [1, -0.475, 0.0], surface: table1}

@@ -2,15 +2,16 @@
 # by `tampbench import pybullet-planning`. The robot is tampbench's (a holonomic base with two
 # Panda arms, side grasps) standing where the file's PR2 stands.
 # Approximations:
-#   - `sided` narrowed from 8.2 x 8.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `sideb` narrowed from 12.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `sidea` narrowed from 7.5 x 6.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `obja` narrowed from 7.5 x 6.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `objb` narrowed from 10.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `obje` narrowed from 10.0 x 6.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `objg` narrowed from 20.0 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `objh` narrowed from 12.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `objc` narrowed from 7.5 x 6.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `sided` narrowed from 8.2 x 8.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `sideb` narrowed from 12.5 x 7.5 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `sidea` narrowed from 7.5 x 6.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obja` narrowed from 7.5 x 6.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `objb` narrowed from 10.0 x 10.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `obje` narrowed from 10.0 x 6.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `objd` narrowed from 10.6 x 10.6 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `objg` narrowed from 20.0 x 7.5 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `objh` narrowed from 12.5 x 7.5 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `objc` narrowed from 7.5 x 6.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 #   - names lowercased (and other characters made `_`) for PDDL
 domain: tabletop-v0
 name: move_distractions  # the family's name: a report plots its files against their number of objects
@@ -21,15 +22,16 @@ source:
   licence: MIT (Copyright (c) 2019 Caelan Garrett)
   sha256: c1be02a5fb00dcfeaf24ced0085bd889924402c9a3716cc018edf8490783b6f4
 approximations:
-  - "`sided` narrowed from 8.2 x 8.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`sideb` narrowed from 12.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`sidea` narrowed from 7.5 x 6.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`obja` narrowed from 7.5 x 6.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`objb` narrowed from 10.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`obje` narrowed from 10.0 x 6.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`objg` narrowed from 20.0 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`objh` narrowed from 12.5 x 7.5 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`objc` narrowed from 7.5 x 6.2 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`sided` narrowed from 8.2 x 8.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`sideb` narrowed from 12.5 x 7.5 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`sidea` narrowed from 7.5 x 6.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obja` narrowed from 7.5 x 6.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`objb` narrowed from 10.0 x 10.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`obje` narrowed from 10.0 x 6.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`objd` narrowed from 10.6 x 10.6 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`objg` narrowed from 20.0 x 7.5 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`objh` narrowed from 12.5 x 7.5 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`objc` narrowed from 7.5 x 6.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
   - "names lowercased (and other characters made `_`) for PDDL"
 robot_start: [0.0, 0.0, 0.0]  # base x, y, yaw (m, m, rad)
 surfaces:  # table tops: centre x, y, sides along x and y, top height (m)
@@ -73,7 +75,7 @@ objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x,
   obja: {box: [0.035, 0.03125, 0.05], at: [0.9125, -0.4375, 1.5708], surface: table1}
   objb: {box: [0.035, 0.035, 0.05], at: [1.025, -0.375, 0.0], surface: table1}
   obje: {box: [0.035, 0.03125, 0.05], at: [0.9375, 0.125, -2.04159], surface: table1}
-  objd: {box: [0.05284, 0.05284, 0.05], at: [1, 0.0, 1.5708], surface: table1}
+  objd: {box: [0.035, 0.035, 0.05], at: [1, 0.0, 1.5708], surface: table1}
   objg: {box: [0.1, 0.035, 0.05], at: [1.1125, 0.05, 1.5], surface: table1}
   objf: {box: [0.02947, 0.02947, 0.05], at: [1.1625, 0.4375, 1.5708], surface: table1}
   objh: {box: [0.0625, 0.035, 0.05], at: [1.1625, 0.25, -3.01239], surface: table1}

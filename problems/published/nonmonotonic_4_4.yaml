@@ -3,18 +3,18 @@
 # Panda arms, side grasps) standing where the file's PR2 stands.
 # Approximations:
 #   - `floorwalls`: its floor slab left out (the robot stands on z = 0)
-#   - `green0` narrowed from 5.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `blue0` narrowed from 5.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `cyan0` narrowed from 5.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `green1` narrowed from 5.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `blue1` narrowed from 5.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `cyan1` narrowed from 5.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `green2` narrowed from 5.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `blue2` narrowed from 5.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `cyan2` narrowed from 5.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `green3` narrowed from 5.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `blue3` narrowed from 5.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `cyan3` narrowed from 5.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `green0` narrowed from 5.0 x 10.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `blue0` narrowed from 5.0 x 10.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `cyan0` narrowed from 5.0 x 10.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `green1` narrowed from 5.0 x 10.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `blue1` narrowed from 5.0 x 10.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `cyan1` narrowed from 5.0 x 10.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `green2` narrowed from 5.0 x 10.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `blue2` narrowed from 5.0 x 10.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `cyan2` narrowed from 5.0 x 10.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `green3` narrowed from 5.0 x 10.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `blue3` narrowed from 5.0 x 10.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `cyan3` narrowed from 5.0 x 10.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 domain: tabletop-v0
 name: nonmonotonic  # the family's name: a report plots its files against their number of objects
 source:
@@ -25,18 +25,18 @@ source:
   sha256: 2341448c98f13980b7df10cc6b6f69aa15edf34e724683c0409925527b94e644
 approximations:
   - "`floorwalls`: its floor slab left out (the robot stands on z = 0)"
-  - "`green0` narrowed from 5.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`blue0` narrowed from 5.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`cyan0` narrowed from 5.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`green1` narrowed from 5.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`blue1` narrowed from 5.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`cyan1` narrowed from 5.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`green2` narrowed from 5.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`blue2` narrowed from 5.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`cyan2` narrowed from 5.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`green3` narrowed from 5.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`blue3` narrowed from 5.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`cyan3` narrowed from 5.0 x 10.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`green0` narrowed from 5.0 x 10.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`blue0` narrowed from 5.0 x 10.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`cyan0` narrowed from 5.0 x 10.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`green1` narrowed from 5.0 x 10.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`blue1` narrowed from 5.0 x 10.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`cyan1` narrowed from 5.0 x 10.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`green2` narrowed from 5.0 x 10.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`blue2` narrowed from 5.0 x 10.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`cyan2` narrowed from 5.0 x 10.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`green3` narrowed from 5.0 x 10.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`blue3` narrowed from 5.0 x 10.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`cyan3` narrowed from 5.0 x 10.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
 robot_start: [0.0, 0.0, 0.0]  # base x, y, yaw (m, m, rad)
 surfaces:  # table tops: centre x, y, sides along x and y, top height (m)
   table1: {center: [1.75, 0.0], size: [0.61, 1.503], height: 0.7679}

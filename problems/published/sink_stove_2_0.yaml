@@ -3,8 +3,8 @@
 # Panda arms, side grasps) standing where the file's PR2 stands.
 # Approximations:
 #   - `floorwalls`: its floor slab left out (the robot stands on z = 0)
-#   - `blue0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `green0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `blue0` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `green0` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 domain: tabletop-v0
 name: sink_stove  # the family's name: a report plots its files against their number of objects
 source:
@@ -15,8 +15,8 @@ source:
   sha256: 2ef464529db31a34d94a99e5b983873454e490e2746bedd6f7db1e9384c3fa93
 approximations:
   - "`floorwalls`: its floor slab left out (the robot stands on z = 0)"
-  - "`blue0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`green0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`blue0` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`green0` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
 robot_start: [0.0, 0.0, 0.0]  # base x, y, yaw (m, m, rad)
 surfaces:  # table tops: centre x, y, sides along x and y, top height (m)
   table1: {center: [2, 0.0], size: [0.61, 1.503], height: 0.77}

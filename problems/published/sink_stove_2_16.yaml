@@ -3,24 +3,24 @@
 # Panda arms, side grasps) standing where the file's PR2 stands.
 # Approximations:
 #   - `floorwalls`: its floor slab left out (the robot stands on z = 0)
-#   - `blue0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `green0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `red0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `red1` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `red2` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `red3` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `red4` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `red5` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `red6` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `red7` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `red8` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `red9` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `red10` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `red11` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `red12` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `red13` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `red14` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `red15` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `blue0` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `green0` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red0` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red1` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red2` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red3` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red4` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red5` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red6` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red7` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red8` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red9` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red10` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red11` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red12` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red13` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red14` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red15` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 domain: tabletop-v0
 name: sink_stove  # the family's name: a report plots its files against their number of objects
 source:
@@ -31,24 +31,24 @@ source:
   sha256: d5d10e97ba3633cddc73be872312a0cb1ab411f99fcaafea089fa6510c80cb80
 approximations:
   - "`floorwalls`: its floor slab left out (the robot stands on z = 0)"
-  - "`blue0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`green0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`red0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`red1` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`red2` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`red3` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`red4` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`red5` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`red6` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`red7` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`red8` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`red9` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`red10` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`red11` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`red12` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`red13` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`red14` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`red15` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`blue0` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`green0` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red0` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red1` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red2` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red3` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red4` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red5` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red6` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red7` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red8` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red9` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red10` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red11` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red12` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red13` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red14` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red15` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
 robot_start: [0.0, 0.0, 0.0]  # base x, y, yaw (m, m, rad)
 surfaces:  # table tops: centre x, y, sides along x and y, top height (m)
   table1: {center: [2, 0.0], size: [0.61, 1.503], height: 0.77}

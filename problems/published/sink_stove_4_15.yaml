@@ -3,25 +3,25 @@
 # Panda arms, side grasps) standing where the file's PR2 stands.
 # Approximations:
 #   - `floorwalls`: its floor slab left out (the robot stands on z = 0)
-#   - `blue0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `blue1` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `green0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `green1` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `red0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `red1` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `red2` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `red3` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `red4` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `red5` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `red6` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `red7` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `red8` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `red9` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `red10` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `red11` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `red12` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `red13` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
-#   - `red14` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `blue0` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `blue1` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `green0` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `green1` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red0` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red1` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red2` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red3` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red4` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red5` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red6` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red7` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red8` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red9` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red10` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red11` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red12` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red13` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
+#   - `red14` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 domain: tabletop-v0
 name: sink_stove  # the family's name: a report plots its files against their number of objects
 source:
@@ -32,25 +32,25 @@ source:
   sha256: 535bbb32cd71148b97062844265bbabb7d9eaa2cbef70ddd765c2550ec5fad10
 approximations:
   - "`floorwalls`: its floor slab left out (the robot stands on z = 0)"
-  - "`blue0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`blue1` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`green0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`green1` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`red0` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`red1` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`red2` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`red3` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`red4` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`red5` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`red6` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`red7` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`red8` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`red9` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`red10` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`red11` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`red12` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`red13` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
-  - "`red14` narrowed from 7.1 x 5.0 cm: each side of up to 10.5 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`blue0` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`blue1` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`green0` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`green1` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red0` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red1` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red2` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red3` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red4` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red5` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red6` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red7` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red8` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red9` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red10` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red11` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red12` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red13` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
+  - "`red14` narrowed from 7.1 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
 robot_start: [0.0, 0.0, 0.0]  # base x, y, yaw (m, m, rad)
 surfaces:  # table tops: centre x, y, sides along x and y, top height (m)
   table1: {center: [2, 0.0], size: [0.61, 1.503], height: 0.77}

@@ -38,8 +38,8 @@ COMMIT = "d536384dca2c890bbbdb5c14f07a3b7580201d8a"  # of the corpus in ../share
 LICENCE = "MIT (Copyright (c) 2019 Caelan Garrett)"
 GRIPPER_LIMIT = 0.07  # metres: the widest face a side grasp closes on (the Panda's 8 cm less 1 cm)
 # metres: sides wider than GRIPPER_LIMIT up to this are narrowed to it (an approximation each file
-# states): the corpus's goal objects are up to 10 cm wide, held by the PR2 it was written for
-NARROWED = 0.105
+# states): the corpus's objects are up to 10.6 cm wide, held by the PR2 it was written for
+NARROWED = 0.11
 REST_TOLERANCE = 0.02  # metres between an object's bottom and the surface it stands on
 FLOOR_TOP = 0.01  # metres: a flat body with its top below this is the floor, not an obstacle
 UNSUPPORTED_GOALS = {
@@ -334,6 +334,15 @@ def _movable(scene: _Scene, body: Body, named: bool) -> None:
             f"`{body.name}` narrowed from {was} cm: each side of up to {NARROWED * 100:.1f} cm to "
             f"{GRIPPER_LIMIT * 100:.1f} cm, what the gripper closes on (the PR2's opens wider)"
         )
+    if min(2 * d for d in shape.dims[:2]) > GRIPPER_LIMIT + 1e-6:
+        width = 2 * min(shape.dims[:2])
+        if named:
+            raise Refusal(f"`{body.name}` is {width * 100:.1f} cm wide on every side: no gripper holds it")
+        scene.approximations.append(
+            f"`{body.name}` ({width * 100:.1f} cm on every side, in no goal) is fixed"
+        )
+        scene.obstacles[body.name] = [shape]
+        return
     bottom = shape.position[2] - shape.half_height
     for surface, (cx, cy, sx, sy, top) in scene.surfaces.items():
         inside = abs(shape.position[0] - cx) <= sx / 2 and abs(shape.position[1] - cy) <= sy / 2

@@ -1,0 +1,117 @@
+"""Benchmark: the published pybullet-planning corpus (problems/published/, tabletop-v0), per family.
+
+    python benchmarks/published.py [--families distract,move_several] [--time-limit 120] [--jobs 1]
+
+Runs every converted problem of the chosen families once (instance seed 0, planner seed 0; each run
+in its own process, as `tampbench sweep` does) and prints each run, then one row per family:
+files, solved, median time (an unsolved run counts at its limit), median objects picked up and
+state updates (replans) of the solved runs; for the families with a size in their file names
+(distract_N, move_several_N, ...) the largest N solved; and the ten problems PDDLStream was run on
+(issue #25). Runs already in the output folder are reused, so an interrupted benchmark resumes.
+"""
+
+from __future__ import annotations
+
+import re
+import statistics
+from pathlib import Path
+
+import yaml
+from common import ROOT, announce_bound, benchmark_parser, run_experiment
+
+PUBLISHED = ROOT / "problems" / "published"
+TEN = (  # the ten problems PDDLStream was run on in issue #25 (it solved the first four)
+    "blocked",
+    "simple",
+    "distract_4",
+    "move_several_4",
+    "rearrangement_4",
+    "two_tables_1",
+    "separate_2",
+    "sink_stove_2_0",
+    "nonmonotonic_4_1",
+    "dantam",
+)
+SIZED = ("distract", "move_several", "rearrangement", "sink_stove", "two_tables", "separate")
+
+
+def family(name: str) -> str:
+    return re.sub(r"(_\d+)+$", "", name) or name
+
+
+def size(name: str) -> int | None:
+    """The last number of a sized file name (distract_16 -> 16, sink_stove_4_12 -> 12), or None."""
+    numbers = re.findall(r"_(\d+)", name[len(family(name)) :])
+    return int(numbers[-1]) if numbers else None
+
+
+def main() -> None:
+    parser = benchmark_parser(__doc__, "99 runs at 120 s: about 40 min at --jobs 2 here (2026-12-17)")
+    parser.add_argument("--families", default="", help="comma-separated families (default: all)")
+    parser.add_argument("--files", default="", help="comma-separated file names (default: all)")
+    parser.add_argument("--time-limit", type=float, default=120.0, help="seconds per run")
+    parser.add_argument("--jobs", type=int, default=1, help="runs at once (1 for clean timings)")
+    parser.add_argument("--task-planner", default="lapkt-bfws", help="see `tampbench list`")
+    parser.add_argument("--motion-planner", default="ompl-rrtconnect", help="see `tampbench list`")
+    parser.add_argument("--label", default="published", help="the experiment's name (an A/B's side)")
+    parser.add_argument("--output", type=Path, default=ROOT / "benchmarks" / "results", help="results root")
+    args = parser.parse_args()
+    wanted = {f for f in args.families.split(",") if f}
+    files = {f for f in args.files.split(",") if f}
+    paths = [
+        p
+        for p in sorted(PUBLISHED.glob("*.yaml"))
+        if (not wanted or family(p.stem) in wanted) and (not files or p.stem in files)
+    ]
+    by_key = {}  # (problem name, movable objects) -> file name
+    for path in paths:
+        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+        by_key[(data["name"], len(data.get("objects") or {}))] = path.stem
+    announce_bound(len(paths), args.time_limit, args.jobs)
+    lines = [f"sweep: {args.label}", "problems:"] + [f"  - file: {p}" for p in paths]
+    lines += [
+        f"task_planners: [{args.task_planner}]",
+        f"motion_planners: [{args.motion_planner}]",
+        "instance_seeds: [0]",
+        "planner_seeds: [0]",
+        f"limits: {{time_s: {args.time_limit}, task_planner_time_s: 20, motion_planner_iterations: 100, "
+        "motion_planner_time_s: 10.0}",
+    ]
+
+    def name_of(record) -> str:  # type: ignore[no-untyped-def]
+        return by_key.get((record.problem, record.n_objects), record.problem)
+
+    def show(record) -> None:  # type: ignore[no-untyped-def]
+        print(
+            f"{name_of(record):28} {record.n_objects:3d} objects  {record.outcome:20} "
+            f"{record.wall_time_s:6.1f} s  updates {record.state_updates:3d}",
+            flush=True,
+        )
+
+    folder = args.output / args.label
+    records = run_experiment("\n".join(lines) + "\n", folder / "sweep.yaml", args.jobs, show, sweep=True)
+    rows: dict[str, list] = {}  # type: ignore[type-arg]
+    for record in records:
+        rows.setdefault(family(name_of(record)), []).append(record)
+    print(f"\n{'family':24} files solved  median s  picked  updates  largest N solved")
+    for name, group in sorted(rows.items()):
+        solved = [r for r in group if r.solved]
+        times = [r.wall_time_s if r.solved else args.time_limit for r in group]
+        picked = statistics.median(getattr(r, "objects_picked", 0) for r in solved) if solved else 0
+        updates = statistics.median(r.state_updates for r in solved) if solved else 0
+        sizes = [size(name_of(r)) for r in solved]
+        largest = max((s for s in sizes if s is not None), default=None) if name in SIZED else None
+        print(
+            f"{name:24} {len(group):5d} {len(solved):6d} {statistics.median(times):9.1f} {picked:7.1f} "
+            f"{updates:8.1f}  {'' if largest is None else largest}"
+        )
+    total = sum(r.solved for r in records)
+    print(f"{'all':24} {len(records):5d} {total:6d}  ({100 * total / max(len(records), 1):.0f}%)")
+    ten = [r for r in records if name_of(r) in TEN]
+    if ten:
+        names = ", ".join(sorted(name_of(r) for r in ten if r.solved))
+        print(f"the ten problems of issue #25: {sum(r.solved for r in ten)}/{len(ten)} solved ({names})")
+
+
+if __name__ == "__main__":
+    main()
