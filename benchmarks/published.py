@@ -19,6 +19,8 @@ from pathlib import Path
 import yaml
 from common import ROOT, announce_bound, benchmark_parser, run_experiment
 
+from tampbench.importers.problem_text import family_of as family
+
 PUBLISHED = ROOT / "problems" / "published"
 TEN = (  # the ten problems PDDLStream was run on in issue #25 (it solved the first four)
     "blocked",
@@ -33,10 +35,6 @@ TEN = (  # the ten problems PDDLStream was run on in issue #25 (it solved the fi
     "dantam",
 )
 SIZED = ("distract", "move_several", "rearrangement", "sink_stove", "two_tables", "separate")
-
-
-def family(name: str) -> str:
-    return re.sub(r"(_\d+)+$", "", name) or name
 
 
 def size(name: str) -> int | None:

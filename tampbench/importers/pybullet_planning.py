@@ -15,10 +15,11 @@ import hashlib
 import json
 import math
 import re
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
+from tampbench.importers.problem_text import ImportedProblem, ImportedScene, num_list, problem_text
 from tampbench.importers.scene_json import (
     Body,
     FormatError,
@@ -32,10 +33,7 @@ from tampbench.importers.scene_json import (
     yaw_of,
 )
 
-REPOSITORY = "caelan/pybullet-planning"
-FOLDER = "problems/json"
 COMMIT = "d536384dca2c890bbbdb5c14f07a3b7580201d8a"  # of the corpus in ../shared/corpora (its README)
-LICENCE = "MIT (Copyright (c) 2019 Caelan Garrett)"
 GRIPPER_LIMIT = 0.07  # metres: the widest face a side grasp closes on (the Panda's 8 cm less 1 cm)
 # metres: sides wider than GRIPPER_LIMIT up to this are narrowed to it (an approximation each file
 # states): the corpus's objects are up to 10.6 cm wide, held by the PR2 it was written for
@@ -58,14 +56,6 @@ class Converted:
 class Refused:
     name: str
     reason: str
-
-
-@dataclass
-class _Scene:
-    surfaces: dict[str, tuple[float, float, float, float, float]] = field(default_factory=dict)
-    obstacles: dict[str, list[Shape]] = field(default_factory=dict)
-    objects: dict[str, tuple[Shape, str]] = field(default_factory=dict)  # its shape, its surface
-    approximations: list[str] = field(default_factory=list)
 
 
 class Refusal(Exception):
@@ -118,7 +108,7 @@ def _convert(name: str, data: Any, file: str, sha256: str, commit: str) -> tuple
     if not goal_regions and not goal_poses and holding is None and config is None and not cleaned + cooked:
         raise Refusal("no goal")
 
-    scene = _Scene()
+    scene = ImportedScene()
     surface_names = _names(task, "table_names") + _names(task, "sink_names") + _names(task, "stove_names")
     for surface in surface_names:
         if surface not in by_name:
@@ -141,96 +131,31 @@ def _convert(name: str, data: Any, file: str, sha256: str, commit: str) -> tuple
     base_goal = _config(config, robot)
     if any(old != new for old, new in rename.items()):
         scene.approximations.append("names lowercased (and other characters made `_`) for PDDL")
-    header = [
-        f"# {name}: converted from {REPOSITORY}, {FOLDER}/{file} (commit {commit[:7]}; {LICENCE})",
-        "# by `tampbench import pybullet-planning`. The robot is tampbench's (a holonomic base with two",
-        "# Panda arms, side grasps) standing where the file's PR2 stands.",
-    ]
-    if scene.approximations:
-        header.append("# Approximations:")
-        header += [f"#   - {a}" for a in scene.approximations]
-    family = family_of(name)
-    lines = [*header, "domain: tabletop-v0"]
-    lines.append(
-        f"name: {family}  # the family's name: a report plots its files against their number of objects"
-    )
-    lines.append("source:")
-    lines += [
-        f"  repository: {REPOSITORY}",
-        f"  path: {FOLDER}/{file}",
-        f"  commit: {commit}",
-        f"  licence: {LICENCE}",
-        f"  sha256: {sha256}",
-    ]
-    lines.append("approximations:" + ("" if scene.approximations else " []"))
-    lines += [f"  - {json.dumps(a)}" for a in scene.approximations]
-    lines.append(f"robot_start: {_list(robot)}  # base x, y, yaw (m, m, rad)")
-    lines.append(
-        "surfaces:"
-        + ("  # table tops: centre x, y, sides along x and y, top height (m)" if scene.surfaces else " {}")
-    )
     kinds = {s: "sink" for s in _names(task, "sink_names")} | {
         s: "stove" for s in _names(task, "stove_names")
     }
-    for surface, (cx, cy, sx, sy, top) in scene.surfaces.items():
-        kind = f", kind: {kinds[surface]}" if surface in kinds else ""
-        size = f"center: {_list((cx, cy))}, size: {_list((sx, sy))}, height: {_num(top)}{kind}"
-        lines.append(f"  {surface}: {{{size}}}")
-    lines.append("regions:" + ("  # on a surface: x_min, x_max, y_min, y_max (m)" if regions else " {}"))
-    for region, (surface, box) in regions.items():
-        lines.append(f"  {region}: {{surface: {surface}, box: {_list(box)}}}")
-    lines.append(
-        "obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h, x, y, z, yaw]"
+    problem = ImportedProblem(
+        name,
+        file,
+        sha256,
+        commit,
+        robot,
+        scene,
+        kinds,
+        regions,
+        goals,
+        poses,
+        cleaned,
+        cooked,
+        holding,
+        base_goal,
     )
-    for body, shapes in scene.obstacles.items():
-        lines.append(f"  {body}:")
-        for kind in ("box", "cylinder"):
-            rows = [_shape_row(s) for s in shapes if s.kind == kind]
-            if rows:
-                lines.append(f"    {kind}es:" if kind == "box" else f"    {kind}s:")
-                lines += [f"      - {row}" for row in rows]
-    lines.append(
-        "objects:"
-        + (
-            "  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x, y, yaw]"
-            if scene.objects
-            else " {}"
-        )
-    )
-    for obj, (shape, surface) in scene.objects.items():
-        dims = _list(shape.dims)
-        at = _list((shape.position[0], shape.position[1], shape.yaw or 0.0))
-        lines.append(f"  {obj}: {{{shape.kind}: {dims}, at: {at}, surface: {surface}}}")
-    lines.append("goal:")
-    lines.append("  regions:" + (" {}" if not goals else ""))
-    lines += [f"    {obj}: {where}" for obj, where in goals.items()]
-    if poses:
-        lines.append("  poses:  # the object's centre x, y and its yaw at the end (m, m, rad)")
-        lines += [f"    {obj}: {_list(pose)}{note}" for obj, (pose, note) in poses.items()]
-    if cleaned:
-        lines.append(f"  cleaned: {_list(cleaned)}  # put down on a sink")
-    if cooked:
-        lines.append(f"  cooked: {_list(cooked)}  # put down on a stove once cleaned")
-    if holding is not None:
-        kind, members = holding
-        if kind is None:
-            lines.append(f"  holding: {members[0]}")
-        else:
-            lines.append(f"  holding: {{class: {kind}, objects: {_list(members)}}}  # any one of them")
-    if base_goal is not None:
-        lines.append(f"  config: {base_goal}")
-    lines.append("seeds: [0]  # the scene is fixed: a seed seeds the pose generators")
-    return "\n".join(lines) + "\n", tuple(scene.approximations)
+    return problem_text(problem), tuple(scene.approximations)
 
 
 def class_of(name: str) -> str:
     """An object's class: its name up to its first digit (green2 -> green, blue1-1 -> blue)."""
     return re.sub(r"\d.*$", "", name)
-
-
-def family_of(name: str) -> str:
-    """A file's family: its name without the sizes at its end (distract_4 -> distract)."""
-    return re.sub(r"(_\d+)+$", "", name) or name
 
 
 def _pddl_names(names: list[str]) -> dict[str, str]:
@@ -319,7 +244,7 @@ def _top_of(top: Shape, name: str = "") -> tuple[float, float, float, float, flo
     return (top.position[0], top.position[1], 2 * hx, 2 * hy, top.top)
 
 
-def _movable(scene: _Scene, body: Body, named: bool) -> None:
+def _movable(scene: ImportedScene, body: Body, named: bool) -> None:
     """A movable body as an object on a surface, or (too wide to grasp, named by no goal) as an obstacle."""
     if len(body.shapes) != 1 or body.shapes[0].kind not in ("box", "cylinder"):
         raise Refusal(f"movable `{body.name}` is not one box or cylinder")
@@ -371,7 +296,7 @@ def _narrowed(shape: Shape) -> Shape:
     return replace(shape, dims=(half if half < x <= most else x, half if half < y <= most else y, z))
 
 
-def _obstacle(scene: _Scene, body: Body) -> None:
+def _obstacle(scene: ImportedScene, body: Body) -> None:
     shapes = []
     for shape in body.shapes:
         if shape.kind == "box" and shape.top <= FLOOR_TOP and shape.half_height <= FLOOR_TOP:
@@ -399,7 +324,9 @@ def _robot(robots: Any) -> tuple[float, float, float]:
     return (float(point["x"]), float(point["y"]), yaw_of(quat_wxyz(robot.get("quat"), "robots[0] -> quat")))
 
 
-def _regions(task: dict[str, Any], scene: _Scene) -> dict[str, tuple[str, tuple[float, float, float, float]]]:
+def _regions(
+    task: dict[str, Any], scene: ImportedScene
+) -> dict[str, tuple[str, tuple[float, float, float, float]]]:
     """Each region as (its surface, x_min, x_max, y_min, y_max); the hulls are rectangles."""
     regions = {}
     for number, region in enumerate(task.get("regions") or []):
@@ -431,11 +358,15 @@ def _regions(task: dict[str, Any], scene: _Scene) -> dict[str, tuple[str, tuple[
     return regions
 
 
-def _goal_regions(goals: Any, regions: dict[str, Any], scene: _Scene) -> dict[str, str]:
+def _goal_regions(goals: Any, regions: dict[str, Any], scene: ImportedScene) -> dict[str, str]:
     if not isinstance(goals, dict):
         raise FormatError("`task -> goal_regions`: expected a mapping of objects to regions")
     for obj, where in goals.items():
         if obj not in scene.objects:
+            if any(class_of(o) == obj for o in scene.objects):
+                raise Refusal(
+                    f"`goal_regions` puts a class (`{obj}`: any of its objects) in a region: not supported"
+                )
             raise Refusal(f"`goal_regions` names `{obj}`, which is no movable object")
         if where not in regions and where not in scene.surfaces:
             raise Refusal(f"`goal_regions` puts `{obj}` on `{where}`, which is no region or surface")
@@ -443,7 +374,7 @@ def _goal_regions(goals: Any, regions: dict[str, Any], scene: _Scene) -> dict[st
 
 
 def _goal_pose(
-    obj: str, value: Any, scene: _Scene, bodies: dict[str, Body]
+    obj: str, value: Any, scene: ImportedScene, bodies: dict[str, Body]
 ) -> tuple[tuple[float, float, float], str]:
     """An object's goal pose as (x, y, yaw) of its centre, standing on a surface, and a comment:
     `initial` is where it starts, another object's name that object's place."""
@@ -493,20 +424,5 @@ def _config(value: Any, robot: tuple[float, float, float]) -> str | None:
     if value == "initial":
         return "initial  # the base back where it started"
     if isinstance(value, list) and len(value) == 3 and all(isinstance(v, (int, float)) for v in value):
-        return f"{_list(value)}  # base x, y, yaw"
+        return f"{num_list(value)}  # base x, y, yaw"
     raise Refusal(f"`goal_config` {value!r}: expected `initial` or a base pose [x, y, yaw]")
-
-
-def _shape_row(shape: Shape) -> str:
-    yaw = shape.yaw
-    tail: tuple[float, ...] = (yaw,) if yaw is not None else shape.quat
-    return _list((*shape.dims, *shape.position, *tail))
-
-
-def _num(value: float) -> str:
-    text = f"{value:.5f}".rstrip("0").rstrip(".")
-    return "0.0" if text in ("-0", "0") else text
-
-
-def _list(values: Any) -> str:
-    return "[" + ", ".join(_num(float(v)) if not isinstance(v, str) else v for v in values) + "]"
