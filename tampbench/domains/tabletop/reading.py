@@ -236,28 +236,24 @@ def _read_goal(
 
 
 def _room(surfaces: list[Surface], obstacles: list[Obstacle], start: tuple[float, ...]) -> Box:
-    """Where the base may go: REACH around the surfaces and the start, within the walls (BASE_MARGIN
-    inside the box of every obstacle, when that box encloses the surfaces and the start)."""
+    """Where the base may go: inside the walls (BASE_MARGIN in from the box of every obstacle,
+    when that box encloses the surfaces and the start: the way round an inner wall may lead far
+    from any table), else REACH around the surfaces and the start."""
     xs = [start[0]] + [x for s in surfaces for x in s.box[:2]]
     ys = [start[1]] + [y for s in surfaces for y in s.box[2:]]
-    room = [min(xs) - REACH, max(xs) + REACH, min(ys) - REACH, max(ys) + REACH]
     wx, wy = [], []
     for o in obstacles:
         for row in o.boxes:
             wx += [row[3] - row[0], row[3] + row[0]]
             wy += [row[4] - row[1], row[4] + row[1]]
     gap = 0.05  # metres: walls at least this far out enclose the surfaces
-    if (
+    enclosed = (
         wx
         and min(wx) < min(xs) - gap
         and max(wx) > max(xs) + gap
         and min(wy) < min(ys) - gap
         and max(wy) > max(ys) + gap
-    ):
-        room = [
-            max(room[0], min(wx) + BASE_MARGIN),
-            min(room[1], max(wx) - BASE_MARGIN),
-            max(room[2], min(wy) + BASE_MARGIN),
-            min(room[3], max(wy) - BASE_MARGIN),
-        ]
-    return (room[0], room[1], room[2], room[3])
+    )
+    if enclosed:
+        return (min(wx) + BASE_MARGIN, max(wx) - BASE_MARGIN, min(wy) + BASE_MARGIN, max(wy) - BASE_MARGIN)
+    return (min(xs) - REACH, max(xs) + REACH, min(ys) - REACH, max(ys) + REACH)
