@@ -46,6 +46,24 @@ def goal_place_obstructions(
     return facts
 
 
+def goal_place_grasp_obstructions(
+    goals: Mapping[str, str],
+    at_goal: Callable[[str, Any], bool],
+    state: ManipulationState,
+    blockers: set[str],
+    grasp: str,
+) -> list[Atom]:
+    """`(loc-obstructs-grasp gl_b gp_o)` for each blocker b of the grasp `gp_o` that stands at its
+    goal place: b in the way whenever it is back there, until o moves (the goal-places model with
+    `grasp_places`)."""
+    facts: list[Atom] = []
+    for b in sorted(blockers):
+        pose = state.object_poses.get(b)
+        if b in goals and pose is not None and at_goal(b, pose):
+            facts.append(("loc-obstructs-grasp", goals[b], grasp))
+    return facts
+
+
 def putdown_obstructions(state: ManipulationState, blockers: set[str], loc: str) -> list[Atom]:
     """What a put-down at `loc` that `blockers` stand in the way of teaches: `(pdobstructs b loc)`."""
     return [("pdobstructs", b, loc) for b in sorted(blockers)]

@@ -8,7 +8,9 @@ goal may teach, besides `(pdobstructs b l)` (which goes when b is picked up, as 
 `(loc-obstructs gl_b l)`: whatever stands at b's goal is in the way of putting down at l, a fact of
 the fixed geometry. Putting b back at its goal then brings `(pdobstructs b l)` back (a conditional
 addition), so the task planner knows that b must stay away until l is filled: the non-monotonic
-case. Shared by the rearrangement and the tabletop domains.
+case. With `grasp_places`, the same for grasps: `(loc-obstructs-grasp gl_b gp_o)` (whatever stands
+at b's goal place is in the way of grasping o, until o moves) brings `(obstructs b gp_o)` back when b
+returns to its place. Shared by the rearrangement and the tabletop domains.
 """
 
 from __future__ import annotations
@@ -24,30 +26,35 @@ _PICK = shared.DOMAIN.action(PICK)
 _PUTDOWN = shared.DOMAIN.action(PUTDOWN)
 
 
-def goal_places_domain(name: str) -> Domain:
-    """The model, named `name` (the name its PDDL files carry)."""
+def goal_places_domain(name: str, grasp_places: bool = False) -> Domain:
+    """The model, named `name` (the name its PDDL files carry); `grasp_places`: with the goal
+    places' grasp obstructions too."""
+    predicates = [
+        *(p for p in shared.DOMAIN.predicates if p[0] != "is-bpfpd"),
+        ("at", (("?o", "obj"), ("?l", "loc"))),
+        ("is-bpfl", (("?p", "bpose"), ("?l", "loc"))),
+        ("loc-obstructs", (("?m", "loc"), ("?l", "loc"))),
+    ]
+    pick_deletes = [*_PICK.delete_forall, Quantified((("?l", "loc"),), ("at", "?o", "?l"))]
+    putdown_adds = [WhenAdd((("?m", "loc"),), ("loc-obstructs", "?l", "?m"), ("pdobstructs", "?o", "?m"))]
+    if grasp_places:
+        predicates.append(("loc-obstructs-grasp", (("?m", "loc"), ("?q", "gpose"))))
+        pick_deletes.append(Quantified((("?m", "loc"),), ("loc-obstructs-grasp", "?m", "?q")))
+        putdown_adds.append(
+            WhenAdd((("?r", "gpose"),), ("loc-obstructs-grasp", "?l", "?r"), ("obstructs", "?o", "?r"))
+        )
     return Domain(
         name=name,
         types=shared.DOMAIN.types,
-        predicates=(
-            *(p for p in shared.DOMAIN.predicates if p[0] != "is-bpfpd"),
-            ("at", (("?o", "obj"), ("?l", "loc"))),
-            ("is-bpfl", (("?p", "bpose"), ("?l", "loc"))),
-            ("loc-obstructs", (("?m", "loc"), ("?l", "loc"))),
-        ),
+        predicates=tuple(predicates),
         actions=(
             shared.DOMAIN.action(MOVE),
-            replace(
-                _PICK,
-                delete_forall=(*_PICK.delete_forall, Quantified((("?l", "loc"),), ("at", "?o", "?l"))),
-            ),
+            replace(_PICK, delete_forall=tuple(pick_deletes)),
             replace(
                 _PUTDOWN,
                 pre=(("in", "?o", "?g"), ("robot-at", "?p"), ("is-bpfl", "?p", "?l"), ("is-pdp", "?l", "?o")),
                 add=(*_PUTDOWN.add, ("at", "?o", "?l")),
-                add_forall_when=(
-                    WhenAdd((("?m", "loc"),), ("loc-obstructs", "?l", "?m"), ("pdobstructs", "?o", "?m")),
-                ),
+                add_forall_when=tuple(putdown_adds),
             ),
         ),
     )

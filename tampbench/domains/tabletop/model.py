@@ -33,7 +33,7 @@ from tampbench.taskplan.pddl import Atom, Domain, Problem, Quantified, WhenAdd
 BASE_GOAL = "base_goal"
 CLASS_TYPE = "cls"
 
-_PLACES = goal_places_domain("tabletop")
+_PLACES = goal_places_domain("tabletop", grasp_places=True)
 
 
 def tabletop_domain(classes: bool, kitchen: bool) -> Domain:

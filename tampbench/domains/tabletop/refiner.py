@@ -8,11 +8,17 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from typing import Any
 
 from tampbench.domains.tabletop.model import BASE_GOAL
 from tampbench.domains.tabletop.spec import Box, Surface, TabletopInstance
 from tampbench.manipulation.approaches import approach_of
-from tampbench.manipulation.failure_facts import goal_place_obstructions, putdown_obstructions
+from tampbench.manipulation.failure_facts import (
+    goal_place_grasp_obstructions,
+    goal_place_obstructions,
+    grasp_obstructions,
+    putdown_obstructions,
+)
 from tampbench.manipulation.pose_references import clean_ref, cook_ref, goal_ref
 from tampbench.manipulation.refinement_data import Point, RefinerSettings
 from tampbench.manipulation.refiner import PickPlaceRefiner
@@ -20,7 +26,7 @@ from tampbench.manipulation.scene_toolkit import side_reach
 from tampbench.manipulation.state import ManipulationState
 from tampbench.manipulation.table import REST_GAP, Scene
 from tampbench.motion.query import MotionPlanner, Vector
-from tampbench.taskplan.pddl import Atom
+from tampbench.taskplan.pddl import Atom, GroundAction
 from tampbench.world.transforms import Pose, invert, multiply, yaw_quat
 
 __all__ = ["RefinerSettings", "make_refiner"]
@@ -115,6 +121,12 @@ def make_refiner(
         (x, y, _), q = pose
         return instance.at_goal_pose(obj, x, y, 2 * math.atan2(q[2], q[3]))
 
+    def pick_facts(
+        action: GroundAction, blockers: set[str], state: ManipulationState, data: Any
+    ) -> list[Atom]:
+        standing = goal_place_grasp_obstructions(refs, at_goal, state, blockers, action.args[3])
+        return grasp_obstructions(action, blockers, state, data) + standing
+
     def putdown_facts(state: ManipulationState, blockers: set[str], loc: str) -> list[Atom]:
         standing = goal_place_obstructions(refs, at_goal, state, blockers, loc)
         return putdown_obstructions(state, blockers, loc) + standing
@@ -145,6 +157,7 @@ def make_refiner(
         fixed_locations=fixed,
         reserved=tuple(fixed.values()),
         putdown_facts=putdown_facts,
+        pick_facts=pick_facts,
         grasp_yaws=grasp_yaws,
         placement_yaws=placement_yaws,
         resting_point=resting_point,
