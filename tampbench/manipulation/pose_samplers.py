@@ -192,6 +192,8 @@ class PoseSamplers(PutdownLocations):
                 angle = facing + math.pi + float(rng.uniform(-0.2, 0.2))
             arm_xy = (focus[0] + distance * math.cos(angle), focus[1] + distance * math.sin(angle))
             yaw = math.atan2(focus[1] - arm_xy[1], focus[0] - arm_xy[0]) + float(rng.uniform(-0.3, 0.3))
+            if self.sideways_bases and rng.random() < 0.5:  # the arm's side toward the focus
+                yaw -= side * math.pi / 2
             base = (
                 arm_xy[0] - (ox * math.cos(yaw) - oy * math.sin(yaw)),
                 arm_xy[1] - (ox * math.sin(yaw) + oy * math.cos(yaw)),

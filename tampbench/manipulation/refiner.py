@@ -85,6 +85,8 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
     (default: none: horizontal); `place_reach` the nominal put-down a base-pose generator checks
     for an object (default: `reach_tool`'s); `spare_boxes` where else an object may be put down
     out of the way when `location_box` has no room (other surfaces; default: nowhere);
+    `sideways_bases` whether half the base poses drawn turn the arm's side toward what it reaches
+    (the arm then reaches about 0.2 m deeper over a table; default: every base faces it);
     `generator_ignore` what a grasp's pose generator may ignore (default: every other movable);
     `pick_facts` what a failed pick teaches (default: `(obstructs b gp_o)` for each movable b in
     its way); `goal_objects` the objects the goal names (default: the instance's `target`), whose own
@@ -127,6 +129,7 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
         grasp_pitch: Callable[[ManipulationState, str], float] | None = None,
         place_reach: Callable[[Point, float, str, ManipulationState], Pose] | None = None,
         spare_boxes: Callable[[str], Sequence[Box]] | None = None,
+        sideways_bases: bool = False,
     ) -> None:
         self.scene = scene
         self.planner = motion_planner
@@ -151,6 +154,7 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
         self.grasp_pitch = grasp_pitch
         self.place_reach = place_reach
         self.spare_boxes = spare_boxes
+        self.sideways_bases = sideways_bases
         self.resting_point = resting_point or (
             lambda obj, xy: resting_pose(instance.table, instance.obj(obj), *xy)[0]
         )

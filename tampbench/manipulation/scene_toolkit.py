@@ -47,6 +47,7 @@ class SceneToolkit:
     grasp_pitch: Callable[[ManipulationState, str], float] | None
     place_reach: Callable[[Point, float, str, ManipulationState], Pose] | None
     spare_boxes: Callable[[str], Sequence[Box]] | None
+    sideways_bases: bool
     generator_ignore: Callable[[str], frozenset[str]]
     goal_objects: frozenset[str]
     fixed_locations: dict[str, tuple[float, float]]

@@ -166,6 +166,7 @@ def make_refiner(
         reach_tool=reach_tool,
         place_reach=place_reach,
         spare_boxes=spare_boxes,
+        sideways_bases=True,
         initial_bindings=bindings,
     )
     return refiner
