@@ -78,3 +78,39 @@ def test_bad_problem_files_are_located(tmp_path: Path, edit: dict, key: str, mes
     with pytest.raises(ConfigError) as raised:
         load_problem(PUBLISHED / "simple.yaml", edit, "the test")
     assert raised.value.key == key and message in str(raised.value)
+
+
+def test_cleaning_opens_the_stove_place_and_cooking_needs_it() -> None:
+    inst = kitchen()
+    problem = model.initial_problem(inst)
+    cooked = inst.goal.cooked[0]
+    state = (problem.init - {("robot-at", "base_init")}) | {("robot-at", f"bp_{cooked}")}
+    state = apply(problem, state, GroundAction("pick", (cooked, "left", f"bp_{cooked}", f"gp_{cooked}")))
+    state = (state - {("robot-at", f"bp_{cooked}")}) | {("robot-at", f"bck_{cooked}")}
+    with pytest.raises(ValueError):  # not cleaned yet: its stove place is no place to put it
+        apply(problem, state, GroundAction("putdown", (cooked, "left", f"bck_{cooked}", f"ck_{cooked}")))
+    state = (state - {("robot-at", f"bck_{cooked}")}) | {("robot-at", f"bcl_{cooked}")}
+    state = apply(problem, state, GroundAction("putdown", (cooked, "left", f"bcl_{cooked}", f"cl_{cooked}")))
+    assert ("cleaned", cooked) in state and ("is-pdp", f"ck_{cooked}", cooked) in state
+    state = (state - {("robot-at", f"bcl_{cooked}")}) | {("robot-at", f"bp_{cooked}")}
+    state = apply(problem, state, GroundAction("pick", (cooked, "left", f"bp_{cooked}", f"gp_{cooked}")))
+    state = (state - {("robot-at", f"bp_{cooked}")}) | {("robot-at", f"bck_{cooked}")}
+    state = apply(problem, state, GroundAction("putdown", (cooked, "left", f"bck_{cooked}", f"ck_{cooked}")))
+    assert ("cooked", cooked) in state
+
+
+def test_the_validator_wants_a_sink_before_the_stove() -> None:
+    inst = kitchen()
+    poses = {
+        o.name: ((o.x, o.y, 0.9), (0.0, 0.0, math.sin(o.yaw / 2), math.cos(o.yaw / 2))) for o in inst.objects
+    }
+    cleaned, cooked = inst.goal.cleaned[0], inst.goal.cooked[0]
+    assert f"`{cleaned}` is not cleaned" in goal_check(inst, {})(poses, {})
+    done = {cleaned: {"cleaned"}, cooked: {"cleaned"}}
+    assert f"`{cooked}` is not cooked" in goal_check(inst, done)(poses, {})
+    done[cooked].add("cooked")
+    assert goal_check(inst, done)(poses, {}) is None  # every object starts at its goal pose
+
+
+def kitchen() -> spec.TabletopInstance:
+    return instance("sink_stove_2_0")

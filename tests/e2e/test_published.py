@@ -20,13 +20,16 @@ DATA = ROOT / "tests" / "data" / "pybullet_planning"
 
 def imported_and_run(tmp_path: Path, name: str) -> tuple[RunRecord, dict]:  # type: ignore[type-arg]
     problems = tmp_path / "problems"
-    result = CliRunner().invoke(cli, ["import", "pybullet-planning", str(DATA / f"{name}.json"), "--out", str(problems)])
+    result = CliRunner().invoke(
+        cli, ["import", "pybullet-planning", str(DATA / f"{name}.json"), "--out", str(problems)]
+    )
     assert result.exit_code == 0 and "1 converted" in result.output, result.output
     config = tmp_path / "run.yaml"
     config.write_text(
         f"experiment: {name}\nproblem: problems/{name}.yaml\ninstance_seeds: [0]\nplanner_seed: 0\n"
         "task_planner: fd-lama-first\nmotion_planner: ompl-rrtconnect\n"
-        "limits: {time_s: 120, task_planner_time_s: 20, motion_planner_iterations: 100, motion_planner_time_s: 10.0}\n",
+        "limits: {time_s: 120, task_planner_time_s: 20, motion_planner_iterations: 100,"
+        " motion_planner_time_s: 10.0}\n",
         encoding="utf-8",
     )
     checked = CliRunner().invoke(cli, ["check", str(config)])
@@ -49,5 +52,11 @@ def test_blocked_is_solved_by_learning_what_surrounds_the_box(tmp_path: Path) ->
 
 def test_holding_any_green_object_and_the_base_back_at_its_start(tmp_path: Path) -> None:
     record, _ = imported_and_run(tmp_path, "exists_hold_obs_0")
+    assert record.outcome == "solved" and record.solved, record.reason
+    assert record.objects_picked >= 1  # type: ignore[attr-defined]
+
+
+def test_goal_poses_are_reached_with_their_yaws(tmp_path: Path) -> None:
+    record, _ = imported_and_run(tmp_path, "dantam_3")
     assert record.outcome == "solved" and record.solved, record.reason
     assert record.objects_picked >= 1  # type: ignore[attr-defined]

@@ -32,7 +32,7 @@ def test_a_converted_file_reads_back_as_its_scene(tmp_path: Path) -> None:
     assert {s.name for s in spec.surfaces} == {"table1", "table2"}
     # table1 stands turned by 90 degrees: its 1.5 m side runs along y
     table1 = next(s for s in spec.surfaces if s.name == "table1")
-    assert table1.size[0] == pytest.approx(0.61, abs=1e-3) and table1.size[1] == pytest.approx(1.503, abs=1e-3)
+    assert table1.size == pytest.approx((0.61, 1.503), abs=1e-3)
     assert table1.height == pytest.approx(0.768, abs=1e-3)
     blue = next(o for o in spec.objects if o.name == "blue_box")
     source = json.loads((DATA / "simple.json").read_text())
@@ -119,5 +119,6 @@ def test_the_command_writes_or_refuses_every_file_and_exits_0(tmp_path: Path) ->
 def test_an_out_that_is_a_file_is_a_located_error(tmp_path: Path) -> None:
     out = tmp_path / "afile"
     out.write_text("x", encoding="utf-8")
-    result = CliRunner().invoke(cli, ["import", "pybullet-planning", str(DATA / "simple.json"), "--out", str(out)])
+    source = str(DATA / "simple.json")
+    result = CliRunner().invoke(cli, ["import", "pybullet-planning", source, "--out", str(out)])
     assert result.exit_code == 2 and "is a file" in result.output
