@@ -16,7 +16,7 @@ from dataclasses import replace
 
 from tampbench.domains.tabletop.spec import TabletopInstance
 from tampbench.manipulation import pick_place_model as shared
-from tampbench.manipulation.action_names import PICK, PUTDOWN
+from tampbench.manipulation.action_names import MOVE, PICK, PUTDOWN
 from tampbench.manipulation.goal_places_model import goal_place_facts, goal_places_domain
 from tampbench.manipulation.pose_references import (
     INIT_BASE,
@@ -114,12 +114,21 @@ def initial_problem(instance: TabletopInstance) -> Problem:
         else:
             objects[BASE_GOAL] = "bpose"
             goal.append(("robot-at", BASE_GOAL))
+    domain = tabletop_domain(
+        classes=instance.goal.holding_class is not None,
+        kitchen=bool(instance.goal.cleaned or instance.goal.cooked),
+    )
+    if not instance.objects:  # the base's moves alone (planners refuse types without objects)
+        domain = Domain(
+            name="tabletop",
+            types=("bpose", "gripper"),
+            predicates=tuple(p for p in domain.predicates if p[0] in ("robot-at", "empty")),
+            actions=(domain.action(MOVE),),
+        )
+        init = {atom for atom in init if atom[0] in ("robot-at", "empty")}
     return Problem(
         name=f"{instance.problem}-seed{instance.seed}",
-        domain=tabletop_domain(
-            classes=instance.goal.holding_class is not None,
-            kitchen=bool(instance.goal.cleaned or instance.goal.cooked),
-        ),
+        domain=domain,
         objects=objects,
         init=frozenset(init),
         goal=tuple(goal),
