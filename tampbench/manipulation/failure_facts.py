@@ -38,12 +38,7 @@ def goal_place_obstructions(
     goal-places model (`manipulation/goal_places_model.py`)."""
     if loc not in goals.values():
         return []
-    facts: list[Atom] = []
-    for b in sorted(blockers):
-        pose = state.object_poses.get(b)
-        if b in goals and pose is not None and at_goal(b, pose):
-            facts.append(("loc-obstructs", goals[b], loc))
-    return facts
+    return [("loc-obstructs", goals[b], loc) for b in at_goal_places(goals, at_goal, state, blockers)]
 
 
 def goal_place_grasp_obstructions(
@@ -56,12 +51,21 @@ def goal_place_grasp_obstructions(
     """`(loc-obstructs-grasp gl_b gp_o)` for each blocker b of the grasp `gp_o` that stands at its
     goal place: b in the way whenever it is back there, until o moves (the goal-places model with
     `grasp_places`)."""
-    facts: list[Atom] = []
-    for b in sorted(blockers):
-        pose = state.object_poses.get(b)
-        if b in goals and pose is not None and at_goal(b, pose):
-            facts.append(("loc-obstructs-grasp", goals[b], grasp))
-    return facts
+    return [("loc-obstructs-grasp", goals[b], grasp) for b in at_goal_places(goals, at_goal, state, blockers)]
+
+
+def at_goal_places(
+    goals: Mapping[str, str],
+    at_goal: Callable[[str, Any], bool],
+    state: ManipulationState,
+    blockers: set[str],
+) -> list[str]:
+    """The blockers that have a goal place and stand at it now, sorted."""
+    return [
+        b
+        for b in sorted(blockers)
+        if b in goals and state.object_poses.get(b) is not None and at_goal(b, state.object_poses[b])
+    ]
 
 
 def putdown_obstructions(state: ManipulationState, blockers: set[str], loc: str) -> list[Atom]:

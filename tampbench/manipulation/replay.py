@@ -233,11 +233,19 @@ def _replay(  # type: ignore[no-untyped-def]
     return ValidationReport(True, "every state collision-free and the goal reached", checked)
 
 
-def _attach(scene, instance, conf: RobotConf, arm: str, obj: str, poses, held) -> str | None:  # type: ignore[no-untyped-def]
+def cannot_take(arm: str, obj: str, held: dict[str, Attachment]) -> str | None:
+    """Why `arm` cannot take `obj` whatever the geometry (not a gripper; it or the object busy)."""
     if arm not in ("left", "right"):
         return f"the base cannot take `{obj}`"
     if obj in held or any(a.arm == arm for a in held.values()):
         return f"cannot take `{obj}`: it or the {arm} gripper is already busy"
+    return None
+
+
+def _attach(scene, instance, conf: RobotConf, arm: str, obj: str, poses, held) -> str | None:  # type: ignore[no-untyped-def]
+    busy = cannot_take(arm, obj, held)
+    if busy:
+        return busy
     scene.robot.set_conf(conf)
     tool = scene.robot.tool_pose(arm)
     (x, y, z), _ = poses[obj]

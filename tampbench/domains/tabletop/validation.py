@@ -15,7 +15,7 @@ from tampbench.domains.tabletop.scene import build_scene
 from tampbench.domains.tabletop.spec import TabletopInstance
 from tampbench.interface.trajectory import Segment
 from tampbench.manipulation.approaches import approach_of
-from tampbench.manipulation.replay import FINGER_HALF_HEIGHT, ValidationReport
+from tampbench.manipulation.replay import FINGER_HALF_HEIGHT, ValidationReport, cannot_take
 from tampbench.manipulation.replay import validate as validate_replay
 from tampbench.manipulation.table import REST_GAP
 from tampbench.motion.query import CHECK_RESOLUTION
@@ -33,10 +33,9 @@ def take(  # type: ignore[no-untyped-def]
 ) -> str | None:
     """Take `obj` with `arm`'s gripper: the tool point inside the object, between its top and
     bottom, the fingers closing across a face narrow enough (a box's) or around it (a cylinder)."""
-    if arm not in ("left", "right"):
-        return f"the base cannot take `{obj}`"
-    if obj in held or any(a.arm == arm for a in held.values()):
-        return f"cannot take `{obj}`: it or the {arm} gripper is already busy"
+    busy = cannot_take(arm, obj, held)
+    if busy:
+        return busy
     scene.robot.set_conf(conf)
     tool = scene.robot.tool_pose(arm)
     o = instance.obj(obj)
