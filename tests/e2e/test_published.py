@@ -60,3 +60,11 @@ def test_goal_poses_are_reached_with_their_yaws(tmp_path: Path) -> None:
     record, _ = imported_and_run(tmp_path, "dantam_3")
     assert record.outcome == "solved" and record.solved, record.reason
     assert record.objects_picked >= 1  # type: ignore[attr-defined]
+
+
+def test_a_kitchen_cleans_at_the_sink_and_cooks_at_the_stove(tmp_path: Path) -> None:
+    record, _ = imported_and_run(tmp_path, "sink_stove_2_0")
+    assert record.outcome == "solved" and record.solved, record.reason
+    # both go to the sink (the one to cook is cleaned first), one to the stove, both back
+    assert record.objects_picked == 2  # type: ignore[attr-defined]
+    assert record.plan_length >= 16
