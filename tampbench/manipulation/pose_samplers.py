@@ -432,6 +432,14 @@ class PoseSamplers(PutdownLocations):
             approaches = sorted(near, key=lambda t: abs(math.remainder(t - direction, math.tau)))
         else:
             approaches = [approach for approach, _roll in self._approach_yaws(arm_base, center, rng)]
+        if self.placement_check is not None:  # the object's footprint at the yaw each approach gives it
+            approaches = [
+                a
+                for a in approaches
+                if self.placement_check(
+                    obj, loc, center[0], center[1], math.remainder(a - held_approach, math.tau)
+                )
+            ]
         tools = [
             multiply((center, yaw_quat(approach - held_approach)), invert(held.tool_to_object))
             for approach in approaches

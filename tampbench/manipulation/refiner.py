@@ -87,6 +87,8 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
     out of the way when `location_box` has no room (other surfaces; default: nowhere);
     `sideways_bases` whether half the base poses drawn turn the arm's side toward what it reaches
     (the arm then reaches about 0.2 m deeper over a table; default: every base faces it);
+    `placement_check` whether an object put down at a location at (x, y, yaw) is where it may stand
+    (a footprint within its place; default: any);
     `generator_ignore` what a grasp's pose generator may ignore (default: every other movable);
     `pick_facts` what a failed pick teaches (default: `(obstructs b gp_o)` for each movable b in
     its way); `goal_objects` the objects the goal names (default: the instance's `target`), whose own
@@ -130,6 +132,7 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
         place_reach: Callable[[Point, float, str, ManipulationState], Pose] | None = None,
         spare_boxes: Callable[[str], Sequence[Box]] | None = None,
         sideways_bases: bool = False,
+        placement_check: Callable[[str, str, float, float, float], bool] | None = None,
     ) -> None:
         self.scene = scene
         self.planner = motion_planner
@@ -155,6 +158,7 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
         self.place_reach = place_reach
         self.spare_boxes = spare_boxes
         self.sideways_bases = sideways_bases
+        self.placement_check = placement_check
         self.resting_point = resting_point or (
             lambda obj, xy: resting_pose(instance.table, instance.obj(obj), *xy)[0]
         )

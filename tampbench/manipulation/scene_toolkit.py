@@ -48,6 +48,7 @@ class SceneToolkit:
     place_reach: Callable[[Point, float, str, ManipulationState], Pose] | None
     spare_boxes: Callable[[str], Sequence[Box]] | None
     sideways_bases: bool
+    placement_check: Callable[[str, str, float, float, float], bool] | None
     generator_ignore: Callable[[str], frozenset[str]]
     goal_objects: frozenset[str]
     fixed_locations: dict[str, tuple[float, float]]

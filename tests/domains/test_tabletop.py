@@ -37,7 +37,7 @@ def test_region_goal_is_checked_at_the_end() -> None:
     scene_poses = {o.name: ((o.x, o.y, 0.8), (0.0, 0.0, 0.0, 1.0)) for o in inst.objects}
     problem = goal_check(inst)(scene_poses, {})
     assert problem is not None and "not inside `blue_goal`" in problem  # blue_box starts outside it
-    x_min, x_max, y_min, y_max = inst.goal_box("blue_box")  # type: ignore[misc]
+    x_min, x_max, y_min, y_max = inst.goal_place("blue_box")  # type: ignore[misc]
     scene_poses["blue_box"] = (((x_min + x_max) / 2, (y_min + y_max) / 2, 0.8), (0.0, 0.0, 0.0, 1.0))
     assert goal_check(inst)(scene_poses, {}) is None
 
@@ -114,3 +114,11 @@ def test_the_validator_wants_a_sink_before_the_stove() -> None:
 
 def kitchen() -> spec.TabletopInstance:
     return instance("sink_stove_2_0")
+
+
+def test_a_long_box_fits_a_narrow_place_turned_along_it() -> None:
+    """real_regrasp's 20 x 5 cm box on a 12.5 cm deep table: along y it stands whole, along x not."""
+    box = spec.Movable("b", "box", (0.1, 0.025, 0.05), 0.0, 0.0, 0.0, "t")
+    narrow = (-0.0625, 0.0625, -0.25, 0.25)
+    assert box.fits(narrow, 0.0, 0.0, math.pi / 2) and not box.fits(narrow, 0.0, 0.0, 0.0)
+    assert not box.fits(narrow, 0.0, 0.0, math.pi / 4)

@@ -19,7 +19,7 @@ from tampbench.manipulation.failure_facts import (
     grasp_obstructions,
     putdown_obstructions,
 )
-from tampbench.manipulation.pose_references import clean_ref, cook_ref, goal_ref
+from tampbench.manipulation.pose_references import clean_ref, cook_ref, goal_ref, reference_object
 from tampbench.manipulation.refinement_data import Point, RefinerSettings
 from tampbench.manipulation.refiner import PickPlaceRefiner
 from tampbench.manipulation.scene_toolkit import side_reach
@@ -84,7 +84,7 @@ def make_refiner(
         return multiply((tuple(focus), yaw_quat(turn)), invert(held.tool_to_object))  # type: ignore[arg-type]
 
     def on_surface(obj: str, surface: Surface) -> Box:
-        margin = instance.obj(obj).radius + EDGE
+        margin = instance.obj(obj).half_width + EDGE
         x_min, x_max, y_min, y_max = surface.box
         return (
             x_min + margin,
@@ -103,9 +103,20 @@ def make_refiner(
         others.sort(key=lambda s: math.hypot(s.center[0] - own.center[0], s.center[1] - own.center[1]))
         return [on_surface(obj, s) for s in others]
 
-    boxes = {goal_ref(name): instance.goal_box(name) for name, _ in instance.goal.regions}
-    boxes |= {clean_ref(name): instance.kitchen_box(name, "sink") for name in instance.to_clean}
-    boxes |= {cook_ref(name): instance.kitchen_box(name, "stove") for name in instance.goal.cooked}
+    places: dict[str, Box] = {
+        goal_ref(name): instance.place_box(where) for name, where in instance.goal.regions
+    }
+    places |= {clean_ref(name): instance.kitchen_surface("sink").box for name in instance.to_clean}
+    places |= {cook_ref(name): instance.kitchen_surface("stove").box for name in instance.goal.cooked}
+    boxes = {ref: instance.axis_box(str(reference_object(ref)), box) for ref, box in places.items()}
+
+    def placement_check(obj: str, loc: str, x: float, y: float, yaw: float) -> bool:
+        """A put-down's footprint at its yaw within its place's box, or on a surface whole."""
+        box = places.get(loc)
+        if box is not None:
+            return instance.obj(obj).fits(box, x, y, yaw)
+        return instance.surface_holding(obj, x, y, yaw) is not None
+
     starts = {
         goal_ref(name): (instance.obj(name).x, instance.obj(name).y)
         for name, _ in instance.goal.regions
@@ -153,7 +164,8 @@ def make_refiner(
         goal_objects=goal_objects,
         base_bounds=room_bounds(instance),
         location_box=location_box,
-        location_boxes={ref: box for ref, box in boxes.items() if box is not None},
+        location_boxes=boxes,
+        placement_check=placement_check,
         fixed_locations=fixed,
         reserved=tuple(fixed.values()),
         putdown_facts=putdown_facts,

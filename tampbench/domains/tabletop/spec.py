@@ -76,6 +76,30 @@ class Movable:
         """Its footprint's circumscribed radius: the clearance put-downs and samplers keep."""
         return math.hypot(self.dims[0], self.dims[1]) if self.shape == "box" else self.dims[0]
 
+    @property
+    def half_width(self) -> float:
+        """Half its narrowest horizontal side: the least room it needs about its axis."""
+        return min(self.dims[0], self.dims[1]) if self.shape == "box" else self.dims[0]
+
+    def footprint(self, yaw: float) -> tuple[float, float]:
+        """Half extents along x and y of its footprint turned to `yaw` (world frame)."""
+        if self.shape == "cylinder":
+            return (self.dims[0], self.dims[0])
+        c, s = abs(math.cos(yaw)), abs(math.sin(yaw))
+        return (c * self.dims[0] + s * self.dims[1], s * self.dims[0] + c * self.dims[1])
+
+    def fits(self, box: Box, x: float, y: float, yaw: float) -> bool:
+        """Whether its footprint at (x, y, yaw) lies within `box` (1 mm of slack)."""
+        hx, hy = self.footprint(yaw)
+        x_min, x_max, y_min, y_max = box
+        slack = 1e-3
+        return (
+            x_min - slack <= x - hx
+            and x + hx <= x_max + slack
+            and y_min - slack <= y - hy
+            and y + hy <= y_max + slack
+        )
+
     def symmetries(self) -> tuple[float, ...] | None:
         """The turns about z that leave it as it is (a box: a half turn, a square one: quarter
         turns); None for a cylinder (any turn)."""
@@ -182,29 +206,28 @@ class TabletopInstance(CylinderObjects):
         """The objects the goal wants cleaned or cooked (cooking needs them clean)."""
         return tuple(sorted(set(self.goal.cleaned) | set(self.goal.cooked)))
 
-    def kitchen_box(self, obj: str, kind: str) -> Box:
-        """Where the axis of `obj` may be put down on the first surface of `kind` (sink, stove)."""
-        surface = next(s for s in self.surfaces if s.kind == kind)
-        x_min, x_max, y_min, y_max = surface.box
-        r = self.obj(obj).radius + 0.02
-        return (x_min + r, max(x_min + r, x_max - r), y_min + r, max(y_min + r, y_max - r))
+    def kitchen_surface(self, kind: str) -> Surface:
+        """The first surface of `kind` (sink, stove)."""
+        return next(s for s in self.surfaces if s.kind == kind)
 
-    def goal_box(self, obj: str) -> Box | None:
-        """Where the axis of `obj` must end (its goal region, less its radius), or None."""
+    def goal_place(self, obj: str) -> Box | None:
+        """The box of the region (or surface) `obj` must end in, or None."""
         where = dict(self.goal.regions).get(obj)
-        if where is None:
-            return None
-        x_min, x_max, y_min, y_max = self.place_box(where)
-        r = self.obj(obj).radius
+        return None if where is None else self.place_box(where)
+
+    def axis_box(self, obj: str, box: Box) -> Box:
+        """Where the axis of `obj` may stand for some yaw to fit it in `box` (less its half width)."""
+        x_min, x_max, y_min, y_max = box
+        r = self.obj(obj).half_width
         return (x_min + r, max(x_min + r, x_max - r), y_min + r, max(y_min + r, y_max - r))
 
-    def in_goal(self, obj: str, x: float, y: float) -> bool:
-        box = self.goal_box(obj)
-        return box is not None and box[0] - 1e-6 <= x <= box[1] + 1e-6 and box[2] - 1e-6 <= y <= box[3] + 1e-6
+    def in_goal(self, obj: str, x: float, y: float, yaw: float) -> bool:
+        box = self.goal_place(obj)
+        return box is not None and self.obj(obj).fits(box, x, y, yaw)
 
     def starts_in_goal(self, obj: str) -> bool:
         o = self.obj(obj)
-        return self.in_goal(obj, o.x, o.y) or self.at_goal_pose(obj, o.x, o.y, o.yaw)
+        return self.in_goal(obj, o.x, o.y, o.yaw) or self.at_goal_pose(obj, o.x, o.y, o.yaw)
 
     def goal_pose(self, obj: str) -> tuple[float, float, float] | None:
         for name, x, y, yaw in self.goal.poses:
@@ -227,13 +250,18 @@ class TabletopInstance(CylinderObjects):
         yaws = self.goal_yaws(obj)
         return not yaws or min(abs(math.remainder(yaw - y0, math.tau)) for y0 in yaws) <= POSE_TOLERANCE[1]
 
-    def surface_under(self, x: float, y: float, radius: float) -> Surface | None:
+    def surface_under(self, x: float, y: float, radius: float = 0.0) -> Surface | None:
         """The surface a footprint of `radius` at (x, y) stands on whole, if any."""
         for s in self.surfaces:
             x_min, x_max, y_min, y_max = s.box
             if x_min + radius <= x <= x_max - radius and y_min + radius <= y <= y_max - radius:
                 return s
         return None
+
+    def surface_holding(self, obj: str, x: float, y: float, yaw: float) -> Surface | None:
+        """The surface `obj`'s footprint at (x, y, yaw) stands on whole, if any (the highest)."""
+        under = [s for s in self.surfaces if self.obj(obj).fits(s.box, x, y, yaw)]
+        return max(under, key=lambda s: s.height, default=None)
 
 
 def generate(spec: TabletopSpec, seed: int) -> TabletopInstance:

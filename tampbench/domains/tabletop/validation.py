@@ -73,7 +73,7 @@ def let_go(  # type: ignore[no-untyped-def]
     tilt = math.acos(max(-1.0, min(1.0, 1 - 2 * (qx * qx + qy * qy))))
     if tilt > 0.05:
         return f"`{obj}` let go tilted by {tilt:.2f} rad"
-    surface = instance.surface_under(x, y, o.radius)
+    surface = instance.surface_holding(obj, x, y, 2 * math.atan2(placed[1][2], placed[1][3]))
     if surface is None:
         return f"`{obj}` let go at ({x:.2f}, {y:.2f}), not standing whole on a surface"
     bottom = z - o.height / 2
@@ -100,8 +100,8 @@ def goal_check(instance: TabletopInstance, kitchen: dict[str, set[str]] | None =
         for name, where in instance.goal.regions:
             if name in held:
                 return f"`{name}` is held at the end, not in `{where}`"
-            (x, y, _), _ = poses[name]
-            if not instance.in_goal(name, x, y):
+            (x, y, _), q = poses[name]
+            if not instance.in_goal(name, x, y, 2 * math.atan2(q[2], q[3])):
                 return f"`{name}` ends at ({x:.3f}, {y:.3f}), not inside `{where}`"
         for name, x0, y0, _ in instance.goal.poses:
             if name in held:
