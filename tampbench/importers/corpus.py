@@ -8,10 +8,9 @@ from pathlib import Path
 
 from tampbench.contract.names import path_name_problem
 from tampbench.errors import ConfigError
+from tampbench.importers.problem_text import MARK
 from tampbench.importers.pybullet_planning import Converted, Refused, convert_file
 from tampbench.results.store import write_atomic
-
-MARK = "by `tampbench import pybullet-planning`"  # in the header of every file it writes
 
 
 def import_files(

@@ -13,6 +13,7 @@ from tampbench.importers.scene_json import Shape
 REPOSITORY = "caelan/pybullet-planning"
 FOLDER = "problems/json"
 LICENCE = "MIT (Copyright (c) 2019 Caelan Garrett)"
+MARK = "by `tampbench import pybullet-planning`"  # in the header of every file written
 
 
 @dataclass
@@ -58,7 +59,7 @@ def problem_text(problem: ImportedProblem) -> str:
     cleaned, cooked, holding, base_goal = p.cleaned, p.cooked, p.holding, p.base_goal
     header = [
         f"# {name}: converted from {REPOSITORY}, {FOLDER}/{file} (commit {commit[:7]}; {LICENCE})",
-        "# by `tampbench import pybullet-planning`. The robot is tampbench's (a holonomic base with two",
+        f"# {MARK}. The robot is tampbench's (a holonomic base with two",
         "# Panda arms, side grasps) standing where the file's PR2 stands.",
     ]
     if scene.approximations:

@@ -4,6 +4,7 @@ approaches an object's grasp may still take, and a candidate's rank by the movab
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from typing import Any
 
 from tampbench.world.transforms import Pose
@@ -19,6 +20,13 @@ def in_the_way(touched: set[str], later: frozenset[str], goals: frozenset[str]) 
     pick up later anyway, then those it does (a pose in the way of removals the plan makes
     already costs no new one)."""
     return int(bool(touched & goals)), len(touched - later - goals), len(touched & later)
+
+
+def approaches_from(directions: Sequence[float], direction: float) -> list[float]:
+    """Those of `directions` (rad) within a right angle of `direction`, nearest first (ties kept in
+    their order): the approaches an arm can take that comes from `direction`."""
+    near = [d for d in directions if abs(math.remainder(d - direction, math.tau)) < math.pi / 2]
+    return sorted(near, key=lambda d: abs(math.remainder(d - direction, math.tau)))
 
 
 def expected_approaches(

@@ -16,6 +16,7 @@ from tampbench.manipulation import grasps
 from tampbench.manipulation.approaches import (
     APPROACH_HALF_WIDTH,
     approach_of,
+    approaches_from,
     in_the_way,
     segment_distance,
 )
@@ -270,8 +271,7 @@ class PoseSamplers(PutdownLocations):
         of that direction, nearest first, with either roll."""
         direction = math.atan2(focus[1] - arm_base[0][1], focus[0] - arm_base[0][0])
         if faces:
-            near = [f for f in faces if abs(math.remainder(f - direction, math.tau)) < math.pi / 2]
-            for face in sorted(near, key=lambda f: abs(math.remainder(f - direction, math.tau))):
+            for face in approaches_from(faces, direction):
                 for roll in grasps.ROLLS:
                     yield (round(math.remainder(face, math.tau), 6), float(roll))
             return
@@ -427,9 +427,9 @@ class PoseSamplers(PutdownLocations):
         yaws = self.placement_yaws(obj, loc) if self.placement_yaws is not None else ()
         if yaws:  # the object must stand at one of these yaws: the approach that puts it so
             direction = math.atan2(center[1] - arm_base[0][1], center[0] - arm_base[0][0])
-            turns = [math.remainder(yaw + held_approach, math.tau) for yaw in yaws]
-            near = [t for t in turns if abs(math.remainder(t - direction, math.tau)) < math.pi / 2]
-            approaches = sorted(near, key=lambda t: abs(math.remainder(t - direction, math.tau)))
+            approaches = approaches_from(
+                [math.remainder(yaw + held_approach, math.tau) for yaw in yaws], direction
+            )
         else:
             approaches = [approach for approach, _roll in self._approach_yaws(arm_base, center, rng)]
         if self.placement_check is not None:  # the object's footprint at the yaw each approach gives it

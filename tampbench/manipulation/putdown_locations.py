@@ -13,6 +13,8 @@ from tampbench.manipulation.approaches import APPROACH_HALF_WIDTH, expected_appr
 from tampbench.manipulation.scene_toolkit import SceneToolkit
 from tampbench.manipulation.state import ManipulationState
 
+Segment = tuple[tuple[float, float], tuple[float, float]]  # from one point to another in the plane
+
 
 class PutdownLocations(SceneToolkit):
     """The put-down location generator of the pose samplers."""
@@ -22,7 +24,7 @@ class PutdownLocations(SceneToolkit):
         state: ManipulationState,
         obj: str,
         rng: np.random.Generator,
-        keep_clear: Sequence[tuple[tuple[float, float], tuple[float, float]]] = (),
+        keep_clear: Sequence[Segment] = (),
         avoid: Sequence[tuple[float, float]] = (),
         loc: str | None = None,
     ) -> tuple[float, float] | None:
@@ -35,12 +37,15 @@ class PutdownLocations(SceneToolkit):
         nearest neighbour (the 20 cm hand needs room around it). When none of the 20 fits, 20 more
         are drawn on each of the `spare_boxes` (other surfaces), however far from the base."""
         own_box = self.location_boxes.get(loc) if loc is not None else None
-        found = self._draw_location(
-            state, obj, rng, own_box or self.location_box(obj), own_box is None, keep_clear, avoid
-        )
+        table = getattr(self.scene.instance, "table", None)
+        reach = self.settings.base_radius[1]
+        ways = [w for point in avoid for w in expected_approaches(point, table, reach)] if table else []
+        resting = self._resting(state, obj)
+        box = own_box or self.location_box(obj)
+        found = self._draw_location(state, obj, rng, box, own_box is None, keep_clear, ways, resting)
         if found is None and own_box is None and self.spare_boxes is not None:
             for box in self.spare_boxes(obj):
-                found = self._draw_location(state, obj, rng, box, False, keep_clear, avoid)
+                found = self._draw_location(state, obj, rng, box, False, keep_clear, ways, resting)
                 if found is not None:
                     break
         return found
@@ -52,17 +57,15 @@ class PutdownLocations(SceneToolkit):
         rng: np.random.Generator,
         box: tuple[float, float, float, float],
         near: bool,
-        keep_clear: Sequence[tuple[tuple[float, float], tuple[float, float]]],
-        avoid: Sequence[tuple[float, float]],
+        keep_clear: Sequence[Segment],
+        ways: Sequence[Segment],
+        resting: Sequence[tuple[str, float, float, float]],
     ) -> tuple[float, float] | None:
-        """The best of 20 draws in `box` (`near`: within reach of the base only): `_sample_location`."""
+        """The best of 20 draws in `box` (`near`: within reach of the base only), `ways` the
+        approaches to stay out of and `resting` the objects standing now: `_sample_location`."""
         me = self.scene.instance.obj(obj)
         base = state.conf.base
-        resting = self._resting(state, obj)
         x_min, x_max, y_min, y_max = box
-        table = getattr(self.scene.instance, "table", None)
-        reach = self.settings.base_radius[1]
-        ways = [w for point in avoid for w in expected_approaches(point, table, reach)] if table else []
         best: tuple[int, float, tuple[float, float]] | None = None
         for _ in range(20):
             x = float(rng.uniform(x_min, x_max))

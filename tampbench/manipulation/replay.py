@@ -233,6 +233,12 @@ def _replay(  # type: ignore[no-untyped-def]
     return ValidationReport(True, "every state collision-free and the goal reached", checked)
 
 
+def tilt_of(quaternion: tuple[float, float, float, float]) -> float:
+    """How far (rad) an orientation tips an object's axis away from upright."""
+    x, y, _, _ = quaternion
+    return math.acos(max(-1.0, min(1.0, 1 - 2 * (x * x + y * y))))
+
+
 def cannot_take(arm: str, obj: str, held: dict[str, Attachment]) -> str | None:
     """Why `arm` cannot take `obj` whatever the geometry (not a gripper; it or the object busy)."""
     if arm not in ("left", "right"):
@@ -281,8 +287,7 @@ def _detach(
     table = instance.table
     if not (table.height - 1e-4 <= bottom <= table.height + REST_GAP + 0.01):
         return f"`{obj}` let go {100 * (bottom - table.height):.1f} cm above the table"
-    x, y, z, w = placed[1]
-    tilt = math.acos(max(-1.0, min(1.0, 1 - 2 * (x * x + y * y))))
+    tilt = tilt_of(placed[1])
     if tilt > 0.05:
         return f"`{obj}` let go tilted by {tilt:.2f} rad"
     if (

@@ -35,6 +35,12 @@ def yaw_quat(yaw: float) -> Quat:
     return (0.0, 0.0, math.sin(yaw / 2.0), math.cos(yaw / 2.0))
 
 
+def upright_yaw(quaternion: Quat) -> float:
+    """The turn about z of an upright orientation (one that turns about z only): the inverse of
+    `yaw_quat`, up to whole turns."""
+    return 2.0 * math.atan2(quaternion[2], quaternion[3])
+
+
 def planar_pose(x: float, y: float, yaw: float, z: float = 0.0) -> Pose:
     return ((x, y, z), yaw_quat(yaw))
 

@@ -11,7 +11,7 @@ from collections.abc import Sequence
 from typing import Any
 
 from tampbench.domains.tabletop.model import BASE_GOAL
-from tampbench.domains.tabletop.spec import Box, Surface, TabletopInstance
+from tampbench.domains.tabletop.spec import Box, TabletopInstance
 from tampbench.manipulation.approaches import approach_of
 from tampbench.manipulation.failure_facts import (
     goal_place_grasp_obstructions,
@@ -27,7 +27,7 @@ from tampbench.manipulation.state import ManipulationState
 from tampbench.manipulation.table import REST_GAP, Scene
 from tampbench.motion.query import MotionPlanner, Vector
 from tampbench.taskplan.pddl import Atom, GroundAction
-from tampbench.world.transforms import Pose, invert, multiply, yaw_quat
+from tampbench.world.transforms import Pose, invert, multiply, upright_yaw, yaw_quat
 
 __all__ = ["RefinerSettings", "make_refiner"]
 
@@ -49,21 +49,17 @@ def make_refiner(
 
     def grasp_yaws(state: ManipulationState, obj: str) -> Sequence[float]:
         faces = instance.obj(obj).grasp_faces()
-        quat = state.object_poses[obj][1]
-        yaw = 2 * math.atan2(quat[2], quat[3])  # upright: a turn about z only
+        yaw = upright_yaw(state.object_poses[obj][1])
         return tuple(math.remainder(yaw + face, math.tau) for face in faces)
 
     def grasp_setback(state: ManipulationState, obj: str, approach: float) -> float:
         """A box deeper than GRASP_DEPTH along `approach` is held GRASP_DEPTH in from its face."""
-        quat = state.object_poses[obj][1]
-        yaw = 2 * math.atan2(quat[2], quat[3])
+        yaw = upright_yaw(state.object_poses[obj][1])
         return max(0.0, instance.obj(obj).depth(approach - yaw) - GRASP_DEPTH)
 
     def grasp_pitch(state: ManipulationState, obj: str) -> float:
         (x, y, z), _ = state.object_poses[obj]
-        o = instance.obj(obj)
-        surface = instance.surface_under(x, y, 0.0) or instance.surface(o.surface)
-        return LOW_PITCH if z - surface.height < LOW_GRASP else 0.0
+        return LOW_PITCH if z - instance.surface_beneath(obj, x, y).height < LOW_GRASP else 0.0
 
     def reach_tool(focus: Point, approach: float, obj: str | None, state: ManipulationState) -> Pose:
         """The nominal grasp of a base pose: the side grasp facing the arm, or, of a box, across
@@ -83,25 +79,15 @@ def make_refiner(
         turn = approach - approach_of(invert(held.tool_to_object))
         return multiply((tuple(focus), yaw_quat(turn)), invert(held.tool_to_object))  # type: ignore[arg-type]
 
-    def on_surface(obj: str, surface: Surface) -> Box:
-        margin = instance.obj(obj).half_width + EDGE
-        x_min, x_max, y_min, y_max = surface.box
-        return (
-            x_min + margin,
-            max(x_min + margin, x_max - margin),
-            y_min + margin,
-            max(y_min + margin, y_max - margin),
-        )
-
     def location_box(obj: str) -> Box:
-        return on_surface(obj, instance.surface(instance.obj(obj).surface))
+        return instance.axis_box(obj, instance.surface(instance.obj(obj).surface).box, EDGE)
 
     def spare_boxes(obj: str) -> list[Box]:
         """The other tables (not sinks or stoves, which would clean or cook), nearest first."""
         own = instance.surface(instance.obj(obj).surface)
         others = [s for s in instance.surfaces if s.name != own.name and s.kind == "table"]
         others.sort(key=lambda s: math.hypot(s.center[0] - own.center[0], s.center[1] - own.center[1]))
-        return [on_surface(obj, s) for s in others]
+        return [instance.axis_box(obj, s.box, EDGE) for s in others]
 
     places: dict[str, Box] = {
         goal_ref(name): instance.place_box(where) for name, where in instance.goal.regions
@@ -130,7 +116,7 @@ def make_refiner(
 
     def at_goal(obj: str, pose: Pose) -> bool:
         (x, y, _), q = pose
-        return instance.at_goal_pose(obj, x, y, 2 * math.atan2(q[2], q[3]))
+        return instance.at_goal_pose(obj, x, y, upright_yaw(q))
 
     def pick_facts(
         action: GroundAction, blockers: set[str], state: ManipulationState, data: Any
@@ -152,9 +138,8 @@ def make_refiner(
     )
 
     def resting_point(obj: str, xy: tuple[float, float]) -> tuple[float, float, float]:
-        o = instance.obj(obj)
-        surface = instance.surface_under(xy[0], xy[1], 0.0) or instance.surface(o.surface)
-        return (xy[0], xy[1], surface.height + o.height / 2 + REST_GAP)
+        surface = instance.surface_beneath(obj, xy[0], xy[1])
+        return (xy[0], xy[1], surface.height + instance.obj(obj).height / 2 + REST_GAP)
 
     refiner = PickPlaceRefiner(
         scene,

@@ -215,10 +215,11 @@ class TabletopInstance(CylinderObjects):
         where = dict(self.goal.regions).get(obj)
         return None if where is None else self.place_box(where)
 
-    def axis_box(self, obj: str, box: Box) -> Box:
-        """Where the axis of `obj` may stand for some yaw to fit it in `box` (less its half width)."""
+    def axis_box(self, obj: str, box: Box, margin: float = 0.0) -> Box:
+        """Where the axis of `obj` may stand for some yaw to fit it in `box` (less its half width
+        and `margin`; a box too narrow for that shrinks to its low edge)."""
         x_min, x_max, y_min, y_max = box
-        r = self.obj(obj).half_width
+        r = self.obj(obj).half_width + margin
         return (x_min + r, max(x_min + r, x_max - r), y_min + r, max(y_min + r, y_max - r))
 
     def in_goal(self, obj: str, x: float, y: float, yaw: float) -> bool:
@@ -250,13 +251,14 @@ class TabletopInstance(CylinderObjects):
         yaws = self.goal_yaws(obj)
         return not yaws or min(abs(math.remainder(yaw - y0, math.tau)) for y0 in yaws) <= POSE_TOLERANCE[1]
 
-    def surface_under(self, x: float, y: float, radius: float = 0.0) -> Surface | None:
-        """The surface a footprint of `radius` at (x, y) stands on whole, if any."""
+    def surface_beneath(self, obj: str, x: float, y: float) -> Surface:
+        """The surface under the point (x, y) where `obj` stands (the first that holds the point;
+        the object's own surface when none does)."""
         for s in self.surfaces:
             x_min, x_max, y_min, y_max = s.box
-            if x_min + radius <= x <= x_max - radius and y_min + radius <= y <= y_max - radius:
+            if x_min <= x <= x_max and y_min <= y <= y_max:
                 return s
-        return None
+        return self.surface(self.obj(obj).surface)
 
     def surface_holding(self, obj: str, x: float, y: float, yaw: float) -> Surface | None:
         """The surface `obj`'s footprint at (x, y, yaw) stands on whole, if any (the highest)."""

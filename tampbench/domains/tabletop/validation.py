@@ -15,14 +15,14 @@ from tampbench.domains.tabletop.scene import build_scene
 from tampbench.domains.tabletop.spec import TabletopInstance
 from tampbench.interface.trajectory import Segment
 from tampbench.manipulation.approaches import approach_of
-from tampbench.manipulation.replay import FINGER_HALF_HEIGHT, ValidationReport, cannot_take
+from tampbench.manipulation.replay import FINGER_HALF_HEIGHT, ValidationReport, cannot_take, tilt_of
 from tampbench.manipulation.replay import validate as validate_replay
 from tampbench.manipulation.table import REST_GAP
 from tampbench.motion.query import CHECK_RESOLUTION
 from tampbench.taskplan.pddl import GroundAction
 from tampbench.world.collision import Attachment
 from tampbench.world.robot import RobotConf
-from tampbench.world.transforms import Pose, invert, multiply
+from tampbench.world.transforms import Pose, invert, multiply, upright_yaw
 
 BASE_TOLERANCE = (0.01, 0.02)  # metres and radians: the base at its goal configuration
 FACE_TOLERANCE = 0.05  # radians between a side grasp's approach and a box face's normal
@@ -69,11 +69,11 @@ def let_go(  # type: ignore[no-untyped-def]
     scene.robot.set_conf(conf)
     placed = multiply(scene.robot.tool_pose(arm), attachment.tool_to_object)
     o = instance.obj(obj)
-    (x, y, z), (qx, qy, _, _) = placed
-    tilt = math.acos(max(-1.0, min(1.0, 1 - 2 * (qx * qx + qy * qy))))
+    (x, y, z), _ = placed
+    tilt = tilt_of(placed[1])
     if tilt > 0.05:
         return f"`{obj}` let go tilted by {tilt:.2f} rad"
-    surface = instance.surface_holding(obj, x, y, 2 * math.atan2(placed[1][2], placed[1][3]))
+    surface = instance.surface_holding(obj, x, y, upright_yaw(placed[1]))
     if surface is None:
         return f"`{obj}` let go at ({x:.2f}, {y:.2f}), not standing whole on a surface"
     bottom = z - o.height / 2
@@ -101,13 +101,13 @@ def goal_check(instance: TabletopInstance, kitchen: dict[str, set[str]] | None =
             if name in held:
                 return f"`{name}` is held at the end, not in `{where}`"
             (x, y, _), q = poses[name]
-            if not instance.in_goal(name, x, y, 2 * math.atan2(q[2], q[3])):
+            if not instance.in_goal(name, x, y, upright_yaw(q)):
                 return f"`{name}` ends at ({x:.3f}, {y:.3f}), not inside `{where}`"
         for name, x0, y0, _ in instance.goal.poses:
             if name in held:
                 return f"`{name}` is held at the end, not at its goal pose"
             (x, y, _), q = poses[name]
-            if not instance.at_goal_pose(name, x, y, 2 * math.atan2(q[2], q[3])):
+            if not instance.at_goal_pose(name, x, y, upright_yaw(q)):
                 away = math.hypot(x - x0, y - y0) * 100
                 return f"`{name}` ends {away:.1f} cm from its goal pose (or turned away from it)"
         if instance.goal.holding and not set(instance.goal.holding) & set(held):
