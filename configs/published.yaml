@@ -1,6 +1,6 @@
-# The field's published problems: the 99 files of caelan/pybullet-planning's JSON corpus that
+# The field's published problems: the 100 files of caelan/pybullet-planning's JSON corpus that
 # `tampbench import pybullet-planning` converts (problems/published/, tabletop-v0; provenance and
-# the 11 refusals in its README), once each. A report plots each family (distract, move_several,
+# the 10 refusals in its README), once each. A report plots each family (distract, move_several,
 # rearrangement, sink_stove, two_tables, separate, ...) against its number of objects.
 #   tampbench sweep configs/published.yaml -j 2
 #   tampbench report results/published
@@ -40,6 +40,7 @@ problems:
   - file: ../problems/published/exists_holding_3.yaml
   - file: ../problems/published/exists_holding_blocked.yaml
   - file: ../problems/published/exists_holding_unreachable.yaml
+  - file: ../problems/published/exists_region_1.yaml
   - file: ../problems/published/invert.yaml
   - file: ../problems/published/kitchen.yaml
   - file: ../problems/published/move.yaml

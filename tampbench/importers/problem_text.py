@@ -39,6 +39,7 @@ class ImportedProblem:
     kinds: dict[str, str]  # surface -> sink | stove
     regions: dict[str, tuple[str, tuple[float, float, float, float]]]
     goals: dict[str, str]  # object -> region or surface
+    class_goals: dict[str, tuple[str, list[str]]]  # class -> (region or surface, its objects)
     poses: dict[str, tuple[tuple[float, float, float], str]]  # object -> (x, y, yaw), a comment
     cleaned: list[str]
     cooked: list[str]
@@ -117,6 +118,12 @@ def problem_text(problem: ImportedProblem) -> str:
     lines.append("goal:")
     lines.append("  regions:" + (" {}" if not goals else ""))
     lines += [f"    {obj}: {where}" for obj, where in goals.items()]
+    if p.class_goals:
+        lines.append("  class_regions:  # any one object of the class in the region")
+        lines += [
+            f"    {kind}: {{region: {where}, objects: {num_list(members)}}}"
+            for kind, (where, members) in p.class_goals.items()
+        ]
     if poses:
         lines.append("  poses:  # the object's centre x, y and its yaw at the end (m, m, rad)")
         lines += [f"    {obj}: {num_list(pose)}{note}" for obj, (pose, note) in poses.items()]

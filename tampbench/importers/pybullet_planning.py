@@ -4,8 +4,9 @@ file, or a one-line reason why not.
 What is converted: the tables (and sinks, stoves) as surfaces, axis-aligned once turned (every
 table of the published corpus is turned by a multiple of 90 degrees); the regions (their hulls are
 rectangles); every other body as fixed boxes and cylinders; the movable boxes and cylinders
-standing on a surface; the goals this domain has (on a region or a surface, holding an object or
-any object of a class, the base back at its start or at a pose). Every approximation made is
+standing on a surface; the goals this domain has (an object, or any object of a class, on a region
+or a surface; at a pose; holding an object or any object of a class; cleaned, cooked; the base back
+at its start or at a pose). Every approximation made is
 written at the top of the file and in its `approximations` list.
 """
 
@@ -117,7 +118,9 @@ def _convert(name: str, data: Any, file: str, sha256: str, commit: str) -> tuple
     for obj in movables:
         if obj not in by_name:
             raise FormatError(f"`task -> object_names` names `{obj}`, which is no body")
-    named = set(goal_regions) | set(goal_poses) | set(holding[1] if holding else ()) | set(cleaned + cooked)
+    in_class = {o for c in goal_regions if c not in movables for o in movables if class_of(o) == c}
+    named = set(goal_regions) | in_class | set(goal_poses) | set(holding[1] if holding else ())
+    named |= set(cleaned + cooked)
     for body in by_name.values():
         if body.name not in movables:
             _obstacle(scene, body)
@@ -126,7 +129,7 @@ def _convert(name: str, data: Any, file: str, sha256: str, commit: str) -> tuple
             _movable(scene, body, body.name in named)
     robot = _robot(data.get("robots"))
     regions = _regions(task, scene)
-    goals = _goal_regions(goal_regions, regions, scene)
+    goals, class_goals = _goal_regions(goal_regions, regions, scene)
     poses = {obj: _goal_pose(obj, value, scene, by_name) for obj, value in goal_poses.items()}
     base_goal = _config(config, robot)
     if any(old != new for old, new in rename.items()):
@@ -144,6 +147,7 @@ def _convert(name: str, data: Any, file: str, sha256: str, commit: str) -> tuple
         kinds,
         regions,
         goals,
+        class_goals,
         poses,
         cleaned,
         cooked,
@@ -358,19 +362,24 @@ def _regions(
     return regions
 
 
-def _goal_regions(goals: Any, regions: dict[str, Any], scene: ImportedScene) -> dict[str, str]:
+def _goal_regions(
+    goals: Any, regions: dict[str, Any], scene: ImportedScene
+) -> tuple[dict[str, str], dict[str, tuple[str, list[str]]]]:
+    """The objects' goal regions, and the classes' ({class: (region, its objects)}: any of them)."""
     if not isinstance(goals, dict):
         raise FormatError("`task -> goal_regions`: expected a mapping of objects to regions")
+    own, classes = {}, {}
     for obj, where in goals.items():
-        if obj not in scene.objects:
-            if any(class_of(o) == obj for o in scene.objects):
-                raise Refusal(
-                    f"`goal_regions` puts a class (`{obj}`: any of its objects) in a region: not supported"
-                )
-            raise Refusal(f"`goal_regions` names `{obj}`, which is no movable object")
         if where not in regions and where not in scene.surfaces:
             raise Refusal(f"`goal_regions` puts `{obj}` on `{where}`, which is no region or surface")
-    return dict(goals)
+        members = sorted(o for o in scene.objects if class_of(o) == obj)
+        if obj in scene.objects:
+            own[obj] = where
+        elif members:
+            classes[obj] = (where, members)
+        else:
+            raise Refusal(f"`goal_regions` names `{obj}`, which is no movable object and no class of them")
+    return own, classes
 
 
 def _goal_pose(

@@ -37,6 +37,16 @@ class WhenAdd:
 
 
 @dataclass(frozen=True)
+class WhenDelete:
+    """`(forall (?v - type ...) (when condition (not atom)))` in an effect: deletes each grounding
+    of `atom` whose `condition` holds before the action."""
+
+    variables: tuple[tuple[str, str], ...]
+    condition: Atom
+    atom: Atom
+
+
+@dataclass(frozen=True)
 class ActionSchema:
     name: str
     parameters: tuple[tuple[str, str], ...]
@@ -47,6 +57,7 @@ class ActionSchema:
     delete: tuple[Atom, ...] = ()
     delete_forall: tuple[Quantified, ...] = ()
     add_forall_when: tuple[WhenAdd, ...] = ()
+    delete_forall_when: tuple[WhenDelete, ...] = ()
     cost: int | None = None
 
 
@@ -82,7 +93,7 @@ class Domain:
                 needed |= {Feature.QUANTIFIED_PRECONDITIONS, Feature.NEGATIVE_PRECONDITIONS}
             if a.delete_forall:
                 needed.add(Feature.UNIVERSAL_EFFECTS)
-            if a.add_forall_when:
+            if a.add_forall_when or a.delete_forall_when:
                 needed |= {Feature.UNIVERSAL_EFFECTS, Feature.CONDITIONAL_EFFECTS}
             if a.cost is not None:
                 needed.add(Feature.ACTION_COSTS)
@@ -144,6 +155,10 @@ def render_domain(domain: Domain) -> str:
         eff += [
             f"(forall ({_vars(w.variables)}) (when {_atom(w.condition)} {_atom(w.atom)}))"
             for w in a.add_forall_when
+        ]
+        eff += [
+            f"(forall ({_vars(w.variables)}) (when {_atom(w.condition)} (not {_atom(w.atom)})))"
+            for w in a.delete_forall_when
         ]
         if a.cost is not None:
             eff.append(f"(increase (total-cost) {a.cost})")
@@ -229,6 +244,15 @@ def unmet_preconditions(problem: Problem, state: State, action: GroundAction) ->
     return problems
 
 
+def _when(
+    effect: WhenAdd | WhenDelete, problem: Problem, state: State, binding: Mapping[str, str]
+) -> Iterable[Atom]:
+    """The groundings of a conditional effect's atom whose condition holds in `state`."""
+    for inner in _bindings(effect.variables, problem, binding):
+        if _bind(effect.condition, inner) in state:
+            yield _bind(effect.atom, inner)
+
+
 def apply(problem: Problem, state: State, action: GroundAction) -> State:
     """The successor state; raises ValueError when the action is not applicable."""
     unmet = unmet_preconditions(problem, state, action)
@@ -239,13 +263,11 @@ def apply(problem: Problem, state: State, action: GroundAction) -> State:
     removed = {_bind(a, binding) for a in schema.delete}
     for q in schema.delete_forall:
         removed.update(_groundings(q, problem, binding))
+    for d in schema.delete_forall_when:
+        removed.update(_when(d, problem, state, binding))
     added = {_bind(a, binding) for a in schema.add}
     for w in schema.add_forall_when:
-        added.update(
-            _bind(w.atom, inner)
-            for inner in _bindings(w.variables, problem, binding)
-            if _bind(w.condition, inner) in state
-        )
+        added.update(_when(w, problem, state, binding))
     return frozenset((state - removed) | added)
 
 

@@ -65,6 +65,29 @@ def test_class_held_goes_with_a_put_down() -> None:
     assert ("class-held", "green") not in state
 
 
+def test_a_class_in_a_region_comes_with_a_member_and_goes_with_it() -> None:
+    """Putting any blue box down at its goal place adds (class-in blue); picking it up again (or any
+    other blue box) takes it away; the validator wants one blue box inside the region at the end."""
+    inst = instance("exists_region_1")
+    problem = model.initial_problem(inst)
+    assert ("class-in", "blue") in problem.goal and ("class-in", "blue") not in problem.init
+    o = "blue2-1"
+    state = (problem.init - {("robot-at", "base_init")}) | {("robot-at", f"bp_{o}")}
+    state = apply(problem, state, GroundAction("pick", (o, "left", f"bp_{o}", f"gp_{o}")))
+    state = (state - {("robot-at", f"bp_{o}")}) | {("robot-at", f"bgl_{o}")}
+    state = apply(problem, state, GroundAction("putdown", (o, "left", f"bgl_{o}", f"gl_{o}")))
+    assert ("class-in", "blue") in state
+    state = (state - {("robot-at", f"bgl_{o}")}) | {("robot-at", f"bp_{o}")}
+    state = apply(problem, state, GroundAction("pick", (o, "left", f"bp_{o}", f"gp_{o}")))
+    assert ("class-in", "blue") not in state
+    poses = {b.name: ((b.x, b.y, 0.9), (0.0, 0.0, 0.0, 1.0)) for b in inst.objects}
+    assert "no object of the class `blue` ends inside `blue_goal`" in goal_check(inst)(poses, {})
+    x_min, x_max, y_min, y_max = inst.goal_place(o)  # type: ignore[misc]
+    poses[o] = (((x_min + x_max) / 2, (y_min + y_max) / 2, 0.9), (0.0, 0.0, 0.0, 1.0))
+    assert goal_check(inst)(poses, {}) is None
+    assert "ends inside" in goal_check(inst)(poses, {o: None})  # type: ignore[dict-item, operator]
+
+
 @pytest.mark.parametrize(
     ("edit", "key", "message"),
     [
@@ -72,6 +95,12 @@ def test_class_held_goes_with_a_put_down() -> None:
         ({"regions": {"blue_goal": {"surface": "nowhere"}}}, "regions -> blue_goal -> surface", "no surface"),
         ({"goal": {"regions": {"ghost": "blue_goal"}}}, "goal -> regions", "`ghost` is no object"),
         ({"goal": {"config": "home"}}, "goal -> config", "expected `initial` or a base pose"),
+        (
+            {"goal": {"class_regions": {"blue": {"region": "nowhere", "objects": ["blue_box"]}}}},
+            "goal -> class_regions",
+            "no region or surface `nowhere`",
+        ),
+        ({"goal": {"class_regions": {"blue": "blue_goal"}}}, "goal -> class_regions -> blue", "a mapping"),
     ],
 )
 def test_bad_problem_files_are_located(tmp_path: Path, edit: dict, key: str, message: str) -> None:  # type: ignore[type-arg]

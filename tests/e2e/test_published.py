@@ -68,3 +68,12 @@ def test_a_kitchen_cleans_at_the_sink_and_cooks_at_the_stove(tmp_path: Path) -> 
     # both go to the sink (the one to cook is cleaned first), one to the stove, both back
     assert record.objects_picked == 2  # type: ignore[attr-defined]
     assert record.plan_length >= 16
+
+
+def test_any_object_of_a_class_in_a_region(tmp_path: Path) -> None:
+    """exists_region_1: one of four blue boxes on four tables into a 12 x 15 cm region."""
+    record, trace = imported_and_run(tmp_path, "exists_region_1")
+    assert record.outcome == "solved" and record.solved, record.reason
+    assert record.objects_picked == 1  # type: ignore[attr-defined]
+    last = [a for a in trace["iterations"][-1]["plan"] if a.startswith("(putdown")][-1]
+    assert last.split()[1].startswith("blue") and last.rstrip(")").endswith(f"gl_{last.split()[1]}")

@@ -53,6 +53,17 @@ def test_a_holding_goal_of_a_class_names_its_objects() -> None:
     assert any("is a surface" in a for a in result.approximations)  # green2 stands on table2
 
 
+def test_a_region_goal_of_a_class_names_its_objects(tmp_path: Path) -> None:
+    result = convert_file(DATA / "exists_region_1.json")
+    assert isinstance(result, Converted)
+    path = tmp_path / "exists_region_1.yaml"
+    path.write_text(result.text, encoding="utf-8")
+    goal = load_problem(path).spec.goal
+    members = ("blue1-1", "blue2-1", "blue3-1", "blue4-1")
+    assert goal.class_regions == (("blue", "blue_goal", members),) and goal.regions == ()
+    assert goal.region_of("blue3-1") == "blue_goal"
+
+
 @pytest.mark.parametrize(
     ("name", "reason"),
     [
@@ -89,7 +100,7 @@ def test_bad_files_are_refused_not_raised(tmp_path: Path) -> None:
 
 
 def test_the_shipped_problems_are_what_the_importer_writes() -> None:
-    for name in ("simple", "exists_hold_obs_0"):
+    for name in ("simple", "exists_hold_obs_0", "exists_region_1"):
         result = convert_file(DATA / f"{name}.json")
         assert isinstance(result, Converted)
         assert result.text == (PUBLISHED / f"{name}.yaml").read_text(encoding="utf-8"), name

@@ -4,7 +4,9 @@ its goal region (drawn there by the pose generator) or its goal pose (fixed; an 
 another's goal pose and in the way of putting it there teaches `loc-obstructs`, so that it stays
 away until that place is filled: the non-monotonic case), and goals of holding: an object, or any
 object of a class (`(class-held c)`, added by picking a member, gone with any put-down: true at the
-end only if a member was picked after the last put-down, so it is still held), and the base at a
+end only if a member was picked after the last put-down, so it is still held); any object of a class
+in a region (`(class-in c)`: each member has a goal place there, `(fills gl_<o> c)`; putting a member
+down at its goal place adds it, picking a member up deletes it), and the base at a
 pose (`base_goal`, bound from the start) or back at `base_init`; and, in a kitchen, objects
 cleaned (put down on a sink) and cooked (put down on a stove, once cleaned), as in PDDLStream's
 kitchen problems.
@@ -28,7 +30,7 @@ from tampbench.manipulation.pose_references import (
     putdown_base_ref,
     putdown_ref,
 )
-from tampbench.taskplan.pddl import Atom, Domain, Problem, Quantified, WhenAdd
+from tampbench.taskplan.pddl import Atom, Domain, Problem, Quantified, WhenAdd, WhenDelete
 
 BASE_GOAL = "base_goal"
 CLASS_TYPE = "cls"
@@ -36,16 +38,25 @@ CLASS_TYPE = "cls"
 _PLACES = goal_places_domain("tabletop", grasp_places=True)
 
 
-def tabletop_domain(classes: bool, kitchen: bool) -> Domain:
+def tabletop_domain(classes: bool, kitchen: bool, class_places: bool = False) -> Domain:
     """The model with what a problem's goals need: `classes` (holding any object of a class),
+    `class_places` (any object of a class in a region),
     `kitchen` (cleaned at a sink place `cl_<o>`; that makes o's stove place `ck_<o>` one to put it
     down at; cooked there): each a predicate or two and conditional effects, left out when not
     needed (planners refuse a type without objects; every conditional effect is grounded)."""
-    types = _PLACES.types + ((CLASS_TYPE,) if classes else ())
+    types = _PLACES.types + ((CLASS_TYPE,) if classes or class_places else ())
     predicates = list(_PLACES.predicates)
     pick, putdown = _PLACES.action(PICK), _PLACES.action(PUTDOWN)
+    if classes or class_places:
+        predicates.append(("member", (("?o", "obj"), ("?c", CLASS_TYPE))))
+    if class_places:
+        predicates += [("fills", (("?l", "loc"), ("?c", CLASS_TYPE))), ("class-in", (("?c", CLASS_TYPE),))]
+        gone = WhenDelete((("?c", CLASS_TYPE),), ("member", "?o", "?c"), ("class-in", "?c"))
+        pick = replace(pick, delete_forall_when=(*pick.delete_forall_when, gone))
+        filled = WhenAdd((("?c", CLASS_TYPE),), ("fills", "?l", "?c"), ("class-in", "?c"))
+        putdown = replace(putdown, add_forall_when=(*putdown.add_forall_when, filled))
     if classes:
-        predicates += [("member", (("?o", "obj"), ("?c", CLASS_TYPE))), ("class-held", (("?c", CLASS_TYPE),))]
+        predicates.append(("class-held", (("?c", CLASS_TYPE),)))
         member = WhenAdd((("?c", CLASS_TYPE),), ("member", "?o", "?c"), ("class-held", "?c"))
         pick = replace(pick, add_forall_when=(*pick.add_forall_when, member))
         held = Quantified((("?c", CLASS_TYPE),), ("class-held", "?c"))
@@ -68,7 +79,8 @@ def tabletop_domain(classes: bool, kitchen: bool) -> Domain:
     return Domain(name="tabletop", types=types, predicates=tuple(predicates), actions=actions)
 
 
-DOMAIN = tabletop_domain(classes=True, kitchen=True)  # every feature any tabletop problem needs
+# every feature any tabletop problem needs
+DOMAIN = tabletop_domain(classes=True, kitchen=True, class_places=True)
 
 
 def initial_problem(instance: TabletopInstance) -> Problem:
@@ -77,14 +89,22 @@ def initial_problem(instance: TabletopInstance) -> Problem:
     objects, init = shared.robot_and_object_references(instance.arms, instance.object_names)
     init = {atom for atom in init if atom[0] != "is-bpfpd"}
     goal: list[Atom] = []
-    placed = [name for name, _ in instance.goal.regions] + [p[0] for p in instance.goal.poses]
+    own = [name for name, _ in instance.goal.regions] + [p[0] for p in instance.goal.poses]
+    placed = own + [name for name, _ in instance.goal.placed_in_regions if name not in own]
     for name in placed:
         place_objects, place_init = goal_place_facts(name)
         objects.update(place_objects)
         init |= place_init
         if instance.starts_in_goal(name):
             init.add(("at", name, goal_ref(name)))
-        goal.append(("at", name, goal_ref(name)))
+        if name in own:
+            goal.append(("at", name, goal_ref(name)))
+    for kind, _, members in instance.goal.class_regions:
+        objects[kind] = CLASS_TYPE
+        init |= {("member", o, kind) for o in members} | {("fills", goal_ref(o), kind) for o in members}
+        if any(instance.starts_in_goal(o) for o in members):
+            init.add(("class-in", kind))
+        goal.append(("class-in", kind))
     for o in instance.objects:
         init.add(("on-table", o.name))
         if o.name not in placed:
@@ -117,6 +137,7 @@ def initial_problem(instance: TabletopInstance) -> Problem:
     domain = tabletop_domain(
         classes=instance.goal.holding_class is not None,
         kitchen=bool(instance.goal.cleaned or instance.goal.cooked),
+        class_places=bool(instance.goal.class_regions),
     )
     if not instance.objects:  # the base's moves alone (planners refuse types without objects)
         domain = Domain(

@@ -171,6 +171,19 @@ def _read_goal(
             raise g.error("regions", f"`{obj}` is no object of this problem")
         if where not in places:
             raise g.error("regions", f"`{obj}`: no region or surface `{where}`")
+    class_regions = []
+    for kind, value in g.take("class_regions", dict, {}).items():
+        c = Section(value, g.source, f"{g.key_path('class_regions')} -> {kind}")
+        where = c.take("region", str)
+        members = tuple(str(o) for o in c.take("objects", list))
+        c.finish()
+        if where not in places:
+            raise g.error("class_regions", f"`{kind}`: no region or surface `{where}`")
+        if not members or any(o not in objects for o in members):
+            raise g.error("class_regions", f"`{kind}`: expected objects of this problem, got {list(members)}")
+        if set(members) & set(goal_regions):
+            raise g.error("class_regions", f"`{kind}`: an object of it has a goal region of its own")
+        class_regions.append((str(kind), where, members))
     poses = []
     for obj, pose in g.take("poses", dict, {}).items():
         if obj not in objects:
@@ -217,11 +230,12 @@ def _read_goal(
     elif config_value is not None:
         raise g.error("config", f"expected `initial` or a base pose [x, y, yaw], got {config_value!r}")
     g.finish()
-    if not goal_regions and not poses and not holding and config is None and not any(kitchen.values()):
+    if not (goal_regions or class_regions or poses or holding or config is not None or any(kitchen.values())):
         raise g.error(
-            "regions", "the goal is empty: expected regions, poses, holding, cleaned, cooked or config"
+            "regions",
+            "the goal is empty: expected regions, class_regions, poses, holding, cleaned, cooked or config",
         )
-    both = set(goal_regions) & {p[0] for p in poses}
+    both = (set(goal_regions) | {o for *_, m in class_regions for o in m}) & {p[0] for p in poses}
     if both:
         raise g.error("poses", f"`{sorted(both)[0]}` has a goal region and a goal pose")
     return Goal(
@@ -232,6 +246,7 @@ def _read_goal(
         config,  # type: ignore[arg-type]
         kitchen["cleaned"],
         kitchen["cooked"],
+        tuple(class_regions),
     )
 
 

@@ -90,7 +90,7 @@ def make_refiner(
         return [instance.axis_box(obj, s.box, EDGE) for s in others]
 
     places: dict[str, Box] = {
-        goal_ref(name): instance.place_box(where) for name, where in instance.goal.regions
+        goal_ref(name): instance.place_box(where) for name, where in instance.goal.placed_in_regions
     }
     places |= {clean_ref(name): instance.kitchen_surface("sink").box for name in instance.to_clean}
     places |= {cook_ref(name): instance.kitchen_surface("stove").box for name in instance.goal.cooked}
@@ -105,7 +105,7 @@ def make_refiner(
 
     starts = {
         goal_ref(name): (instance.obj(name).x, instance.obj(name).y)
-        for name, _ in instance.goal.regions
+        for name, _ in instance.goal.placed_in_regions
         if instance.starts_in_goal(name)
     }
     fixed = {goal_ref(name): (x, y) for name, x, y, _ in instance.goal.poses}
@@ -132,7 +132,7 @@ def make_refiner(
     if instance.goal.config is not None and tuple(instance.goal.config) != tuple(instance.robot_start):
         bindings[BASE_GOAL] = tuple(instance.goal.config)
     goal_objects = (
-        frozenset(name for name, _ in instance.goal.regions)
+        frozenset(name for name, _ in instance.goal.placed_in_regions)
         | frozenset(p[0] for p in instance.goal.poses)
         | frozenset(instance.goal.holding)
     )

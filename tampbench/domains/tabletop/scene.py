@@ -49,7 +49,7 @@ class TabletopScene(Scene):
 
 def build_scene(instance: TabletopInstance, margin: float = 0.004) -> TabletopScene:
     surfaces = {s.name for s in instance.surfaces}
-    goal_objects = {name for name, _ in instance.goal.regions}
+    goal_objects = {name for name, _ in instance.goal.placed_in_regions}
     held_goal = set(instance.goal.holding)
 
     def add_bodies(world: World) -> None:

@@ -147,6 +147,20 @@ class Goal:
     config: tuple[float, float, float] | None = None  # the base at the end; the start for `initial`
     cleaned: tuple[str, ...] = ()  # put down on a sink once at least
     cooked: tuple[str, ...] = ()  # put down on a stove once at least, after being cleaned
+    class_regions: tuple[tuple[str, str, tuple[str, ...]], ...] = ()  # (class, region, its objects)
+
+    def region_of(self, obj: str) -> str | None:
+        """The region (or surface) `obj` must end in, or may end in for its class's goal."""
+        where = dict(self.regions).get(obj)
+        if where is None:
+            where = next((r for _, r, members in self.class_regions if obj in members), None)
+        return where
+
+    @property
+    def placed_in_regions(self) -> tuple[tuple[str, str], ...]:
+        """(object, region) of every object with a goal region of its own or of its class."""
+        members = tuple((o, r) for _, r, names in self.class_regions for o in names)
+        return self.regions + members
 
 
 @dataclass(frozen=True)
@@ -212,7 +226,7 @@ class TabletopInstance(CylinderObjects):
 
     def goal_place(self, obj: str) -> Box | None:
         """The box of the region (or surface) `obj` must end in, or None."""
-        where = dict(self.goal.regions).get(obj)
+        where = self.goal.region_of(obj)
         return None if where is None else self.place_box(where)
 
     def axis_box(self, obj: str, box: Box, margin: float = 0.0) -> Box:
@@ -326,6 +340,7 @@ def instance_from_dict(data: Any) -> TabletopInstance:
             None if goal["config"] is None else tuple(goal["config"]),  # type: ignore[arg-type]
             tuple(goal.get("cleaned", ())),
             tuple(goal.get("cooked", ())),
+            tuple((c, r, tuple(m)) for c, r, m in goal.get("class_regions", ())),
         ),
         room=tuple(data["room"]),  # type: ignore[arg-type]
         table=table_from_dict(data["table"]),

@@ -103,6 +103,15 @@ def goal_check(instance: TabletopInstance, kitchen: dict[str, set[str]] | None =
             (x, y, _), q = poses[name]
             if not instance.in_goal(name, x, y, upright_yaw(q)):
                 return f"`{name}` ends at ({x:.3f}, {y:.3f}), not inside `{where}`"
+        for kind, where, members in instance.goal.class_regions:
+            inside = [
+                o
+                for o in members
+                if o not in held
+                and instance.in_goal(o, poses[o][0][0], poses[o][0][1], upright_yaw(poses[o][1]))
+            ]
+            if not inside:
+                return f"no object of the class `{kind}` ends inside `{where}`"
         for name, x0, y0, _ in instance.goal.poses:
             if name in held:
                 return f"`{name}` is held at the end, not at its goal pose"
