@@ -61,10 +61,10 @@ def main() -> None:
         for p in sorted(PUBLISHED.glob("*.yaml"))
         if (not wanted or family(p.stem) in wanted) and (not files or p.stem in files)
     ]
-    by_key = {}  # (problem name, movable objects) -> file name
+    by_key: dict[tuple[str, int], list[str]] = {}  # (problem name, movable objects) -> file names
     for path in paths:
         data = yaml.safe_load(path.read_text(encoding="utf-8"))
-        by_key[(data["name"], len(data.get("objects") or {}))] = path.stem
+        by_key.setdefault((data["name"], len(data.get("objects") or {})), []).append(path.stem)
     announce_bound(len(paths), args.time_limit, args.jobs)
     lines = [f"sweep: {args.label}", "problems:"] + [f"  - file: {p}" for p in paths]
     lines += [
@@ -76,18 +76,22 @@ def main() -> None:
         "motion_planner_time_s: 10.0}",
     ]
 
-    def name_of(record) -> str:  # type: ignore[no-untyped-def]
-        return by_key.get((record.problem, record.n_objects), record.problem)
-
     def show(record) -> None:  # type: ignore[no-untyped-def]
+        # while running, two files of a family with as many objects (sink_stove_2_16, _2_20) look alike
+        names = "|".join(by_key.get((record.problem, record.n_objects), [record.problem]))
         print(
-            f"{name_of(record):28} {record.n_objects:3d} objects  {record.outcome:20} "
+            f"{names:28} {record.n_objects:3d} objects  {record.outcome:20} "
             f"{record.wall_time_s:6.1f} s  updates {record.state_updates:3d}",
             flush=True,
         )
 
     folder = args.output / args.label
     records = run_experiment("\n".join(lines) + "\n", folder / "sweep.yaml", args.jobs, show, sweep=True)
+    file_of = {r.run_id: p.stem for p, r in zip(paths, records, strict=True)}  # the config's order
+
+    def name_of(record) -> str:  # type: ignore[no-untyped-def]
+        return file_of[record.run_id]
+
     rows: dict[str, list] = {}  # type: ignore[type-arg]
     for record in records:
         rows.setdefault(family(name_of(record)), []).append(record)
@@ -105,6 +109,8 @@ def main() -> None:
         )
     total = sum(r.solved for r in records)
     print(f"{'all':24} {len(records):5d} {total:6d}  ({100 * total / max(len(records), 1):.0f}%)")
+    unsolved = sorted(name_of(r) for r in records if not r.solved)
+    print(f"unsolved ({len(unsolved)}): {', '.join(unsolved)}")
     ten = [r for r in records if name_of(r) in TEN]
     if ten:
         names = ", ".join(sorted(name_of(r) for r in ten if r.solved))
