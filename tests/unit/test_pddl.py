@@ -7,7 +7,11 @@ from tampbench.domains.cluttered_table.spec import generate
 from tampbench.features import Feature
 from tampbench.manipulation.table import Cylinder
 from tampbench.taskplan.pddl import (
+    ActionSchema,
+    Domain,
     GroundAction,
+    Problem,
+    WhenDelete,
     apply,
     parse_plan,
     reaches_goal,
@@ -76,3 +80,21 @@ def test_reaches_goal_and_plan_parsing() -> None:
 
 def test_cylinder_names_are_pddl_objects() -> None:
     assert Cylinder("b1", 0, 0, 0.02, 0.1).name == "b1"
+
+
+def test_a_conditional_delete_renders_and_applies_only_where_its_condition_holds() -> None:
+    thing = (("?t", "thing"),)
+    unmark = WhenDelete((("?u", "thing"),), ("linked", "?t", "?u"), ("marked", "?u"))
+    domain = Domain(
+        "toy",
+        ("thing",),
+        (("marked", thing), ("linked", (("?t", "thing"), ("?u", "thing")))),
+        (ActionSchema("touch", thing, delete_forall_when=(unmark,)),),
+    )
+    assert Feature.CONDITIONAL_EFFECTS in domain.features
+    text = render_domain(domain)
+    assert "(forall (?u - thing) (when (linked ?t ?u) (not (marked ?u))))" in text
+    init = frozenset({("marked", "a"), ("marked", "b"), ("linked", "a", "b")})
+    problem = Problem("toy-1", domain, {"a": "thing", "b": "thing"}, init, ())
+    after = apply(problem, init, GroundAction("touch", ("a",)))
+    assert ("marked", "b") not in after and ("marked", "a") in after  # only what a is linked to
