@@ -144,8 +144,8 @@ class RunRecord:
             object.__setattr__(self, "outcome", Outcome(self.outcome))
         if self.solved != (self.outcome is Outcome.SOLVED):
             raise ValueError("`solved` is true exactly for the outcome `solved`")
-        if self.solved and self.plan_length <= 0:
-            raise ValueError("a solved run has a plan")
+        if self.plan_length < 0:  # 0 is a solution when the goal holds from the start
+            raise ValueError(f"plan_length must be non-negative, got {self.plan_length}")
         for name, value in self.__dict__.items():
             if isinstance(value, float) and (math.isnan(value) or value < 0):
                 raise ValueError(f"{name} must be a non-negative number, got {value}")

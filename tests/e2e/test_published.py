@@ -7,6 +7,7 @@ import json
 from pathlib import Path
 
 import pytest
+import yaml
 from click.testing import CliRunner
 
 from tampbench.cli.main import cli
@@ -77,3 +78,23 @@ def test_any_object_of_a_class_in_a_region(tmp_path: Path) -> None:
     assert record.objects_picked == 1  # type: ignore[attr-defined]
     last = [a for a in trace["iterations"][-1]["plan"] if a.startswith("(putdown")][-1]
     assert last.split()[1].startswith("blue") and last.rstrip(")").endswith(f"gl_{last.split()[1]}")
+
+
+def test_a_goal_that_holds_from_the_start_is_solved_by_the_empty_plan(tmp_path: Path) -> None:
+    """simple.yaml with blue_box's goal its own start: the task planner's empty plan, replayed and
+    checked, is a solution (a run once ended `no result` here)."""
+    data = yaml.safe_load((ROOT / "problems" / "published" / "simple.yaml").read_text(encoding="utf-8"))
+    data["goal"] = {"poses": {"blue_box": data["objects"]["blue_box"]["at"]}}
+    (tmp_path / "problems").mkdir()
+    (tmp_path / "problems" / "still.yaml").write_text(yaml.safe_dump(data), encoding="utf-8")
+    config = tmp_path / "run.yaml"
+    config.write_text(
+        "experiment: still\nproblem: problems/still.yaml\ninstance_seeds: [0]\nplanner_seed: 0\n"
+        "task_planner: fd-lama-first\nmotion_planner: ompl-rrtconnect\nlimits: {time_s: 60}\n",
+        encoding="utf-8",
+    )
+    ran = CliRunner().invoke(cli, ["run", str(config), "--output", str(tmp_path / "out")])
+    assert ran.exit_code == 0, ran.output
+    (run,) = sorted((tmp_path / "out" / "still" / "runs").iterdir())
+    record = RunRecord.from_dict(json.loads((run / "result.json").read_text()))
+    assert record.solved and record.plan_length == 0 and record.objects_picked == 0  # type: ignore[attr-defined]
