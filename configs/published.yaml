@@ -4,7 +4,8 @@
 # rearrangement, sink_stove, two_tables, separate, ...) against its number of objects.
 #   tampbench sweep configs/published.yaml -j 2
 #   tampbench report results/published
-# One planner seed, the task planner below: docs/benchmarks.md says why it and how the others did.
+# One planner seed, the task planner below: docs/benchmarks.md says why it and how fd-lama-first did
+# (66/100 each in one sweep; lapkt-bfws solves one more of the issue's ten problems).
 sweep: published
 problems:
   - file: ../problems/published/blocked.yaml
