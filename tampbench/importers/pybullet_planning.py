@@ -16,6 +16,7 @@ import hashlib
 import json
 import math
 import re
+from collections.abc import Iterable
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
@@ -118,7 +119,7 @@ def _convert(name: str, data: Any, file: str, sha256: str, commit: str) -> tuple
     for obj in movables:
         if obj not in by_name:
             raise FormatError(f"`task -> object_names` names `{obj}`, which is no body")
-    in_class = {o for c in goal_regions if c not in movables for o in movables if class_of(o) == c}
+    in_class = {o for c in goal_regions if c not in movables for o in members_of(c, movables)}
     named = set(goal_regions) | in_class | set(goal_poses) | set(holding[1] if holding else ())
     named |= set(cleaned + cooked)
     for body in by_name.values():
@@ -160,6 +161,11 @@ def _convert(name: str, data: Any, file: str, sha256: str, commit: str) -> tuple
 def class_of(name: str) -> str:
     """An object's class: its name up to its first digit (green2 -> green, blue1-1 -> blue)."""
     return re.sub(r"\d.*$", "", name)
+
+
+def members_of(kind: str, names: Iterable[str]) -> list[str]:
+    """The names (sorted) whose class is `kind`."""
+    return sorted(n for n in names if class_of(n) == kind)
 
 
 def _pddl_names(names: list[str]) -> dict[str, str]:
@@ -221,7 +227,7 @@ def _holding(value: Any, movables: list[str]) -> tuple[str | None, list[str]] | 
     wanted = names[0]
     if wanted in movables:
         return None, [wanted]
-    members = sorted(m for m in movables if class_of(m) == wanted)
+    members = members_of(wanted, movables)
     if not members:
         raise Refusal(f"`goal_holding` names `{wanted}`: no movable object and no class of them")
     return wanted, members
@@ -372,7 +378,7 @@ def _goal_regions(
     for obj, where in goals.items():
         if where not in regions and where not in scene.surfaces:
             raise Refusal(f"`goal_regions` puts `{obj}` on `{where}`, which is no region or surface")
-        members = sorted(o for o in scene.objects if class_of(o) == obj)
+        members = members_of(obj, scene.objects)
         if obj in scene.objects:
             own[obj] = where
         elif members:

@@ -90,7 +90,7 @@ def initial_problem(instance: TabletopInstance) -> Problem:
     init = {atom for atom in init if atom[0] != "is-bpfpd"}
     goal: list[Atom] = []
     own = [name for name, _ in instance.goal.regions] + [p[0] for p in instance.goal.poses]
-    placed = own + [name for name, _ in instance.goal.placed_in_regions if name not in own]
+    placed = own + [o for _, _, members in instance.goal.class_regions for o in members]  # disjoint
     for name in placed:
         place_objects, place_init = goal_place_facts(name)
         objects.update(place_objects)

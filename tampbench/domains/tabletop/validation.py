@@ -91,6 +91,10 @@ def let_go(  # type: ignore[no-untyped-def]
 
 
 def goal_check(instance: TabletopInstance, kitchen: dict[str, set[str]] | None = None) -> Any:
+    def inside(name: str, poses: dict[str, Pose]) -> bool:
+        (x, y, _), q = poses[name]
+        return instance.in_goal(name, x, y, upright_yaw(q))
+
     def check(poses: dict[str, Pose], held: dict[str, Attachment]) -> str | None:
         for what, names in (("cleaned", instance.goal.cleaned), ("cooked", instance.goal.cooked)):
             for name in names:
@@ -100,17 +104,11 @@ def goal_check(instance: TabletopInstance, kitchen: dict[str, set[str]] | None =
         for name, where in instance.goal.regions:
             if name in held:
                 return f"`{name}` is held at the end, not in `{where}`"
-            (x, y, _), q = poses[name]
-            if not instance.in_goal(name, x, y, upright_yaw(q)):
+            if not inside(name, poses):
+                x, y, _ = poses[name][0]
                 return f"`{name}` ends at ({x:.3f}, {y:.3f}), not inside `{where}`"
         for kind, where, members in instance.goal.class_regions:
-            inside = [
-                o
-                for o in members
-                if o not in held
-                and instance.in_goal(o, poses[o][0][0], poses[o][0][1], upright_yaw(poses[o][1]))
-            ]
-            if not inside:
+            if not any(o not in held and inside(o, poses) for o in members):
                 return f"no object of the class `{kind}` ends inside `{where}`"
         for name, x0, y0, _ in instance.goal.poses:
             if name in held:
