@@ -2,7 +2,8 @@
 
 While the base drives, the arms and what they hold are fixed in the base's frame, so the robot is a
 rigid body that moves in the plane. Each of its links (and each held object) is bounded by a circle
-in the base's frame with its height range; every other body by its boxes in the world. A base pose
+in the base's frame with its height range; every other body by its boxes in the world (a body
+made of several boxes, such as the walls of a room, by each of them). A base pose
 whose circles keep `margin` off every box whose height range they share cannot touch that box: it
 is free without asking pybullet. Anything closer is left to the full check, which also stays the
 judge of what does not change with the base (self collision, held objects against the robot), so
@@ -34,6 +35,10 @@ class PlanarClearance:
         self._trusted = False  # a full check of this configuration has found it free
         self._circles, self._boxes, self._pairs = self._geometry(margin)
         self._outer = self._bounds() if self._pairs.any() else None
+        # the same as plain floats (clear() is called per state of every base motion)
+        self._plane = [(float(b[0]), float(b[1]), float(b[3]), float(b[4])) for b in self._boxes]
+        self._rings = [(float(c[0]), float(c[1]), float(c[2])) for c in self._circles]
+        self._pair_rows = [[bool(v) for v in row] for row in self._pairs]
 
     def _geometry(self, margin: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         checker, robot, client = self.checker, self.checker.robot, self.checker.world.client
@@ -52,9 +57,11 @@ class PlanarClearance:
         for info in self.checker.world.bodies.values():
             if info.body_id == robot.body or info.body_id in held:
                 continue
-            for link in _links(info.body_id, client):
-                lo, hi = p.getAABB(info.body_id, link, physicsClientId=client)
-                boxes.append((lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]))
+            parts = self.checker.world.part_boxes(info.body_id)  # walls: four boxes, not the room
+            if parts is None:
+                links = _links(info.body_id, client)
+                parts = [p.getAABB(info.body_id, link, physicsClientId=client) for link in links]
+            boxes += [(lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]) for lo, hi in parts]
         c = np.array(circles, dtype=float).reshape(-1, 5)
         b = np.array(boxes, dtype=float).reshape(-1, 6)
         # the (circle, box) pairs whose height ranges meet: only those can ever touch
@@ -80,13 +87,23 @@ class PlanarClearance:
         px, py = x + cos * cx - sin * cy, y + sin * cx + cos * cy
         if _box_distance2(px, py, x0, y0, x1, y1) > radius * radius:
             return True  # the whole robot is clear of everything at once (most states far away)
-        c, b = self._circles, self._boxes
-        px_ = x + cos * c[:, 0] - sin * c[:, 1]
-        py_ = y + sin * c[:, 0] + cos * c[:, 1]
-        dx = np.maximum(np.maximum(b[None, :, 0] - px_[:, None], px_[:, None] - b[None, :, 3]), 0.0)
-        dy = np.maximum(np.maximum(b[None, :, 1] - py_[:, None], py_[:, None] - b[None, :, 4]), 0.0)
-        near = dx * dx + dy * dy <= (c[:, 2] ** 2)[:, None]
-        return not bool((near & self._pairs).any())
+        reach = radius * radius
+        circles: list[tuple[float, float, float]] | None = None
+        for column, (bx0, by0, bx1, by1) in enumerate(self._plane):  # plain floats: a few boxes
+            dx = bx0 - px if px < bx0 else px - bx1 if px > bx1 else 0.0
+            dy = by0 - py if py < by0 else py - by1 if py > by1 else 0.0
+            if dx * dx + dy * dy > reach:
+                continue  # out of the robot's one circle (in a room: its walls, mostly)
+            if circles is None:  # the circles at this base, once a box is near
+                circles = [(x + cos * a - sin * b, y + sin * a + cos * b, r) for a, b, r in self._rings]
+            for row, (qx, qy, r) in enumerate(circles):
+                if not self._pair_rows[row][column]:
+                    continue
+                dx = bx0 - qx if qx < bx0 else qx - bx1 if qx > bx1 else 0.0
+                dy = by0 - qy if qy < by0 else qy - by1 if qy > by1 else 0.0
+                if dx * dx + dy * dy <= r * r:
+                    return False
+        return True
 
     def is_free(self, base: Sequence[float]) -> bool:
         """The checker's answer for `conf` at `base` (x, y, yaw), without asking it where a

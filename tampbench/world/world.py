@@ -11,7 +11,7 @@ from types import TracebackType
 
 import pybullet as p
 
-from tampbench.world.transforms import Pose, Vec3
+from tampbench.world.transforms import Pose, Vec3, multiply
 
 
 @dataclass(frozen=True)
@@ -32,6 +32,8 @@ class World:
             raise RuntimeError("pybullet could not start a DIRECT client")
         self._tmpdir = tempfile.mkdtemp(prefix="tampbench-world-")
         self.bodies: dict[str, BodyInfo] = {}
+        # the boxes of the bodies made of several (`add_boxes`): half extents, pose in the body's frame
+        self._parts: dict[int, tuple[tuple[Vec3, Pose], ...]] = {}
         self._closers: list[Callable[[], None]] = []
 
     # context manager -------------------------------------------------------------------------
@@ -128,7 +130,29 @@ class World:
         )
         body = self._add(name, collision, visual, pose, movable)
         p.changeVisualShape(body, -1, rgbaColor=list(rgba), physicsClientId=self.client)
+        self._parts[body] = tuple((tuple(h), part) for h, part in boxes)  # type: ignore[misc]
         return body
+
+    def part_boxes(self, body_id: int) -> list[tuple[Vec3, Vec3]] | None:
+        """The world-aligned bounds (low, high corners) of each box of a body made of several, where
+        it stands now; None for any other body. Tighter than the body's one AABB: four walls around
+        a room are four thin boxes, not the room."""
+        parts = self._parts.get(body_id)
+        if parts is None:
+            return None
+        base = p.getBasePositionAndOrientation(body_id, physicsClientId=self.client)
+        bounds = []
+        for half, local in parts:
+            centre, quat = multiply(base, local)  # type: ignore[arg-type]
+            rows = p.getMatrixFromQuaternion(quat)
+            reach = [sum(abs(rows[3 * i + j]) * half[j] for j in range(3)) for i in range(3)]
+            bounds.append(
+                (
+                    (centre[0] - reach[0], centre[1] - reach[1], centre[2] - reach[2]),
+                    (centre[0] + reach[0], centre[1] + reach[1], centre[2] + reach[2]),
+                )
+            )
+        return bounds
 
     def add_visual_box(self, half_extents: Vec3, pose: Pose, rgba: tuple[float, float, float, float]) -> int:
         """A body with no collision shape (table legs, markers): seen in pictures, never checked."""

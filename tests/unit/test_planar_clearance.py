@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pybullet as p
 import pytest
 
 from tampbench.manipulation.table import TableSpec, add_table
@@ -62,3 +63,33 @@ def test_nothing_is_certified_before_a_full_check_found_the_configuration_free(s
     tucked = PlanarClearance(checker, RobotConf.tucked((0.0, 0.0, 0.0)))
     assert tucked.is_free(far) and tucked.certified == 0  # the first answer is pybullet's
     assert tucked.is_free((3.0, -3.0, 1.0)) and tucked.certified == 1
+
+
+def test_a_body_of_several_boxes_is_bounded_box_by_box(scene) -> None:  # type: ignore[no-untyped-def]
+    world, robot, _ = scene
+    # the walls of a 6 x 6 m room as one body (as the published problems' `floorwalls`), and a
+    # post turned 45 degrees: the body's one AABB is the whole room
+    turned = (0.0, 0.0, 0.3826834, 0.9238795)
+    walls = [
+        ((3.0, 0.01, 0.2), ((0.0, -3.0, 0.2), IDENTITY_QUAT)),
+        ((3.0, 0.01, 0.2), ((0.0, 3.0, 0.2), IDENTITY_QUAT)),
+        ((0.01, 3.0, 0.2), ((-3.0, 0.0, 0.2), IDENTITY_QUAT)),
+        ((0.01, 3.0, 0.2), ((3.0, 0.0, 0.2), IDENTITY_QUAT)),
+        ((0.1, 0.1, 0.5), ((1.5, 1.5, 0.5), turned)),
+    ]
+    body = world.add_boxes("walls", walls, ((0.0, 0.0, 0.0), IDENTITY_QUAT), movable=False)
+    post = world.add_box("post", (0.1, 0.1, 0.5), ((-1.5, -1.5, 0.5), turned), movable=False)
+    bounds = world.part_boxes(body)
+    assert bounds is not None and len(bounds) == 5 and world.part_boxes(post) is None
+    lo, hi = p.getAABB(post, -1, physicsClientId=world.client)  # the same box alone, by pybullet
+    assert np.allclose(np.subtract(hi, lo), np.subtract(bounds[4][1], bounds[4][0]), atol=0.05)
+    assert np.allclose(bounds[0], ((-3.0, -3.01, 0.0), (3.0, -2.99, 0.4)))
+    checker = CollisionChecker(world, robot)
+    conf = RobotConf.tucked((0.0, 0.0, 0.0))
+    clearance = PlanarClearance(checker, conf)
+    certified = 0
+    for base in _bases(np.random.default_rng(7), 400):
+        if clearance.clear(base):
+            certified += 1
+            assert checker.is_free(conf.with_base(base)), base
+    assert certified > 100  # the room's AABB alone would certify none
