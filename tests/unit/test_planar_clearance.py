@@ -32,6 +32,17 @@ def _bases(rng: np.random.Generator, n: int) -> list[tuple[float, float, float]]
     return [(rng.uniform(-2.0, 2.0), rng.uniform(-2.2, 2.2), rng.uniform(-np.pi, np.pi)) for _ in range(n)]
 
 
+def _certified_and_free(checker: CollisionChecker, conf: RobotConf, seed: int, poses: int) -> int:
+    """How many of `poses` random base poses the test certifies, each checked free by pybullet."""
+    clearance = PlanarClearance(checker, conf)
+    certified = 0
+    for base in _bases(np.random.default_rng(seed), poses):
+        if clearance.clear(base):
+            certified += 1
+            assert checker.is_free(conf.with_base(base)), base
+    return certified
+
+
 @pytest.mark.parametrize("holding", [False, True])
 def test_a_certified_base_pose_is_free(scene, holding: bool) -> None:  # type: ignore[no-untyped-def]
     world, robot, checker = scene
@@ -42,12 +53,7 @@ def test_a_certified_base_pose_is_free(scene, holding: bool) -> None:  # type: i
         robot.set_conf(conf)
         tool = robot.tool_pose("left")
         checker.set_attachments([Attachment("left", "can", multiply(invert(tool), (tool[0], IDENTITY_QUAT)))])
-    clearance = PlanarClearance(checker, conf)
-    certified = 0
-    for base in _bases(np.random.default_rng(5), 600):
-        if clearance.clear(base):
-            certified += 1
-            assert checker.is_free(conf.with_base(base)), base
+    certified = _certified_and_free(checker, conf, 5, 600)
     assert 100 < certified < 600  # far poses are certified, those near the table are not
 
 
@@ -86,10 +92,5 @@ def test_a_body_of_several_boxes_is_bounded_box_by_box(scene) -> None:  # type: 
     assert np.allclose(bounds[0], ((-3.0, -3.01, 0.0), (3.0, -2.99, 0.4)))
     checker = CollisionChecker(world, robot)
     conf = RobotConf.tucked((0.0, 0.0, 0.0))
-    clearance = PlanarClearance(checker, conf)
-    certified = 0
-    for base in _bases(np.random.default_rng(7), 400):
-        if clearance.clear(base):
-            certified += 1
-            assert checker.is_free(conf.with_base(base)), base
+    certified = _certified_and_free(checker, conf, 7, 400)
     assert certified > 100  # the room's AABB alone would certify none
