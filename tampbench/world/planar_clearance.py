@@ -33,12 +33,12 @@ class PlanarClearance:
         self.conf = conf
         self.certified = 0  # poses answered here, without a pybullet check
         self._trusted = False  # a full check of this configuration has found it free
-        self._circles, self._boxes, self._pairs = self._geometry(margin)
-        self._outer = self._bounds() if self._pairs.any() else None
-        # the same as plain floats (clear() is called per state of every base motion)
-        self._plane = [(float(b[0]), float(b[1]), float(b[3]), float(b[4])) for b in self._boxes]
-        self._rings = [(float(c[0]), float(c[1]), float(c[2])) for c in self._circles]
-        self._pair_rows = [[bool(v) for v in row] for row in self._pairs]
+        circles, boxes, pairs = self._geometry(margin)
+        self._outer = _bounds(circles, boxes) if pairs.any() else None
+        # kept as plain floats: clear() is called per state of every base motion, on a few boxes
+        self._plane = [(float(b[0]), float(b[1]), float(b[3]), float(b[4])) for b in boxes]
+        self._rings = [(float(c[0]), float(c[1]), float(c[2])) for c in circles]
+        self._pair_rows = [[bool(v) for v in row] for row in pairs]
 
     def _geometry(self, margin: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         checker, robot, client = self.checker, self.checker.robot, self.checker.world.client
@@ -69,14 +69,6 @@ class PlanarClearance:
         rows, cols = pairs.any(axis=1), pairs.any(axis=0)
         return c[rows], b[cols], pairs[rows][:, cols]
 
-    def _bounds(self) -> tuple[float, float, float, tuple[float, float, float, float]]:
-        """One circle around all the circles that matter and one box around all the boxes."""
-        c, b = self._circles, self._boxes
-        cx, cy = float(c[:, 0].mean()), float(c[:, 1].mean())
-        radius = float((np.hypot(c[:, 0] - cx, c[:, 1] - cy) + c[:, 2]).max())
-        box = (float(b[:, 0].min()), float(b[:, 1].min()), float(b[:, 3].max()), float(b[:, 4].max()))
-        return cx, cy, radius, box
-
     def clear(self, base: Base) -> bool:
         """True when no circle at `base` comes within the margin of a box it shares heights with."""
         if self._outer is None:
@@ -89,7 +81,9 @@ class PlanarClearance:
             return True  # the whole robot is clear of everything at once (most states far away)
         reach = radius * radius
         circles: list[tuple[float, float, float]] | None = None
-        for column, (bx0, by0, bx1, by1) in enumerate(self._plane):  # plain floats: a few boxes
+        # `_box_distance2` written out in both loops: the calls made this test 1.6 times slower
+        # (benchmarks/base_clearance.py: 10.5 against 6.6 us a call in rearrangement_10)
+        for column, (bx0, by0, bx1, by1) in enumerate(self._plane):
             dx = bx0 - px if px < bx0 else px - bx1 if px > bx1 else 0.0
             dy = by0 - py if py < by0 else py - by1 if py > by1 else 0.0
             if dx * dx + dy * dy > reach:
@@ -125,3 +119,11 @@ def _box_distance2(x: float, y: float, x0: float, y0: float, x1: float, y1: floa
     dx = max(x0 - x, 0.0, x - x1)
     dy = max(y0 - y, 0.0, y - y1)
     return dx * dx + dy * dy
+
+
+def _bounds(c: np.ndarray, b: np.ndarray) -> tuple[float, float, float, tuple[float, float, float, float]]:
+    """One circle around all the circles `c` that matter and one box around all the boxes `b`."""
+    cx, cy = float(c[:, 0].mean()), float(c[:, 1].mean())
+    radius = float((np.hypot(c[:, 0] - cx, c[:, 1] - cy) + c[:, 2]).max())
+    box = (float(b[:, 0].min()), float(b[:, 1].min()), float(b[:, 3].max()), float(b[:, 4].max()))
+    return cx, cy, radius, box
