@@ -2,6 +2,7 @@
 # by `tampbench import pybullet-planning`. The robot is tampbench's (a holonomic base with two
 # Panda arms, side grasps) standing where the file's PR2 stands.
 # Approximations:
+#   - `floor`: its floor slab left out (the robot stands on z = 0)
 #   - `objc2` narrowed from 7.5 x 6.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 #   - `objg2` narrowed from 7.5 x 6.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 #   - `obja2` narrowed from 7.5 x 6.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
@@ -29,6 +30,7 @@ source:
   licence: MIT (Copyright (c) 2019 Caelan Garrett)
   sha256: 51f4d3d315494c83e60a146e5d01fac520b62a626112608cdc2d0672ece7e892
 approximations:
+  - "`floor`: its floor slab left out (the robot stands on z = 0)"
   - "`objc2` narrowed from 7.5 x 6.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
   - "`objg2` narrowed from 7.5 x 6.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
   - "`obja2` narrowed from 7.5 x 6.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
@@ -73,9 +75,6 @@ obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h,
   obst1:
     boxes:
       - [0.1875, 0.03125, 0.1, 1.0625, -0.1875, 0.85, 0.0]
-  floor:
-    boxes:
-      - [1.875, 1.875, 0.04995, 0.0, 0.0, -0.05005, 0.0]
   table2:
     boxes:
       - [0.625, 0.1875, 0.3, -0.3125, -1.4375, 0.3, 0.0]

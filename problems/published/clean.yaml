@@ -2,6 +2,7 @@
 # by `tampbench import pybullet-planning`. The robot is tampbench's (a holonomic base with two
 # Panda arms, side grasps) standing where the file's PR2 stands.
 # Approximations:
+#   - `floor`: its floor slab left out (the robot stands on z = 0)
 #   - `objg` narrowed from 8.8 x 8.8 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 #   - `obja1` narrowed from 8.2 x 8.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 #   - `obja2` narrowed from 7.5 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
@@ -24,6 +25,7 @@ source:
   licence: MIT (Copyright (c) 2019 Caelan Garrett)
   sha256: ee25a668ef14a595330939eeaa16cc3d85e5880ce8028c2b920a366395070979
 approximations:
+  - "`floor`: its floor slab left out (the robot stands on z = 0)"
   - "`objg` narrowed from 8.8 x 8.8 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
   - "`obja1` narrowed from 8.2 x 8.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
   - "`obja2` narrowed from 7.5 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
@@ -67,9 +69,6 @@ obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h,
   table4:
     boxes:
       - [0.1875, 0.7875, 0.375, -1.4375, 0.0, 0.375, 0.0]
-  floor:
-    boxes:
-      - [1.875, 1.875, 0.04995, 0.0, 0.0, -0.05005, 0.0]
   obst4:
     boxes:
       - [0.1875, 0.0375, 0.125, -1.4375, 0.75, 0.875, 0.0]

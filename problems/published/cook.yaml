@@ -2,6 +2,7 @@
 # by `tampbench import pybullet-planning`. The robot is tampbench's (a holonomic base with two
 # Panda arms, side grasps) standing where the file's PR2 stands.
 # Approximations:
+#   - `floor`: its floor slab left out (the robot stands on z = 0)
 #   - `obja1` narrowed from 8.2 x 8.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 #   - `obja2` narrowed from 7.5 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 #   - `objb2` narrowed from 7.5 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
@@ -22,6 +23,7 @@ source:
   licence: MIT (Copyright (c) 2019 Caelan Garrett)
   sha256: df8bd775e3ad161d1fc34f6885b052174d64be90d1881fb50a6f3b80c61386a5
 approximations:
+  - "`floor`: its floor slab left out (the robot stands on z = 0)"
   - "`obja1` narrowed from 8.2 x 8.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
   - "`obja2` narrowed from 7.5 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
   - "`objb2` narrowed from 7.5 x 5.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
@@ -63,9 +65,6 @@ obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h,
   table4:
     boxes:
       - [0.1875, 0.7875, 0.375, -1.4375, 0.0, 0.375, 0.0]
-  floor:
-    boxes:
-      - [1.875, 1.875, 0.04995, 0.0, 0.0, -0.05005, 0.0]
   stove:
     boxes:
       - [0.25, 0.25, 0.375, 0.0, -1.375, 0.375, 0.0]

@@ -2,6 +2,7 @@
 # by `tampbench import pybullet-planning`. The robot is tampbench's (a holonomic base with two
 # Panda arms, side grasps) standing where the file's PR2 stands.
 # Approximations:
+#   - `floor`: its floor slab left out (the robot stands on z = 0)
 #   - `sided` narrowed from 8.2 x 8.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 #   - `sideb` narrowed from 12.5 x 7.5 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 #   - `sidea` narrowed from 7.5 x 6.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
@@ -24,6 +25,7 @@ source:
   licence: MIT (Copyright (c) 2019 Caelan Garrett)
   sha256: c27ec158006cfb180243cf90a20ba9e183eec8749b8edd6208b7f4aaff0025a5
 approximations:
+  - "`floor`: its floor slab left out (the robot stands on z = 0)"
   - "`sided` narrowed from 8.2 x 8.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
   - "`sideb` narrowed from 12.5 x 7.5 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
   - "`sidea` narrowed from 7.5 x 6.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
@@ -65,9 +67,6 @@ obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h,
   table1:
     boxes:
       - [0.1875, 0.6875, 0.375, 1.0625, 0.0, 0.375, 0.0]
-  floor:
-    boxes:
-      - [1.875, 1.875, 0.04995, 0.0, 0.0, -0.05005, 0.0]
   obst2:
     boxes:
       - [0.1875, 0.03125, 0.125, 1.0625, 0.1875, 0.875, 0.0]

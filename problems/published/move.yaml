@@ -2,6 +2,7 @@
 # by `tampbench import pybullet-planning`. The robot is tampbench's (a holonomic base with two
 # Panda arms, side grasps) standing where the file's PR2 stands.
 # Approximations:
+#   - `floor`: its floor slab left out (the robot stands on z = 0)
 #   - `obja` narrowed from 7.5 x 6.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 #   - `objb` narrowed from 10.0 x 10.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 #   - names lowercased (and other characters made `_`) for PDDL
@@ -14,6 +15,7 @@ source:
   licence: MIT (Copyright (c) 2019 Caelan Garrett)
   sha256: 2900b45c341afd7a108207261a46aee0e6bd09b683b02170dc54ef1a6e2ddff1
 approximations:
+  - "`floor`: its floor slab left out (the robot stands on z = 0)"
   - "`obja` narrowed from 7.5 x 6.2 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
   - "`objb` narrowed from 10.0 x 10.0 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
   - "names lowercased (and other characters made `_`) for PDDL"
@@ -41,9 +43,6 @@ obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h,
   table1:
     boxes:
       - [0.1875, 0.6875, 0.375, 1.0625, 0.0, 0.375, 0.0]
-  floor:
-    boxes:
-      - [1.875, 1.875, 0.04995, 0.0, 0.0, -0.05005, 0.0]
   obst1:
     boxes:
       - [0.1875, 0.03125, 0.125, 1.0625, -0.1875, 0.875, 0.0]

@@ -2,6 +2,7 @@
 # by `tampbench import pybullet-planning`. The robot is tampbench's (a holonomic base with two
 # Panda arms, side grasps) standing where the file's PR2 stands.
 # Approximations:
+#   - `floor`: its floor slab left out (the robot stands on z = 0)
 #   - names lowercased (and other characters made `_`) for PDDL
 domain: tabletop-v0
 name: real_regrasp  # the family's name: a report plots its files against their number of objects
@@ -12,6 +13,7 @@ source:
   licence: MIT (Copyright (c) 2019 Caelan Garrett)
   sha256: 2b70c6eff4e4fb30dcc2aae6f43515e8e6d8016ceb0040e2a29313dfc312fc15
 approximations:
+  - "`floor`: its floor slab left out (the robot stands on z = 0)"
   - "names lowercased (and other characters made `_`) for PDDL"
 robot_start: [0.0, 0.0, 0.0]  # base x, y, yaw (m, m, rad)
 surfaces:  # table tops: centre x, y, sides along x and y, top height (m)
@@ -36,9 +38,6 @@ obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h,
   bottom_table:
     boxes:
       - [0.25, 0.25, 0.375, 0.0, -1.5, 0.375, 0.0]
-  floor:
-    boxes:
-      - [1.875, 1.875, 0.04995, 0.0, 0.0, -0.05005, 0.0]
   left_table:
     boxes:
       - [0.0625, 0.25, 0.375, -1.6875, 0.0, 0.375, 0.0]

@@ -2,6 +2,7 @@
 # by `tampbench import pybullet-planning`. The robot is tampbench's (a holonomic base with two
 # Panda arms, side grasps) standing where the file's PR2 stands.
 # Approximations:
+#   - `floor`: its floor slab left out (the robot stands on z = 0)
 #   - `objtarget` narrowed from 7.5 x 7.5 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 #   - `obj20` narrowed from 7.5 x 7.5 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 #   - `obj21` narrowed from 7.5 x 7.5 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
@@ -54,6 +55,7 @@ source:
   licence: MIT (Copyright (c) 2019 Caelan Garrett)
   sha256: e1ec0fa765366f617f85eda7be3a57028ce88ee692911c3a16a70f7ae0b217b0
 approximations:
+  - "`floor`: its floor slab left out (the robot stands on z = 0)"
   - "`objtarget` narrowed from 7.5 x 7.5 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
   - "`obj20` narrowed from 7.5 x 7.5 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
   - "`obj21` narrowed from 7.5 x 7.5 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
@@ -116,9 +118,6 @@ obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h,
   wall3:
     boxes:
       - [0.0625, 1.9375, 0.1, 1.875, 0.0, 0.1, 0.0]
-  floor:
-    boxes:
-      - [1.875, 1.875, 0.04995, 0.0, 0.0, -0.05005, 0.0]
   table2:
     boxes:
       - [0.375, 0.375, 0.3, 1.1875, -1.3125, 0.3, 0.0]

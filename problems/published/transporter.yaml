@@ -2,6 +2,7 @@
 # by `tampbench import pybullet-planning`. The robot is tampbench's (a holonomic base with two
 # Panda arms, side grasps) standing where the file's PR2 stands.
 # Approximations:
+#   - `floor`: its floor slab left out (the robot stands on z = 0)
 #   - `objc` narrowed from 7.5 x 7.5 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 #   - `obja` narrowed from 7.5 x 7.5 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
 #   - `objb` narrowed from 7.5 x 7.5 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)
@@ -19,6 +20,7 @@ source:
   licence: MIT (Copyright (c) 2019 Caelan Garrett)
   sha256: 983a84d87dde8f19b086608e629c7ada527a06a737d31e91d22e0aa0200b9c59
 approximations:
+  - "`floor`: its floor slab left out (the robot stands on z = 0)"
   - "`objc` narrowed from 7.5 x 7.5 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
   - "`obja` narrowed from 7.5 x 7.5 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
   - "`objb` narrowed from 7.5 x 7.5 cm: each side of up to 11.0 cm to 7.0 cm, what the gripper closes on (the PR2's opens wider)"
@@ -73,9 +75,6 @@ obstacles:  # fixed: boxes [half x, y, z, centre x, y, z, yaw], cylinders [r, h,
   table4:
     boxes:
       - [0.0625, 0.0625, 0.375, -1.6875, -1.6875, 0.375, 0.0]
-  floor:
-    boxes:
-      - [1.875, 1.875, 0.04995, 0.0, 0.0, -0.05005, 0.0]
   table8:
     boxes:
       - [0.0625, 0.0625, 0.375, 0.0, 1.6875, 0.375, 0.0]

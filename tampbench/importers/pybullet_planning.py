@@ -41,7 +41,7 @@ GRIPPER_LIMIT = 0.07  # metres: the widest face a side grasp closes on (the Pand
 # states): the corpus's objects are up to 10.6 cm wide, held by the PR2 it was written for
 NARROWED = 0.11
 REST_TOLERANCE = 0.02  # metres between an object's bottom and the surface it stands on
-FLOOR_TOP = 0.01  # metres: a flat body with its top below this is the floor, not an obstacle
+FLOOR_TOP = 0.01  # metres: a box with its top below this, however thick, is the floor, not an obstacle
 UNSUPPORTED_GOALS = {
     "goal_stackings": "a stacking goal",
 }
@@ -309,7 +309,7 @@ def _narrowed(shape: Shape) -> Shape:
 def _obstacle(scene: ImportedScene, body: Body) -> None:
     shapes = []
     for shape in body.shapes:
-        if shape.kind == "box" and shape.top <= FLOOR_TOP and shape.half_height <= FLOOR_TOP:
+        if shape.kind == "box" and shape.top <= FLOOR_TOP:
             scene.approximations.append(f"`{body.name}`: its floor slab left out (the robot stands on z = 0)")
             continue
         shapes.append(shape)

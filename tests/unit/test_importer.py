@@ -45,6 +45,19 @@ def test_a_converted_file_reads_back_as_its_scene(tmp_path: Path) -> None:
     assert any("floor slab" in a for a in spec.approximations)
 
 
+def test_a_thick_floor_slab_is_left_out_like_a_thin_one(tmp_path: Path) -> None:
+    # move.json's `floor` is a 10 cm slab whose top is the floor (z = 0): not an obstacle (kept,
+    # it stood under every base pose and no base motion was ever certified clear of the scene)
+    result = convert_file(DATA / "move.json")
+    assert isinstance(result, Converted)
+    path = tmp_path / "move.yaml"
+    path.write_text(result.text, encoding="utf-8")
+    spec = load_problem(path).spec
+    assert "floor" not in {o.name for o in spec.obstacles}
+    assert "`floor`: its floor slab left out (the robot stands on z = 0)" in spec.approximations
+    assert {o.name for o in spec.obstacles} >= {s.name for s in spec.surfaces}
+
+
 def test_a_holding_goal_of_a_class_names_its_objects() -> None:
     result = convert_file(DATA / "exists_hold_obs_0.json")
     assert isinstance(result, Converted)
