@@ -1,6 +1,7 @@
 """Put-down locations drawn on a surface: clear of the objects resting there, of the approaches
-the hand will sweep later and of reserved places, in as few ways of the hand to what is still to
-be picked as can be (`approaches.expected_approaches`); on other surfaces when there is no room."""
+the hand will sweep later and of reserved places, out of the other objects' goal places where
+there is room, in as few ways of the hand to what is still to be picked as can be
+(`approaches.expected_approaches`); on other surfaces when there is no room."""
 
 from __future__ import annotations
 
@@ -10,6 +11,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from tampbench.manipulation.approaches import APPROACH_HALF_WIDTH, expected_approaches, segment_distance
+from tampbench.manipulation.pose_references import reference_object
 from tampbench.manipulation.scene_toolkit import SceneToolkit
 from tampbench.manipulation.state import ManipulationState
 
@@ -32,20 +34,23 @@ class PutdownLocations(SceneToolkit):
         location has a box of its own, a goal region, however far from the base; else within
         `location_box(obj)` near the base), clear of the objects resting there now and
         of the approaches `keep_clear` (segments the hand will sweep later): of 20 draws, the one
-        in the fewest ways the hand may come at the points `avoid` (objects still to be picked,
-        the goal's: `expected_approaches`), and of those the one with the widest gap to its
-        nearest neighbour (the 20 cm hand needs room around it). When none of the 20 fits, 20 more
-        are drawn on each of the `spare_boxes` (other surfaces), however far from the base."""
+        reaching into the fewest goal places of other objects (`location_boxes`: a goal region
+        where the goal's object would meet it), then in the fewest ways the hand may come at the
+        points `avoid` (objects still to be picked, the goal's: `expected_approaches`), and of
+        those the one with the widest gap to its nearest neighbour (the 20 cm hand needs room
+        around it). When none of the 20 fits, 20 more are drawn on each of the `spare_boxes`
+        (other surfaces), however far from the base."""
         own_box = self.location_boxes.get(loc) if loc is not None else None
         table = getattr(self.scene.instance, "table", None)
         reach = self.settings.base_radius[1]
         ways = [w for point in avoid for w in expected_approaches(point, table, reach)] if table else []
         resting = self._resting(state, obj)
+        places = self._goal_places(obj) if own_box is None else ()
         box = own_box or self.location_box(obj)
-        found = self._draw_location(state, obj, rng, box, own_box is None, keep_clear, ways, resting)
+        found = self._draw_location(state, obj, rng, box, own_box is None, keep_clear, ways, resting, places)
         if found is None and own_box is None and self.spare_boxes is not None:
             for box in self.spare_boxes(obj):
-                found = self._draw_location(state, obj, rng, box, False, keep_clear, ways, resting)
+                found = self._draw_location(state, obj, rng, box, False, keep_clear, ways, resting, places)
                 if found is not None:
                     break
         return found
@@ -60,9 +65,11 @@ class PutdownLocations(SceneToolkit):
         keep_clear: Sequence[Segment],
         ways: Sequence[Segment],
         resting: Sequence[tuple[str, float, float, float]],
+        places: Sequence[tuple[float, float, float, float, float]] = (),
     ) -> tuple[float, float] | None:
         """The best of 20 draws in `box` (`near`: within reach of the base only), `ways` the
-        approaches to stay out of and `resting` the objects standing now: `_sample_location`."""
+        approaches to stay out of, `resting` the objects standing now and `places` the goal
+        places to stay out of (`_goal_places`): `_sample_location`."""
         me = self.scene.instance.obj(obj)
         base = state.conf.base
         x_min, x_max, y_min, y_max = box
@@ -79,7 +86,29 @@ class PutdownLocations(SceneToolkit):
                 continue
             if any(math.hypot(x - rx, y - ry) < me.radius + APPROACH_HALF_WIDTH for rx, ry in self.reserved):
                 continue
+            out = -sum(_box_distance((x, y), place[:4]) < place[4] for place in places)
             clear = -sum(segment_distance((x, y), a, b) < me.radius + APPROACH_HALF_WIDTH for a, b in ways)
-            if best is None or (clear, gap) > best[:2]:
-                best = (clear, gap, (round(x, 4), round(y, 4)))
-        return None if best is None else best[2]
+            if best is None or (out, clear, gap) > best[:3]:
+                best = (out, clear, gap, (round(x, 4), round(y, 4)))
+        return None if best is None else best[3]
+
+    def _goal_places(self, obj: str) -> list[tuple[float, float, float, float, float]]:
+        """The boxes where other objects' centres go at their goals (`location_boxes` of a goal
+        region, a sink, a stove), each with how near `obj`'s centre may come before its footprint
+        meets that object's there."""
+        instance = self.scene.instance
+        me = instance.obj(obj)
+        places = []
+        for ref, box in self.location_boxes.items():
+            owner = reference_object(ref)
+            if owner is None or owner == obj:
+                continue
+            places.append((*box, me.radius + instance.obj(owner).radius))
+        return places
+
+
+def _box_distance(point: tuple[float, float], box: tuple[float, float, float, float]) -> float:
+    """The distance from a point to an axis-aligned box (x_min, x_max, y_min, y_max) in the plane."""
+    x, y = point
+    x_min, x_max, y_min, y_max = box
+    return math.hypot(max(x_min - x, 0.0, x - x_max), max(y_min - y, 0.0, y - y_max))

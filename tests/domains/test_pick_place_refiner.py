@@ -11,6 +11,7 @@ import pytest
 from tampbench.domains.cluttered_table.domain import DOMAIN
 from tampbench.manipulation.approaches import APPROACH_HALF_WIDTH, expected_approaches, segment_distance
 from tampbench.manipulation.motions import fold_first
+from tampbench.manipulation.pose_references import goal_ref
 from tampbench.manipulation.refinement_data import RefinerSettings
 from tampbench.manipulation.refiner import PickPlaceRefiner
 from tampbench.motion.query import SpaceKind
@@ -80,6 +81,29 @@ def test_put_downs_keep_out_of_the_ways_to_pending_objects_where_the_table_has_r
     # the corners of this table lie out of every way: nearly always one of the twenty draws does,
     # while the widest gap alone lies in a way now and then (0 and 4 of 40 here)
     assert in_way_with <= 1 < 3 <= in_way_without, (in_way_with, in_way_without)
+
+
+def test_put_downs_keep_out_of_another_objects_goal_region_where_the_table_has_room() -> None:
+    scene = DOMAIN.build_scene(DOMAIN.instance_from_dict(INSTANCE))
+    region = (0.65, 1.45, 0.0, 0.6)  # b1's goal: the half of the table at y > 0
+    try:
+        planner = MOTION_PLANNERS.make("ompl-rrtconnect")
+        plain = PickPlaceRefiner(scene, planner, RefinerSettings(), math.inf)
+        with_goal = PickPlaceRefiner(
+            scene, planner, RefinerSettings(), math.inf, location_boxes={goal_ref("b1"): region}
+        )
+        state = plain.initial_state()
+        inside = {"plain": 0, "with_goal": 0}
+        for seed in range(40):
+            for name, refiner in (("plain", plain), ("with_goal", with_goal)):
+                spot = refiner._sample_location(state, "b2", np.random.default_rng(seed))
+                assert spot is not None
+                inside[name] += spot[1] > -0.05  # b2's footprint (2.5 cm) meets b1's there
+        # half the table is out of the region: of twenty draws one nearly always is (0 of 40 here;
+        # 7 of 40 without the region, where the widest gap lies in it)
+        assert inside["with_goal"] <= 1 < 5 <= inside["plain"], inside
+    finally:
+        scene.close()
 
 
 def test_an_arm_transit_takes_the_fold_first_detour_before_calling_the_planner(
