@@ -37,6 +37,9 @@ def lapkt_command() -> str:
 class Lapkt(SubprocessPlanner):
     planner: str = "BFWS"
     search_type: str | None = None
+    # DUAL-BFWS (the default) ends with a complete search; 1-BFWS alone is incomplete: NOTFOUND
+    # then means it gave up, not that there is no plan
+    complete: bool = True
     features: frozenset[Feature] = field(default_factory=lambda: LAPKT_FEATURES)
 
     def command(self, domain: Path, problem: Path, folder: Path, limits: PlannerLimits) -> Command:
@@ -62,6 +65,8 @@ class Lapkt(SubprocessPlanner):
         if exit_code == 0 and "PLANNER_EXIT_CODE: SUCCESS" in output:
             last_search = output.rsplit("Plan found with cost:", 1)
             if len(last_search) == 2 and last_search[1].split()[0] == "NOTFOUND":
+                if not self.complete:
+                    return TaskStatus.GAVE_UP, "incomplete search found no plan"
                 # DUAL-BFWS ends with a complete best-first search: NOTFOUND means exhausted
                 return TaskStatus.UNSOLVABLE, "search exhausted without a plan"
             if plan_file.is_file():

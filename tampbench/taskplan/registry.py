@@ -54,6 +54,21 @@ TASK_PLANNERS.register(
 )
 TASK_PLANNERS.register("lapkt-bfws", "tampbench.taskplan.lapkt:Lapkt", "LAPKT dual BFWS", planner="BFWS")
 TASK_PLANNERS.register(
+    "lapkt-1-bfws",
+    "tampbench.taskplan.lapkt:Lapkt",
+    "LAPKT 1-BFWS alone (dual BFWS's first, incomplete stage: gives up where it finds no plan)",
+    planner="BFWS",
+    search_type="1-BFWS",
+    complete=False,
+)
+TASK_PLANNERS.register(
+    "bfws-then-lama",
+    "tampbench.taskplan.portfolio:portfolio",
+    "LAPKT 1-BFWS, then Fast Downward LAMA (first plan) where 1-BFWS gives up (dual BFWS with "
+    "LAMA for its complete stage)",
+    members=("lapkt-1-bfws", "fd-lama-first"),
+)
+TASK_PLANNERS.register(
     "pyperplan-gbf-hff",
     "tampbench.taskplan.pyperplan_planner:Pyperplan",
     "pyperplan greedy best-first with hFF",

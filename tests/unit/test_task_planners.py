@@ -41,18 +41,19 @@ def problem_with(blockers: bool, solvable: bool = True) -> Problem:
     return problem.with_init(init)
 
 
-@pytest.mark.parametrize("name", ["fd-lama-first", "fd-ff-ehc", "lapkt-bfws"])
+@pytest.mark.parametrize("name", ["fd-lama-first", "fd-ff-ehc", "lapkt-bfws", "bfws-then-lama"])
 def test_planner_solves_and_its_plan_reaches_the_goal(name: str, tmp_path: Path) -> None:
     planner = make_task_planner(name)
     problem = problem_with(blockers=True)
     result = planner.solve(problem, tmp_path, PlannerLimits(time_s=60))
     assert result.status is TaskStatus.SOLVED, (
         result.message,
-        (tmp_path / "planner.log").read_text(),
+        [log.read_text() for log in tmp_path.rglob("planner.log")],
     )
     assert result.plan is not None and reaches_goal(problem, result.plan)
     assert any(a.name == "pick" and a.args[0] == "b2" for a in result.plan)
-    assert (tmp_path / "domain.pddl").is_file() and (tmp_path / "problem.pddl").is_file()
+    # a portfolio's members write theirs in folders of their own: `1-<member>`, ...
+    assert next(tmp_path.rglob("domain.pddl"), None) and next(tmp_path.rglob("problem.pddl"), None)
     assert (tmp_path / "plan.txt").is_file()
 
 
@@ -63,6 +64,17 @@ def test_planner_reports_unsolvable(name: str, tmp_path: Path) -> None:
     )
     assert result.status is TaskStatus.UNSOLVABLE, result.message
     assert result.plan is None
+
+
+def test_one_bfws_gives_up_and_the_portfolio_asks_lama(tmp_path: Path) -> None:
+    problem = problem_with(blockers=False, solvable=False)
+    alone = make_task_planner("lapkt-1-bfws").solve(problem, tmp_path / "alone", PlannerLimits(time_s=60))
+    assert alone.status is TaskStatus.GAVE_UP, alone.message  # incomplete: not a proof
+    both = make_task_planner("bfws-then-lama").solve(problem, tmp_path / "both", PlannerLimits(time_s=60))
+    assert both.status is TaskStatus.UNSOLVABLE, both.message
+    assert both.message.startswith("fd-lama-first: ") and "after lapkt-1-bfws gave up" in both.message
+    assert (tmp_path / "both" / "1-lapkt-1-bfws" / "planner.log").is_file()
+    assert (tmp_path / "both" / "2-fd-lama-first" / "planner.log").is_file()
 
 
 def test_lmcut_refuses_axioms_with_exit_code_34(tmp_path: Path) -> None:

@@ -1,0 +1,73 @@
+"""A sequential portfolio of task planners: each member in turn, the next one only where the one
+before gave up (an incomplete search that ended without a plan), sharing the call's time limit.
+
+Which member answers depends on what the members answered, never on the clock (a member that times
+out ends the call), so the portfolio is as reproducible as its members. Each member writes its
+files to a folder of its own inside the call's (`1-<name>`, `2-<name>`, ...); the plan found is
+also written to the call's `plan.txt`.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+
+from tampbench.features import Feature
+from tampbench.taskplan.base import PlannerLimits, TaskPlanner, TaskPlanResult, TaskStatus
+from tampbench.taskplan.pddl import Problem
+
+
+@dataclass
+class SequentialPortfolio:
+    """`members`, in order; what the first one that does not give up answers."""
+
+    name: str
+    members: Sequence[TaskPlanner] = ()
+    features: frozenset[Feature] = field(default_factory=frozenset)
+
+    def __post_init__(self) -> None:
+        if not self.members:
+            raise ValueError("a portfolio needs at least one member")
+        self.features = frozenset.intersection(*(frozenset(m.features) for m in self.members))
+
+    def solve(self, problem: Problem, folder: Path, limits: PlannerLimits) -> TaskPlanResult:
+        folder.mkdir(parents=True, exist_ok=True)
+        start = time.perf_counter()
+        gave_up: list[str] = []
+        answer: TaskPlanResult | None = None
+        for number, member in enumerate(self.members, start=1):
+            remaining = limits.time_s - (time.perf_counter() - start)
+            if remaining <= 0.0:
+                answer = None
+                break
+            own = folder / f"{number}-{member.name}"
+            answer = member.solve(problem, own, replace(limits, time_s=remaining))
+            if answer.status is not TaskStatus.GAVE_UP or number == len(self.members):
+                break
+            gave_up.append(member.name)
+        elapsed = time.perf_counter() - start
+        after = f" (after {', '.join(gave_up)} gave up)" if gave_up else ""
+        if answer is None:
+            message = f"no time left{after}"
+            return TaskPlanResult(TaskStatus.TIMEOUT, None, elapsed, None, str(folder), message)
+        message = f"{self.members[len(gave_up)].name}: {answer.message}{after}"
+        if answer.plan is not None:
+            (folder / "plan.txt").write_text("\n".join(map(str, answer.plan)) + "\n", encoding="utf-8")
+        return TaskPlanResult(answer.status, answer.plan, elapsed, answer.exit_code, str(folder), message)
+
+    def version(self) -> str:
+        return " + ".join(_version(m) for m in self.members)
+
+
+def _version(member: TaskPlanner) -> str:
+    version: Callable[[], str] | None = getattr(member, "version", None)
+    return version() if version is not None else "unknown"
+
+
+def portfolio(name: str, members: Sequence[str]) -> SequentialPortfolio:
+    """The portfolio of the registered task planners named `members`, in order."""
+    from tampbench.taskplan.registry import make_task_planner  # the registry names this module
+
+    return SequentialPortfolio(name, tuple(make_task_planner(m) for m in members))
