@@ -39,7 +39,9 @@ class PutdownLocations(SceneToolkit):
         points `avoid` (objects still to be picked, the goal's: `expected_approaches`), and of
         those the one with the widest gap to its nearest neighbour (the 20 cm hand needs room
         around it). When none of the 20 fits, 20 more are drawn on each of the `spare_boxes`
-        (other surfaces), however far from the base."""
+        (other surfaces), however far from the base. A goal region with no room left among the
+        objects resting there gives the draw that meets them least: the put-down then fails on
+        them and names them (`pdobstructs`), where an empty generator would teach nothing."""
         own_box = self.location_boxes.get(loc) if loc is not None else None
         table = getattr(self.scene.instance, "table", None)
         reach = self.settings.base_radius[1]
@@ -53,6 +55,8 @@ class PutdownLocations(SceneToolkit):
                 found = self._draw_location(state, obj, rng, box, False, keep_clear, ways, resting, places)
                 if found is not None:
                     break
+        if found is None and own_box is not None:  # a goal region with no room left: meet them least
+            found = self._draw_location(state, obj, rng, own_box, False, keep_clear, ways, resting, (), True)
         return found
 
     def _draw_location(
@@ -66,10 +70,12 @@ class PutdownLocations(SceneToolkit):
         ways: Sequence[Segment],
         resting: Sequence[tuple[str, float, float, float]],
         places: Sequence[tuple[float, float, float, float, float]] = (),
+        crowded: bool = False,
     ) -> tuple[float, float] | None:
         """The best of 20 draws in `box` (`near`: within reach of the base only), `ways` the
         approaches to stay out of, `resting` the objects standing now and `places` the goal
-        places to stay out of (`_goal_places`): `_sample_location`."""
+        places to stay out of (`_goal_places`); `crowded`: a draw may meet the resting objects
+        (the widest gap first, however small): `_sample_location`."""
         me = self.scene.instance.obj(obj)
         base = state.conf.base
         x_min, x_max, y_min, y_max = box
@@ -80,7 +86,7 @@ class PutdownLocations(SceneToolkit):
             if near and math.hypot(x - base[0], y - base[1]) > self.settings.putdown_radius + 0.6:
                 continue
             gap = min((math.hypot(x - ox, y - oy) - me.radius - r for _, ox, oy, r in resting), default=1.0)
-            if gap < self.settings.putdown_clearance:
+            if gap < self.settings.putdown_clearance and not crowded:
                 continue
             if any(segment_distance((x, y), a, b) < me.radius + APPROACH_HALF_WIDTH for a, b in keep_clear):
                 continue

@@ -106,6 +106,25 @@ def test_put_downs_keep_out_of_another_objects_goal_region_where_the_table_has_r
         scene.close()
 
 
+def test_a_goal_region_with_no_room_left_gives_a_place_among_what_stands_there() -> None:
+    scene = DOMAIN.build_scene(DOMAIN.instance_from_dict(INSTANCE))
+    region = (0.78, 0.82, -0.02, 0.02)  # b1's goal: where b2 stands (its centre's box)
+    try:
+        refiner = PickPlaceRefiner(
+            scene,
+            MOTION_PLANNERS.make("ompl-rrtconnect"),
+            RefinerSettings(),
+            math.inf,
+            location_boxes={goal_ref("b1"): region},
+        )
+        state = refiner.initial_state()
+        spot = refiner._sample_location(state, "b1", np.random.default_rng(0), loc=goal_ref("b1"))
+        # not an empty generator: a place the put-down fails at, naming b2 (`pdobstructs`)
+        assert spot is not None and 0.78 <= spot[0] <= 0.82 and -0.02 <= spot[1] <= 0.02
+    finally:
+        scene.close()
+
+
 def test_an_arm_transit_takes_the_fold_first_detour_before_calling_the_planner(
     refiner: PickPlaceRefiner,
 ) -> None:
