@@ -80,21 +80,43 @@ def test_any_object_of_a_class_in_a_region(tmp_path: Path) -> None:
     assert last.split()[1].startswith("blue") and last.rstrip(")").endswith(f"gl_{last.split()[1]}")
 
 
-def test_a_goal_that_holds_from_the_start_is_solved_by_the_empty_plan(tmp_path: Path) -> None:
-    """simple.yaml with blue_box's goal its own start: the task planner's empty plan, replayed and
-    checked, is a solution (a run once ended `no result` here)."""
-    data = yaml.safe_load((ROOT / "problems" / "published" / "simple.yaml").read_text(encoding="utf-8"))
-    data["goal"] = {"poses": {"blue_box": data["objects"]["blue_box"]["at"]}}
+def run_scene(tmp_path: Path, name: str, data: dict) -> tuple[RunRecord, dict]:  # type: ignore[type-arg]
+    """A scene edited from a published one, run once (fd-lama-first, 60 s)."""
     (tmp_path / "problems").mkdir()
-    (tmp_path / "problems" / "still.yaml").write_text(yaml.safe_dump(data), encoding="utf-8")
+    (tmp_path / "problems" / f"{name}.yaml").write_text(yaml.safe_dump(data), encoding="utf-8")
     config = tmp_path / "run.yaml"
     config.write_text(
-        "experiment: still\nproblem: problems/still.yaml\ninstance_seeds: [0]\nplanner_seed: 0\n"
+        f"experiment: {name}\nproblem: problems/{name}.yaml\ninstance_seeds: [0]\nplanner_seed: 0\n"
         "task_planner: fd-lama-first\nmotion_planner: ompl-rrtconnect\nlimits: {time_s: 60}\n",
         encoding="utf-8",
     )
     ran = CliRunner().invoke(cli, ["run", str(config), "--output", str(tmp_path / "out")])
     assert ran.exit_code == 0, ran.output
-    (run,) = sorted((tmp_path / "out" / "still" / "runs").iterdir())
+    (run,) = sorted((tmp_path / "out" / name / "runs").iterdir())
     record = RunRecord.from_dict(json.loads((run / "result.json").read_text()))
+    return record, json.loads((run / "trace.json").read_text())
+
+
+def test_a_goal_that_holds_from_the_start_is_solved_by_the_empty_plan(tmp_path: Path) -> None:
+    """simple.yaml with blue_box's goal its own start: the task planner's empty plan, replayed and
+    checked, is a solution (a run once ended `no result` here)."""
+    data = yaml.safe_load((ROOT / "problems" / "published" / "simple.yaml").read_text(encoding="utf-8"))
+    data["goal"] = {"poses": {"blue_box": data["objects"]["blue_box"]["at"]}}
+    record, _ = run_scene(tmp_path, "still", data)
     assert record.solved and record.plan_length == 0 and record.objects_picked == 0  # type: ignore[attr-defined]
+
+
+def test_a_goal_region_taken_by_another_object_teaches_what_stands_there(tmp_path: Path) -> None:
+    """simple.yaml with blue_box's goal a 10 cm region where green_box stands: the put-down there
+    fails on green_box and says so, `(pdobstructs green_box gl_blue_box)`, and the next plan moves
+    it out of the way first (the region's generator once came back empty, teaching nothing)."""
+    data = yaml.safe_load((ROOT / "problems" / "published" / "simple.yaml").read_text(encoding="utf-8"))
+    x, y, _ = data["objects"]["green_box"]["at"]
+    data["regions"] = {"taken": {"surface": "table1", "box": [x - 0.05, x + 0.05, y - 0.05, y + 0.05]}}
+    data["objects"]["blue_box"]["at"] = [1.7, 0.45, 0.0]  # clear of green_box: its pick is free
+    data["goal"] = {"regions": {"blue_box": "taken"}}
+    record, trace = run_scene(tmp_path, "taken", data)
+    assert record.outcome == "solved" and record.solved, record.reason
+    facts = [f for it in trace["iterations"] for u in it.get("updates", []) for f in u["facts"]]
+    assert "(pdobstructs green_box gl_blue_box)" in facts, facts
+    assert record.objects_picked == 2  # type: ignore[attr-defined]
