@@ -56,7 +56,9 @@ class PutdownLocations(SceneToolkit):
                 if found is not None:
                     break
         if found is None and own_box is not None:  # a goal region with no room left: meet them least
-            found = self._draw_location(state, obj, rng, own_box, False, keep_clear, ways, resting, (), True)
+            found = self._draw_location(
+                state, obj, rng, own_box, False, keep_clear, ways, resting, places=(), crowded=True
+            )
         return found
 
     def _draw_location(

@@ -15,10 +15,10 @@ from tampbench.results.store import write_json
 
 def planner_versions(task_planner: str) -> dict[str, str]:
     from tampbench.motion.ompl_planner import ompl_version
+    from tampbench.taskplan.base import planner_version
     from tampbench.taskplan.registry import make_task_planner
 
-    planner = make_task_planner(task_planner)
-    version = planner.version() if hasattr(planner, "version") else "unknown"
+    version = planner_version(make_task_planner(task_planner))
     return {"task_planner": f"{task_planner}: {version}", "motion_planner": ompl_version()}
 
 

@@ -106,8 +106,19 @@ class SubprocessPlanner:
         plan = None
         if status is TaskStatus.SOLVED:
             plan = tuple(parse_plan(command.plan_file.read_text(encoding="utf-8")))
-            (folder / "plan.txt").write_text("\n".join(map(str, plan)) + "\n", encoding="utf-8")
+            write_plan(folder, plan)
         return TaskPlanResult(status, plan, elapsed, exit_code, str(folder), message)
+
+
+def write_plan(folder: Path, plan: tuple[GroundAction, ...]) -> None:
+    """A call's plan, one action a line, in `folder`/plan.txt."""
+    (folder / "plan.txt").write_text("\n".join(map(str, plan)) + "\n", encoding="utf-8")
+
+
+def planner_version(planner: TaskPlanner) -> str:
+    """What a planner says of its version ("unknown" for one that says nothing, a plugin's)."""
+    version = getattr(planner, "version", None)
+    return str(version()) if callable(version) else "unknown"
 
 
 def run_in_process_group(argv: list[str], cwd: Path, time_limit: float) -> tuple[int, str, bool]:

@@ -10,12 +10,19 @@ also written to the call's `plan.txt`.
 from __future__ import annotations
 
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 from tampbench.features import Feature
-from tampbench.taskplan.base import PlannerLimits, TaskPlanner, TaskPlanResult, TaskStatus
+from tampbench.taskplan.base import (
+    PlannerLimits,
+    TaskPlanner,
+    TaskPlanResult,
+    TaskStatus,
+    planner_version,
+    write_plan,
+)
 from tampbench.taskplan.pddl import Problem
 
 
@@ -25,7 +32,7 @@ class SequentialPortfolio:
 
     name: str
     members: Sequence[TaskPlanner] = ()
-    features: frozenset[Feature] = field(default_factory=frozenset)
+    features: frozenset[Feature] = field(init=False)  # what every member takes
 
     def __post_init__(self) -> None:
         if not self.members:
@@ -54,16 +61,11 @@ class SequentialPortfolio:
             return TaskPlanResult(TaskStatus.TIMEOUT, None, elapsed, None, str(folder), message)
         message = f"{self.members[len(gave_up)].name}: {answer.message}{after}"
         if answer.plan is not None:
-            (folder / "plan.txt").write_text("\n".join(map(str, answer.plan)) + "\n", encoding="utf-8")
+            write_plan(folder, answer.plan)
         return TaskPlanResult(answer.status, answer.plan, elapsed, answer.exit_code, str(folder), message)
 
     def version(self) -> str:
-        return " + ".join(_version(m) for m in self.members)
-
-
-def _version(member: TaskPlanner) -> str:
-    version: Callable[[], str] | None = getattr(member, "version", None)
-    return version() if version is not None else "unknown"
+        return " + ".join(planner_version(m) for m in self.members)
 
 
 def portfolio(name: str, members: Sequence[str]) -> SequentialPortfolio:
