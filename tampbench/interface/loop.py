@@ -88,6 +88,10 @@ def interface_loop(
     result = LoopResult()
     initial_state: State = problem.init
     answers: dict[State, TaskPlanResult] = {}  # the planners are deterministic: ask once per state
+    timeouts: dict[State, tuple[float, TaskPlanResult]] = {}  # ran out of time there, with this limit
+
+    def asked(state: State) -> bool:
+        return state in answers or state in timeouts
 
     def call_planner(state: State) -> TaskPlanResult | None:
         if state in answers:
@@ -95,11 +99,16 @@ def interface_loop(
         remaining = deadline - time.perf_counter()
         if remaining <= 0.05:
             return None
-        answer = plan_task(problem.with_init(state), min(task_time_limit_s, remaining))
+        limit = min(task_time_limit_s, remaining)
+        if state in timeouts and timeouts[state][0] >= limit:  # no more time than then: out of time again
+            return timeouts[state][1]
+        answer = plan_task(problem.with_init(state), limit)
         result.task_planner_calls += 1
         result.task_plan_time_s += answer.time_s
         if answer.status in (TaskStatus.SOLVED, TaskStatus.UNSOLVABLE):
             answers[state] = answer
+        elif answer.status is TaskStatus.TIMEOUT:
+            timeouts[state] = (limit, answer)
         return answer
 
     def search(plan: tuple[GroundAction, ...], mode: Mode, stats: SearchStats) -> Any:
@@ -174,7 +183,7 @@ def interface_loop(
                         anchor_state=anchor_state,
                         anchor_step=anchor_step,
                     )
-                    result.state_updates += new_state not in answers  # a repeat asks nobody
+                    result.state_updates += not asked(new_state)  # a repeat asks nobody
                     answer = call_planner(new_state)
                     update["replan"] = answer.status.value if answer else "no time"
                     if answer is not None and answer.status is TaskStatus.SOLVED and answer.plan:

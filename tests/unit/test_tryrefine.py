@@ -230,6 +230,37 @@ def test_repeated_facts_count_towards_max_traj_count(tmp_path: Path) -> None:
     assert result.state_updates == 1
 
 
+def test_a_state_the_planner_ran_out_of_time_on_is_not_asked_again(tmp_path: Path) -> None:
+    """The same facts again after a timeout: the planner would get no more time than it had, so
+    the loop takes the timeout it got then instead of waiting for it a second time."""
+    problem = Problem("p", _toy_domain(), {}, frozenset(), ())
+    calls: list[tuple[frozenset, float]] = []  # type: ignore[type-arg]
+
+    def plan_task(task: Problem, limit: float) -> TaskPlanResult:
+        calls.append((task.init, limit))
+        if any(atom[0] == "blocked" for atom in task.init):
+            return TaskPlanResult(TaskStatus.TIMEOUT, None, limit, None, str(tmp_path))
+        return TaskPlanResult(TaskStatus.SOLVED, plan_of("a", "b"), 0.0, 0, str(tmp_path))
+
+    refiner = GridRefiner({("b", 0), ("b", 1), ("b", 2)})  # the same fact every time
+    result = interface_loop(
+        problem,
+        refiner,
+        START,
+        plan_task,
+        InterfaceSettings(max_traj_count=3, max_resets=1),
+        seed=0,
+        deadline=time.perf_counter() + 10,
+        task_time_limit_s=0.01,
+    )
+    assert result.failure is Outcome.MOTION_FAILED
+    replans = [u["replan"] for it in result.trace for u in it["updates"]]
+    assert replans == ["timeout"] * 6  # MaxTrajCount tries in each of the two epochs
+    blocked = [c for c in calls if any(atom[0] == "blocked" for atom in c[0])]
+    assert len(blocked) == 1 and result.state_updates == 1
+    assert result.task_plan_time_s == 0.01  # the one wait, counted once
+
+
 def test_a_definite_failure_ends_the_search_without_backtracking() -> None:
     class Definite(GridRefiner):
         def refine(self, action, candidate, state, index):  # type: ignore[no-untyped-def]
