@@ -57,11 +57,10 @@ class PoseSamplers(PutdownLocations):
         arms = self.scene.instance.arms
         reach_ignore = self._reach_ignore(obj or placing)
         failed = None if obj is None else self._failed_approach(state, obj)
-        behind = self._placing_approaches(state, placing, target_ref) if placing is not None else ()
         for _ in range(0, self.settings.base_samples, BASE_CHUNK):
             proposals = []
             self.load(state)  # generators are lazy: refinement may have loaded another state
-            for draw in range(BASE_CHUNK):
+            for _ in range(BASE_CHUNK):
                 if time.perf_counter() > self.deadline:
                     return
                 arm = user.args[1] if user is not None else arms[int(rng.integers(len(arms)))]
@@ -82,8 +81,6 @@ class PoseSamplers(PutdownLocations):
                 facing = None
                 if failed is not None and len(proposals) % 2 == 0:
                     facing = failed[0]  # the arm behind the failed grasp, so that it reaches it again
-                elif behind and draw % 2 == 0:  # every second draw behind the hand that puts it at its yaw
-                    facing = behind[int(rng.integers(len(behind)))]
                 proposal = self._propose_base(focus, arm, state, rng, obj, facing, placing)
                 if proposal is not None:
                     proposals.append((arm, focus, bindings, *proposal))
@@ -107,17 +104,6 @@ class PoseSamplers(PutdownLocations):
                     in_the_way(touched, later, self.goal_objects),
                     Candidate(bindings, base, f"{target_ref}=({base[0]:.2f}, {base[1]:.2f}, {base[2]:.2f})"),
                 )
-
-    def _placing_approaches(self, state: ManipulationState, obj: str, target_ref: str) -> tuple[float, ...]:
-        """The directions the hand holding `obj` can come from to put it down at the yaws its
-        location allows (a goal pose's, with the object's symmetries): () for any yaw, or when
-        `obj` is not in a hand."""
-        held = next((h for h in state.held if h.obj == obj), None)
-        loc = placement_location(target_ref)
-        if held is None or loc is None or self.placement_yaws is None:
-            return ()
-        held_approach = approach_of(invert(held.tool_to_object))
-        return tuple(math.remainder(yaw + held_approach, math.tau) for yaw in self.placement_yaws(obj, loc))
 
     def _bound_location(self, state: ManipulationState, obj: str, loc: str) -> tuple[float, float] | None:
         """The put-down location `loc` already stands for (a fixed one always), unless `obj` was

@@ -174,37 +174,3 @@ def test_an_object_moved_again_from_where_it_was_put_down_gets_a_new_place_and_b
     elsewhere = replace(again, object_poses=start.object_poses)  # picked from where it started
     (kept,) = list(refiner.candidates(plan, 0, elsewhere, seed=0))
     assert kept.bindings == {"bpd_b2": base}
-
-
-def test_a_put_down_at_a_fixed_yaw_draws_half_its_bases_behind_the_hand_that_puts_it_so(
-    refiner: PickPlaceRefiner, monkeypatch: pytest.MonkeyPatch
-) -> None:
-    """b1 held from its side at 0.3 rad in its own frame, to stand at yaw 0 (or a half turn) at its
-    goal: the hand then comes from 0.3 rad or 0.3 - pi, and every second base is drawn behind one."""
-    from dataclasses import replace
-
-    from tampbench.manipulation import grasps
-    from tampbench.world.collision import Attachment
-    from tampbench.world.transforms import invert
-
-    tool = grasps.side_grasp_tool_pose((0.0, 0.0, 0.0), 0.3, 0.0)
-    held = (Attachment("left", "b1", invert(tool)),)  # the object at the origin, yaw 0, in the tool's frame
-    start = refiner.initial_state()
-    state = replace(start, held=held, bindings={**start.bindings, "gl_b1": (1.05, 0.2)})
-    monkeypatch.setattr(refiner, "placement_yaws", lambda obj, loc: (0.0, math.pi) if loc == "gl_b1" else ())
-    approaches = refiner._placing_approaches(state, "b1", "bgl_b1")
-    assert sorted(round(a, 6) for a in approaches) == sorted(
-        round(math.remainder(a, math.tau), 6) for a in (0.3, 0.3 + math.pi)
-    )
-    facings: list[float | None] = []
-    monkeypatch.setattr(refiner, "_propose_base", lambda *args: facings.append(args[5]))  # draws nothing
-    plan = (
-        GroundAction("move", ("base_init", "bgl_b1")),
-        GroundAction("putdown", ("b1", "left", "bgl_b1", "gl_b1")),
-    )
-    list(refiner._base_samples(state, None, "b1", "bgl_b1", plan[1], np.random.default_rng(0)))
-    assert facings[0::2] and all(
-        f is not None and min(abs(f - a) for a in approaches) < 1e-9 for f in facings[0::2]
-    )
-    assert all(f is None for f in facings[1::2])
-    assert refiner._placing_approaches(start, "b1", "bgl_b1") == ()  # not held: any approach
