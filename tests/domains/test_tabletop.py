@@ -10,7 +10,6 @@ import pytest
 
 from tampbench.config.problem import load_problem
 from tampbench.domains.tabletop import model, spec
-from tampbench.domains.tabletop.taken_goal_poses import footprints_meet, taken_goal_poses
 from tampbench.domains.tabletop.validation import base_check, goal_check
 from tampbench.errors import ConfigError
 from tampbench.taskplan.pddl import GroundAction, apply
@@ -152,30 +151,3 @@ def test_a_long_box_fits_a_narrow_place_turned_along_it() -> None:
     narrow = (-0.0625, 0.0625, -0.25, 0.25)
     assert box.fits(narrow, 0.0, 0.0, math.pi / 2) and not box.fits(narrow, 0.0, 0.0, 0.0)
     assert not box.fits(narrow, 0.0, 0.0, math.pi / 4)
-
-
-def test_footprints_meet_when_they_reach_into_each_other() -> None:
-    long = spec.Movable("l", "box", (0.06, 0.02, 0.04), 0.0, 0.0, 0.0, "t")
-    disc = spec.Movable("d", "cylinder", (0.03, 0.1), 0.0, 0.0, 0.0, "t")
-    assert footprints_meet(long, (0.0, 0.0), 0.0, long, (0.0, 0.035), 0.0)  # 5 mm into each other
-    assert not footprints_meet(long, (0.0, 0.0), 0.0, long, (0.0, 0.045), 0.0)
-    # turned a right angle, the second is 4 cm wide along x: 7 cm off, it reaches 1 cm into the
-    # first's end (at 6 cm); 9 cm off, it stops 1 cm short
-    assert footprints_meet(long, (0.0, 0.0), 0.0, long, (0.07, 0.0), math.pi / 2)
-    assert not footprints_meet(long, (0.0, 0.0), 0.0, long, (0.09, 0.0), math.pi / 2)
-    assert not footprints_meet(long, (0.0, 0.0), math.pi / 4, long, (0.07, -0.07), math.pi / 4)
-    assert footprints_meet(disc, (0.0, 0.045), 0.0, long, (0.0, 0.0), 0.0)
-    assert not footprints_meet(disc, (0.0, 0.055), 0.0, long, (0.0, 0.0), 0.0)
-    assert footprints_meet(disc, (0.0, 0.0), 0.0, disc, (0.05, 0.0), 0.0)
-
-
-def test_a_goal_pose_another_object_stands_on_is_known_obstructed_from_the_start() -> None:
-    """rearrangement_6: block1-0 starts 1.7 cm from block0-0's goal pose, across it; block0-0's
-    goal is the only one that object covers."""
-    inst = instance("rearrangement_6")
-    facts = taken_goal_poses(inst)
-    assert ("pdobstructs", "block1-0", "gl_block0-0") in facts
-    assert not any(f[1] == "block1-0" and f[2] != "gl_block0-0" for f in facts)
-    assert "gl_block1-1" not in {f[2] for f in facts}  # nothing stands where block1-1 goes
-    assert facts <= model.initial_problem(inst).init
-    assert not taken_goal_poses(instance("nonmonotonic_4_1"))  # goals where the objects start

@@ -17,7 +17,6 @@ from __future__ import annotations
 from dataclasses import replace
 
 from tampbench.domains.tabletop.spec import TabletopInstance
-from tampbench.domains.tabletop.taken_goal_poses import taken_goal_poses
 from tampbench.manipulation import pick_place_model as shared
 from tampbench.manipulation.action_names import MOVE, PICK, PUTDOWN
 from tampbench.manipulation.goal_places_model import goal_place_facts, goal_places_domain
@@ -106,7 +105,6 @@ def initial_problem(instance: TabletopInstance) -> Problem:
         if any(instance.starts_in_goal(o) for o in members):
             init.add(("class-in", kind))
         goal.append(("class-in", kind))
-    init |= taken_goal_poses(instance)
     for o in instance.objects:
         init.add(("on-table", o.name))
         if o.name not in placed:
