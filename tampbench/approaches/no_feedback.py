@@ -15,7 +15,7 @@ from tampbench.interface.refinement import GeoState, Refiner
 from tampbench.interface.settings import InterfaceSettings
 from tampbench.interface.trace import new_iteration
 from tampbench.interface.tryrefine import Mode, RefinementFound, SearchLimits, SearchStats, try_refine
-from tampbench.taskplan.pddl import Problem
+from tampbench.taskplan.pddl import GroundAction, Problem
 
 
 def no_feedback_loop(
@@ -29,8 +29,10 @@ def no_feedback_loop(
     deadline: float,
     task_time_limit_s: float,
     motion_time: Callable[[], float] = lambda: 0.0,
+    plan_view: Callable[[tuple[GroundAction, ...]], tuple[GroundAction, ...]] = lambda plan: plan,
 ) -> LoopResult:
-    """Refine the first task plan with reseeded generators until found or out of time.
+    """Refine the first task plan with reseeded generators until found or out of time (its one
+    plan is `plan_task`'s, in the domain's view already: `plan_view` has nothing to join).
 
     `settings.max_resets` bounds the reseeded searches after the first (None: until the deadline);
     `settings.max_refine_attempts` bounds each search, as in the interface layer.

@@ -94,6 +94,7 @@ def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
             deadline=deadline,
             task_time_limit_s=limits.task_planner_time_s,
             motion_time=lambda: refiner.counters.motion_time_s,
+            plan_view=domain.plan_view if merge else (lambda plan: plan),
         )
         wall = time.perf_counter() - start
         counters = refiner.counters

@@ -78,12 +78,15 @@ def interface_loop(
     task_time_limit_s: float,
     motion_time: Callable[[], float] = lambda: 0.0,
     partial_trajectories: bool = True,
+    plan_view: Callable[[tuple[GroundAction, ...]], tuple[GroundAction, ...]] = lambda plan: plan,
 ) -> LoopResult:
     """Run Alg. 1 until a refinement is found or a limit is reached.
 
     `motion_time` reports the motion-planning time spent so far (for the per-iteration trace);
     `partial_trajectories` False only for the `error-free-only` ablation: a failed error-free search
-    resets at once.
+    resets at once. `plan_view`: the plan refinement starts over with after a reset (the domain's
+    view of the available plan, as `plan_task` gives each new plan: a spliced plan's refined
+    prefix is refined again then, and the view may join what the splices left apart).
     """
     result = LoopResult()
     initial_state: State = problem.init
@@ -220,6 +223,7 @@ def interface_loop(
         if result.count_reset(settings.max_resets, "resets"):
             return result
         epoch += 1
+        plan = plan_view(plan)
         step, prefix, start_state = 0, (), start
         anchor_step, anchor_state = 0, initial_state
         definite_facts = ()

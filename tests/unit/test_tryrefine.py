@@ -261,6 +261,46 @@ def test_a_state_the_planner_ran_out_of_time_on_is_not_asked_again(tmp_path: Pat
     assert result.task_plan_time_s == 0.01  # the one wait, counted once
 
 
+def test_after_a_reset_refinement_starts_over_with_the_domains_view_of_the_spliced_plan(
+    tmp_path: Path,
+) -> None:
+    """Step b fails with a fact; the new plan (a b) is spliced after the refined a, giving a a b,
+    which is not in the view (each new plan is; the splice is the loop's). After MaxTrajCount the
+    loop starts over with the view of it: a b."""
+    problem = Problem("p", _toy_domain(), {}, frozenset(), ())
+
+    class NewFactEachTime(GridRefiner):
+        def refine(self, action, candidate, state, index):  # type: ignore[no-untyped-def]
+            result = super().refine(action, candidate, state, index)
+            fact = ("blocked", str(len(self.calls)))
+            return StepFailure(result.message, lambda: [fact]) if isinstance(result, StepFailure) else result
+
+    def plan_task(task: Problem, limit: float) -> TaskPlanResult:
+        if sum(atom[0] == "blocked" for atom in task.init) > 1:  # a second fact: unsolvable
+            return TaskPlanResult(TaskStatus.UNSOLVABLE, None, 0.0, 11, str(tmp_path))
+        return TaskPlanResult(TaskStatus.SOLVED, plan_of("a", "b"), 0.0, 0, str(tmp_path))
+
+    def joined(plan: tuple[GroundAction, ...]) -> tuple[GroundAction, ...]:
+        return tuple(a for i, a in enumerate(plan) if i == 0 or a.name != plan[i - 1].name)
+
+    result = interface_loop(
+        problem,
+        NewFactEachTime({("b", 0), ("b", 1), ("b", 2)}),
+        START,
+        plan_task,
+        InterfaceSettings(max_traj_count=2, max_resets=1),
+        seed=0,
+        deadline=time.perf_counter() + 10,
+        task_time_limit_s=1,
+        plan_view=joined,
+    )
+    assert result.failure is Outcome.MOTION_FAILED
+    plans = [(it["plan"], it["result"]) for it in result.trace]
+    assert plans[0] == (["(a)", "(b)"], "replanned")
+    assert plans[1] == (["(a)", "(a)", "(b)"], "reset")
+    assert plans[2][0] == ["(a)", "(b)"]  # the view, not the spliced plan
+
+
 def test_a_definite_failure_ends_the_search_without_backtracking() -> None:
     class Definite(GridRefiner):
         def refine(self, action, candidate, state, index):  # type: ignore[no-untyped-def]
