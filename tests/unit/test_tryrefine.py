@@ -201,29 +201,37 @@ def _toy_domain():  # type: ignore[no-untyped-def]
     return Domain("toy", (), (), tuple(ActionSchema(n, ()) for n in "abc"))
 
 
+def planner_until_blocked(tmp_path: Path, blocked: TaskStatus, calls: list) -> Any:  # type: ignore[type-arg]
+    """A fake task planner: plan a b, or `blocked` once a `blocked` fact is known; it notes each
+    state and time limit it is asked with in `calls`."""
+
+    def plan_task(task: Problem, limit: float) -> TaskPlanResult:
+        calls.append((task.init, limit))
+        if any(atom[0] == "blocked" for atom in task.init):
+            return TaskPlanResult(
+                blocked, None, limit if blocked is TaskStatus.TIMEOUT else 0.0, 11, str(tmp_path)
+            )
+        return TaskPlanResult(TaskStatus.SOLVED, plan_of("a", "b"), 0.0, 0, str(tmp_path))
+
+    return plan_task
+
+
+def loop_on_toy(refiner: GridRefiner, plan_task: Any, settings: InterfaceSettings, **kwargs: Any) -> Any:
+    """`interface_loop` on the toy problem from START, 10 s, 1 s a task-planner call unless said."""
+    problem = Problem("p", _toy_domain(), {}, frozenset(), ())
+    kwargs.setdefault("task_time_limit_s", 1)
+    return interface_loop(
+        problem, refiner, START, plan_task, settings, seed=0, deadline=time.perf_counter() + 10, **kwargs
+    )
+
+
 def test_repeated_facts_count_towards_max_traj_count(tmp_path: Path) -> None:
     """A partial trajectory whose facts repeat an earlier state is a try (MaxTrajCount counts
     attempted refinements, as in Alg. 1), answered from the cache without asking the planner."""
-    problem = Problem("p", _toy_domain(), {}, frozenset(), ())
-    calls: list[frozenset] = []  # type: ignore[type-arg]
-
-    def plan_task(task: Problem, limit: float) -> TaskPlanResult:
-        calls.append(task.init)
-        if any(atom[0] == "blocked" for atom in task.init):
-            return TaskPlanResult(TaskStatus.UNSOLVABLE, None, 0.0, 11, str(tmp_path))
-        return TaskPlanResult(TaskStatus.SOLVED, plan_of("a", "b"), 0.0, 0, str(tmp_path))
-
+    calls: list = []  # type: ignore[type-arg]
     refiner = GridRefiner({("b", 0), ("b", 1), ("b", 2)})  # the same fact every time
-    result = interface_loop(
-        problem,
-        refiner,
-        START,
-        plan_task,
-        InterfaceSettings(max_traj_count=2, max_resets=0),
-        seed=0,
-        deadline=time.perf_counter() + 10,
-        task_time_limit_s=1,
-    )
+    plan_task = planner_until_blocked(tmp_path, TaskStatus.UNSOLVABLE, calls)
+    result = loop_on_toy(refiner, plan_task, InterfaceSettings(max_traj_count=2, max_resets=0))
     assert result.failure is Outcome.MOTION_FAILED
     assert len(result.trace[0]["updates"]) == 2  # MaxTrajCount tries, the repeat included
     assert len(calls) == 2  # the planner was asked once about the one new state
@@ -233,26 +241,11 @@ def test_repeated_facts_count_towards_max_traj_count(tmp_path: Path) -> None:
 def test_a_state_the_planner_ran_out_of_time_on_is_not_asked_again(tmp_path: Path) -> None:
     """The same facts again after a timeout: the planner would get no more time than it had, so
     the loop takes the timeout it got then instead of waiting for it a second time."""
-    problem = Problem("p", _toy_domain(), {}, frozenset(), ())
-    calls: list[tuple[frozenset, float]] = []  # type: ignore[type-arg]
-
-    def plan_task(task: Problem, limit: float) -> TaskPlanResult:
-        calls.append((task.init, limit))
-        if any(atom[0] == "blocked" for atom in task.init):
-            return TaskPlanResult(TaskStatus.TIMEOUT, None, limit, None, str(tmp_path))
-        return TaskPlanResult(TaskStatus.SOLVED, plan_of("a", "b"), 0.0, 0, str(tmp_path))
-
+    calls: list = []  # type: ignore[type-arg]
     refiner = GridRefiner({("b", 0), ("b", 1), ("b", 2)})  # the same fact every time
-    result = interface_loop(
-        problem,
-        refiner,
-        START,
-        plan_task,
-        InterfaceSettings(max_traj_count=3, max_resets=1),
-        seed=0,
-        deadline=time.perf_counter() + 10,
-        task_time_limit_s=0.01,
-    )
+    plan_task = planner_until_blocked(tmp_path, TaskStatus.TIMEOUT, calls)
+    settings = InterfaceSettings(max_traj_count=3, max_resets=1)
+    result = loop_on_toy(refiner, plan_task, settings, task_time_limit_s=0.01)
     assert result.failure is Outcome.MOTION_FAILED
     replans = [u["replan"] for it in result.trace for u in it["updates"]]
     assert replans == ["timeout"] * 6  # MaxTrajCount tries in each of the two epochs
@@ -267,7 +260,6 @@ def test_after_a_reset_refinement_starts_over_with_the_domains_view_of_the_splic
     """Step b fails with a fact; the new plan (a b) is spliced after the refined a, giving a a b,
     which is not in the view (each new plan is; the splice is the loop's). After MaxTrajCount the
     loop starts over with the view of it: a b."""
-    problem = Problem("p", _toy_domain(), {}, frozenset(), ())
 
     class NewFactEachTime(GridRefiner):
         def refine(self, action, candidate, state, index):  # type: ignore[no-untyped-def]
@@ -283,16 +275,9 @@ def test_after_a_reset_refinement_starts_over_with_the_domains_view_of_the_splic
     def joined(plan: tuple[GroundAction, ...]) -> tuple[GroundAction, ...]:
         return tuple(a for i, a in enumerate(plan) if i == 0 or a.name != plan[i - 1].name)
 
-    result = interface_loop(
-        problem,
-        NewFactEachTime({("b", 0), ("b", 1), ("b", 2)}),
-        START,
-        plan_task,
-        InterfaceSettings(max_traj_count=2, max_resets=1),
-        seed=0,
-        deadline=time.perf_counter() + 10,
-        task_time_limit_s=1,
-        plan_view=joined,
+    refiner = NewFactEachTime({("b", 0), ("b", 1), ("b", 2)})
+    result = loop_on_toy(
+        refiner, plan_task, InterfaceSettings(max_traj_count=2, max_resets=1), plan_view=joined
     )
     assert result.failure is Outcome.MOTION_FAILED
     plans = [(it["plan"], it["result"]) for it in result.trace]
