@@ -10,12 +10,12 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 
-from tampbench.interface.loop import LoopResult, TaskPlanFn
+from tampbench.interface.loop import LoopResult, PlanView, TaskPlanFn
 from tampbench.interface.refinement import GeoState, Refiner
 from tampbench.interface.settings import InterfaceSettings
 from tampbench.interface.trace import new_iteration
 from tampbench.interface.tryrefine import Mode, RefinementFound, SearchLimits, SearchStats, try_refine
-from tampbench.taskplan.pddl import GroundAction, Problem
+from tampbench.taskplan.pddl import Problem
 
 
 def no_feedback_loop(
@@ -29,7 +29,7 @@ def no_feedback_loop(
     deadline: float,
     task_time_limit_s: float,
     motion_time: Callable[[], float] = lambda: 0.0,
-    plan_view: Callable[[tuple[GroundAction, ...]], tuple[GroundAction, ...]] = lambda plan: plan,
+    plan_view: PlanView = lambda plan: plan,
 ) -> LoopResult:
     """Refine the first task plan with reseeded generators until found or out of time (its one
     plan is `plan_task`'s, in the domain's view already: `plan_view` has nothing to join).

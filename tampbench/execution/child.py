@@ -39,6 +39,7 @@ def set_process_limits(request: RunRequest) -> None:
 def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
     """Run one request; returns the outcome mapping that becomes the run's row."""
     from tampbench.approaches.registry import approach_function
+    from tampbench.contract.domain import unchanged
     from tampbench.contract.registry import make_domain
     from tampbench.interface.memo import MemoizingRefiner
     from tampbench.interface.trajectory import path_length
@@ -60,7 +61,7 @@ def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
     limits = request.limits
     calls = 0
 
-    view = domain.task_view if request.interface.task_objects == "relevant" else (lambda task: task)
+    view = domain.task_view if request.interface.task_objects == "relevant" else unchanged
     merge = request.interface.merge_moves
 
     def plan_task(task: Any, time_limit: float) -> Any:
@@ -94,7 +95,7 @@ def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
             deadline=deadline,
             task_time_limit_s=limits.task_planner_time_s,
             motion_time=lambda: refiner.counters.motion_time_s,
-            plan_view=domain.plan_view if merge else (lambda plan: plan),
+            plan_view=domain.plan_view if merge else unchanged,
         )
         wall = time.perf_counter() - start
         counters = refiner.counters

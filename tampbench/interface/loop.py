@@ -60,6 +60,7 @@ class LoopResult:
 
 
 TaskPlanFn = Callable[[Problem, float], TaskPlanResult]
+PlanView = Callable[[tuple[GroundAction, ...]], tuple[GroundAction, ...]]  # a domain's `plan_view`
 
 
 def _fact(atom: tuple[str, ...]) -> str:
@@ -78,7 +79,7 @@ def interface_loop(
     task_time_limit_s: float,
     motion_time: Callable[[], float] = lambda: 0.0,
     partial_trajectories: bool = True,
-    plan_view: Callable[[tuple[GroundAction, ...]], tuple[GroundAction, ...]] = lambda plan: plan,
+    plan_view: PlanView = lambda plan: plan,
 ) -> LoopResult:
     """Run Alg. 1 until a refinement is found or a limit is reached.
 
