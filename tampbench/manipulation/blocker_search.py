@@ -29,12 +29,14 @@ class BlockerSearch(Motions):
         start: ArmConf,
         goal: ArmConf,
         plan_around: bool,
+        leg: Sequence[ArmConf] | None = None,
     ) -> set[str]:
-        """Movables that a motion collides with when it is planned with every movable ignored."""
+        """Movables that a motion collides with when it is planned with every movable ignored
+        (`plan_around` False: the straight `leg`, by default the joint-space line)."""
         self.load(state, held)
         carried = {h.obj for h in held}
         ignore = self.movables - carried
-        path: tuple[Vector, ...] | None = (start, goal)
+        path: tuple[Vector, ...] | None = tuple(leg) if leg is not None else (start, goal)
         if plan_around:
             lower, upper = self.arm_bounds(arm)
             path = self.plan_motion(
@@ -90,8 +92,13 @@ class BlockerSearch(Motions):
         no path between the tucked arm and the approach can avoid."""
         conf, arm = state.conf, data.arm
         with_object = (*state.held, held)
-        blockers = self.blockers_along(state, state.held, conf, arm, data.q_pre, data.q_grasp, False)
-        blockers |= self.blockers_along(state, with_object, conf, arm, data.q_grasp, data.q_raise, False)
+        approach, lift = data.leg_paths()
+        blockers = self.blockers_along(
+            state, state.held, conf, arm, data.q_pre, data.q_grasp, False, approach
+        )
+        blockers |= self.blockers_along(
+            state, with_object, conf, arm, data.q_grasp, data.q_raise, False, lift
+        )
         blockers |= self._transit_blockers(state, state.held, conf, arm, tucked, data.q_pre, blockers)
         blockers |= self._transit_blockers(state, with_object, conf, arm, data.q_raise, tucked, blockers)
         return blockers
@@ -101,8 +108,13 @@ class BlockerSearch(Motions):
     ) -> set[str]:
         """Movables in the way of a put-down, in the same order as for a pick."""
         conf, arm = state.conf, data.arm
-        blockers = self.blockers_along(state, state.held, conf, arm, data.q_above, data.q_place, False)
-        blockers |= self.blockers_along(after, after.held, conf, arm, data.q_place, data.q_retreat, False)
+        descent, retreat = data.leg_paths()
+        blockers = self.blockers_along(
+            state, state.held, conf, arm, data.q_above, data.q_place, False, descent
+        )
+        blockers |= self.blockers_along(
+            after, after.held, conf, arm, data.q_place, data.q_retreat, False, retreat
+        )
         blockers |= self._transit_blockers(state, state.held, conf, arm, tucked, data.q_above, blockers)
         blockers |= self._transit_blockers(after, after.held, conf, arm, data.q_retreat, tucked, blockers)
         return blockers

@@ -6,7 +6,7 @@ the hand taking or letting go between them, planned back to tucked)."""
 from __future__ import annotations
 
 import time
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 
 from tampbench.interface.refinement import Candidate, StepFailure, StepSuccess
@@ -153,7 +153,7 @@ class Motions(SceneToolkit):
             label,
             index,
             data.arm,
-            (data.q_pre, data.q_grasp, data.q_raise),
+            data.leg_paths(),
             state,
             lambda: self.load(state, (*state.held, held)),
             end,
@@ -178,7 +178,7 @@ class Motions(SceneToolkit):
             label,
             index,
             data.arm,
-            (data.q_above, data.q_place, data.q_retreat),
+            data.leg_paths(),
             state,
             lambda: self.load(after),
             after,
@@ -192,22 +192,24 @@ class Motions(SceneToolkit):
         label: str,
         index: int,
         arm: str,
-        poses: tuple[ArmConf, ArmConf, ArmConf],
+        legs: tuple[Sequence[ArmConf], Sequence[ArmConf]],
         state: ManipulationState,
         load_after: Callable[[], None],
         end: ManipulationState,
         obj: str,
         fail: Callable[[str], StepFailure],
     ) -> StepSuccess | StepFailure:
-        """The arm's way out and back: tucked -> `poses[0]` (planned) -> `poses[1]` (straight) ->
-        the hand takes or lets go of `obj` (the scene as `load_after` sets it) -> `poses[2]`
-        (straight) -> tucked (planned). The cheap checks come first (both key poses, both straight
-        legs), the planner calls last."""
+        """The arm's way out and back: tucked -> the first leg's start (planned) -> along the first
+        leg (straight) -> the hand takes or lets go of `obj` (the scene as `load_after` sets it) ->
+        along the second leg (straight) -> tucked (planned). The cheap checks come first (both key
+        poses, both straight legs), the planner calls last."""
         lower, upper = self.arm_bounds(arm)
         conf = state.conf
         res = self.settings.check_resolution
         tucked = conf.arm(arm)
-        first, second, third = poses
+        into, out_of = tuple(legs[0]), tuple(legs[1])
+        first, second, third = into[0], into[-1], out_of[-1]
+        poses = (first, second, third)
         names = (*kind.key_poses, kind.key_poses[1])
 
         def failed(message: str, at: int, after: ManipulationState = state) -> StepFailure:
@@ -220,11 +222,11 @@ class Motions(SceneToolkit):
                 failure = failed(f"{name} pose in collision", at)
                 failure.depends_on = self.decided_by(conf.with_arm(arm, q), state, obj)
                 return failure
-        if first_invalid(SpaceKind.JOINTS, (first, second), free_before, res) is not None:
+        if first_invalid(SpaceKind.JOINTS, into, free_before, res) is not None:
             return failed(f"{kind.straight[0]} blocked", 1)
         load_after()
         free_after = self.arm_valid(conf, arm)
-        if first_invalid(SpaceKind.JOINTS, (second, third), free_after, res) is not None:
+        if first_invalid(SpaceKind.JOINTS, out_of, free_after, res) is not None:
             return failed(f"{kind.straight[1]} blocked", 2, end)
         self.load(state)
         out = self.plan_motion(SpaceKind.JOINTS, lower, upper, tucked, first, free_before)
@@ -237,8 +239,8 @@ class Motions(SceneToolkit):
         takes = {"attach": obj} if kind.takes else {"detach": obj}
         segments = (
             Segment(index, label, kind.segments[0], arm, out.path),
-            Segment(index, label, kind.segments[1], arm, (first, second), **takes),
-            Segment(index, label, kind.segments[2], arm, (second, third)),
+            Segment(index, label, kind.segments[1], arm, into, **takes),
+            Segment(index, label, kind.segments[2], arm, out_of),
             Segment(index, label, kind.segments[3], arm, back.path),
         )
         return StepSuccess(segments, end)

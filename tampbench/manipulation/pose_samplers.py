@@ -25,8 +25,9 @@ from tampbench.manipulation.pose_references import (
     placement_location,
 )
 from tampbench.manipulation.putdown_locations import PutdownLocations
-from tampbench.manipulation.refinement_data import REACH_SEEDS, PickData, PutdownData
+from tampbench.manipulation.refinement_data import REACH_SEEDS, PickData
 from tampbench.manipulation.state import ManipulationState
+from tampbench.manipulation.straight_legs import StraightLegs
 from tampbench.taskplan.pddl import GroundAction
 from tampbench.world.collision import Attachment
 from tampbench.world.robot import ArmConf
@@ -36,7 +37,7 @@ BASE_CHUNK = 30  # raw base-pose draws whose nominal grasps are solved in one IK
 BEHIND = (0.12, 0.32)  # metres behind a side grasp where wrist and forearm pass low over the table
 
 
-class PoseSamplers(PutdownLocations):
+class PoseSamplers(PutdownLocations, StraightLegs):
     """The pose generators of base poses, grasps and put-down locations."""
 
     def _base_samples(
@@ -332,20 +333,20 @@ class PoseSamplers(PutdownLocations):
         tools = [self.side_tool(state, obj, point, approach, roll) for approach, roll in approaches]
         q_grasps = self.ik_many([arm_base], tools, [REACH_SEEDS] * len(tools), rng)
         reached = [i for i, q in enumerate(q_grasps) if q is not None]
-        waypoints = [
-            pose
-            for i in reached
-            for pose in (grasps.backed_off(tools[i], approaches[i][0]), grasps.raised(tools[i]))
-        ]
-        q_ways = self.ik_many([arm_base], waypoints, [[q_grasps[i]] for i in reached for _ in (0, 1)], rng)
+        contacts: list[ArmConf] = [q_grasps[i] for i in reached]  # type: ignore[misc]
+        near = [tools[i] for i in reached]
+        backs = self.legs_from(
+            arm_base, contacts, near, [grasps.backed_off(tools[i], approaches[i][0]) for i in reached], rng
+        )
+        lifts = self.legs_from(arm_base, contacts, near, [grasps.raised(tools[i]) for i in reached], rng)
         context = (arm, state.conf.base, state.object_poses[obj])
         for k, i in enumerate(reached):
             if time.perf_counter() > self.deadline:
                 return
-            q_pre, q_raise = q_ways[2 * k], q_ways[2 * k + 1]
-            if q_pre is None or q_raise is None:
+            back, lift = backs[k], lifts[k]
+            if back is None or lift is None:
                 continue
-            checked = self._grasp_checks(state, obj, arm, q_pre, q_grasps[i], q_raise)  # type: ignore[arg-type]
+            checked = self.pick_checked(state, obj, arm, back[::-1], lift)
             if checked is None:
                 continue
             touched, data = checked
@@ -375,35 +376,14 @@ class PoseSamplers(PutdownLocations):
         q_grasp = self.ik(arm_base, tool, seeds, rng)
         if q_grasp is None:
             return None
-        q_pre, q_raise = self.ik_many([arm_base], [pregrasp, grasps.raised(tool)], [[q_grasp]] * 2, rng)
-        if q_pre is None or q_raise is None:
+        back, lift = (
+            self.legs_from(arm_base, [q_grasp], [tool], [far], rng)[0]
+            for far in (pregrasp, grasps.raised(tool))
+        )
+        if back is None or lift is None:
             return None
-        checked = self._grasp_checks(state, obj, arm, q_pre, q_grasp, q_raise)
+        checked = self.pick_checked(state, obj, arm, back[::-1], lift)
         return None if checked is None else (len(checked[0]), checked[1])
-
-    def _grasp_checks(
-        self, state: ManipulationState, obj: str, arm: str, q_pre: ArmConf, q_grasp: ArmConf, q_raise: ArmConf
-    ) -> tuple[set[str], PickData] | None:
-        """A grasp's poses checked against everything but the other movables, with the movables
-        they touch; None when a check fails."""
-        robot = self.scene.robot
-        others = self.generator_ignore(obj)
-        self.load(state)
-        if not (
-            self.free(state.conf.with_arm(arm, q_pre), others)
-            and self.free(state.conf.with_arm(arm, q_grasp), others)
-        ):
-            return None
-        robot.set_conf(state.conf.with_arm(arm, q_grasp))
-        tool_to_object = multiply(invert(robot.tool_pose(arm)), state.object_poses[obj])
-        self.load(state, (*state.held, Attachment(arm, obj, tool_to_object)))
-        if not self.free(state.conf.with_arm(arm, q_raise), others):
-            return None
-        touched = self._touched(state.conf.with_arm(arm, q_raise), obj)
-        self.load(state)
-        touched |= self._touched(state.conf.with_arm(arm, q_pre), obj)
-        touched |= self._touched(state.conf.with_arm(arm, q_grasp), obj)
-        return touched, PickData(arm, q_pre, q_grasp, q_raise, tool_to_object)
 
     def _placement_samples(
         self,
@@ -418,10 +398,8 @@ class PoseSamplers(PutdownLocations):
         """Put-downs of the held `obj` at `location` from approaches around the arm-to-location
         direction; IK of all raw samples in two batches (places, then the raises and retreats of
         those that have one), then checked in order, as `_grasp_samples` does."""
-        robot = self.scene.robot
         arm_base = self.arm_base(state.conf.base, arm)
         center = self.resting_point(obj, location)
-        others = self.movables - {obj}
         # rotate the held object about its axis so that the gripper approaches along each approach
         held_approach = approach_of(invert(held.tool_to_object))
         yaws = self.placement_yaws(obj, loc) if self.placement_yaws is not None else ()
@@ -446,41 +424,32 @@ class PoseSamplers(PutdownLocations):
         ]
         q_places = self.ik_many([arm_base], tools, [REACH_SEEDS] * len(tools), rng)
         reached = [i for i, q in enumerate(q_places) if q is not None]
-        waypoints = [
-            pose
-            for i in reached
-            for pose in (grasps.raised(tools[i]), grasps.backed_off(tools[i], approach_of(tools[i])))
-        ]
-        q_ways = self.ik_many([arm_base], waypoints, [[q_places[i]] for i in reached for _ in (0, 1)], rng)
+        contacts: list[ArmConf] = [q_places[i] for i in reached]  # type: ignore[misc]
+        near = [tools[i] for i in reached]
+        ups = self.legs_from(arm_base, contacts, near, [grasps.raised(tools[i]) for i in reached], rng)
+        retreats = self.legs_from(
+            arm_base,
+            contacts,
+            near,
+            [grasps.backed_off(tools[i], approach_of(tools[i])) for i in reached],
+            rng,
+        )
         for k, i in enumerate(reached):
             if time.perf_counter() > self.deadline:
                 return
-            q_place, q_above, q_retreat = q_places[i], q_ways[2 * k], q_ways[2 * k + 1]
-            if q_place is None or q_above is None or q_retreat is None:
+            up, retreat = ups[k], retreats[k]
+            if up is None or retreat is None:
                 continue
+            checked = self.putdown_checked(state, obj, arm, held, up[::-1], retreat)
+            if checked is None:
+                continue
+            touched, data = checked
             approach = approaches[i]
-            self.load(state)
-            if not (
-                self.free(state.conf.with_arm(arm, q_above), others)
-                and self.free(state.conf.with_arm(arm, q_place), others)
-            ):
-                continue
-            robot.set_conf(state.conf.with_arm(arm, q_place))
-            placed = multiply(robot.tool_pose(arm), held.tool_to_object)
-            rest = [h for h in state.held if h.arm != arm]
-            self.load(state, rest)
-            self.scene.world.set_pose(obj, placed)
-            if not self.free(state.conf.with_arm(arm, q_retreat), others):
-                continue
-            touched = self._touched(state.conf.with_arm(arm, q_retreat), obj)
-            self.load(state)
-            touched |= self._touched(state.conf.with_arm(arm, q_above), obj)
-            touched |= self._touched(state.conf.with_arm(arm, q_place), obj)
             yield (
                 len(touched),
                 Candidate(
                     {f"gpd_{obj}_{loc}": round(approach, 4)},
-                    PutdownData(arm, q_above, q_place, q_retreat, placed),
+                    data,
                     f"put {obj} at {loc}: approach {approach:.2f} rad",
                 ),
             )

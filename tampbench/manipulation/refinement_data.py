@@ -69,6 +69,12 @@ class PickData:
     q_grasp: ArmConf
     q_raise: ArmConf
     tool_to_object: Pose
+    # the approach (q_pre to q_grasp) and the lift (q_grasp to q_raise) as waypoints along the
+    # tool's straight line (`straight_legs.py`); None: the joint-space line between the ends
+    legs: tuple[tuple[ArmConf, ...], tuple[ArmConf, ...]] | None = None
+
+    def leg_paths(self) -> tuple[tuple[ArmConf, ...], tuple[ArmConf, ...]]:
+        return self.legs or ((self.q_pre, self.q_grasp), (self.q_grasp, self.q_raise))
 
 
 @dataclass(frozen=True)
@@ -78,6 +84,11 @@ class PutdownData:
     q_place: ArmConf
     q_retreat: ArmConf
     object_pose: Pose
+    # the descent (q_above to q_place) and the retreat (q_place to q_retreat), as `PickData.legs`
+    legs: tuple[tuple[ArmConf, ...], tuple[ArmConf, ...]] | None = None
+
+    def leg_paths(self) -> tuple[tuple[ArmConf, ...], tuple[ArmConf, ...]]:
+        return self.legs or ((self.q_above, self.q_place), (self.q_place, self.q_retreat))
 
 
 @dataclass

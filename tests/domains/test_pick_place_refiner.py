@@ -174,3 +174,46 @@ def test_an_object_moved_again_from_where_it_was_put_down_gets_a_new_place_and_b
     elsewhere = replace(again, object_poses=start.object_poses)  # picked from where it started
     (kept,) = list(refiner.candidates(plan, 0, elsewhere, seed=0))
     assert kept.bindings == {"bpd_b2": base}
+
+
+def _tool_points(refiner: PickPlaceRefiner, conf, arm: str, leg) -> np.ndarray:  # type: ignore[no-untyped-def]
+    """The tool's positions along a leg: at its waypoints and at every re-checked state between them."""
+    from tampbench.motion.query import interpolate
+
+    robot, points = refiner.scene.robot, []
+    for a, b in zip(leg, leg[1:], strict=False):
+        for q in interpolate(SpaceKind.JOINTS, a, b, refiner.settings.check_resolution):
+            robot.set_conf(conf.with_arm(arm, q))
+            points.append(robot.tool_pose(arm)[0])
+    return np.array(points)
+
+
+def _off_line_mm(points: np.ndarray) -> float:
+    """How far (mm) points stray from the straight line through the first and the last."""
+    a, b = points[0], points[-1]
+    d = (b - a) / np.linalg.norm(b - a)
+    return float(max(np.linalg.norm((p - a) - np.dot(p - a, d) * d) for p in points) * 1000)
+
+
+def test_a_grasp_approaches_and_lifts_along_straight_lines_of_the_tool(refiner: PickPlaceRefiner) -> None:
+    """The approach (10 cm back, level) and the lift (10 cm up) are waypoints of the tool's straight
+    line, so the fingers do not swing into the object they close on; the ends are the key poses."""
+    from dataclasses import replace
+
+    from tampbench.manipulation.grasps import APPROACH_DISTANCE, RAISE_HEIGHT
+
+    start = refiner.initial_state()
+    state = replace(start, conf=start.conf.with_base((0.55, 0.2, 0.0)))
+    samples = list(refiner._grasp_samples(state, "b1", "left", "gp_b1", np.random.default_rng(0)))
+    assert samples
+    for _, candidate in samples:
+        data = candidate.data
+        approach, lift = data.leg_paths()
+        ends = (approach[0], approach[-1], lift[0], lift[-1])
+        assert ends == (data.q_pre, data.q_grasp, data.q_grasp, data.q_raise)
+        assert len(approach) > 2 and len(lift) > 2  # waypoints between the ends
+        along = _tool_points(refiner, state.conf, "left", approach)
+        up = _tool_points(refiner, state.conf, "left", lift)
+        assert _off_line_mm(along) < 1.0 and _off_line_mm(up) < 3.0  # a joint-space line: 4-8 mm
+        assert np.linalg.norm(along[-1] - along[0]) == pytest.approx(APPROACH_DISTANCE, abs=2e-3)
+        assert up[-1][2] - up[0][2] == pytest.approx(RAISE_HEIGHT, abs=2e-3)
