@@ -12,7 +12,7 @@ by a fraction of a millimetre."""
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 import numpy as np
 
@@ -68,28 +68,17 @@ class StraightLegs(SceneToolkit):
         from the grasp to the raise) checked against everything but the other movables, with the
         movables its poses touch; None when a check fails."""
         robot = self.scene.robot
-        others = self.generator_ignore(obj)
-        q_pre, q_grasp, q_raise = approach[0], approach[-1], lift[-1]
-        self.load(state)
-        if not (
-            self.free(state.conf.with_arm(arm, q_pre), others)
-            and self.free(state.conf.with_arm(arm, q_grasp), others)
-            and self.leg_free(state.conf, arm, approach, others)
-        ):
+        grip: list[Pose] = []
+
+        def take() -> None:
+            robot.set_conf(state.conf.with_arm(arm, approach[-1]))
+            grip.append(multiply(invert(robot.tool_pose(arm)), state.object_poses[obj]))
+            self.load(state, (*state.held, Attachment(arm, obj, grip[0])))
+
+        touched = self._legs_checked(state, obj, arm, (approach, lift), self.generator_ignore(obj), take)
+        if touched is None:
             return None
-        robot.set_conf(state.conf.with_arm(arm, q_grasp))
-        tool_to_object = multiply(invert(robot.tool_pose(arm)), state.object_poses[obj])
-        self.load(state, (*state.held, Attachment(arm, obj, tool_to_object)))
-        if not (
-            self.free(state.conf.with_arm(arm, q_raise), others)
-            and self.leg_free(state.conf, arm, lift, others)
-        ):
-            return None
-        touched = self._touched(state.conf.with_arm(arm, q_raise), obj)
-        self.load(state)
-        touched |= self._touched(state.conf.with_arm(arm, q_pre), obj)
-        touched |= self._touched(state.conf.with_arm(arm, q_grasp), obj)
-        return touched, PickData(arm, q_pre, q_grasp, q_raise, tool_to_object, (approach, lift))
+        return touched, PickData(arm, approach[0], approach[-1], lift[-1], grip[0], (approach, lift))
 
     def putdown_checked(
         self, state: ManipulationState, obj: str, arm: str, held: Attachment, descent: Leg, retreat: Leg
@@ -97,29 +86,50 @@ class StraightLegs(SceneToolkit):
         """A put-down's poses and straight legs (`descent` from above to the place, `retreat` from
         the place back), checked as `pick_checked` checks a grasp's."""
         robot = self.scene.robot
-        others = self.movables - {obj}
-        q_above, q_place, q_retreat = descent[0], descent[-1], retreat[-1]
+        placed: list[Pose] = []
+
+        def let_go() -> None:
+            robot.set_conf(state.conf.with_arm(arm, descent[-1]))
+            placed.append(multiply(robot.tool_pose(arm), held.tool_to_object))
+            self.load(state, [h for h in state.held if h.arm != arm])
+            self.scene.world.set_pose(obj, placed[0])
+
+        touched = self._legs_checked(state, obj, arm, (descent, retreat), self.movables - {obj}, let_go)
+        if touched is None:
+            return None
+        legs = (descent, retreat)
+        return touched, PutdownData(arm, descent[0], descent[-1], retreat[-1], placed[0], legs)
+
+    def _legs_checked(
+        self,
+        state: ManipulationState,
+        obj: str,
+        arm: str,
+        legs: tuple[Leg, Leg],
+        others: frozenset[str],
+        contact: Callable[[], None],
+    ) -> set[str] | None:
+        """The leg into the contact and the leg out of it, with their ends, free of everything but
+        `others` (`contact` sets the scene after the hand takes or lets go); the movables the three
+        key poses touch, or None when a check fails."""
+        conf, (into, out_of) = state.conf, legs
         self.load(state)
         if not (
-            self.free(state.conf.with_arm(arm, q_above), others)
-            and self.free(state.conf.with_arm(arm, q_place), others)
-            and self.leg_free(state.conf, arm, descent, others)
+            self.free(conf.with_arm(arm, into[0]), others)
+            and self.free(conf.with_arm(arm, into[-1]), others)
+            and self.leg_free(conf, arm, into, others)
         ):
             return None
-        robot.set_conf(state.conf.with_arm(arm, q_place))
-        placed = multiply(robot.tool_pose(arm), held.tool_to_object)
-        self.load(state, [h for h in state.held if h.arm != arm])
-        self.scene.world.set_pose(obj, placed)
+        contact()
         if not (
-            self.free(state.conf.with_arm(arm, q_retreat), others)
-            and self.leg_free(state.conf, arm, retreat, others)
+            self.free(conf.with_arm(arm, out_of[-1]), others) and self.leg_free(conf, arm, out_of, others)
         ):
             return None
-        touched = self._touched(state.conf.with_arm(arm, q_retreat), obj)
+        touched = self._touched(conf.with_arm(arm, out_of[-1]), obj)
         self.load(state)
-        touched |= self._touched(state.conf.with_arm(arm, q_above), obj)
-        touched |= self._touched(state.conf.with_arm(arm, q_place), obj)
-        return touched, PutdownData(arm, q_above, q_place, q_retreat, placed, (descent, retreat))
+        touched |= self._touched(conf.with_arm(arm, into[0]), obj)
+        touched |= self._touched(conf.with_arm(arm, into[-1]), obj)
+        return touched
 
 
 def _line(start: Sequence[float], end: Sequence[float], step: float) -> list[tuple[float, float, float]]:
