@@ -376,10 +376,7 @@ class PoseSamplers(PutdownLocations, StraightLegs):
         q_grasp = self.ik(arm_base, tool, seeds, rng)
         if q_grasp is None:
             return None
-        back, lift = (
-            self.legs_from(arm_base, [q_grasp], [tool], [far], rng)[0]
-            for far in (pregrasp, grasps.raised(tool))
-        )
+        back, lift = self.legs_from(arm_base, [q_grasp] * 2, [tool] * 2, [pregrasp, grasps.raised(tool)], rng)
         if back is None or lift is None:
             return None
         checked = self.pick_checked(state, obj, arm, back[::-1], lift)
