@@ -324,8 +324,9 @@ class PoseSamplers(PutdownLocations, StraightLegs):
         rng: np.random.Generator,
         later: frozenset[str] = frozenset(),
     ) -> Iterator[tuple[tuple[int, int], Candidate]]:
-        """Side grasps around the arm-to-object direction; IK of all raw samples in two batches
-        (grasps, then the pregrasps and raises of those that have one), then checked in order."""
+        """Side grasps around the arm-to-object direction; IK of all raw samples' grasps in one
+        batch, then, in order, each reached grasp's approach and lift drawn and checked (the pool
+        of ranked candidates is full long before the raw samples run out)."""
         arm_base = self.arm_base(state.conf.base, arm)
         point = self.grasp_point(state, obj)
         faces = self.grasp_yaws(state, obj) if self.grasp_yaws is not None else ()
@@ -333,17 +334,15 @@ class PoseSamplers(PutdownLocations, StraightLegs):
         tools = [self.side_tool(state, obj, point, approach, roll) for approach, roll in approaches]
         q_grasps = self.ik_many([arm_base], tools, [REACH_SEEDS] * len(tools), rng)
         reached = [i for i, q in enumerate(q_grasps) if q is not None]
-        contacts: list[ArmConf] = [q_grasps[i] for i in reached]  # type: ignore[misc]
-        near = [tools[i] for i in reached]
-        backs = self.legs_from(
-            arm_base, contacts, near, [grasps.backed_off(tools[i], approaches[i][0]) for i in reached], rng
-        )
-        lifts = self.legs_from(arm_base, contacts, near, [grasps.raised(tools[i]) for i in reached], rng)
         context = (arm, state.conf.base, state.object_poses[obj])
-        for k, i in enumerate(reached):
+        for i in reached:
             if time.perf_counter() > self.deadline:
                 return
-            back, lift = backs[k], lifts[k]
+            tool, q = tools[i], q_grasps[i]
+            assert q is not None
+            back, lift = self.legs_out(
+                arm_base, q, tool, (grasps.backed_off(tool, approaches[i][0]), grasps.raised(tool)), rng
+            )
             if back is None or lift is None:
                 continue
             checked = self.pick_checked(state, obj, arm, back[::-1], lift)
@@ -376,7 +375,7 @@ class PoseSamplers(PutdownLocations, StraightLegs):
         q_grasp = self.ik(arm_base, tool, seeds, rng)
         if q_grasp is None:
             return None
-        back, lift = self.legs_from(arm_base, [q_grasp] * 2, [tool] * 2, [pregrasp, grasps.raised(tool)], rng)
+        back, lift = self.legs_out(arm_base, q_grasp, tool, (pregrasp, grasps.raised(tool)), rng)
         if back is None or lift is None:
             return None
         checked = self.pick_checked(state, obj, arm, back[::-1], lift)
@@ -393,8 +392,8 @@ class PoseSamplers(PutdownLocations, StraightLegs):
         rng: np.random.Generator,
     ) -> Iterator[tuple[int, Candidate]]:
         """Put-downs of the held `obj` at `location` from approaches around the arm-to-location
-        direction; IK of all raw samples in two batches (places, then the raises and retreats of
-        those that have one), then checked in order, as `_grasp_samples` does."""
+        direction; IK of all raw samples' places in one batch, then each reached place's descent
+        and retreat drawn and checked in order, as `_grasp_samples` does."""
         arm_base = self.arm_base(state.conf.base, arm)
         center = self.resting_point(obj, location)
         # rotate the held object about its axis so that the gripper approaches along each approach
@@ -421,20 +420,14 @@ class PoseSamplers(PutdownLocations, StraightLegs):
         ]
         q_places = self.ik_many([arm_base], tools, [REACH_SEEDS] * len(tools), rng)
         reached = [i for i, q in enumerate(q_places) if q is not None]
-        contacts: list[ArmConf] = [q_places[i] for i in reached]  # type: ignore[misc]
-        near = [tools[i] for i in reached]
-        ups = self.legs_from(arm_base, contacts, near, [grasps.raised(tools[i]) for i in reached], rng)
-        retreats = self.legs_from(
-            arm_base,
-            contacts,
-            near,
-            [grasps.backed_off(tools[i], approach_of(tools[i])) for i in reached],
-            rng,
-        )
-        for k, i in enumerate(reached):
+        for i in reached:
             if time.perf_counter() > self.deadline:
                 return
-            up, retreat = ups[k], retreats[k]
+            tool, q = tools[i], q_places[i]
+            assert q is not None
+            up, retreat = self.legs_out(
+                arm_base, q, tool, (grasps.raised(tool), grasps.backed_off(tool, approach_of(tool))), rng
+            )
             if up is None or retreat is None:
                 continue
             checked = self.putdown_checked(state, obj, arm, held, up[::-1], retreat)

@@ -61,6 +61,19 @@ class StraightLegs(SceneToolkit):
                     leg.append(q)
         return [None if leg is None else tuple(leg) for leg in legs]
 
+    def legs_out(
+        self,
+        arm_base: Pose,
+        contact: ArmConf,
+        contact_tool: Pose,
+        far_tools: tuple[Pose, Pose],
+        rng: np.random.Generator,
+    ) -> tuple[Leg | None, Leg | None]:
+        """The two legs from one contact configuration (a grasp's approach and lift, a place's
+        descent and retreat), each from the contact outwards, drawn in one batch."""
+        first, second = self.legs_from(arm_base, [contact] * 2, [contact_tool] * 2, far_tools, rng)
+        return first, second
+
     def pick_checked(
         self, state: ManipulationState, obj: str, arm: str, approach: Leg, lift: Leg
     ) -> tuple[set[str], PickData] | None:
