@@ -16,9 +16,7 @@ from tampbench.manipulation.state import ManipulationState
 from tampbench.manipulation.table import BASE_HALF_LENGTH, BASE_MARGIN, Scene
 from tampbench.motion.query import (
     MotionPlanner,
-    SpaceKind,
     Vector,
-    first_invalid,
 )
 from tampbench.world.collision import Attachment
 from tampbench.world.robot import ArmConf, RobotConf
@@ -127,12 +125,6 @@ class SceneToolkit:
     ) -> Callable[[Vector], bool]:
         checker = self.scene.checker
         return lambda q: checker.is_free(conf.with_arm(arm, q), ignore)
-
-    def leg_free(self, conf: RobotConf, arm: str, leg: Sequence[ArmConf], ignore: frozenset[str]) -> bool:
-        """A straight leg of the arm free at the re-check resolution (scene as loaded, `ignore`
-        left out), as refinement checks it (`Motions.manoeuvre`)."""
-        valid = self.arm_valid(conf, arm, ignore)
-        return first_invalid(SpaceKind.JOINTS, leg, valid, self.settings.check_resolution) is None
 
     def arm_bounds(self, arm: str) -> tuple[Vector, Vector]:
         limits = self.scene.robot.arm_limits[arm]

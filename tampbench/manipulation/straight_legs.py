@@ -20,7 +20,7 @@ from tampbench.manipulation.refinement_data import PickData, PutdownData
 from tampbench.manipulation.scene_toolkit import SceneToolkit
 from tampbench.manipulation.state import ManipulationState
 from tampbench.world.collision import Attachment
-from tampbench.world.robot import ArmConf
+from tampbench.world.robot import ArmConf, RobotConf
 from tampbench.world.transforms import Pose, invert, multiply
 
 LEG_STEP = 0.02  # metres of tool motion between waypoints
@@ -122,7 +122,7 @@ class StraightLegs(SceneToolkit):
         others: frozenset[str],
         contact: Callable[[], None],
     ) -> set[str] | None:
-        """The leg into the contact and the leg out of it, with their ends, free of everything but
+        """The leg into the contact and the leg out of it, their ends and waypoints, free of all but
         `others` (`contact` sets the scene after the hand takes or lets go); the movables the three
         key poses touch, or None when a check fails."""
         conf, (into, out_of) = state.conf, legs
@@ -130,12 +130,13 @@ class StraightLegs(SceneToolkit):
         if not (
             self.free(conf.with_arm(arm, into[0]), others)
             and self.free(conf.with_arm(arm, into[-1]), others)
-            and self.leg_free(conf, arm, into, others)
+            and self._waypoints_free(conf, arm, into[1:-1], others)
         ):
             return None
         contact()
         if not (
-            self.free(conf.with_arm(arm, out_of[-1]), others) and self.leg_free(conf, arm, out_of, others)
+            self.free(conf.with_arm(arm, out_of[-1]), others)
+            and self._waypoints_free(conf, arm, out_of[:-1], others)
         ):
             return None
         touched = self._touched(conf.with_arm(arm, out_of[-1]), obj)
@@ -143,6 +144,13 @@ class StraightLegs(SceneToolkit):
         touched |= self._touched(conf.with_arm(arm, into[0]), obj)
         touched |= self._touched(conf.with_arm(arm, into[-1]), obj)
         return touched
+
+    def _waypoints_free(self, conf: RobotConf, arm: str, leg: Leg, ignore: frozenset[str]) -> bool:
+        """Every waypoint of a straight leg free (scene as loaded, `ignore` left out). The
+        generators check a leg at its waypoints, 2 cm of tool motion apart; refinement re-checks
+        it at `check_resolution` (`Motions.manoeuvre`), at about ten times the cost."""
+        checker = self.scene.checker
+        return all(checker.is_free(conf.with_arm(arm, q), ignore) for q in leg)
 
 
 def _line(start: Sequence[float], end: Sequence[float], step: float) -> list[tuple[float, float, float]]:
