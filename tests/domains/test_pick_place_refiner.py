@@ -217,3 +217,31 @@ def test_a_grasp_approaches_and_lifts_along_straight_lines_of_the_tool(refiner: 
         assert _off_line_mm(along) < 1.0 and _off_line_mm(up) < 3.0  # a joint-space line: 4-8 mm
         assert np.linalg.norm(along[-1] - along[0]) == pytest.approx(APPROACH_DISTANCE, abs=2e-3)
         assert up[-1][2] - up[0][2] == pytest.approx(RAISE_HEIGHT, abs=2e-3)
+
+
+def test_a_grasp_whose_leg_is_blocked_between_its_key_poses_is_not_offered(
+    refiner: PickPlaceRefiner, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The generators check a leg at its waypoints, not only at its ends: with every waypoint
+    between the ends reported in collision (the key poses free), no grasp is offered."""
+    from dataclasses import replace
+
+    start = refiner.initial_state()
+    state = replace(start, conf=start.conf.with_base((0.55, 0.2, 0.0)))
+    assert list(refiner._grasp_samples(state, "b1", "left", "gp_b1", np.random.default_rng(0)))
+    between: set[tuple[float, ...]] = set()
+    legs_out = refiner.legs_out
+
+    def recording(*args, **kwargs):  # type: ignore[no-untyped-def]
+        legs = legs_out(*args, **kwargs)
+        between.update(q for leg in legs if leg is not None for q in leg[1:-1])
+        return legs
+
+    checker = refiner.scene.checker
+    is_free = checker.is_free
+    monkeypatch.setattr(refiner, "legs_out", recording)
+    monkeypatch.setattr(
+        checker, "is_free", lambda conf, *a, **k: conf.arm("left") not in between and is_free(conf, *a, **k)
+    )
+    assert not list(refiner._grasp_samples(state, "b1", "left", "gp_b1", np.random.default_rng(0)))
+    assert between
