@@ -325,8 +325,8 @@ class PoseSamplers(PutdownLocations, StraightLegs):
         later: frozenset[str] = frozenset(),
     ) -> Iterator[tuple[tuple[int, int], Candidate]]:
         """Side grasps around the arm-to-object direction; IK of all raw samples' grasps in one
-        batch, then, in order, each reached grasp's approach and lift drawn and checked (the pool
-        of ranked candidates is full long before the raw samples run out)."""
+        batch, then, in order, each reached grasp's approach and lift drawn and checked (legs only
+        for the samples the generator gets to before its pool is full)."""
         arm_base = self.arm_base(state.conf.base, arm)
         point = self.grasp_point(state, obj)
         faces = self.grasp_yaws(state, obj) if self.grasp_yaws is not None else ()
