@@ -40,6 +40,10 @@ GRASP_DEPTH = 0.03
 # 0 of 50 base poses horizontally, 63 of 66 at 0.3 rad, none at 0.5 rad: the palm then meets the top)
 LOW_GRASP = 0.06
 LOW_PITCH = 0.3
+# base-pose draws per proposal until one lies inside the walls: around an object near a wall most
+# draws do not (sink_stove_4_4: 2 of 2,850 draws around blue0's and green0's goals, 25 cm from a
+# wall, gave a base; 1,787 lay outside the room). A draw outside costs arithmetic only.
+WALL_REDRAWS = 40
 
 
 def make_refiner(
@@ -148,6 +152,7 @@ def make_refiner(
         deadline,
         goal_objects=goal_objects,
         base_bounds=room_bounds(instance),
+        base_redraws=WALL_REDRAWS,
         location_box=location_box,
         location_boxes=boxes,
         placement_check=placement_check,
