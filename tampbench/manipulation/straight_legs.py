@@ -20,7 +20,7 @@ from tampbench.manipulation.refinement_data import PickData, PutdownData
 from tampbench.manipulation.scene_toolkit import SceneToolkit
 from tampbench.manipulation.state import ManipulationState
 from tampbench.world.collision import Attachment
-from tampbench.world.robot import ArmConf, RobotConf
+from tampbench.world.robot import ArmConf
 from tampbench.world.transforms import Pose, invert, multiply
 
 LEG_STEP = 0.02  # metres of tool motion between waypoints
@@ -124,33 +124,22 @@ class StraightLegs(SceneToolkit):
     ) -> set[str] | None:
         """The leg into the contact and the leg out of it, their ends and waypoints, free of all but
         `others` (`contact` sets the scene after the hand takes or lets go); the movables the three
-        key poses touch, or None when a check fails."""
+        key poses touch, or None when a check fails. The waypoints are 2 cm of tool motion apart;
+        refinement re-checks each leg at `check_resolution` (`Motions.manoeuvre`), at about ten
+        times the cost."""
         conf, (into, out_of) = state.conf, legs
         self.load(state)
-        if not (
-            self.free(conf.with_arm(arm, into[0]), others)
-            and self.free(conf.with_arm(arm, into[-1]), others)
-            and self._waypoints_free(conf, arm, into[1:-1], others)
-        ):
+        valid = self.arm_valid(conf, arm, others)
+        if not (valid(into[0]) and valid(into[-1]) and all(map(valid, into[1:-1]))):
             return None
         contact()
-        if not (
-            self.free(conf.with_arm(arm, out_of[-1]), others)
-            and self._waypoints_free(conf, arm, out_of[:-1], others)
-        ):
+        if not (valid(out_of[-1]) and all(map(valid, out_of[:-1]))):
             return None
         touched = self._touched(conf.with_arm(arm, out_of[-1]), obj)
         self.load(state)
         touched |= self._touched(conf.with_arm(arm, into[0]), obj)
         touched |= self._touched(conf.with_arm(arm, into[-1]), obj)
         return touched
-
-    def _waypoints_free(self, conf: RobotConf, arm: str, leg: Leg, ignore: frozenset[str]) -> bool:
-        """Every waypoint of a straight leg free (scene as loaded, `ignore` left out). The
-        generators check a leg at its waypoints, 2 cm of tool motion apart; refinement re-checks
-        it at `check_resolution` (`Motions.manoeuvre`), at about ten times the cost."""
-        checker = self.scene.checker
-        return all(checker.is_free(conf.with_arm(arm, q), ignore) for q in leg)
 
 
 def _line(start: Sequence[float], end: Sequence[float], step: float) -> list[tuple[float, float, float]]:
