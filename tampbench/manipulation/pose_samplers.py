@@ -181,8 +181,9 @@ class PoseSamplers(PutdownLocations, StraightLegs):
     ) -> tuple[tuple[float, float, float], Pose] | None:
         """A base pose facing `focus` within bounds and free of the scene, with the nominal grasp
         its arm must reach (a side grasp facing the arm); None when the draw fails. `facing`: an
-        approach direction the arm should lie behind (within 0.2 rad). A draw outside the bounds
-        costs nothing but arithmetic: up to `base_redraws` are drawn until one lies inside."""
+        approach direction the arm should lie behind (within 0.2 rad). A draw outside the bounds,
+        or whose base or torso stands inside a fixed body (`base_footprint`), costs nothing but
+        arithmetic: up to `base_redraws` are drawn until one lies inside and clear of them."""
         lo, hi = self.settings.base_radius
         g = self.scene.robot.geometry
         side = 1.0 if arm == "left" else -1.0
@@ -203,7 +204,7 @@ class PoseSamplers(PutdownLocations, StraightLegs):
             )
             if all(
                 lo_ <= v <= hi_ for v, lo_, hi_ in zip(base, self.base_lower, self.base_upper, strict=False)
-            ):
+            ) and not self.base_footprint.blocks(base):
                 break
         else:
             return None

@@ -53,6 +53,7 @@ from tampbench.motion.query import (
     Vector,
 )
 from tampbench.taskplan.pddl import Atom, GroundAction
+from tampbench.world.base_footprint import BaseFootprint
 from tampbench.world.collision import Attachment
 from tampbench.world.robot import RobotConf
 from tampbench.world.transforms import Pose
@@ -172,6 +173,8 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
         self.reserved = tuple(reserved)
         self.base_redraws = base_redraws
         self.putdown_facts = putdown_facts or putdown_obstructions
+        moving = set(self.scene_parts(self.initial_state())) | set(scene.checker.articulated)
+        self.base_footprint = BaseFootprint(scene.world, scene.robot.geometry, skip=moving)
 
     def initial_state(self) -> ManipulationState:
         start = tuple(self.scene.instance.robot_start)

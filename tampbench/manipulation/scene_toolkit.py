@@ -18,6 +18,7 @@ from tampbench.motion.query import (
     MotionPlanner,
     Vector,
 )
+from tampbench.world.base_footprint import BaseFootprint
 from tampbench.world.collision import Attachment
 from tampbench.world.robot import ArmConf, RobotConf
 from tampbench.world.transforms import Pose, invert, multiply, planar_pose
@@ -54,6 +55,7 @@ class SceneToolkit:
     fixed_locations: dict[str, tuple[float, float]]
     reserved: tuple[tuple[float, float], ...]
     base_redraws: int
+    base_footprint: BaseFootprint
 
     def load(self, state: ManipulationState, held: Sequence[Attachment] | None = None) -> None:
         """Put the scene in `state` (its moving parts, its objects), with `held` (default: the

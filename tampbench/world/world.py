@@ -11,7 +11,9 @@ from types import TracebackType
 
 import pybullet as p
 
-from tampbench.world.transforms import Pose, Vec3, multiply
+from tampbench.world.transforms import IDENTITY_QUAT, Pose, Vec3, multiply
+
+Solid = tuple[str, tuple[float, ...], Pose]
 
 
 @dataclass(frozen=True)
@@ -21,6 +23,9 @@ class BodyInfo:
     name: str
     body_id: int
     movable: bool
+
+
+_ORIGIN: Pose = ((0.0, 0.0, 0.0), IDENTITY_QUAT)
 
 
 class World:
@@ -34,6 +39,9 @@ class World:
         self.bodies: dict[str, BodyInfo] = {}
         # the boxes of the bodies made of several (`add_boxes`): half extents, pose in the body's frame
         self._parts: dict[int, tuple[tuple[Vec3, Pose], ...]] = {}
+        # the primitive shapes of each body made here: (kind "box" or "cylinder", sizes, pose in
+        # the body's frame); box sizes are half extents, a cylinder's are (radius, height)
+        self._solids: dict[int, tuple[Solid, ...]] = {}
         self._closers: list[Callable[[], None]] = []
 
     # context manager -------------------------------------------------------------------------
@@ -81,7 +89,9 @@ class World:
         visual = p.createVisualShape(
             p.GEOM_BOX, halfExtents=half_extents, rgbaColor=rgba, physicsClientId=self.client
         )
-        return self._add(name, collision, visual, pose, movable)
+        body = self._add(name, collision, visual, pose, movable)
+        self._solids[body] = (("box", tuple(half_extents), _ORIGIN),)
+        return body
 
     def add_cylinder(
         self,
@@ -103,7 +113,9 @@ class World:
             rgbaColor=rgba,
             physicsClientId=self.client,
         )
-        return self._add(name, collision, visual, pose, movable)
+        body = self._add(name, collision, visual, pose, movable)
+        self._solids[body] = (("cylinder", (radius, height), _ORIGIN),)
+        return body
 
     def add_boxes(
         self,
@@ -131,7 +143,17 @@ class World:
         body = self._add(name, collision, visual, pose, movable)
         p.changeVisualShape(body, -1, rgbaColor=list(rgba), physicsClientId=self.client)
         self._parts[body] = tuple((tuple(h), part) for h, part in boxes)  # type: ignore[misc]
+        self._solids[body] = tuple(("box", tuple(h), part) for h, part in boxes)
         return body
+
+    def solids(self, body_id: int) -> list[Solid]:
+        """The primitive shapes of a body made by `add_box`, `add_cylinder` or `add_boxes`, each
+        with its pose in the world where the body stands now; [] for a body made elsewhere."""
+        shapes = self._solids.get(body_id, ())
+        if not shapes:
+            return []
+        base = p.getBasePositionAndOrientation(body_id, physicsClientId=self.client)
+        return [(kind, sizes, multiply(base, local)) for kind, sizes, local in shapes]  # type: ignore[arg-type]
 
     def part_boxes(self, body_id: int) -> list[tuple[Vec3, Vec3]] | None:
         """The world-aligned bounds (low, high corners) of each box of a body made of several, where
