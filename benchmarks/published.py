@@ -48,7 +48,9 @@ def size(name: str) -> int | None:
 
 
 def main() -> None:
-    parser = benchmark_parser(__doc__, "100 runs at 120 s: about 45 min at --jobs 2 here (200 for two planners: 90 min)")
+    parser = benchmark_parser(
+        __doc__, "100 runs at 120 s: about 45 min at --jobs 2 here, 70 at --jobs 1 (two planners: twice that)"
+    )
     parser.add_argument("--families", default="", help="comma-separated families (default: all)")
     parser.add_argument("--files", default="", help="comma-separated file names (default: all)")
     parser.add_argument("--time-limit", type=float, default=120.0, help="seconds per run")
