@@ -37,8 +37,6 @@ class World:
             raise RuntimeError("pybullet could not start a DIRECT client")
         self._tmpdir = tempfile.mkdtemp(prefix="tampbench-world-")
         self.bodies: dict[str, BodyInfo] = {}
-        # the boxes of the bodies made of several (`add_boxes`): half extents, pose in the body's frame
-        self._parts: dict[int, tuple[tuple[Vec3, Pose], ...]] = {}
         # the primitive shapes of each body made here: (kind "box" or "cylinder", sizes, pose in
         # the body's frame); box sizes are half extents, a cylinder's are (radius, height)
         self._solids: dict[int, tuple[Solid, ...]] = {}
@@ -142,7 +140,6 @@ class World:
         )
         body = self._add(name, collision, visual, pose, movable)
         p.changeVisualShape(body, -1, rgbaColor=list(rgba), physicsClientId=self.client)
-        self._parts[body] = tuple((tuple(h), part) for h, part in boxes)  # type: ignore[misc]
         self._solids[body] = tuple(("box", tuple(h), part) for h, part in boxes)
         return body
 
@@ -159,13 +156,11 @@ class World:
         """The world-aligned bounds (low, high corners) of each box of a body made of several, where
         it stands now; None for any other body. Tighter than the body's one AABB: four walls around
         a room are four thin boxes, not the room."""
-        parts = self._parts.get(body_id)
-        if parts is None:
+        solids = self.solids(body_id)
+        if len(solids) < 2:
             return None
-        base = p.getBasePositionAndOrientation(body_id, physicsClientId=self.client)
         bounds = []
-        for half, local in parts:
-            centre, quat = multiply(base, local)  # type: ignore[arg-type]
+        for _, half, (centre, quat) in solids:
             rows = p.getMatrixFromQuaternion(quat)
             reach = [sum(abs(rows[3 * i + j]) * half[j] for j in range(3)) for i in range(3)]
             bounds.append(
