@@ -182,8 +182,9 @@ class PoseSamplers(PutdownLocations, StraightLegs):
         """A base pose facing `focus` within bounds and free of the scene, with the nominal grasp
         its arm must reach (a side grasp facing the arm); None when the draw fails. `facing`: an
         approach direction the arm should lie behind (within 0.2 rad). A draw outside the bounds,
-        or whose base or torso stands inside a fixed body (`base_footprint`), costs nothing but
-        arithmetic: up to `base_redraws` are drawn until one lies inside and clear of them."""
+        whose base or torso stands inside a fixed body (`base_footprint`), or in a pocket of the
+        floor the base cannot drive into (`reachable_floor`), costs nothing but arithmetic: up to
+        `base_redraws` are drawn until one lies inside, clear of them and within reach."""
         lo, hi = self.settings.base_radius
         g = self.scene.robot.geometry
         side = 1.0 if arm == "left" else -1.0
@@ -204,7 +205,7 @@ class PoseSamplers(PutdownLocations, StraightLegs):
             )
             if all(
                 lo_ <= v <= hi_ for v, lo_, hi_ in zip(base, self.base_lower, self.base_upper, strict=False)
-            ) and not self.base_footprint.blocks(base):
+            ) and not self.base_footprint.blocks(base) and self.reachable_floor.reaches(base):
                 break
         else:
             return None

@@ -55,6 +55,7 @@ from tampbench.motion.query import (
 from tampbench.taskplan.pddl import Atom, GroundAction
 from tampbench.world.base_footprint import BaseFootprint
 from tampbench.world.collision import Attachment
+from tampbench.world.reachable_floor import ReachableFloor
 from tampbench.world.robot import RobotConf
 from tampbench.world.transforms import Pose
 
@@ -175,6 +176,13 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
         self.putdown_facts = putdown_facts or putdown_obstructions
         moving = set(self.scene_parts(self.initial_state())) | set(scene.checker.articulated)
         self.base_footprint = BaseFootprint(scene.world, scene.robot.geometry, skip=moving)
+        self.reachable_floor = ReachableFloor(
+            self.base_footprint.prisms,
+            scene.robot.geometry,
+            instance.robot_start,
+            self.base_lower,
+            self.base_upper,
+        )
 
     def initial_state(self) -> ManipulationState:
         start = tuple(self.scene.instance.robot_start)

@@ -20,6 +20,7 @@ from tampbench.motion.query import (
 )
 from tampbench.world.base_footprint import BaseFootprint
 from tampbench.world.collision import Attachment
+from tampbench.world.reachable_floor import ReachableFloor
 from tampbench.world.robot import ArmConf, RobotConf
 from tampbench.world.transforms import Pose, invert, multiply, planar_pose
 
@@ -56,6 +57,7 @@ class SceneToolkit:
     reserved: tuple[tuple[float, float], ...]
     base_redraws: int
     base_footprint: BaseFootprint
+    reachable_floor: ReachableFloor
 
     def load(self, state: ManipulationState, held: Sequence[Attachment] | None = None) -> None:
         """Put the scene in `state` (its moving parts, its objects), with `held` (default: the

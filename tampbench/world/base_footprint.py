@@ -58,6 +58,22 @@ def upright_prism(solid: Solid) -> Prism | None:
     return Prism(kind, x, y, cos, sin, half_x, half_y, z - half_z, z + half_z, math.hypot(half_x, half_y))
 
 
+def fixed_prisms(world: World, skip: Iterable[str] = ()) -> list[Prism]:
+    """The upright boxes and cylinders of the fixed bodies `world` made, less those named in `skip`."""
+    skipped = set(skip)
+    return [
+        prism
+        for info in world.bodies.values()
+        if not info.movable and info.name not in skipped
+        for solid in world.solids(info.body_id)
+        if (prism := upright_prism(solid)) is not None
+    ]
+
+
+def _overlap_in_height(a: Prism, b: Prism) -> bool:
+    return min(a.z_high, b.z_high) - max(a.z_low, b.z_low) > OVERLAP
+
+
 def _box(x: float, half_x: float, half_y: float, z_low: float, z_high: float) -> Prism:
     return Prism("box", x, 0.0, 1.0, 0.0, half_x, half_y, z_low, z_high, math.hypot(half_x, half_y))
 
@@ -97,17 +113,9 @@ class BaseFootprint:
     movable ones; build it once the scene is loaded."""
 
     def __init__(self, world: World, geometry: BaseGeometry, skip: Iterable[str] = ()) -> None:
-        skipped = set(skip)
-        prisms = [
-            prism
-            for info in world.bodies.values()
-            if not info.movable and info.name not in skipped
-            for solid in world.solids(info.body_id)
-            if (prism := upright_prism(solid)) is not None
-        ]
+        self.prisms = fixed_prisms(world, skip)
         self._parts = [
-            (part, [s for s in prisms if min(part.z_high, s.z_high) - max(part.z_low, s.z_low) > OVERLAP])
-            for part in robot_boxes(geometry)
+            (part, [s for s in self.prisms if _overlap_in_height(part, s)]) for part in robot_boxes(geometry)
         ]
         self.refused = 0  # base poses refused here
 

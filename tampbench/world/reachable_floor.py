@@ -1,0 +1,82 @@
+"""A certain answer for base-pose draws: can the base ever drive from its start to this place?
+
+The base drives only along collision-free paths, and the fixed upright bodies (table tops, counters,
+walls) never move. A disc inside the base's footprint (its radius half the base's shorter side) is
+free wherever the whole base is, so every place the base can drive to, the disc can drive to as
+well. The disc's free places do not depend on the yaw: on a grid of the base's bounds, a cell is
+left out only when the disc stands inside a fixed body by more than `OVERLAP` from every point of
+the cell, and the cells joined to the start's through sides or corners are the only ones a path can
+pass (a path from one cell to the next crosses a side or a corner). A place outside them is a
+pocket the base cannot enter (the corner behind two tables whose ends stand closer than the base is
+wide): a base-pose draw there can be refused with arithmetic. This never says a place is reachable.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import numpy as np
+from scipy import ndimage
+
+from tampbench.world.base_footprint import OVERLAP, Prism
+from tampbench.world.robot_model import BaseGeometry
+
+CELL = 0.02  # metres: the grid's side
+
+
+def _distances(prism: Prism, xs: np.ndarray, ys: np.ndarray) -> np.ndarray:
+    """The distance in the plane from each grid point (xs by ys) to `prism` (0 inside it)."""
+    dx, dy = xs[:, None] - prism.x, ys[None, :] - prism.y
+    if prism.kind == "cylinder":
+        return np.maximum(np.hypot(dx, dy) - prism.half_x, 0.0)
+    u = dx * prism.cos + dy * prism.sin
+    v = -dx * prism.sin + dy * prism.cos
+    return np.hypot(np.maximum(np.abs(u) - prism.half_x, 0.0), np.maximum(np.abs(v) - prism.half_y, 0.0))
+
+
+class ReachableFloor:
+    """The places (x, y) within `lower`..`upper` that the base starting at `start` may reach among
+    `prisms` (fixed upright bodies, as the base footprint keeps them); build it once per scene."""
+
+    def __init__(
+        self,
+        prisms: Sequence[Prism],
+        geometry: BaseGeometry,
+        start: Sequence[float],
+        lower: Sequence[float],
+        upper: Sequence[float],
+        cell: float = CELL,
+    ) -> None:
+        self.cell, self.lower = cell, (float(lower[0]), float(lower[1]))
+        shape = (
+            max(1, math.ceil((float(upper[0]) - self.lower[0]) / cell)),
+            max(1, math.ceil((float(upper[1]) - self.lower[1]) / cell)),
+        )
+        self._shape = shape
+        xs = self.lower[0] + (np.arange(shape[0]) + 0.5) * cell
+        ys = self.lower[1] + (np.arange(shape[1]) + 0.5) * cell
+        radius = min(geometry.length, geometry.width) / 2
+        # inside by more than OVERLAP from every point of the cell: nearer than this to its centre
+        deep = radius - OVERLAP - cell * math.sqrt(0.5)
+        low = [s for s in prisms if min(geometry.height, s.z_high) - max(0.0, s.z_low) > OVERLAP]
+        blocked = np.zeros(shape, dtype=bool)
+        for prism in low:
+            blocked |= _distances(prism, xs, ys) < deep
+        labels, _ = ndimage.label(~blocked, structure=np.ones((3, 3), dtype=bool))
+        own = labels[self._cell(start)]
+        self._reachable = None if own == 0 else labels == own  # None: the start itself is blocked
+        self.refused = 0  # places refused here
+
+    def _cell(self, place: Sequence[float]) -> tuple[int, int]:
+        i = int((float(place[0]) - self.lower[0]) // self.cell)
+        j = int((float(place[1]) - self.lower[1]) // self.cell)
+        return min(max(i, 0), self._shape[0] - 1), min(max(j, 0), self._shape[1] - 1)
+
+    def reaches(self, base: Sequence[float]) -> bool:
+        """The base's centre at `base` (x, y, ...) lies in a cell joined to the start's: it may be
+        reachable. False: no collision-free path from the start ends there."""
+        if self._reachable is None or self._reachable[self._cell(base)]:
+            return True
+        self.refused += 1
+        return False
