@@ -51,8 +51,9 @@ class PoseSamplers(PutdownLocations, StraightLegs):
         keep_clear: Sequence[tuple[tuple[float, float], tuple[float, float]]] = (),
         later: frozenset[str] = frozenset(),
         avoid: Sequence[tuple[float, float]] = (),
-    ) -> Iterator[tuple[tuple[int, int], Candidate]]:
-        """Base poses, each with its rank: the movables its nominal grasp (and, for a grasp, the
+    ) -> Iterator[tuple[tuple[bool, int, int, int], Candidate]]:
+        """Base poses, each with its rank: behind a passage barely wider than the base (last: its
+        base path rarely succeeds), then the movables its nominal grasp (and, for a grasp, the
         stretch behind it) runs into, those the plan does not pick later first. Raw samples are
         drawn in chunks, and the IK of a chunk's nominal grasps solved in one batch."""
         arms = self.scene.instance.arms
@@ -101,8 +102,9 @@ class PoseSamplers(PutdownLocations, StraightLegs):
                     arm_xy = self.arm_base(base, arm)[0]
                     direction = math.atan2(focus[1] - arm_xy[1], focus[0] - arm_xy[0])
                     touched |= self._behind_grasp(state, obj, direction)
+                cramped = self.reachable_floor.behind_a_narrow(base)
                 yield (
-                    in_the_way(touched, later, self.goal_objects),
+                    (cramped, *in_the_way(touched, later, self.goal_objects)),
                     Candidate(bindings, base, f"{target_ref}=({base[0]:.2f}, {base[1]:.2f}, {base[2]:.2f})"),
                 )
 
@@ -203,9 +205,14 @@ class PoseSamplers(PutdownLocations, StraightLegs):
                 arm_xy[1] - (ox * math.sin(yaw) + oy * math.cos(yaw)),
                 yaw,
             )
-            if all(
-                lo_ <= v <= hi_ for v, lo_, hi_ in zip(base, self.base_lower, self.base_upper, strict=False)
-            ) and not self.base_footprint.blocks(base) and self.reachable_floor.reaches(base):
+            if (
+                all(
+                    lo_ <= v <= hi_
+                    for v, lo_, hi_ in zip(base, self.base_lower, self.base_upper, strict=False)
+                )
+                and not self.base_footprint.blocks(base)
+                and self.reachable_floor.reaches(base)
+            ):
                 break
         else:
             return None

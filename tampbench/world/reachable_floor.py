@@ -23,6 +23,10 @@ from tampbench.world.base_footprint import OVERLAP, Prism
 from tampbench.world.robot_model import BaseGeometry
 
 CELL = 0.02  # metres: the grid's side
+NARROW = 0.62  # metres: a passage narrower than this lets the 0.50 m base through with < 6 cm a side
+
+
+_SIDES_AND_CORNERS = np.ones((3, 3), dtype=bool)
 
 
 def _distances(prism: Prism, xs: np.ndarray, ys: np.ndarray) -> np.ndarray:
@@ -57,21 +61,38 @@ class ReachableFloor:
         xs = self.lower[0] + (np.arange(shape[0]) + 0.5) * cell
         ys = self.lower[1] + (np.arange(shape[1]) + 0.5) * cell
         radius = min(geometry.length, geometry.width) / 2
-        # inside by more than OVERLAP from every point of the cell: nearer than this to its centre
-        deep = radius - OVERLAP - cell * math.sqrt(0.5)
         low = [s for s in prisms if min(geometry.height, s.z_high) - max(0.0, s.z_low) > OVERLAP]
-        blocked = np.zeros(shape, dtype=bool)
+        nearest = np.full(shape, np.inf)
         for prism in low:
-            blocked |= _distances(prism, xs, ys) < deep
-        labels, _ = ndimage.label(~blocked, structure=np.ones((3, 3), dtype=bool))
-        own = labels[self._cell(start)]
-        self._reachable = None if own == 0 else labels == own  # None: the start itself is blocked
+            nearest = np.minimum(nearest, _distances(prism, xs, ys))
+        # inside by more than OVERLAP from every point of the cell: nearer than this to its centre
+        self._reachable = self._joined(nearest >= radius - OVERLAP - cell * math.sqrt(0.5), start)
+        self._narrow = None
+        if self._reachable is not None:  # where a disc NARROW wide goes, and the border it sweeps
+            wide = self._joined(nearest >= NARROW / 2 - OVERLAP - cell * math.sqrt(0.5), start)
+            if wide is not None:
+                sweep = math.ceil((NARROW / 2 - radius) / cell) + 1
+                swept = ndimage.binary_dilation(wide, structure=_SIDES_AND_CORNERS, iterations=sweep)
+                self._narrow = self._reachable & ~swept
         self.refused = 0  # places refused here
+
+    def _joined(self, open_cells: np.ndarray, start: Sequence[float]) -> np.ndarray | None:
+        """The cells of `open_cells` joined to the start's through sides or corners; None when the
+        start's cell is not open."""
+        labels, _ = ndimage.label(open_cells, structure=_SIDES_AND_CORNERS)
+        own = labels[self._cell(start)]
+        return None if own == 0 else labels == own
 
     def _cell(self, place: Sequence[float]) -> tuple[int, int]:
         i = int((float(place[0]) - self.lower[0]) // self.cell)
         j = int((float(place[1]) - self.lower[1]) // self.cell)
         return min(max(i, 0), self._shape[0] - 1), min(max(j, 0), self._shape[1] - 1)
+
+    def behind_a_narrow(self, base: Sequence[float]) -> bool:
+        """The base's centre at `base` lies where the base may drive only through a passage
+        narrower than NARROW (the corner behind two table ends 0.56 m apart): a sampling planner's
+        base path there rarely finds its way. Never true of a place `reaches` refuses."""
+        return self._narrow is not None and bool(self._narrow[self._cell(base)])
 
     def reaches(self, base: Sequence[float]) -> bool:
         """The base's centre at `base` (x, y, ...) lies in a cell joined to the start's: it may be

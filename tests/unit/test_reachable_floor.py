@@ -47,6 +47,15 @@ def test_a_room_behind_a_doorway_narrower_than_the_base_is_refused() -> None:
     assert narrow.reaches((1.0, 1.0, 0.0))  # a movable crate is no wall
 
 
+def test_a_room_behind_a_doorway_barely_wider_than_the_base_is_behind_a_narrow() -> None:
+    tight, open_ = _doorway(0.56), _doorway(0.70)
+    beyond, here, by_the_wall = (0.0, -1.6, 0.0), (0.0, 0.0, 0.0), (1.5, -0.75, 0.0)
+    assert tight.reaches(beyond) and tight.behind_a_narrow(beyond)
+    assert not tight.behind_a_narrow(here) and not tight.behind_a_narrow(by_the_wall)
+    assert open_.reaches(beyond) and not open_.behind_a_narrow(beyond)
+    assert not _doorway(0.44).behind_a_narrow(beyond)  # not reachable at all: refused, not ranked
+
+
 @pytest.mark.slow  # planned base paths: about 10 s
 def test_every_place_a_planned_base_path_reaches_in_organize_is_kept() -> None:
     """organize.yaml: four tables along the walls of a room; the corners behind the shorter
