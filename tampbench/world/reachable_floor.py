@@ -17,7 +17,6 @@ import math
 from collections.abc import Sequence
 
 import numpy as np
-from scipy import ndimage
 
 from tampbench.world.base_footprint import OVERLAP, Prism
 from tampbench.world.robot_model import BaseGeometry
@@ -26,7 +25,15 @@ CELL = 0.02  # metres: the grid's side
 NARROW = 0.62  # metres: a passage narrower than this lets the 0.50 m base through with < 6 cm a side
 
 
-_SIDES_AND_CORNERS = np.ones((3, 3), dtype=bool)
+def _grown(cells: np.ndarray) -> np.ndarray:
+    """`cells` and every cell beside one of them, through a side or a corner."""
+    rows = cells.copy()
+    rows[1:] |= cells[:-1]
+    rows[:-1] |= cells[1:]
+    grown = rows.copy()
+    grown[:, 1:] |= rows[:, :-1]
+    grown[:, :-1] |= rows[:, 1:]
+    return grown
 
 
 def _distances(prism: Prism, xs: np.ndarray, ys: np.ndarray) -> np.ndarray:
@@ -71,17 +78,27 @@ class ReachableFloor:
         if self._reachable is not None:  # where a disc NARROW wide goes, and the border it sweeps
             wide = self._joined(nearest >= NARROW / 2 - OVERLAP - cell * math.sqrt(0.5), start)
             if wide is not None:
-                sweep = math.ceil((NARROW / 2 - radius) / cell) + 1
-                swept = ndimage.binary_dilation(wide, structure=_SIDES_AND_CORNERS, iterations=sweep)
+                swept = wide
+                for _ in range(math.ceil((NARROW / 2 - radius) / cell) + 1):
+                    swept = _grown(swept)
                 self._narrow = self._reachable & ~swept
         self.refused = 0  # places refused here
 
     def _joined(self, open_cells: np.ndarray, start: Sequence[float]) -> np.ndarray | None:
-        """The cells of `open_cells` joined to the start's through sides or corners; None when the
-        start's cell is not open."""
-        labels, _ = ndimage.label(open_cells, structure=_SIDES_AND_CORNERS)
-        own = labels[self._cell(start)]
-        return None if own == 0 else labels == own
+        """The cells of `open_cells` joined to the start's through sides or corners (grown from
+        it one ring of neighbours at a time); None when the start's cell is not open."""
+        cell = self._cell(start)
+        if not open_cells[cell]:
+            return None
+        joined = np.zeros_like(open_cells)
+        joined[cell] = True
+        while True:
+            grown = joined
+            for _ in range(16):  # rings between the checks for an end
+                grown = _grown(grown) & open_cells
+            if np.array_equal(grown, joined):
+                return joined
+            joined = grown
 
     def _cell(self, place: Sequence[float]) -> tuple[int, int]:
         i = int((float(place[0]) - self.lower[0]) // self.cell)
