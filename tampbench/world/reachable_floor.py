@@ -9,6 +9,10 @@ the cell, and the cells joined to the start's through sides or corners are the o
 pass (a path from one cell to the next crosses a side or a corner). A place outside them is a
 pocket the base cannot enter (the corner behind two tables whose ends stand closer than the base is
 wide): a base-pose draw there can be refused with arithmetic. This never says a place is reachable.
+
+The same flood with a disc `NARROW` wide, grown back by the difference of the radii, marks the
+places the base reaches only through a passage it passes with a few centimetres to spare (the
+corner behind two table ends 0.56 m apart): base-pose generators offer those last.
 """
 
 from __future__ import annotations
