@@ -8,7 +8,8 @@
 # (66/100 each in one sweep at 3a10b58; lapkt-bfws solves one more of the issue's ten problems;
 # 68/100 with lapkt-bfws since the base motions' clearance fix, b4d1934; 71/100 at 7e3ba9b;
 # 75/100 at fd65c9d, straight legs as straight lines of the tool; 75/100 at b7959c2; 75/100 at
-# 328d6a5, base draws clear of the fixed bodies).
+# 328d6a5, base draws clear of the fixed bodies; 75/100 at 022c3da, base draws only where the base
+# can drive, those behind a narrow passage last).
 sweep: published
 problems:
   - file: ../problems/published/blocked.yaml
