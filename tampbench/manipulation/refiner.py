@@ -266,6 +266,8 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
         clearing the way for (35 cm back along its approach): a put-down should not land there."""
         corridors = []
         for action in rest:
+            if action.name == PUTDOWN:
+                corridors.extend(self._pending_putdown(action, state))
             if action.name != PICK:
                 continue
             obj, arm, base_ref = action.args[:3]
@@ -281,6 +283,20 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
             arm_xy = self.arm_base(tuple(base), arm)[0]  # type: ignore[arg-type]
             corridors.append(((pose[0][0], pose[0][1]), (arm_xy[0], arm_xy[1])))
         return tuple(corridors)
+
+    def _pending_putdown(
+        self, action: GroundAction, state: ManipulationState
+    ) -> list[tuple[tuple[float, float], tuple[float, float]]]:
+        """The approach of a put-down still to come whose place and base pose are already chosen
+        (the segment from the place to the arm's base), as its generators will offer them again."""
+        obj, arm, base_ref = action.args[:3]
+        loc = placement_location(base_ref)
+        base = state.bindings.get(base_ref)
+        xy = None if loc is None else self._bound_location(state, obj, loc)
+        if base is None or xy is None:
+            return []
+        arm_xy = self.arm_base(tuple(base), arm)[0]  # type: ignore[arg-type]
+        return [((float(xy[0]), float(xy[1])), (arm_xy[0], arm_xy[1]))]
 
     def _pending_objects(
         self, rest: Sequence[GroundAction], state: ManipulationState

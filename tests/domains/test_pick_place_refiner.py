@@ -245,3 +245,22 @@ def test_a_grasp_whose_leg_is_blocked_between_its_key_poses_is_not_offered(
     )
     assert not list(refiner._grasp_samples(state, "b1", "left", "gp_b1", np.random.default_rng(0)))
     assert between
+
+
+def test_a_put_down_to_come_whose_place_and_base_are_chosen_is_kept_clear(refiner: PickPlaceRefiner) -> None:
+    """The plan puts b3 down at pdp_b3 later, from the base bpd_b3, both chosen already (a
+    put-down there failed on an object that the plan now moves): the hand's way from that base to
+    that place is a corridor the put-downs before it keep out of."""
+    from dataclasses import replace
+
+    start = refiner.initial_state()
+    spot, base = (1.30, 0.40), (0.55, 0.40, 0.0)
+    rest = [
+        GroundAction("move", ("bp_b1", "bpd_b3")),
+        GroundAction("putdown", ("b3", "left", "bpd_b3", "pdp_b3")),
+    ]
+    assert refiner._pending_approaches(rest, start) == ()
+    chosen = replace(start, bindings={**start.bindings, "pdp_b3": spot, "bpd_b3": base})
+    ((place, arm_xy),) = refiner._pending_approaches(rest, chosen)
+    assert place == spot
+    assert arm_xy == pytest.approx(refiner.arm_base(base, "left")[0][:2])
