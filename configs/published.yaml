@@ -9,8 +9,9 @@
 # 68/100 with lapkt-bfws since the base motions' clearance fix, b4d1934; 71/100 at 7e3ba9b;
 # 75/100 at fd65c9d, straight legs as straight lines of the tool; 75/100 at b7959c2; 75/100 at
 # 328d6a5, base draws clear of the fixed bodies; 75/100 at 022c3da, base draws only where the base
-# can drive, those behind a narrow passage last; 77/100 at 372e461, a put-down to come kept clear,
-# counted from that sweep and the 26 files the change can reach, re-run).
+# can drive, those behind a narrow passage last; 76/100 at 372e461, a put-down to come kept clear,
+# counted from that sweep and the 26 files the change can reach, re-run; organize, solved there at
+# 118.7 s and out of time in a rerun, not counted).
 sweep: published
 problems:
   - file: ../problems/published/blocked.yaml
