@@ -280,9 +280,15 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
                 corridors.append(((x, y), back))
             if base is None or pose is None or state.bindings.get(f"_for_{base_ref}") != pose:
                 continue
-            arm_xy = self.arm_base(tuple(base), arm)[0]  # type: ignore[arg-type]
-            corridors.append(((pose[0][0], pose[0][1]), (arm_xy[0], arm_xy[1])))
+            corridors.append(self._corridor((pose[0][0], pose[0][1]), base, arm))
         return tuple(corridors)
+
+    def _corridor(
+        self, point: tuple[float, float], base: Any, arm: str
+    ) -> tuple[tuple[float, float], tuple[float, float]]:
+        """The segment from `point` to the base of `arm` with the robot at `base`."""
+        arm_xy = self.arm_base(tuple(base), arm)[0]
+        return (point, (arm_xy[0], arm_xy[1]))
 
     def _pending_putdown(
         self, action: GroundAction, state: ManipulationState
@@ -295,8 +301,7 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
         xy = None if loc is None else self._bound_location(state, obj, loc)
         if base is None or xy is None:
             return []
-        arm_xy = self.arm_base(tuple(base), arm)[0]  # type: ignore[arg-type]
-        return [((float(xy[0]), float(xy[1])), (arm_xy[0], arm_xy[1]))]
+        return [self._corridor((float(xy[0]), float(xy[1])), base, arm)]
 
     def _pending_objects(
         self, rest: Sequence[GroundAction], state: ManipulationState

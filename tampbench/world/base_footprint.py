@@ -70,7 +70,8 @@ def fixed_prisms(world: World, skip: Iterable[str] = ()) -> list[Prism]:
     ]
 
 
-def _overlap_in_height(a: Prism, b: Prism) -> bool:
+def overlap_in_height(a: Prism, b: Prism) -> bool:
+    """`a` and `b` share more than OVERLAP of height."""
     return min(a.z_high, b.z_high) - max(a.z_low, b.z_low) > OVERLAP
 
 
@@ -115,7 +116,7 @@ class BaseFootprint:
     def __init__(self, world: World, geometry: BaseGeometry, skip: Iterable[str] = ()) -> None:
         self.prisms = fixed_prisms(world, skip)
         self._parts = [
-            (part, [s for s in self.prisms if _overlap_in_height(part, s)]) for part in robot_boxes(geometry)
+            (part, [s for s in self.prisms if overlap_in_height(part, s)]) for part in robot_boxes(geometry)
         ]
         self.refused = 0  # base poses refused here
 

@@ -22,7 +22,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from tampbench.world.base_footprint import OVERLAP, Prism
+from tampbench.world.base_footprint import OVERLAP, Prism, overlap_in_height, robot_boxes
 from tampbench.world.robot_model import BaseGeometry
 
 CELL = 0.02  # metres: the grid's side
@@ -72,7 +72,8 @@ class ReachableFloor:
         xs = self.lower[0] + (np.arange(shape[0]) + 0.5) * cell
         ys = self.lower[1] + (np.arange(shape[1]) + 0.5) * cell
         radius = min(geometry.length, geometry.width) / 2
-        low = [s for s in prisms if min(geometry.height, s.z_high) - max(0.0, s.z_low) > OVERLAP]
+        base_box = robot_boxes(geometry)[0]
+        low = [s for s in prisms if overlap_in_height(base_box, s)]
         nearest = np.full(shape, np.inf)
         for prism in low:
             nearest = np.minimum(nearest, _distances(prism, xs, ys))
