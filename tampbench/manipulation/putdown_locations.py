@@ -36,16 +36,21 @@ class PutdownLocations(SceneToolkit):
         of the approaches `keep_clear` (segments the hand will sweep later): of 20 draws, the one
         reaching into the fewest goal places of other objects (`location_boxes`: a goal region
         where the goal's object would meet it), then in the fewest ways the hand may come at the
-        points `avoid` (objects still to be picked, the goal's: `expected_approaches`), and of
-        those the one with the widest gap to its nearest neighbour (the 20 cm hand needs room
-        around it). When none of the 20 fits, 20 more are drawn on each of the `spare_boxes`
-        (other surfaces), however far from the base. A goal region with no room left among the
-        objects resting there gives the draw that meets them least: the put-down then fails on
-        them and names them (`pdobstructs`), where an empty generator would teach nothing."""
+        points `avoid` (objects still to be picked, the goal's: `expected_approaches`, to the
+        edges of the surface under each, `approach_surface`), and of those the one with the widest
+        gap to its nearest neighbour (the 20 cm hand needs room around it). When none of the 20
+        fits, 20 more are drawn on each of the `spare_boxes` (other surfaces), however far from
+        the base. A goal region with no room left among the objects resting there gives the draw
+        that meets them least: the put-down then fails on them and names them (`pdobstructs`),
+        where an empty generator would teach nothing."""
         own_box = self.location_boxes.get(loc) if loc is not None else None
-        table = getattr(self.scene.instance, "table", None)
         reach = self.settings.base_radius[1]
-        ways = [w for point in avoid for w in expected_approaches(point, table, reach)] if table else []
+        ways = [
+            way
+            for point in avoid
+            if (surface := self.approach_surface(point)) is not None
+            for way in expected_approaches(point, surface, reach)
+        ]
         resting = self._resting(state, obj)
         places = self._goal_places(obj) if own_box is None else ()
         box = own_box or self.location_box(obj)

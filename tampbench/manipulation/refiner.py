@@ -90,7 +90,8 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
     `sideways_bases` whether half the base poses drawn turn the arm's side toward what it reaches
     (the arm then reaches about 0.2 m deeper over a table; default: every base faces it);
     `placement_check` whether an object put down at a location at (x, y, yaw) is where it may stand
-    (a footprint within its place; default: any);
+    (a footprint within its place; default: any); `approach_surface` the surface (a centre and a
+    size) over whose edges the hand comes at a point (default: the instance's table);
     `generator_ignore` what a grasp's pose generator may ignore (default: every other movable);
     `pick_facts` what a failed pick teaches (default: `(obstructs b gp_o)` for each movable b in
     its way); `goal_objects` the objects the goal names (default: the instance's `target`), whose own
@@ -135,6 +136,7 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
         spare_boxes: Callable[[str], Sequence[Box]] | None = None,
         sideways_bases: bool = False,
         placement_check: Callable[[str, str, float, float, float], bool] | None = None,
+        approach_surface: Callable[[tuple[float, float]], Any] | None = None,
     ) -> None:
         self.scene = scene
         self.planner = motion_planner
@@ -161,6 +163,7 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
         self.spare_boxes = spare_boxes
         self.sideways_bases = sideways_bases
         self.placement_check = placement_check
+        self.approach_surface = approach_surface or (lambda point: getattr(instance, "table", None))
         self.resting_point = resting_point or (
             lambda obj, xy: resting_pose(instance.table, instance.obj(obj), *xy)[0]
         )

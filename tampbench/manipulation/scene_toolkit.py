@@ -51,6 +51,7 @@ class SceneToolkit:
     spare_boxes: Callable[[str], Sequence[Box]] | None
     sideways_bases: bool
     placement_check: Callable[[str, str, float, float, float], bool] | None
+    approach_surface: Callable[[tuple[float, float]], Any]
     generator_ignore: Callable[[str], frozenset[str]]
     goal_objects: frozenset[str]
     fixed_locations: dict[str, tuple[float, float]]

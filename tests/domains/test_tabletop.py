@@ -151,3 +151,28 @@ def test_a_long_box_fits_a_narrow_place_turned_along_it() -> None:
     narrow = (-0.0625, 0.0625, -0.25, 0.25)
     assert box.fits(narrow, 0.0, 0.0, math.pi / 2) and not box.fits(narrow, 0.0, 0.0, 0.0)
     assert not box.fits(narrow, 0.0, 0.0, math.pi / 4)
+
+
+def test_the_ways_of_the_hand_to_an_object_run_to_the_edges_of_the_table_it_stands_on() -> None:
+    """nonmonotonic_4_3: two tables in a 5 m room. The ways a put-down location keeps out of (the
+    hand's to what is still to be picked) run from the object to its own table's edges, not the
+    room's walls; a point on no table has none."""
+    from tampbench.domains.tabletop.domain import DOMAIN
+    from tampbench.domains.tabletop.refiner import make_refiner
+    from tampbench.manipulation.approaches import expected_approaches
+    from tampbench.manipulation.refinement_data import RefinerSettings
+    from tampbench.motion.registry import MOTION_PLANNERS
+
+    scene = DOMAIN.build_scene(instance("nonmonotonic_4_3"))
+    try:
+        settings = RefinerSettings()
+        refiner = make_refiner(scene, MOTION_PLANNERS.make("ompl-rrtconnect"), settings, math.inf)
+        blue1 = (1.55, -0.1875)  # table1: x 1.445..2.055, y -0.7515..0.7515
+        assert refiner.approach_surface(blue1).name == "table1"
+        assert refiner.approach_surface((0.0, -1.75)).name == "table2"
+        assert refiner.approach_surface((0.0, 0.0)) is None  # the robot's start: the floor
+        ways = expected_approaches(blue1, refiner.approach_surface(blue1), settings.base_radius[1])
+        ends = {(round(x, 4), round(y, 4)) for _, (x, y) in ways}
+        assert ends == {(1.445, -0.1875), (2.055, -0.1875), (1.55, -0.7515)}  # y +0.75 is 0.94 m off
+    finally:
+        scene.close()

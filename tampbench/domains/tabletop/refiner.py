@@ -169,6 +169,7 @@ def make_refiner(
         place_reach=place_reach,
         spare_boxes=spare_boxes,
         sideways_bases=True,
+        approach_surface=lambda point: instance.surface_at(*point),
         initial_bindings=bindings,
     )
     return refiner

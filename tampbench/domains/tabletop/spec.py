@@ -265,14 +265,18 @@ class TabletopInstance(CylinderObjects):
         yaws = self.goal_yaws(obj)
         return not yaws or min(abs(math.remainder(yaw - y0, math.tau)) for y0 in yaws) <= POSE_TOLERANCE[1]
 
-    def surface_beneath(self, obj: str, x: float, y: float) -> Surface:
-        """The surface under the point (x, y) where `obj` stands (the first that holds the point;
-        the object's own surface when none does)."""
+    def surface_at(self, x: float, y: float) -> Surface | None:
+        """The first surface that holds the point (x, y), if any."""
         for s in self.surfaces:
             x_min, x_max, y_min, y_max = s.box
             if x_min <= x <= x_max and y_min <= y <= y_max:
                 return s
-        return self.surface(self.obj(obj).surface)
+        return None
+
+    def surface_beneath(self, obj: str, x: float, y: float) -> Surface:
+        """The surface under the point (x, y) where `obj` stands (the first that holds the point;
+        the object's own surface when none does)."""
+        return self.surface_at(x, y) or self.surface(self.obj(obj).surface)
 
     def surface_holding(self, obj: str, x: float, y: float, yaw: float) -> Surface | None:
         """The surface `obj`'s footprint at (x, y, yaw) stands on whole, if any (the highest)."""
