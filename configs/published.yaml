@@ -11,7 +11,8 @@
 # 328d6a5, base draws clear of the fixed bodies; 75/100 at 022c3da, base draws only where the base
 # can drive, those behind a narrow passage last; 76/100 at 372e461, a put-down to come kept clear,
 # counted from that sweep and the 26 files the change can reach, re-run; organize, solved there at
-# 118.7 s and out of time in a rerun, not counted).
+# 118.7 s and out of time in a rerun, not counted; 72253fc swept whole: 77 with organize at
+# 116.2 s; c3bb59c, the hand's ways on the table under each object: 76, organize out of time).
 sweep: published
 problems:
   - file: ../problems/published/blocked.yaml

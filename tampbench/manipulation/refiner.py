@@ -309,14 +309,17 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
     def _pending_objects(
         self, rest: Sequence[GroundAction], state: ManipulationState
     ) -> tuple[tuple[float, float], ...]:
-        """Where the objects that the rest of the plan picks, and the goal's object, stand now."""
+        """Where the objects that the rest of the plan picks, and the goal's object, stand now, and
+        the fixed places (goal poses) the rest of the plan puts objects down at."""
         names = {a.args[0] for a in rest if a.name == PICK} | self.goal_objects
         held = {h.obj for h in state.held}
-        return tuple(
+        standing = [
             (pose[0][0], pose[0][1])
             for name, pose in sorted(state.object_poses.items())
             if name in names and name not in held
-        )
+        ]
+        places = [a.args[3] for a in rest if a.name == PUTDOWN and a.args[3] in self.fixed_locations]
+        return tuple(standing) + tuple(dict.fromkeys(self.fixed_locations[loc] for loc in places))
 
     def _pick_candidates(
         self,

@@ -50,6 +50,27 @@ def test_the_objects_still_to_be_picked_and_the_goals_are_pending(refiner: PickP
     assert set(refiner._pending_objects(rest, state)) == {(1.05, 0.0), (1.05, 0.35)}
 
 
+def test_a_fixed_place_the_plan_puts_an_object_down_at_later_is_pending_too() -> None:
+    """b3 goes back to a goal pose later (a fixed location, as an object's start in the published
+    non-monotonic files): the hand will come at that place, so put-downs before keep out of its
+    ways, as they do of the objects still to be picked."""
+    scene = DOMAIN.build_scene(DOMAIN.instance_from_dict(INSTANCE))
+    try:
+        refiner = PickPlaceRefiner(
+            scene,
+            MOTION_PLANNERS.make("ompl-rrtconnect"),
+            RefinerSettings(),
+            math.inf,
+            fixed_locations={goal_ref("b3"): (1.30, 0.40)},
+        )
+        state = refiner.initial_state()
+        back = GroundAction("putdown", ("b3", "left", "bgl_b3", goal_ref("b3")))
+        drawn = GroundAction("putdown", ("b2", "left", "bpd_b2", "pdp_b2"))  # a drawn place: not pending
+        assert set(refiner._pending_objects([drawn, back, back], state)) == {(1.05, 0.0), (1.30, 0.40)}
+    finally:
+        scene.close()
+
+
 def test_the_ways_to_an_object_run_to_the_table_edges_within_reach() -> None:
     table = DOMAIN.instance_from_dict(INSTANCE).table  # x 0.65..1.45, y -0.6..0.6
     ways = expected_approaches((1.05, 0.35), table, 0.7)
