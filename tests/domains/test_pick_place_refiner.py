@@ -4,6 +4,9 @@ what the plan still picks, arm detours tried before a planner call."""
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
+from contextlib import contextmanager
+from typing import Any
 
 import numpy as np
 import pytest
@@ -50,25 +53,27 @@ def test_the_objects_still_to_be_picked_and_the_goals_are_pending(refiner: PickP
     assert set(refiner._pending_objects(rest, state)) == {(1.05, 0.0), (1.05, 0.35)}
 
 
+@contextmanager
+def refiner_with(**hooks: Any) -> Iterator[PickPlaceRefiner]:
+    """A refiner of INSTANCE's scene with the domain hooks `hooks`; the scene closed after."""
+    scene = DOMAIN.build_scene(DOMAIN.instance_from_dict(INSTANCE))
+    try:
+        yield PickPlaceRefiner(
+            scene, MOTION_PLANNERS.make("ompl-rrtconnect"), RefinerSettings(), math.inf, **hooks
+        )
+    finally:
+        scene.close()
+
+
 def test_a_fixed_place_the_plan_puts_an_object_down_at_later_is_pending_too() -> None:
     """b3 goes back to a goal pose later (a fixed location, as an object's start in the published
     non-monotonic files): the hand will come at that place, so put-downs before keep out of its
     ways, as they do of the objects still to be picked."""
-    scene = DOMAIN.build_scene(DOMAIN.instance_from_dict(INSTANCE))
-    try:
-        refiner = PickPlaceRefiner(
-            scene,
-            MOTION_PLANNERS.make("ompl-rrtconnect"),
-            RefinerSettings(),
-            math.inf,
-            fixed_locations={goal_ref("b3"): (1.30, 0.40)},
-        )
+    with refiner_with(fixed_locations={goal_ref("b3"): (1.30, 0.40)}) as refiner:
         state = refiner.initial_state()
         back = GroundAction("putdown", ("b3", "left", "bgl_b3", goal_ref("b3")))
         drawn = GroundAction("putdown", ("b2", "left", "bpd_b2", "pdp_b2"))  # a drawn place: not pending
         assert set(refiner._pending_objects([drawn, back, back], state)) == {(1.05, 0.0), (1.30, 0.40)}
-    finally:
-        scene.close()
 
 
 def test_the_ways_to_an_object_run_to_the_table_edges_within_reach() -> None:
@@ -128,22 +133,12 @@ def test_put_downs_keep_out_of_another_objects_goal_region_where_the_table_has_r
 
 
 def test_a_goal_region_with_no_room_left_gives_a_place_among_what_stands_there() -> None:
-    scene = DOMAIN.build_scene(DOMAIN.instance_from_dict(INSTANCE))
     region = (0.78, 0.82, -0.02, 0.02)  # b1's goal: where b2 stands (its centre's box)
-    try:
-        refiner = PickPlaceRefiner(
-            scene,
-            MOTION_PLANNERS.make("ompl-rrtconnect"),
-            RefinerSettings(),
-            math.inf,
-            location_boxes={goal_ref("b1"): region},
-        )
+    with refiner_with(location_boxes={goal_ref("b1"): region}) as refiner:
         state = refiner.initial_state()
         spot = refiner._sample_location(state, "b1", np.random.default_rng(0), loc=goal_ref("b1"))
         # not an empty generator: a place the put-down fails at, naming b2 (`pdobstructs`)
         assert spot is not None and 0.78 <= spot[0] <= 0.82 and -0.02 <= spot[1] <= 0.02
-    finally:
-        scene.close()
 
 
 def test_an_arm_transit_takes_the_fold_first_detour_before_calling_the_planner(
