@@ -37,22 +37,6 @@ INSTANCE = {
 }
 
 
-@pytest.fixture
-def refiner():  # type: ignore[no-untyped-def]
-    domain = DOMAIN
-    scene = domain.build_scene(domain.instance_from_dict(INSTANCE))
-    try:
-        yield PickPlaceRefiner(scene, MOTION_PLANNERS.make("ompl-rrtconnect"), RefinerSettings(), math.inf)
-    finally:
-        scene.close()
-
-
-def test_the_objects_still_to_be_picked_and_the_goals_are_pending(refiner: PickPlaceRefiner) -> None:
-    state = refiner.initial_state()
-    rest = [GroundAction("pick", ("b3", "left", "bp_b3", "gp_b3")), GroundAction("move", ("bp_b3", "bp_b1"))]
-    assert set(refiner._pending_objects(rest, state)) == {(1.05, 0.0), (1.05, 0.35)}
-
-
 @contextmanager
 def refiner_with(**hooks: Any) -> Iterator[PickPlaceRefiner]:
     """A refiner of INSTANCE's scene with the domain hooks `hooks`; the scene closed after."""
@@ -63,6 +47,18 @@ def refiner_with(**hooks: Any) -> Iterator[PickPlaceRefiner]:
         )
     finally:
         scene.close()
+
+
+@pytest.fixture
+def refiner() -> Iterator[PickPlaceRefiner]:
+    with refiner_with() as made:
+        yield made
+
+
+def test_the_objects_still_to_be_picked_and_the_goals_are_pending(refiner: PickPlaceRefiner) -> None:
+    state = refiner.initial_state()
+    rest = [GroundAction("pick", ("b3", "left", "bp_b3", "gp_b3")), GroundAction("move", ("bp_b3", "bp_b1"))]
+    assert set(refiner._pending_objects(rest, state)) == {(1.05, 0.0), (1.05, 0.35)}
 
 
 def test_a_fixed_place_the_plan_puts_an_object_down_at_later_is_pending_too() -> None:
