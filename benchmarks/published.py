@@ -79,8 +79,9 @@ def main() -> None:
         f"motion_planners: [{args.motion_planner}]",
         "instance_seeds: [0]",
         "planner_seeds: [0]",
-        f"limits: {{time_s: {args.time_limit}, task_planner_time_s: 20, motion_planner_iterations: 100, "
-        "motion_planner_time_s: 10.0}",
+        # a task-planner call never longer than the run (a short smoke run: --time-limit 5)
+        f"limits: {{time_s: {args.time_limit}, task_planner_time_s: {min(20.0, args.time_limit)}, "
+        f"motion_planner_iterations: 100, motion_planner_time_s: {min(10.0, args.time_limit)}}}",
     ]
 
     def show(record) -> None:  # type: ignore[no-untyped-def]
