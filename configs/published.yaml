@@ -12,7 +12,9 @@
 # can drive, those behind a narrow passage last; 76/100 at 372e461, a put-down to come kept clear,
 # counted from that sweep and the 26 files the change can reach, re-run; organize, solved there at
 # 118.7 s and out of time in a rerun, not counted; 72253fc swept whole: 77 with organize at
-# 116.2 s; c3bb59c, the hand's ways on the table under each object: 76, organize out of time).
+# 116.2 s; c3bb59c, the hand's ways on the table under each object: 76, organize out of time;
+# b9be5a3 swept whole: 77, nonmonotonic_4_4 at 109.4 s, solved in 2 of that code's 4 runs;
+# bfws-then-lama swept whole at 780ccae: 76, table gained and bury lost).
 sweep: published
 problems:
   - file: ../problems/published/blocked.yaml
