@@ -62,7 +62,7 @@ class PoseSamplers(PutdownLocations, StraightLegs):
         for _ in range(0, self.settings.base_samples, BASE_CHUNK):
             proposals = []
             self.load(state)  # generators are lazy: refinement may have loaded another state
-            for _ in range(BASE_CHUNK):
+            for draw in range(BASE_CHUNK):
                 if time.perf_counter() > self.deadline:
                     return
                 arm = user.args[1] if user is not None else arms[int(rng.integers(len(arms)))]
@@ -81,8 +81,10 @@ class PoseSamplers(PutdownLocations, StraightLegs):
                     bindings[loc] = focus_xy
                     focus = self.resting_point(placing, focus_xy)
                 facing = None
-                if failed is not None and len(proposals) % 2 == 0:
-                    facing = failed[0]  # the arm behind the failed grasp, so that it reaches it again
+                if failed is not None and draw % 2 == 0:
+                    # every second draw: the arm behind the failed grasp, so that it reaches it again
+                    # (by draw, not by proposal: where no base stands behind it the others still come)
+                    facing = failed[0]
                 proposal = self._propose_base(focus, arm, state, rng, obj, facing, placing)
                 if proposal is not None:
                     proposals.append((arm, focus, bindings, *proposal))

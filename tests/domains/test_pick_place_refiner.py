@@ -137,6 +137,25 @@ def test_a_goal_region_with_no_room_left_gives_a_place_among_what_stands_there()
         assert spot is not None and 0.78 <= spot[0] <= 0.82 and -0.02 <= spot[1] <= 0.02
 
 
+def test_a_failed_grasp_whose_side_has_no_room_for_the_base_still_gets_bases() -> None:
+    """b1's remembered failed grasp came from +x, where no base may stand here (the bounds end at
+    x = 0.65): every second draw faces it, the others draw around, so the generator is not empty
+    (it alternated by proposals made: with none made, every draw faced the blocked side)."""
+    import math as m
+
+    bounds = ((-1.0, -1.5, -m.pi), (0.65, 1.5, m.pi))
+    with refiner_with(base_bounds=bounds, base_redraws=40) as refiner:
+        start = refiner.initial_state()
+        context = ("left", start.conf.base, start.object_poses["b1"])
+        failed = start.remember_failed({"gp_b1": (m.pi, 0.0), "_for_gp_b1": context})
+        plan = (
+            GroundAction("move", ("base_init", "bp_b1")),
+            GroundAction("pick", ("b1", "left", "bp_b1", "gp_b1")),
+        )
+        bases = [c.data for c in refiner.candidates(plan, 0, failed, seed=0)]
+        assert bases and all(x <= 0.65 for x, _, _ in bases)
+
+
 def test_an_arm_transit_takes_the_fold_first_detour_before_calling_the_planner(
     refiner: PickPlaceRefiner,
 ) -> None:
