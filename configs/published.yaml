@@ -14,7 +14,8 @@
 # 118.7 s and out of time in a rerun, not counted; 72253fc swept whole: 77 with organize at
 # 116.2 s; c3bb59c, the hand's ways on the table under each object: 76, organize out of time;
 # b9be5a3 swept whole: 77, nonmonotonic_4_4 at 109.4 s, solved in 2 of that code's 4 runs;
-# bfws-then-lama swept whole at 780ccae: 76, table gained and bury lost).
+# bfws-then-lama swept whole at 780ccae: 76, table gained and bury lost; deb21f6, a failed
+# grasp's side facing every second base draw: 76, organize gained, bury and nonmonotonic_4_4 lost).
 sweep: published
 problems:
   - file: ../problems/published/blocked.yaml
