@@ -141,13 +141,11 @@ def test_a_failed_grasp_whose_side_has_no_room_for_the_base_still_gets_bases() -
     """b1's remembered failed grasp came from +x, where no base may stand here (the bounds end at
     x = 0.65): every second draw faces it, the others draw around, so the generator is not empty
     (it alternated by proposals made: with none made, every draw faced the blocked side)."""
-    import math as m
-
-    bounds = ((-1.0, -1.5, -m.pi), (0.65, 1.5, m.pi))
+    bounds = ((-1.0, -1.5, -math.pi), (0.65, 1.5, math.pi))
     with refiner_with(base_bounds=bounds, base_redraws=40) as refiner:
         start = refiner.initial_state()
         context = ("left", start.conf.base, start.object_poses["b1"])
-        failed = start.remember_failed({"gp_b1": (m.pi, 0.0), "_for_gp_b1": context})
+        failed = start.remember_failed({"gp_b1": (math.pi, 0.0), "_for_gp_b1": context})
         plan = (
             GroundAction("move", ("base_init", "bp_b1")),
             GroundAction("pick", ("b1", "left", "bp_b1", "gp_b1")),
