@@ -153,6 +153,17 @@ def test_a_long_box_fits_a_narrow_place_turned_along_it() -> None:
     assert not box.fits(narrow, 0.0, 0.0, math.pi / 4)
 
 
+def test_a_surface_standing_on_another_holds_the_points_of_its_top() -> None:
+    """easy_dinner: the microwave (a stove, top at 1.075 m) stands on the kitchen table (0.748 m),
+    listed after it, and plate1 (0.725 m) on table1 (0.7 m). A put-down there rests on the higher
+    top; resting on the table beneath put the held object 33 cm into the microwave."""
+    inst = instance("easy_dinner")
+    assert inst.surface_at(0.5, 1.77).name == "microwave"  # type: ignore[union-attr]
+    assert inst.surface_beneath("green1", 1.75, -0.45).name == "plate1"
+    assert inst.surface_at(1.75, 0.2).name == "table1"  # type: ignore[union-attr]
+    assert inst.surface_at(0.0, 0.0) is None
+
+
 def test_the_ways_of_the_hand_to_an_object_run_to_the_edges_of_the_table_it_stands_on() -> None:
     """nonmonotonic_4_3: two tables in a 5 m room. The ways a put-down location keeps out of (the
     hand's to what is still to be picked) run from the object to its own table's edges, not the

@@ -266,15 +266,13 @@ class TabletopInstance(CylinderObjects):
         return not yaws or min(abs(math.remainder(yaw - y0, math.tau)) for y0 in yaws) <= POSE_TOLERANCE[1]
 
     def surface_at(self, x: float, y: float) -> Surface | None:
-        """The first surface that holds the point (x, y), if any."""
-        for s in self.surfaces:
-            x_min, x_max, y_min, y_max = s.box
-            if x_min <= x <= x_max and y_min <= y <= y_max:
-                return s
-        return None
+        """The highest surface that holds the point (x, y), if any: a plate or a microwave standing
+        on a table holds the points of its top, not the table beneath it."""
+        holding = [s for s in self.surfaces if s.box[0] <= x <= s.box[1] and s.box[2] <= y <= s.box[3]]
+        return max(holding, key=lambda s: s.height, default=None)
 
     def surface_beneath(self, obj: str, x: float, y: float) -> Surface:
-        """The surface under the point (x, y) where `obj` stands (the first that holds the point;
+        """The surface under the point (x, y) where `obj` stands (the highest that holds the point;
         the object's own surface when none does)."""
         return self.surface_at(x, y) or self.surface(self.obj(obj).surface)
 
