@@ -4,18 +4,9 @@
 # rearrangement, sink_stove, two_tables, separate, ...) against its number of objects.
 #   tampbench sweep configs/published.yaml -j 2
 #   tampbench report results/published
-# One planner seed, the task planner below: docs/benchmarks.md says why it and how fd-lama-first did
-# (66/100 each in one sweep at 3a10b58; lapkt-bfws solves one more of the issue's ten problems;
-# 68/100 with lapkt-bfws since the base motions' clearance fix, b4d1934; 71/100 at 7e3ba9b;
-# 75/100 at fd65c9d, straight legs as straight lines of the tool; 75/100 at b7959c2; 75/100 at
-# 328d6a5, base draws clear of the fixed bodies; 75/100 at 022c3da, base draws only where the base
-# can drive, those behind a narrow passage last; 76/100 at 372e461, a put-down to come kept clear,
-# counted from that sweep and the 26 files the change can reach, re-run; organize, solved there at
-# 118.7 s and out of time in a rerun, not counted; 72253fc swept whole: 77 with organize at
-# 116.2 s; c3bb59c, the hand's ways on the table under each object: 76, organize out of time;
-# b9be5a3 swept whole: 77, nonmonotonic_4_4 at 109.4 s, solved in 2 of that code's 4 runs;
-# bfws-then-lama swept whole at 780ccae: 76, table gained and bury lost; deb21f6, a failed
-# grasp's side facing every second base draw: 76, organize gained, bury and nonmonotonic_4_4 lost).
+# One planner seed, the task planner below (lapkt-bfws): 77/100 at a5f5a45, one sweep. Every sweep
+# since the first (66/100 at 3a10b58 with each of lapkt-bfws and fd-lama-first), and the portfolio
+# bfws-then-lama (as many solved, not the same files): docs/benchmarks.md.
 sweep: published
 problems:
   - file: ../problems/published/blocked.yaml
