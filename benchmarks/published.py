@@ -1,7 +1,7 @@
 """Benchmark: the published pybullet-planning corpus (problems/published/, tabletop-v0), per family.
 
     python benchmarks/published.py [--families distract,move_several] [--time-limit 120] [--jobs 1]
-        [--task-planners lapkt-bfws,fd-lama-first]
+        [--task-planners bfws-then-lama,lapkt-bfws]
 
 Runs every converted problem of the chosen families once (instance seed 0, planner seed 0; each run
 in its own process, as `tampbench sweep` does) and prints each run, then one row per family:
@@ -55,7 +55,11 @@ def main() -> None:
     parser.add_argument("--files", default="", help="comma-separated file names (default: all)")
     parser.add_argument("--time-limit", type=float, default=120.0, help="seconds per run")
     parser.add_argument("--jobs", type=int, default=1, help="runs at once (1 for clean timings)")
-    parser.add_argument("--task-planners", default="lapkt-bfws", help="comma-separated: an A/B in one sweep")
+    parser.add_argument(
+        "--task-planners",
+        default="bfws-then-lama",
+        help="comma-separated: an A/B in one sweep (default: the config's)",
+    )
     parser.add_argument("--motion-planner", default="ompl-rrtconnect", help="see `tampbench list`")
     parser.add_argument("--label", default="published", help="the experiment's name (an A/B's side)")
     parser.add_argument("--output", type=Path, default=ROOT / "benchmarks" / "results", help="results root")

@@ -4,9 +4,10 @@
 # rearrangement, sink_stove, two_tables, separate, ...) against its number of objects.
 #   tampbench sweep configs/published.yaml -j 2
 #   tampbench report results/published
-# One planner seed, the task planner below (lapkt-bfws): 77/100 at a5f5a45, one sweep. Every sweep
-# since the first (66/100 at 3a10b58 with each of lapkt-bfws and fd-lama-first), and the portfolio
-# bfws-then-lama (as many solved, not the same files): docs/benchmarks.md.
+# One planner seed, the task planner below: bfws-then-lama (LAPKT's 1-BFWS, then Fast Downward's
+# lama-first where it gives up), 80/100 at a5f5a45 against lapkt-bfws's 77 in the same hour, side by
+# side. Every sweep since the first (66/100 at 3a10b58 with each of lapkt-bfws and fd-lama-first):
+# docs/benchmarks.md.
 sweep: published
 problems:
   - file: ../problems/published/blocked.yaml
@@ -109,7 +110,7 @@ problems:
   - file: ../problems/published/two_tables_3.yaml
   - file: ../problems/published/two_tables_4.yaml
   - file: ../problems/published/walls.yaml
-task_planners: [lapkt-bfws]
+task_planners: [bfws-then-lama]
 motion_planners: [ompl-rrtconnect]
 instance_seeds: [0]                # each file is one fixed scene; the seed seeds the pose generators
 planner_seeds: [0]
