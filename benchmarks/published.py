@@ -58,7 +58,7 @@ def main() -> None:
     parser.add_argument(
         "--task-planners",
         default="bfws-then-lama",
-        help="comma-separated: an A/B in one sweep (default: the config's)",
+        help="comma-separated: an A/B in one sweep (configs/published.yaml runs bfws-then-lama too)",
     )
     parser.add_argument("--motion-planner", default="ompl-rrtconnect", help="see `tampbench list`")
     parser.add_argument("--label", default="published", help="the experiment's name (an A/B's side)")

@@ -191,9 +191,7 @@ def _read_goal(
         problem = numbers(3)(pose)
         if problem:
             raise g.error("poses", f"`{obj}`: {problem}")
-        if not any(
-            s.box[0] <= pose[0] <= s.box[1] and s.box[2] <= pose[1] <= s.box[3] for s in surfaces.values()
-        ):
+        if not any(s.holds(pose[0], pose[1]) for s in surfaces.values()):
             raise g.error("poses", f"`{obj}`: ({pose[0]}, {pose[1]}) lies on no surface")
         poses.append((str(obj), float(pose[0]), float(pose[1]), float(pose[2])))
     holding: tuple[str, ...] = ()

@@ -47,6 +47,11 @@ class Surface:
             self.center[1] + self.size[1] / 2,
         )
 
+    def holds(self, x: float, y: float) -> bool:
+        """The point (x, y) lies on this surface's top (edges included)."""
+        x_min, x_max, y_min, y_max = self.box
+        return x_min <= x <= x_max and y_min <= y <= y_max
+
 
 @dataclass(frozen=True)
 class Region:
@@ -268,8 +273,7 @@ class TabletopInstance(CylinderObjects):
     def surface_at(self, x: float, y: float) -> Surface | None:
         """The highest surface that holds the point (x, y), if any: a plate or a microwave standing
         on a table holds the points of its top, not the table beneath it."""
-        holding = [s for s in self.surfaces if s.box[0] <= x <= s.box[1] and s.box[2] <= y <= s.box[3]]
-        return max(holding, key=lambda s: s.height, default=None)
+        return max((s for s in self.surfaces if s.holds(x, y)), key=lambda s: s.height, default=None)
 
     def surface_beneath(self, obj: str, x: float, y: float) -> Surface:
         """The surface under the point (x, y) where `obj` stands (the highest that holds the point;
