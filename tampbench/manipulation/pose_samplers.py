@@ -81,6 +81,10 @@ class PoseSamplers(PutdownLocations, StraightLegs):
                     bindings[loc] = focus_xy
                     focus = self.resting_point(placing, focus_xy)
                 facing = None
+                if placing is not None:  # where fixed bodies leave the hand a few ways in: along one
+                    room = self.hand_room.approaches(focus, self.scene.instance.obj(placing).radius)
+                    if 0 < len(room) < len(self.hand_room.directions):
+                        facing = room[int(rng.integers(len(room)))]
                 if failed is not None and draw % 2 == 0:
                     # every second draw: the arm behind the failed grasp, so that it reaches it again
                     # (by draw, not by proposal: where no base stands behind it the others still come)

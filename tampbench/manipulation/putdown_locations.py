@@ -33,7 +33,8 @@ class PutdownLocations(SceneToolkit):
         """A put-down location for `obj` on the table (within `location_boxes[loc]` when the
         location has a box of its own, a goal region, however far from the base; else within
         `location_box(obj)` near the base), clear of the objects resting there now and
-        of the approaches `keep_clear` (segments the hand will sweep later): of 20 draws, the one
+        of the approaches `keep_clear` (segments the hand will sweep later) and with room for the hand
+        between the fixed bodies (`hand_room`): of 20 draws, the one
         reaching into the fewest goal places of other objects (`location_boxes`: a goal region
         where the goal's object would meet it), then in the fewest ways the hand may come at the
         points `avoid` (objects still to be picked, the goal's: `expected_approaches`, to the
@@ -101,8 +102,11 @@ class PutdownLocations(SceneToolkit):
                 continue
             out = -sum(_box_distance((x, y), place[:4]) < place[4] for place in places)
             clear = -sum(segment_distance((x, y), a, b) < me.radius + APPROACH_HALF_WIDTH for a, b in ways)
-            if best is None or (out, clear, gap) > best[:3]:
-                best = (out, clear, gap, (round(x, 4), round(y, 4)))
+            if best is not None and (out, clear, gap) <= best[:3]:
+                continue
+            if not self.hand_room.approaches(self.resting_point(obj, (x, y)), me.radius):
+                continue  # fixed bodies leave the hand no way in (`hand_room`)
+            best = (out, clear, gap, (round(x, 4), round(y, 4)))
         return None if best is None else best[3]
 
     def _goal_places(self, obj: str) -> list[tuple[float, float, float, float, float]]:

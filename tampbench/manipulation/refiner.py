@@ -28,6 +28,7 @@ from tampbench.interface.refinement import Candidate, StepFailure, StepSuccess
 from tampbench.manipulation.action_names import MOVE, PICK, PUTDOWN
 from tampbench.manipulation.blocker_search import BlockerSearch
 from tampbench.manipulation.failure_facts import grasp_obstructions, putdown_obstructions
+from tampbench.manipulation.hand_room import HandRoom
 from tampbench.manipulation.pose_references import (
     INIT_BASE,
     grasp_ref,
@@ -179,6 +180,7 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
         self.putdown_facts = putdown_facts or putdown_obstructions
         moving = set(self.scene_parts(self.initial_state())) | set(scene.checker.articulated)
         self.base_footprint = BaseFootprint(scene.world, scene.robot.geometry, skip=moving)
+        self.hand_room = HandRoom(self.base_footprint.prisms)
         self.reachable_floor = ReachableFloor(
             self.base_footprint.prisms,
             scene.robot.geometry,

@@ -11,6 +11,7 @@ from typing import Any
 import numpy as np
 
 from tampbench.manipulation import grasps
+from tampbench.manipulation.hand_room import HandRoom
 from tampbench.manipulation.refinement_data import Box, Point, RefinerCounters, RefinerSettings
 from tampbench.manipulation.state import ManipulationState
 from tampbench.manipulation.table import BASE_HALF_LENGTH, BASE_MARGIN, Scene
@@ -58,6 +59,7 @@ class SceneToolkit:
     reserved: tuple[tuple[float, float], ...]
     base_redraws: int
     base_footprint: BaseFootprint
+    hand_room: HandRoom
     reachable_floor: ReachableFloor
 
     def load(self, state: ManipulationState, held: Sequence[Attachment] | None = None) -> None:

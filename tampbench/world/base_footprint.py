@@ -108,6 +108,15 @@ def _box_circle(a: Prism, ax: float, ay: float, ac: float, as_: float, b: Prism)
     return math.hypot(gap_u, gap_v) < b.half_x - OVERLAP
 
 
+def box_meets(a: Prism, ax: float, ay: float, ac: float, as_: float, b: Prism) -> bool:
+    """The box `a`, its centre at (ax, ay) and its first axis at (ac, as_), overlaps the upright
+    `b` in the plane by more than OVERLAP (the height is the caller's test)."""
+    if math.hypot(b.x - ax, b.y - ay) >= a.reach + b.reach:
+        return False
+    test = _box_box if b.kind == "box" else _box_circle
+    return test(a, ax, ay, ac, as_, b)
+
+
 class BaseFootprint:
     """Refuses base poses at which the base or the torso stands inside a fixed upright body of
     `world` (made there as boxes or cylinders), skipping the bodies named in `skip` and the
@@ -126,11 +135,7 @@ class BaseFootprint:
         c, s = math.cos(yaw), math.sin(yaw)
         for part, prisms in self._parts:
             px, py = x + c * part.x - s * part.y, y + s * part.x + c * part.y
-            for prism in prisms:
-                if math.hypot(prism.x - px, prism.y - py) >= part.reach + prism.reach:
-                    continue
-                test = _box_box if prism.kind == "box" else _box_circle
-                if test(part, px, py, c, s, prism):
-                    self.refused += 1
-                    return True
+            if any(box_meets(part, px, py, c, s, prism) for prism in prisms):
+                self.refused += 1
+                return True
         return False

@@ -118,18 +118,24 @@ def make_refiner(
     def placement_yaws(obj: str, loc: str) -> Sequence[float]:
         return instance.goal_yaws(obj) if refs.get(obj) == loc else ()
 
+    # every goal place, fixed or drawn in a region: a region's stays where it was drawn until its
+    # object is picked up from it again (`PoseSamplers._bound_location`), so what stands there is in
+    # the way of the same put-downs and grasps while it stands there
+    goal_places = {name: goal_ref(name) for name, _ in instance.goal.placed_in_regions} | refs
+
     def at_goal(obj: str, pose: Pose) -> bool:
         (x, y, _), q = pose
-        return instance.at_goal_pose(obj, x, y, upright_yaw(q))
+        yaw = upright_yaw(q)
+        return instance.at_goal_pose(obj, x, y, yaw) or instance.in_goal(obj, x, y, yaw)
 
     def pick_facts(
         action: GroundAction, blockers: set[str], state: ManipulationState, data: Any
     ) -> list[Atom]:
-        standing = goal_place_grasp_obstructions(refs, at_goal, state, blockers, action.args[3])
+        standing = goal_place_grasp_obstructions(goal_places, at_goal, state, blockers, action.args[3])
         return grasp_obstructions(action, blockers, state, data) + standing
 
     def putdown_facts(state: ManipulationState, blockers: set[str], loc: str) -> list[Atom]:
-        standing = goal_place_obstructions(refs, at_goal, state, blockers, loc)
+        standing = goal_place_obstructions(goal_places, at_goal, state, blockers, loc)
         return putdown_obstructions(state, blockers, loc) + standing
 
     bindings: dict[str, object] = {**starts}
