@@ -10,12 +10,19 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
-from tampbench.manipulation.approaches import APPROACH_HALF_WIDTH
 from tampbench.world.base_footprint import Prism, box_meets, overlap_in_height
 
 DIRECTIONS = 16  # approaches tried, evenly spaced
-SWEEP = 0.30  # metres behind the object's side that the hand and the wrist sweep
+# the strip behind the object's side that the hand, the wrist and the forearm sweep: metres along
+# the approach and either side of it (half the Panda hand's 0.204 m across its fingers). Measured
+# on 8 published scenes with fixed bodies on their tables (the nominal grasp of 3,200 draws checked
+# by pybullet): 291 of 295 approaches refused met a fixed body. A strip of the hand 8 cm long and
+# a forearm 12 cm wide behind it refused 285 of which 4 were free: no better.
+SWEEP = 0.30
+HALF_WIDTH = 0.10
 HAND_HEIGHT = 0.05  # metres above the object's middle the hand spans (its fingers close there)
+
+Point = tuple[float, float, float]  # an object's middle (x, y, z)
 
 
 class HandRoom:
@@ -25,34 +32,37 @@ class HandRoom:
         self.prisms = list(prisms)
         turns = (i * math.tau / DIRECTIONS for i in range(DIRECTIONS))
         self.directions = tuple(math.remainder(turn, math.tau) for turn in turns)
-        half = SWEEP / 2
-        reach = math.hypot(half, APPROACH_HALF_WIDTH)
-        # the strip behind an object along each approach, centred on the origin (its height: the band's)
-        self._strips = [
-            Prism("box", 0.0, 0.0, math.cos(d), math.sin(d), half, APPROACH_HALF_WIDTH, 0.0, 0.0, reach)
-            for d in self.directions
-        ]
 
-    def approaches(self, point: tuple[float, float, float], radius: float) -> tuple[float, ...]:
-        """The directions (rad, of DIRECTIONS) a hand may come along to an object of `radius`
-        whose middle is at `point`: the strip SWEEP long and the hand wide behind the object, from
-        its middle to HAND_HEIGHT above, meets no fixed prism. All of them where none stands near."""
+    def approaches(self, point: Point, radius: float) -> tuple[float, ...]:
+        """The directions (of DIRECTIONS, rad) a hand may come along to an object of `radius`
+        whose middle is at `point` (`blocked` along none of them); all where no fixed body is near."""
+        prisms = self._near(point, radius)
+        if not prisms:
+            return self.directions
+        return tuple(d for d in self.directions if not _meets(prisms, point, radius, d))
+
+    def blocked(self, point: Point, radius: float, direction: float) -> bool:
+        """A fixed body stands in the strip SWEEP long and the hand wide behind an object of
+        `radius` at `point` along `direction`, from the object's middle to HAND_HEIGHT above:
+        the hand coming along `direction` meets it."""
+        return _meets(self._near(point, radius), point, radius, direction)
+
+    def _near(self, point: Point, radius: float) -> list[Prism]:
+        """The prisms within a strip's reach of `point` that share the hand's height there."""
         x, y, z = point
         band = Prism("box", x, y, 1.0, 0.0, 0.0, 0.0, z, z + HAND_HEIGHT, 0.0)
-        near = radius + SWEEP + APPROACH_HALF_WIDTH
-        prisms = [
+        near = radius + SWEEP + HALF_WIDTH
+        return [
             prism
             for prism in self.prisms
             if overlap_in_height(band, prism) and math.hypot(prism.x - x, prism.y - y) < near + prism.reach
         ]
-        if not prisms:
-            return self.directions
-        back = radius + SWEEP / 2
-        return tuple(
-            direction
-            for direction, strip in zip(self.directions, self._strips, strict=True)
-            if not any(
-                box_meets(strip, x - back * strip.cos, y - back * strip.sin, strip.cos, strip.sin, prism)
-                for prism in prisms
-            )
-        )
+
+
+def _meets(prisms: Sequence[Prism], point: Point, radius: float, direction: float) -> bool:
+    """The strip behind `point` along `direction` overlaps one of `prisms` in the plane."""
+    c, s = math.cos(direction), math.sin(direction)
+    half = SWEEP / 2
+    strip = Prism("box", 0.0, 0.0, c, s, half, HALF_WIDTH, 0.0, 0.0, math.hypot(half, HALF_WIDTH))
+    x, y = point[0] - (radius + half) * c, point[1] - (radius + half) * s
+    return any(box_meets(strip, x, y, c, s, prism) for prism in prisms)

@@ -120,3 +120,16 @@ def test_a_goal_region_taken_by_another_object_teaches_what_stands_there(tmp_pat
     facts = [f for it in trace["iterations"] for u in it.get("updates", []) for f in u["facts"]]
     assert "(pdobstructs green_box gl_blue_box)" in facts, facts
     assert record.objects_picked == 2  # type: ignore[attr-defined]
+
+
+def test_two_blocks_in_a_bay_between_walls_trade_places(tmp_path: Path) -> None:
+    """invert.yaml: obja stands at the back of a 31 cm bay between two walls, objb in front of it,
+    and their goals are each other's halves. The 20 cm hand fits the bay along its axis only, so
+    objb's place at the back is drawn there, among what stands there (`hand_room`); the put-down
+    fails on obja; once obja stands at its goal in front, the put-down fails on it again and that
+    is learnt of obja's goal place (`loc-obstructs`), so the plan puts objb at the back first."""
+    data = yaml.safe_load((ROOT / "problems" / "published" / "invert.yaml").read_text(encoding="utf-8"))
+    record, trace = run_scene(tmp_path, "invert", data)
+    assert record.outcome == "solved" and record.solved, record.reason
+    facts = [f for it in trace["iterations"] for u in it.get("updates", []) for f in u["facts"]]
+    assert "(pdobstructs obja gl_objb)" in facts and "(loc-obstructs gl_obja gl_objb)" in facts, facts
