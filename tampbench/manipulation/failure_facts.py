@@ -33,9 +33,10 @@ def goal_place_obstructions(
     loc: str,
 ) -> list[Atom]:
     """`(loc-obstructs gl_b loc)` for each blocker b standing at its goal place (`at_goal(b, pose)`;
-    `goals`: each object's goal place reference), when `loc` is a fixed goal place too (a drawn
-    put-down location is drawn again later: a fact about it would not stay true). Goes with the
-    goal-places model (`manipulation/goal_places_model.py`)."""
+    `goals`: each object's goal place reference), when `loc` is a goal place too: fixed, or drawn in
+    a goal region, where it stays until its object is picked up from it again (an ordinary put-down
+    location is drawn again later: a fact about it would not stay true). Goes with the goal-places
+    model (`manipulation/goal_places_model.py`)."""
     if loc not in goals.values():
         return []
     return [("loc-obstructs", goals[b], loc) for b in at_goal_places(goals, at_goal, state, blockers)]

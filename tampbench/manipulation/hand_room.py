@@ -3,7 +3,8 @@ fingers), its wrist and its forearm in along the approach, level with the object
 standing there at that height (the walls of a bay on a table, a post, an oven) leave a location
 room along a few approaches or along none: a put-down there needs its base behind one of the
 few, and one with none cannot be reached at all. Arithmetic on the upright prisms of the fixed
-bodies (`base_footprint`), never a claim that an approach is free: that is the full check's."""
+bodies (`base_footprint`). A refusal is an estimate (how good: below); an approach it lets through
+is never called free: that is the full check's."""
 
 from __future__ import annotations
 

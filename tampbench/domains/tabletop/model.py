@@ -1,10 +1,11 @@
 """The tabletop's task model: the pick-and-place model with goal places
 (`manipulation/goal_places_model.py`), where an object's goal place `gl_<o>` is any location in
 its goal region (drawn there by the pose generator) or its goal pose (fixed; an object standing at
-another's goal pose and in the way of putting it there teaches `loc-obstructs`, so that it stays
-away until that place is filled: the non-monotonic case), and goals of holding: an object, or any
-object of a class (`(class-held c)`, added by picking a member, gone with any put-down: true at the
-end only if a member was picked after the last put-down, so it is still held); any object of a class
+its goal place of either kind and in the way of putting another at its own teaches `loc-obstructs`,
+so that it stays away until that place is filled: the non-monotonic case), and goals of
+holding: an object, or any object of a class (`(class-held c)`, added by picking a member, gone
+with any put-down: true at the end only if a member was picked after the last put-down, so it is
+still held); any object of a class
 in a region (`(class-in c)`: each member has a goal place there, `(fills gl_<o> c)`; putting a member
 down at its goal place adds it, picking a member up deletes it), and the base at a
 pose (`base_goal`, bound from the start) or back at `base_init`; and, in a kitchen, objects
