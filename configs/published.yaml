@@ -112,8 +112,8 @@ problems:
   - file: ../problems/published/walls.yaml
 task_planners: [bfws-then-lama]
 motion_planners: [ompl-rrtconnect]
-instance_seeds: [0]                # each file is one fixed scene; the seed seeds the pose generators
-planner_seeds: [0]
+instance_seeds: [0]                # each file is one fixed scene: every instance seed gives it
+planner_seeds: [0]                 # these seed the pose generators (panel: solved at 2 of seeds 0-3)
 limits:
   time_s: 120
   memory_mb: 4096

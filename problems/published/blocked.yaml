@@ -78,4 +78,4 @@ objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x,
 goal:
   regions:
     green_box: green_goal
-seeds: [0]  # the scene is fixed: a seed seeds the pose generators
+seeds: [0]  # the scene is fixed: every seed gives the same one (a run's planner seed seeds the pose generators)

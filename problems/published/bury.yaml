@@ -107,4 +107,4 @@ goal:
   regions:
     obja: back
     obja2: front
-seeds: [0]  # the scene is fixed: a seed seeds the pose generators
+seeds: [0]  # the scene is fixed: every seed gives the same one (a run's planner seed seeds the pose generators)

@@ -103,4 +103,4 @@ goal:
     objc1: bin1
     objc2: bin2
   cleaned: [obja1, objb1, objc1]  # put down on a sink
-seeds: [0]  # the scene is fixed: a seed seeds the pose generators
+seeds: [0]  # the scene is fixed: every seed gives the same one (a run's planner seed seeds the pose generators)

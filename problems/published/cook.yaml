@@ -99,4 +99,4 @@ goal:
     objb2: plate
   cleaned: [obja1, objb1]  # put down on a sink
   cooked: [obja2, objb2]  # put down on a stove once cleaned
-seeds: [0]  # the scene is fixed: a seed seeds the pose generators
+seeds: [0]  # the scene is fixed: every seed gives the same one (a run's planner seed seeds the pose generators)

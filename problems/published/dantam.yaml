@@ -47,4 +47,4 @@ goal:
     block1-2: [0.0, 0.14, 0.0]
     block2-0: [0.14, -0.14, 0.0]
     block2-1: [0.14, 0.0, 0.0]
-seeds: [0]  # the scene is fixed: a seed seeds the pose generators
+seeds: [0]  # the scene is fixed: every seed gives the same one (a run's planner seed seeds the pose generators)

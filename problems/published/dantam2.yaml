@@ -40,4 +40,4 @@ goal:
   regions: {}
   poses:  # the object's centre x, y and its yaw at the end (m, m, rad)
     goal0-0: [0.0, 0.0, 0.0]
-seeds: [0]  # the scene is fixed: a seed seeds the pose generators
+seeds: [0]  # the scene is fixed: every seed gives the same one (a run's planner seed seeds the pose generators)

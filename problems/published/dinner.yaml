@@ -110,4 +110,4 @@ goal:
     pink4: [-1.2, 1.8, 0.0]  # where it starts
   cleaned: [blue1, blue2, cyan2]  # put down on a sink
   cooked: [green1, green2]  # put down on a stove once cleaned
-seeds: [0]  # the scene is fixed: a seed seeds the pose generators
+seeds: [0]  # the scene is fixed: every seed gives the same one (a run's planner seed seeds the pose generators)

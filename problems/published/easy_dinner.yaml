@@ -92,4 +92,4 @@ goal:
     green1: plate1
   cleaned: [cyan2]  # put down on a sink
   cooked: [green1]  # put down on a stove once cleaned
-seeds: [0]  # the scene is fixed: a seed seeds the pose generators
+seeds: [0]  # the scene is fixed: every seed gives the same one (a run's planner seed seeds the pose generators)

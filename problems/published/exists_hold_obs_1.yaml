@@ -72,4 +72,4 @@ goal:
   regions: {}
   holding: {class: green, objects: [green1, green2, green3]}  # any one of them
   config: initial  # the base back where it started
-seeds: [0]  # the scene is fixed: a seed seeds the pose generators
+seeds: [0]  # the scene is fixed: every seed gives the same one (a run's planner seed seeds the pose generators)

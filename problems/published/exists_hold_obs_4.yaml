@@ -81,4 +81,4 @@ goal:
   regions: {}
   holding: {class: green, objects: [green1, green2, green3, green4, green5, green6]}  # any one of them
   config: initial  # the base back where it started
-seeds: [0]  # the scene is fixed: a seed seeds the pose generators
+seeds: [0]  # the scene is fixed: every seed gives the same one (a run's planner seed seeds the pose generators)

@@ -75,4 +75,4 @@ objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x,
 goal:
   regions: {}
   holding: {class: blue, objects: [blue1-1, blue1-2, blue1-3, blue2-1, blue2-2, blue2-3, blue3-1, blue3-2, blue3-3, blue4-1, blue4-2, blue4-3]}  # any one of them
-seeds: [0]  # the scene is fixed: a seed seeds the pose generators
+seeds: [0]  # the scene is fixed: every seed gives the same one (a run's planner seed seeds the pose generators)

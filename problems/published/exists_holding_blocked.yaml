@@ -57,4 +57,4 @@ objects:  # movable, on a surface: box [half x, y, z] or cylinder [r, h]; at [x,
 goal:
   regions: {}
   holding: {class: green, objects: [green1, green2]}  # any one of them
-seeds: [0]  # the scene is fixed: a seed seeds the pose generators
+seeds: [0]  # the scene is fixed: every seed gives the same one (a run's planner seed seeds the pose generators)

@@ -69,4 +69,4 @@ goal:
   regions: {}
   class_regions:  # any one object of the class in the region
     blue: {region: blue_goal, objects: [blue1-1, blue2-1, blue3-1, blue4-1]}
-seeds: [0]  # the scene is fixed: a seed seeds the pose generators
+seeds: [0]  # the scene is fixed: every seed gives the same one (a run's planner seed seeds the pose generators)

@@ -65,4 +65,4 @@ goal:
     green: green_goal
   cleaned: [blue]  # put down on a sink
   cooked: [green]  # put down on a stove once cleaned
-seeds: [0]  # the scene is fixed: a seed seeds the pose generators
+seeds: [0]  # the scene is fixed: every seed gives the same one (a run's planner seed seeds the pose generators)

@@ -71,4 +71,4 @@ goal:
   poses:  # the object's centre x, y and its yaw at the end (m, m, rad)
     blue: [1.5, 0.25, 0.0]  # where it starts
     green: [1.55, -0.25, 1.5708]
-seeds: [0]  # the scene is fixed: a seed seeds the pose generators
+seeds: [0]  # the scene is fixed: every seed gives the same one (a run's planner seed seeds the pose generators)

@@ -91,4 +91,4 @@ goal:
     cyan3: [0.5625, -1.55, 1.5708]  # where it starts
     green0: [-0.5625, -1.65, -1.5708]
     green1: [-0.1875, -1.65, -1.5708]
-seeds: [0]  # the scene is fixed: a seed seeds the pose generators
+seeds: [0]  # the scene is fixed: every seed gives the same one (a run's planner seed seeds the pose generators)

@@ -149,4 +149,4 @@ goal:
     objc1: bin1
     objc2: bin2
     objc3: bin3
-seeds: [0]  # the scene is fixed: a seed seeds the pose generators
+seeds: [0]  # the scene is fixed: every seed gives the same one (a run's planner seed seeds the pose generators)

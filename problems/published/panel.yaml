@@ -89,4 +89,4 @@ goal:
   regions:
     obja: middle
     obje: middle
-seeds: [0]  # the scene is fixed: a seed seeds the pose generators
+seeds: [0]  # the scene is fixed: every seed gives the same one (a run's planner seed seeds the pose generators)

@@ -51,4 +51,4 @@ goal:
     block1-2: [0.12, 0.0, 0.0]
     block1-3: [0.12, 0.16, 0.0]
     block1-4: [0.12, 0.32, 0.0]
-seeds: [0]  # the scene is fixed: a seed seeds the pose generators
+seeds: [0]  # the scene is fixed: every seed gives the same one (a run's planner seed seeds the pose generators)

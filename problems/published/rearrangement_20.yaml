@@ -71,4 +71,4 @@ goal:
     block1-7: [0.12, 0.4, 0.0]
     block1-8: [0.12, 0.56, 0.0]
     block1-9: [0.12, 0.72, 0.0]
-seeds: [0]  # the scene is fixed: a seed seeds the pose generators
+seeds: [0]  # the scene is fixed: every seed gives the same one (a run's planner seed seeds the pose generators)

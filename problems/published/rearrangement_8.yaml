@@ -47,4 +47,4 @@ goal:
     block1-1: [0.12, -0.08, 0.0]
     block1-2: [0.12, 0.08, 0.0]
     block1-3: [0.12, 0.24, 0.0]
-seeds: [0]  # the scene is fixed: a seed seeds the pose generators
+seeds: [0]  # the scene is fixed: every seed gives the same one (a run's planner seed seeds the pose generators)

@@ -84,4 +84,4 @@ goal:
   poses:  # the object's centre x, y and its yaw at the end (m, m, rad)
     blue: [1.75, 0.25, 0.0]  # where `green` starts
     green: [0.25, -1.75, 0.0]  # where `blue` starts
-seeds: [0]  # the scene is fixed: a seed seeds the pose generators
+seeds: [0]  # the scene is fixed: every seed gives the same one (a run's planner seed seeds the pose generators)

@@ -74,4 +74,4 @@ goal:
     blue2: table3
     green1: table1
     green2: table1
-seeds: [0]  # the scene is fixed: a seed seeds the pose generators
+seeds: [0]  # the scene is fixed: every seed gives the same one (a run's planner seed seeds the pose generators)

@@ -86,4 +86,4 @@ goal:
     green2: table1
     green3: table1
     green4: table1
-seeds: [0]  # the scene is fixed: a seed seeds the pose generators
+seeds: [0]  # the scene is fixed: every seed gives the same one (a run's planner seed seeds the pose generators)

@@ -98,4 +98,4 @@ goal:
     green4: table1
     green5: table1
     green6: table1
-seeds: [0]  # the scene is fixed: a seed seeds the pose generators
+seeds: [0]  # the scene is fixed: every seed gives the same one (a run's planner seed seeds the pose generators)

@@ -104,4 +104,4 @@ goal:
     green5: table1
     green6: table1
     green7: table1
-seeds: [0]  # the scene is fixed: a seed seeds the pose generators
+seeds: [0]  # the scene is fixed: every seed gives the same one (a run's planner seed seeds the pose generators)

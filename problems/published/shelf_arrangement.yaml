@@ -47,4 +47,4 @@ goal:
     block1-1: [1.86, -0.11, 0.0]
     block1-2: [1.86, 0.11, 0.0]
     block1-3: [1.86, 0.33, 0.0]
-seeds: [0]  # the scene is fixed: a seed seeds the pose generators
+seeds: [0]  # the scene is fixed: every seed gives the same one (a run's planner seed seeds the pose generators)

@@ -77,4 +77,4 @@ goal:
   regions:
     blue_box: blue_goal
     green_box: green_goal
-seeds: [0]  # the scene is fixed: a seed seeds the pose generators
+seeds: [0]  # the scene is fixed: every seed gives the same one (a run's planner seed seeds the pose generators)

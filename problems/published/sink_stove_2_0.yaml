@@ -53,4 +53,4 @@ goal:
     green0: [-2.04613, 0.65671, 1.08997]  # where it starts
   cleaned: [blue0]  # put down on a sink
   cooked: [green0]  # put down on a stove once cleaned
-seeds: [0]  # the scene is fixed: a seed seeds the pose generators
+seeds: [0]  # the scene is fixed: every seed gives the same one (a run's planner seed seeds the pose generators)

@@ -89,4 +89,4 @@ goal:
     green0: [-1.76183, -0.55219, -3.03885]  # where it starts
   cleaned: [blue0]  # put down on a sink
   cooked: [green0]  # put down on a stove once cleaned
-seeds: [0]  # the scene is fixed: a seed seeds the pose generators
+seeds: [0]  # the scene is fixed: every seed gives the same one (a run's planner seed seeds the pose generators)

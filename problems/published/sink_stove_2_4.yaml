@@ -65,4 +65,4 @@ goal:
     green0: [-1.87841, -0.15395, 2.07663]  # where it starts
   cleaned: [blue0]  # put down on a sink
   cooked: [green0]  # put down on a stove once cleaned
-seeds: [0]  # the scene is fixed: a seed seeds the pose generators
+seeds: [0]  # the scene is fixed: every seed gives the same one (a run's planner seed seeds the pose generators)

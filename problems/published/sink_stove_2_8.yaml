@@ -77,4 +77,4 @@ goal:
     green0: [-1.89079, 0.5786, 2.59003]  # where it starts
   cleaned: [blue0]  # put down on a sink
   cooked: [green0]  # put down on a stove once cleaned
-seeds: [0]  # the scene is fixed: a seed seeds the pose generators
+seeds: [0]  # the scene is fixed: every seed gives the same one (a run's planner seed seeds the pose generators)

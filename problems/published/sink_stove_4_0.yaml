@@ -61,4 +61,4 @@ goal:
     green1: [-1.99884, -0.16658, -3.10207]  # where it starts
   cleaned: [blue0, blue1]  # put down on a sink
   cooked: [green0, green1]  # put down on a stove once cleaned
-seeds: [0]  # the scene is fixed: a seed seeds the pose generators
+seeds: [0]  # the scene is fixed: every seed gives the same one (a run's planner seed seeds the pose generators)

@@ -95,4 +95,4 @@ goal:
     objc: left
     obje: top
     objg: bottom_right
-seeds: [0]  # the scene is fixed: a seed seeds the pose generators
+seeds: [0]  # the scene is fixed: every seed gives the same one (a run's planner seed seeds the pose generators)

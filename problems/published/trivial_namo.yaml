@@ -35,4 +35,4 @@ objects: {}
 goal:
   regions: {}
   config: [1.5, 0.0, 3.14159]  # base x, y, yaw
-seeds: [0]  # the scene is fixed: a seed seeds the pose generators
+seeds: [0]  # the scene is fixed: every seed gives the same one (a run's planner seed seeds the pose generators)

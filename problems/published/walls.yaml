@@ -102,4 +102,4 @@ goal:
   regions:
     objtarget: bottom_left
     objtarget2: top_right
-seeds: [0]  # the scene is fixed: a seed seeds the pose generators
+seeds: [0]  # the scene is fixed: every seed gives the same one (a run's planner seed seeds the pose generators)

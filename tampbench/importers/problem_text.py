@@ -139,7 +139,10 @@ def problem_text(problem: ImportedProblem) -> str:
             lines.append(f"  holding: {{class: {kind}, objects: {num_list(members)}}}  # any one of them")
     if base_goal is not None:
         lines.append(f"  config: {base_goal}")
-    lines.append("seeds: [0]  # the scene is fixed: a seed seeds the pose generators")
+    lines.append(
+        "seeds: [0]  # the scene is fixed: every seed gives the same one"
+        " (a run's planner seed seeds the pose generators)"
+    )
     return "\n".join(lines) + "\n"
 
 

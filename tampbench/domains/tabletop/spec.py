@@ -5,7 +5,8 @@ A problem is a fixed scene: surfaces (table tops, sinks, stoves; axis-aligned, a
 regions on them, fixed obstacles (boxes and cylinders), movable boxes and cylinders standing on
 the surfaces at any yaw, and goals: objects on a region or a surface, at a pose, cleaned, cooked;
 an object (or any object of a class) held; the base at its start or at a pose. An instance is the
-scene with a seed (which seeds the pose generators only).
+scene with the seed asked for: every seed gives the same scene (a run's planner seed seeds the pose
+generators).
 """
 
 from __future__ import annotations
