@@ -125,8 +125,7 @@ def make_refiner(
 
     def at_goal(obj: str, pose: Pose) -> bool:
         (x, y, _), q = pose
-        yaw = upright_yaw(q)
-        return instance.at_goal_pose(obj, x, y, yaw) or instance.in_goal(obj, x, y, yaw)
+        return instance.at_goal_place(obj, x, y, upright_yaw(q))
 
     def pick_facts(
         action: GroundAction, blockers: set[str], state: ManipulationState, data: Any

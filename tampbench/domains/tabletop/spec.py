@@ -246,9 +246,13 @@ class TabletopInstance(CylinderObjects):
         box = self.goal_place(obj)
         return box is not None and self.obj(obj).fits(box, x, y, yaw)
 
+    def at_goal_place(self, obj: str, x: float, y: float, yaw: float) -> bool:
+        """`obj` at (x, y, yaw) stands at its goal place: in its goal region, or at its goal pose."""
+        return self.in_goal(obj, x, y, yaw) or self.at_goal_pose(obj, x, y, yaw)
+
     def starts_in_goal(self, obj: str) -> bool:
         o = self.obj(obj)
-        return self.in_goal(obj, o.x, o.y, o.yaw) or self.at_goal_pose(obj, o.x, o.y, o.yaw)
+        return self.at_goal_place(obj, o.x, o.y, o.yaw)
 
     def goal_pose(self, obj: str) -> tuple[float, float, float] | None:
         for name, x, y, yaw in self.goal.poses:
