@@ -1,7 +1,8 @@
 """Put-down locations drawn on a surface: clear of the objects resting there, of the approaches
 the hand will sweep later and of reserved places, out of the other objects' goal places where
 there is room, in as few ways of the hand to what is still to be picked as can be
-(`approaches.expected_approaches`); on other surfaces when there is no room."""
+(`approaches.expected_approaches`); on other surfaces when there is no room, and on the fewest
+reserved places when they fill every surface."""
 
 from __future__ import annotations
 
@@ -43,7 +44,9 @@ class PutdownLocations(SceneToolkit):
         fits, 20 more are drawn on each of the `spare_boxes` (other surfaces), however far from
         the base. A goal region with no room left among the objects resting there gives the draw
         that meets them least: the put-down then fails on them and names them (`pdobstructs`),
-        where an empty generator would teach nothing."""
+        where an empty generator would teach nothing. Where other objects' goal poses (`reserved`)
+        leave no room on any surface (a goal grid filling the table), the draw on the fewest of
+        them: the put-down at such a goal pose later fails on this object and names it."""
         own_box = self.location_boxes.get(loc) if loc is not None else None
         reach = self.settings.base_radius[1]
         ways = [
@@ -65,6 +68,14 @@ class PutdownLocations(SceneToolkit):
             found = self._draw_location(
                 state, obj, rng, own_box, False, keep_clear, ways, resting, places=(), crowded=True
             )
+        if found is None and own_box is None and self.reserved:  # other goal poses fill the room
+            spares = self.spare_boxes(obj) if self.spare_boxes is not None else ()
+            for near, box in ((True, self.location_box(obj)), *((False, b) for b in spares)):
+                found = self._draw_location(
+                    state, obj, rng, box, near, keep_clear, ways, resting, places, on_reserved=True
+                )
+                if found is not None:
+                    break
         return found
 
     def _draw_location(
@@ -79,15 +90,18 @@ class PutdownLocations(SceneToolkit):
         resting: Sequence[tuple[str, float, float, float]],
         places: Sequence[tuple[float, float, float, float, float]] = (),
         crowded: bool = False,
+        on_reserved: bool = False,
     ) -> tuple[float, float] | None:
         """The best of 20 draws in `box` (`near`: within reach of the base only), `ways` the
         approaches to stay out of, `resting` the objects standing now and `places` the goal
         places to stay out of (`_goal_places`); `crowded`: a draw may meet the resting objects
-        (the widest gap first, however small): `_sample_location`."""
+        (the widest gap first, however small); `on_reserved`: a draw may stand where the hand
+        will put another object down at its goal pose (`reserved`; the fewest first):
+        `_sample_location`."""
         me = self.scene.instance.obj(obj)
         base = state.conf.base
         x_min, x_max, y_min, y_max = box
-        best: tuple[int, float, tuple[float, float]] | None = None
+        best: tuple[int, int, int, float, tuple[float, float]] | None = None
         for _ in range(20):
             x = float(rng.uniform(x_min, x_max))
             y = float(rng.uniform(y_min, y_max))
@@ -98,16 +112,18 @@ class PutdownLocations(SceneToolkit):
                 continue
             if any(segment_distance((x, y), a, b) < me.radius + APPROACH_HALF_WIDTH for a, b in keep_clear):
                 continue
-            if any(math.hypot(x - rx, y - ry) < me.radius + APPROACH_HALF_WIDTH for rx, ry in self.reserved):
+            reach = me.radius + APPROACH_HALF_WIDTH
+            free = -sum(math.hypot(x - rx, y - ry) < reach for rx, ry in self.reserved)
+            if free and not on_reserved:
                 continue
             out = -sum(_box_distance((x, y), place[:4]) < place[4] for place in places)
             clear = -sum(segment_distance((x, y), a, b) < me.radius + APPROACH_HALF_WIDTH for a, b in ways)
-            if best is not None and (out, clear, gap) <= best[:3]:
+            if best is not None and (free, out, clear, gap) <= best[:4]:
                 continue
             if not self.hand_room.approaches(self.resting_point(obj, (x, y)), me.radius):
                 continue  # fixed bodies leave the hand no way in (`hand_room`)
-            best = (out, clear, gap, (round(x, 4), round(y, 4)))
-        return None if best is None else best[3]
+            best = (free, out, clear, gap, (round(x, 4), round(y, 4)))
+        return None if best is None else best[4]
 
     def _goal_places(self, obj: str) -> list[tuple[float, float, float, float, float]]:
         """The boxes where other objects' centres go at their goals (`location_boxes` of a goal

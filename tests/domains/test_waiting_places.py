@@ -1,0 +1,66 @@
+"""Waiting places where other objects' goal poses fill the table (`manipulation/putdown_locations.py`),
+on rearrangement_6.yaml of the published corpus: a table 48 cm square, six blocks 12 cm long to be
+set out in two rows of three. The hand keeps 10 cm clear of each goal pose the rest of the plan
+puts a block down at, which leaves no point of the table clear."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterator
+
+import numpy as np
+import pytest
+
+from tampbench.config.problem import load_problem
+from tampbench.domains.tabletop import spec
+from tampbench.domains.tabletop.refiner import make_refiner
+from tampbench.domains.tabletop.scene import build_scene
+from tampbench.manipulation.approaches import APPROACH_HALF_WIDTH
+from tampbench.manipulation.pose_references import putdown_ref
+from tampbench.manipulation.refinement_data import RefinerSettings
+from tampbench.manipulation.refiner import PickPlaceRefiner
+from tampbench.manipulation.state import ManipulationState
+from tampbench.motion.registry import MOTION_PLANNERS
+from tampbench.world.robot import RobotConf
+from tests.paths import ROOT
+
+
+@pytest.fixture(scope="module")
+def refiner() -> Iterator[PickPlaceRefiner]:
+    instance = spec.generate(load_problem(ROOT / "problems" / "published" / "rearrangement_6.yaml").spec, 0)
+    scene = build_scene(instance)
+    try:
+        yield make_refiner(scene, MOTION_PLANNERS.make("ompl-rrtconnect"), RefinerSettings(), math.inf)
+    finally:
+        scene.close()
+
+
+def test_no_point_of_the_table_is_clear_of_the_goal_poses(refiner: PickPlaceRefiner) -> None:
+    radius = refiner.scene.instance.obj("block1-0").radius
+    reach = radius + APPROACH_HALF_WIDTH
+    for x in np.linspace(-0.24, 0.24, 25):
+        for y in np.linspace(-0.24, 0.24, 25):
+            assert any(math.hypot(x - rx, y - ry) < reach for rx, ry in refiner.reserved), (x, y)
+
+
+def test_a_waiting_place_stands_on_the_fewest_goal_poses_clear_of_the_blocks(
+    refiner: PickPlaceRefiner,
+) -> None:
+    """block1-0 in the hand, the robot beside the table: a place is drawn (before, none, and
+    the put-down's generator came back empty every time, which teaches the task planner
+    nothing), clear of the five blocks resting there, on as few goal poses as the draws allow."""
+    start = refiner.initial_state()
+    poses = {name: pose for name, pose in start.object_poses.items() if name != "block1-0"}
+    state = ManipulationState(RobotConf.tucked((-0.6, 0.0, 0.0)), poses)
+    me = refiner.scene.instance.obj("block1-0")
+    rng = np.random.default_rng(0)
+    for _ in range(10):
+        spot = refiner._sample_location(state, "block1-0", rng, loc=putdown_ref("block1-0"))
+        assert spot is not None
+        for name, pose in poses.items():
+            gap = math.hypot(spot[0] - pose[0][0], spot[1] - pose[0][1])
+            gap -= me.radius + refiner.scene.instance.obj(name).radius
+            assert gap >= refiner.settings.putdown_clearance, (spot, name)
+        reach = me.radius + APPROACH_HALF_WIDTH
+        met = sum(math.hypot(spot[0] - rx, spot[1] - ry) < reach for rx, ry in refiner.reserved)
+        assert met <= 2, spot
