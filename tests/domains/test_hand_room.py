@@ -11,29 +11,19 @@ from collections.abc import Iterator
 import numpy as np
 import pytest
 
-from tampbench.config.problem import load_problem
-from tampbench.domains.tabletop import spec
-from tampbench.domains.tabletop.refiner import make_refiner
-from tampbench.domains.tabletop.scene import build_scene
 from tampbench.manipulation.approaches import approach_of
 from tampbench.manipulation.pose_references import goal_ref
 from tampbench.manipulation.pose_samplers import REACH_SEEDS
-from tampbench.manipulation.refinement_data import RefinerSettings
 from tampbench.manipulation.refiner import PickPlaceRefiner
-from tampbench.motion.registry import MOTION_PLANNERS
-from tests.paths import ROOT
+from tests.domains.published_refiners import published_refiner
 
 TOP = 0.802  # a block's middle on table1 (0.75 m), the blocks 10 cm tall
 
 
 @pytest.fixture(scope="module")
 def refiner() -> Iterator[PickPlaceRefiner]:
-    instance = spec.generate(load_problem(ROOT / "problems" / "published" / "invert.yaml").spec, 0)
-    scene = build_scene(instance)
-    try:
-        yield make_refiner(scene, MOTION_PLANNERS.make("ompl-rrtconnect"), RefinerSettings(), math.inf)
-    finally:
-        scene.close()
+    with published_refiner("invert") as made:
+        yield made
 
 
 def degrees(directions: tuple[float, ...]) -> list[int]:

@@ -11,28 +11,18 @@ from collections.abc import Iterator
 import numpy as np
 import pytest
 
-from tampbench.config.problem import load_problem
-from tampbench.domains.tabletop import spec
-from tampbench.domains.tabletop.refiner import make_refiner
-from tampbench.domains.tabletop.scene import build_scene
 from tampbench.manipulation.approaches import APPROACH_HALF_WIDTH
 from tampbench.manipulation.pose_references import putdown_ref
-from tampbench.manipulation.refinement_data import RefinerSettings
 from tampbench.manipulation.refiner import PickPlaceRefiner
 from tampbench.manipulation.state import ManipulationState
-from tampbench.motion.registry import MOTION_PLANNERS
 from tampbench.world.robot import RobotConf
-from tests.paths import ROOT
+from tests.domains.published_refiners import published_refiner
 
 
 @pytest.fixture(scope="module")
 def refiner() -> Iterator[PickPlaceRefiner]:
-    instance = spec.generate(load_problem(ROOT / "problems" / "published" / "rearrangement_6.yaml").spec, 0)
-    scene = build_scene(instance)
-    try:
-        yield make_refiner(scene, MOTION_PLANNERS.make("ompl-rrtconnect"), RefinerSettings(), math.inf)
-    finally:
-        scene.close()
+    with published_refiner("rearrangement_6") as made:
+        yield made
 
 
 def test_no_point_of_the_table_is_clear_of_the_goal_poses(refiner: PickPlaceRefiner) -> None:
