@@ -7,7 +7,7 @@ reserved places when they fill every surface."""
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 
 import numpy as np
 
@@ -56,27 +56,49 @@ class PutdownLocations(SceneToolkit):
             for way in expected_approaches(point, surface, reach)
         ]
         resting = self._resting(state, obj)
-        places = self._goal_places(obj) if own_box is None else ()
-        box = own_box or self.location_box(obj)
-        found = self._draw_location(state, obj, rng, box, own_box is None, keep_clear, ways, resting, places)
-        if found is None and own_box is None and self.spare_boxes is not None:
-            for box in self.spare_boxes(obj):
-                found = self._draw_location(state, obj, rng, box, False, keep_clear, ways, resting, places)
-                if found is not None:
-                    break
-        if found is None and own_box is not None:  # a goal region with no room left: meet them least
-            found = self._draw_location(
-                state, obj, rng, own_box, False, keep_clear, ways, resting, places=(), crowded=True
-            )
-        if found is None and own_box is None and self.reserved:  # other goal poses fill the room
-            spares = self.spare_boxes(obj) if self.spare_boxes is not None else ()
-            for near, box in ((True, self.location_box(obj)), *((False, b) for b in spares)):
+        if own_box is not None:  # a goal region: within it, among what rests there if need be
+            found = self._draw_location(state, obj, rng, own_box, False, keep_clear, ways, resting)
+            if found is None:  # no room left: meet them least
                 found = self._draw_location(
-                    state, obj, rng, box, near, keep_clear, ways, resting, places, on_reserved=True
+                    state, obj, rng, own_box, False, keep_clear, ways, resting, crowded=True
                 )
-                if found is not None:
-                    break
+            return found
+        places = self._goal_places(obj)
+        found = self._draw_on_surfaces(state, obj, rng, keep_clear, ways, resting, places)
+        if found is None and self.reserved:  # other goal poses fill the room
+            found = self._draw_on_surfaces(
+                state, obj, rng, keep_clear, ways, resting, places, on_reserved=True
+            )
         return found
+
+    def _draw_on_surfaces(
+        self,
+        state: ManipulationState,
+        obj: str,
+        rng: np.random.Generator,
+        keep_clear: Sequence[Segment],
+        ways: Sequence[Segment],
+        resting: Sequence[tuple[str, float, float, float]],
+        places: Sequence[tuple[float, float, float, float, float]],
+        on_reserved: bool = False,
+    ) -> tuple[float, float] | None:
+        """The first location `_draw_location` finds within `location_box(obj)` near the base, else
+        on each of the `spare_boxes` (other surfaces) in turn, however far from the base."""
+        for near, box in self._surface_boxes(obj):
+            found = self._draw_location(
+                state, obj, rng, box, near, keep_clear, ways, resting, places, on_reserved=on_reserved
+            )
+            if found is not None:
+                return found
+        return None
+
+    def _surface_boxes(self, obj: str) -> Iterator[tuple[bool, tuple[float, float, float, float]]]:
+        """(near the base only?, box): `location_box(obj)`, then the `spare_boxes`, computed only
+        when the draws before them found nothing."""
+        yield True, self.location_box(obj)
+        if self.spare_boxes is not None:
+            for box in self.spare_boxes(obj):
+                yield False, box
 
     def _draw_location(
         self,
@@ -101,6 +123,7 @@ class PutdownLocations(SceneToolkit):
         me = self.scene.instance.obj(obj)
         base = state.conf.base
         x_min, x_max, y_min, y_max = box
+        reach = me.radius + APPROACH_HALF_WIDTH  # the hand's half-width beyond the object's side
         best: tuple[int, int, int, float, tuple[float, float]] | None = None
         for _ in range(20):
             x = float(rng.uniform(x_min, x_max))
@@ -110,19 +133,18 @@ class PutdownLocations(SceneToolkit):
             gap = min((math.hypot(x - ox, y - oy) - me.radius - r for _, ox, oy, r in resting), default=1.0)
             if gap < self.settings.putdown_clearance and not crowded:
                 continue
-            if any(segment_distance((x, y), a, b) < me.radius + APPROACH_HALF_WIDTH for a, b in keep_clear):
+            if any(segment_distance((x, y), a, b) < reach for a, b in keep_clear):
                 continue
-            reach = me.radius + APPROACH_HALF_WIDTH
-            free = -sum(math.hypot(x - rx, y - ry) < reach for rx, ry in self.reserved)
-            if free and not on_reserved:
+            unreserved = -sum(math.hypot(x - rx, y - ry) < reach for rx, ry in self.reserved)
+            if unreserved and not on_reserved:
                 continue
             out = -sum(_box_distance((x, y), place[:4]) < place[4] for place in places)
-            clear = -sum(segment_distance((x, y), a, b) < me.radius + APPROACH_HALF_WIDTH for a, b in ways)
-            if best is not None and (free, out, clear, gap) <= best[:4]:
+            clear = -sum(segment_distance((x, y), a, b) < reach for a, b in ways)
+            if best is not None and (unreserved, out, clear, gap) <= best[:4]:
                 continue
             if not self.hand_room.approaches(self.resting_point(obj, (x, y)), me.radius):
                 continue  # fixed bodies leave the hand no way in (`hand_room`)
-            best = (free, out, clear, gap, (round(x, 4), round(y, 4)))
+            best = (unreserved, out, clear, gap, (round(x, 4), round(y, 4)))
         return None if best is None else best[4]
 
     def _goal_places(self, obj: str) -> list[tuple[float, float, float, float, float]]:
