@@ -183,7 +183,9 @@ def _write(kind: SpaceKind, state: object, values: Vector) -> None:
     if kind is SpaceKind.SE2:
         state.setX(values[0])  # type: ignore[attr-defined]
         state.setY(values[1])  # type: ignore[attr-defined]
-        state.setYaw(values[2])  # type: ignore[attr-defined]
+        # OMPL's SO(2) holds [-pi, pi): a yaw of exactly pi is out of its bounds, and a planner
+        # skips such a start or goal as invalid, so the yaw is wrapped (pi becomes -pi)
+        state.setYaw((values[2] + math.pi) % (2 * math.pi) - math.pi)  # type: ignore[attr-defined]
     else:
         for i, v in enumerate(values):
             state[i] = v  # type: ignore[index]

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import pytest
 
 from tampbench.motion.ompl_planner import OMPL_PLANNERS, configure_ompl
@@ -55,6 +57,19 @@ def test_se2_query_and_yaw_wraps() -> None:
     assert first_invalid(SpaceKind.SE2, result.path, wall, 0.005) is None
     steps = interpolate(SpaceKind.SE2, (0, 0, 3.0), (0, 0, -3.0), 0.1)
     assert len(steps) < 5  # the short way round through +-pi
+
+
+def test_a_yaw_of_exactly_pi_is_a_goal_like_any_other() -> None:
+    """OMPL's SO(2) holds [-pi, pi): a goal whose yaw is pi (a base facing -x, as atan2 gives it)
+    was out of its bounds, and RRTConnect skipped it and failed every such query."""
+    configure_ompl(seed=1)
+    for yaw in (math.pi, -math.pi):
+        q = MotionQuery(
+            SpaceKind.SE2, (-1, -1, -math.pi), (1, 1, math.pi), (-0.5, 0.5, 0.0), (0.5, 0.5, yaw), wall, 0.005
+        )
+        result = MOTION_PLANNERS.make("ompl-rrtconnect").plan(q, 5.0)
+        assert result.status is MotionStatus.SOLVED and result.path is not None, yaw
+        assert result.path[-1] == (0.5, 0.5, yaw)
 
 
 def test_invalid_start_and_unreachable_goal() -> None:
