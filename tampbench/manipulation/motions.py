@@ -11,6 +11,7 @@ from dataclasses import dataclass
 
 from tampbench.interface.refinement import Candidate, StepFailure, StepSuccess
 from tampbench.interface.trajectory import BASE, Segment
+from tampbench.manipulation.base_way_out import is_tight, way_out
 from tampbench.manipulation.refinement_data import PickData, PutdownData
 from tampbench.manipulation.scene_toolkit import SceneToolkit
 from tampbench.manipulation.state import ManipulationState
@@ -66,6 +67,9 @@ PUTDOWN = Manoeuvre(
     takes=False,
 )
 
+# the failures of a planned segment after which a base path is tried by straight ways out of its ends
+RETRIED_BY_WAYS_OUT = (MotionStatus.FAILED.value, "path failed the fine re-check")
+
 # which of a Panda arm's seven joints fold it (shoulder, elbow, wrist pitch) rather than turn it
 FOLD_JOINTS_OF = (False, True, False, True, False, True, False)
 
@@ -119,6 +123,8 @@ class Motions(SceneToolkit):
         planned = self.plan_motion(
             SpaceKind.SE2, self.base_lower, self.base_upper, conf.base, goal, clearance.is_free
         )
+        if planned.path is None and planned.failure in RETRIED_BY_WAYS_OUT:
+            planned = self.drive_by_ways_out(conf.base, goal, clearance.is_free) or planned
         if planned.path is None:
             return StepFailure(f"no base path to {candidate.description} ({planned.failure})")
         segment = Segment(index, str(action), "drive", BASE, planned.path)
@@ -129,6 +135,28 @@ class Motions(SceneToolkit):
             bindings={**state.bindings, **candidate.bindings},
         )
         return StepSuccess((segment,), end)
+
+    def drive_by_ways_out(
+        self, start: Vector, goal: Vector, valid: Callable[[Vector], bool]
+    ) -> PlannedMotion | None:
+        """A base path that drives straight out of a tight start and into a tight goal
+        (`base_way_out`), planned between the legs' ends; None where neither end is tight with a
+        way out, or the planner finds no path between them either."""
+        check = self.settings.check_resolution
+        out_of_start, out_of_goal = (
+            (way_out(pose, valid, check, self.base_lower, self.base_upper) or (pose,))
+            if is_tight(pose, valid)
+            else (pose,)
+            for pose in (start, goal)
+        )
+        if len(out_of_start) == len(out_of_goal) == 1:
+            return None
+        middle = self.plan_motion(
+            SpaceKind.SE2, self.base_lower, self.base_upper, out_of_start[-1], out_of_goal[-1], valid
+        )
+        if middle.path is None:
+            return None
+        return PlannedMotion((*out_of_start[:-1], *middle.path, *reversed(out_of_goal[:-1])))
 
     def pick_motion(
         self,
