@@ -1,8 +1,9 @@
 """Put-down locations drawn on a surface: clear of the objects resting there, of the approaches
 the hand will sweep later and of reserved places, out of the other objects' goal places where
 there is room, in as few ways of the hand to what is still to be picked as can be
-(`approaches.expected_approaches`); on other surfaces when there is no room, and on the fewest
-reserved places when they fill every surface."""
+(`approaches.expected_approaches`); on other surfaces when there is no room, on the fewest
+reserved places when they fill every surface, and in a gap between the objects resting, closer to
+them than the clearance, when no draw keeps it."""
 
 from __future__ import annotations
 
@@ -17,6 +18,9 @@ from tampbench.manipulation.scene_toolkit import SceneToolkit
 from tampbench.manipulation.state import ManipulationState
 
 Segment = tuple[tuple[float, float], tuple[float, float]]  # from one point to another in the plane
+
+DRAWS = 20  # draws of a location per surface
+GAP_GRID = 0.01  # metres between the points where a location among crowded objects is drawn
 
 
 class PutdownLocations(SceneToolkit):
@@ -46,7 +50,10 @@ class PutdownLocations(SceneToolkit):
         that meets them least: the put-down then fails on them and names them (`pdobstructs`),
         where an empty generator would teach nothing. Where other objects' goal poses (`reserved`)
         leave no room on any surface (a goal grid filling the table), the draw on the fewest of
-        them: the put-down at such a goal pose later fails on this object and names it."""
+        them: the put-down at such a goal pose later fails on this object and names it. Where no
+        draw keeps the clearance from the objects resting, 20 points drawn where the object meets
+        none of them (`_gap_points`, the hole in a grid of blocks): the put-down there fails on
+        the neighbours it meets and names them, where an empty generator would teach nothing."""
         own_box = self.location_boxes.get(loc) if loc is not None else None
         reach = self.settings.base_radius[1]
         ways = [
@@ -69,6 +76,10 @@ class PutdownLocations(SceneToolkit):
             found = self._draw_on_surfaces(
                 state, obj, rng, keep_clear, ways, resting, places, on_reserved=True
             )
+        if found is None:  # no draw keeps the clearance: the gaps between the objects resting
+            found = self._draw_on_surfaces(
+                state, obj, rng, keep_clear, ways, resting, places, on_reserved=True, in_gaps=True
+            )
         return found
 
     def _draw_on_surfaces(
@@ -81,12 +92,27 @@ class PutdownLocations(SceneToolkit):
         resting: Sequence[tuple[str, float, float, float]],
         places: Sequence[tuple[float, float, float, float, float]],
         on_reserved: bool = False,
+        in_gaps: bool = False,
     ) -> tuple[float, float] | None:
         """The first location `_draw_location` finds within `location_box(obj)` near the base, else
-        on each of the `spare_boxes` (other surfaces) in turn, however far from the base."""
+        on each of the `spare_boxes` (other surfaces) in turn, however far from the base; `in_gaps`:
+        drawn among the points of the box where `obj` meets no object resting (`_gap_points`),
+        closer to them than the clearance if need be."""
         for near, box in self._surface_boxes(obj):
+            points = self._gap_points(state, obj, box, near, resting, rng) if in_gaps else None
             found = self._draw_location(
-                state, obj, rng, box, near, keep_clear, ways, resting, places, on_reserved=on_reserved
+                state,
+                obj,
+                rng,
+                box,
+                near,
+                keep_clear,
+                ways,
+                resting,
+                places,
+                crowded=in_gaps,
+                on_reserved=on_reserved,
+                points=points,
             )
             if found is not None:
                 return found
@@ -113,21 +139,25 @@ class PutdownLocations(SceneToolkit):
         places: Sequence[tuple[float, float, float, float, float]] = (),
         crowded: bool = False,
         on_reserved: bool = False,
+        points: Sequence[tuple[float, float]] | None = None,
     ) -> tuple[float, float] | None:
         """The best of 20 draws in `box` (`near`: within reach of the base only), `ways` the
         approaches to stay out of, `resting` the objects standing now and `places` the goal
         places to stay out of (`_goal_places`); `crowded`: a draw may meet the resting objects
         (the widest gap first, however small); `on_reserved`: a draw may stand where the hand
-        will put another object down at its goal pose (`reserved`; the fewest first):
-        `_sample_location`."""
+        will put another object down at its goal pose (`reserved`; the fewest first); `points`:
+        these candidates instead of the draws: `_sample_location`."""
         me = self.scene.instance.obj(obj)
         base = state.conf.base
         x_min, x_max, y_min, y_max = box
         reach = me.radius + APPROACH_HALF_WIDTH  # the hand's half-width beyond the object's side
         best: tuple[int, int, int, float, tuple[float, float]] | None = None
-        for _ in range(20):
-            x = float(rng.uniform(x_min, x_max))
-            y = float(rng.uniform(y_min, y_max))
+        for i in range(DRAWS if points is None else len(points)):
+            if points is None:
+                x = float(rng.uniform(x_min, x_max))
+                y = float(rng.uniform(y_min, y_max))
+            else:
+                x, y = points[i]
             if near and math.hypot(x - base[0], y - base[1]) > self.settings.putdown_radius + 0.6:
                 continue
             gap = min((math.hypot(x - ox, y - oy) - me.radius - r for _, ox, oy, r in resting), default=1.0)
@@ -146,6 +176,33 @@ class PutdownLocations(SceneToolkit):
                 continue  # fixed bodies leave the hand no way in (`hand_room`)
             best = (unreserved, out, clear, gap, (round(x, 4), round(y, 4)))
         return None if best is None else best[4]
+
+    def _gap_points(
+        self,
+        state: ManipulationState,
+        obj: str,
+        box: tuple[float, float, float, float],
+        near: bool,
+        resting: Sequence[tuple[str, float, float, float]],
+        rng: np.random.Generator,
+    ) -> list[tuple[float, float]]:
+        """`DRAWS` points drawn from a grid of `GAP_GRID` over `box` (`near`: within reach of the
+        base), where `obj`'s circle meets no resting object's: a hole in a grid of blocks, which
+        uniform draws on the whole table almost never hit."""
+        x_min, x_max, y_min, y_max = box
+        xs = np.arange(x_min, x_max + 1e-9, GAP_GRID)
+        ys = np.arange(y_min, y_max + 1e-9, GAP_GRID)
+        grid = np.stack(np.meshgrid(xs, ys, indexing="ij"), axis=-1).reshape(-1, 2)
+        me = self.scene.instance.obj(obj).radius
+        keep = np.ones(len(grid), dtype=bool)
+        for _, ox, oy, r in resting:
+            keep &= np.hypot(grid[:, 0] - ox, grid[:, 1] - oy) >= me + r
+        if near:
+            base = state.conf.base
+            keep &= np.hypot(grid[:, 0] - base[0], grid[:, 1] - base[1]) <= self.settings.putdown_radius + 0.6
+        free = grid[keep]
+        chosen = rng.choice(len(free), size=min(DRAWS, len(free)), replace=False) if len(free) else []
+        return [(float(free[i, 0]), float(free[i, 1])) for i in chosen]
 
     def _goal_places(self, obj: str) -> list[tuple[float, float, float, float, float]]:
         """The boxes where other objects' centres go at their goals (`location_boxes` of a goal

@@ -1,0 +1,41 @@
+"""Put-down locations in the gaps between crowded objects (`manipulation/putdown_locations.py`,
+`_gap_points`), on dantam.yaml of the published corpus: eight 7 cm cubes on a 3 x 3 grid of 14 cm
+on a table 42 cm square. A cube's circle keeps 4.1 cm from its neighbours' in a hole of the grid,
+less than the put-down clearance (5 cm), so no draw keeps the clearance anywhere."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterator
+
+import numpy as np
+import pytest
+
+from tampbench.manipulation.pose_references import putdown_ref
+from tampbench.manipulation.refiner import PickPlaceRefiner
+from tampbench.manipulation.state import ManipulationState
+from tampbench.world.robot import RobotConf
+from tests.domains.published_refiners import published_refiner
+
+
+@pytest.fixture(scope="module")
+def refiner() -> Iterator[PickPlaceRefiner]:
+    with published_refiner("dantam") as made:
+        yield made
+
+
+def test_a_cube_in_the_hand_is_put_down_in_a_hole_of_the_grid(refiner: PickPlaceRefiner) -> None:
+    """block2-1 (the centre cube) in the hand: the holes at (0, 0) and (0.14, 0) are the only room.
+    Every draw gives a place (before, 8 of 10 came back empty), meeting no cube resting there."""
+    start = refiner.initial_state()
+    poses = {name: pose for name, pose in start.object_poses.items() if name != "block2-1"}
+    state = ManipulationState(RobotConf.tucked((-0.6, 0.0, 0.0)), poses)
+    me = refiner.scene.instance.obj("block2-1")
+    rng = np.random.default_rng(0)
+    for _ in range(10):
+        spot = refiner._sample_location(state, "block2-1", rng, loc=putdown_ref("block2-1"))
+        assert spot is not None
+        for name, pose in poses.items():
+            gap = math.hypot(spot[0] - pose[0][0], spot[1] - pose[0][1])
+            assert gap >= me.radius + refiner.scene.instance.obj(name).radius - 1e-9, (spot, name)
+        assert -0.01 <= spot[0] <= 0.16 and abs(spot[1]) <= 0.04, spot
