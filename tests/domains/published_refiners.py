@@ -7,13 +7,19 @@ import math
 from collections.abc import Iterator
 from contextlib import contextmanager
 
+import numpy as np
+
 from tampbench.config.problem import load_problem
 from tampbench.domains.tabletop import spec
 from tampbench.domains.tabletop.refiner import make_refiner
 from tampbench.domains.tabletop.scene import build_scene
+from tampbench.manipulation.pose_references import putdown_ref
 from tampbench.manipulation.refinement_data import RefinerSettings
 from tampbench.manipulation.refiner import PickPlaceRefiner
+from tampbench.manipulation.state import ManipulationState
 from tampbench.motion.registry import MOTION_PLANNERS
+from tampbench.world.robot import RobotConf
+from tampbench.world.transforms import Pose
 from tests.paths import ROOT
 
 
@@ -27,3 +33,15 @@ def published_refiner(name: str) -> Iterator[PickPlaceRefiner]:
         yield make_refiner(scene, MOTION_PLANNERS.make("ompl-rrtconnect"), RefinerSettings(), math.inf)
     finally:
         scene.close()
+
+
+def places_drawn(
+    refiner: PickPlaceRefiner, held: str, draws: int = 10
+) -> tuple[dict[str, Pose], list[tuple[float, float] | None]]:
+    """`held` in the hand, the robot tucked beside the table at (-0.6, 0, yaw 0), the others
+    where they start: the other objects' poses, and `draws` put-down locations for `held`
+    (`_sample_location`, one generator seeded 0)."""
+    poses = {name: pose for name, pose in refiner.initial_state().object_poses.items() if name != held}
+    state = ManipulationState(RobotConf.tucked((-0.6, 0.0, 0.0)), poses)
+    rng = np.random.default_rng(0)
+    return poses, [refiner._sample_location(state, held, rng, loc=putdown_ref(held)) for _ in range(draws)]

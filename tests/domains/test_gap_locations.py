@@ -8,14 +8,10 @@ from __future__ import annotations
 import math
 from collections.abc import Iterator
 
-import numpy as np
 import pytest
 
-from tampbench.manipulation.pose_references import putdown_ref
 from tampbench.manipulation.refiner import PickPlaceRefiner
-from tampbench.manipulation.state import ManipulationState
-from tampbench.world.robot import RobotConf
-from tests.domains.published_refiners import published_refiner
+from tests.domains.published_refiners import places_drawn, published_refiner
 
 
 @pytest.fixture(scope="module")
@@ -27,13 +23,9 @@ def refiner() -> Iterator[PickPlaceRefiner]:
 def test_a_cube_in_the_hand_is_put_down_in_a_hole_of_the_grid(refiner: PickPlaceRefiner) -> None:
     """block2-1 (the centre cube) in the hand: the holes at (0, 0) and (0.14, 0) are the only room.
     Every draw gives a place (before, 8 of 10 came back empty), meeting no cube resting there."""
-    start = refiner.initial_state()
-    poses = {name: pose for name, pose in start.object_poses.items() if name != "block2-1"}
-    state = ManipulationState(RobotConf.tucked((-0.6, 0.0, 0.0)), poses)
+    poses, spots = places_drawn(refiner, "block2-1")
     me = refiner.scene.instance.obj("block2-1")
-    rng = np.random.default_rng(0)
-    for _ in range(10):
-        spot = refiner._sample_location(state, "block2-1", rng, loc=putdown_ref("block2-1"))
+    for spot in spots:
         assert spot is not None
         for name, pose in poses.items():
             gap = math.hypot(spot[0] - pose[0][0], spot[1] - pose[0][1])

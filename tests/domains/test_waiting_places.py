@@ -12,11 +12,8 @@ import numpy as np
 import pytest
 
 from tampbench.manipulation.approaches import APPROACH_HALF_WIDTH
-from tampbench.manipulation.pose_references import putdown_ref
 from tampbench.manipulation.refiner import PickPlaceRefiner
-from tampbench.manipulation.state import ManipulationState
-from tampbench.world.robot import RobotConf
-from tests.domains.published_refiners import published_refiner
+from tests.domains.published_refiners import places_drawn, published_refiner
 
 
 @pytest.fixture(scope="module")
@@ -39,13 +36,9 @@ def test_a_waiting_place_stands_on_the_fewest_goal_poses_clear_of_the_blocks(
     """block1-0 in the hand, the robot beside the table: a place is drawn (before, none, and
     the put-down's generator came back empty every time, which teaches the task planner
     nothing), clear of the five blocks resting there, on as few goal poses as the draws allow."""
-    start = refiner.initial_state()
-    poses = {name: pose for name, pose in start.object_poses.items() if name != "block1-0"}
-    state = ManipulationState(RobotConf.tucked((-0.6, 0.0, 0.0)), poses)
+    poses, spots = places_drawn(refiner, "block1-0")
     me = refiner.scene.instance.obj("block1-0")
-    rng = np.random.default_rng(0)
-    for _ in range(10):
-        spot = refiner._sample_location(state, "block1-0", rng, loc=putdown_ref("block1-0"))
+    for spot in spots:
         assert spot is not None
         for name, pose in poses.items():
             gap = math.hypot(spot[0] - pose[0][0], spot[1] - pose[0][1])
