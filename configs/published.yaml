@@ -113,7 +113,7 @@ problems:
 task_planners: [bfws-then-lama]
 motion_planners: [ompl-rrtconnect]
 instance_seeds: [0]                # each file is one fixed scene: every instance seed gives it
-planner_seeds: [0]                 # these seed the pose generators (panel: solved at 2 of seeds 0-3)
+planner_seeds: [0]                 # these seed the pose generators (dantam: solved at 1 of seeds 0-3)
 limits:
   time_s: 120
   memory_mb: 4096
