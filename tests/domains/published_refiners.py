@@ -45,3 +45,14 @@ def places_drawn(
     state = ManipulationState(RobotConf.tucked((-0.6, 0.0, 0.0)), poses)
     rng = np.random.default_rng(0)
     return poses, [refiner._sample_location(state, held, rng, loc=putdown_ref(held)) for _ in range(draws)]
+
+
+def least_gap(
+    refiner: PickPlaceRefiner, held: str, spot: tuple[float, float], poses: dict[str, Pose]
+) -> float:
+    """The least distance between `held`'s circle at `spot` and the circles of the objects at `poses`."""
+    me = refiner.scene.instance.obj(held).radius
+    return min(
+        math.hypot(spot[0] - pose[0][0], spot[1] - pose[0][1]) - me - refiner.scene.instance.obj(name).radius
+        for name, pose in poses.items()
+    )

@@ -5,13 +5,12 @@ less than the put-down clearance (5 cm), so no draw keeps the clearance anywhere
 
 from __future__ import annotations
 
-import math
 from collections.abc import Iterator
 
 import pytest
 
 from tampbench.manipulation.refiner import PickPlaceRefiner
-from tests.domains.published_refiners import places_drawn, published_refiner
+from tests.domains.published_refiners import least_gap, places_drawn, published_refiner
 
 
 @pytest.fixture(scope="module")
@@ -24,10 +23,7 @@ def test_a_cube_in_the_hand_is_put_down_in_a_hole_of_the_grid(refiner: PickPlace
     """block2-1 (the centre cube) in the hand: the holes at (0, 0) and (0.14, 0) are the only room.
     Every draw gives a place (before, 8 of 10 came back empty), meeting no cube resting there."""
     poses, spots = places_drawn(refiner, "block2-1")
-    me = refiner.scene.instance.obj("block2-1")
     for spot in spots:
         assert spot is not None
-        for name, pose in poses.items():
-            gap = math.hypot(spot[0] - pose[0][0], spot[1] - pose[0][1])
-            assert gap >= me.radius + refiner.scene.instance.obj(name).radius - 1e-9, (spot, name)
+        assert least_gap(refiner, "block2-1", spot, poses) >= -1e-9, spot
         assert -0.01 <= spot[0] <= 0.16 and abs(spot[1]) <= 0.04, spot

@@ -13,7 +13,7 @@ import pytest
 
 from tampbench.manipulation.approaches import APPROACH_HALF_WIDTH
 from tampbench.manipulation.refiner import PickPlaceRefiner
-from tests.domains.published_refiners import places_drawn, published_refiner
+from tests.domains.published_refiners import least_gap, places_drawn, published_refiner
 
 
 @pytest.fixture(scope="module")
@@ -40,10 +40,7 @@ def test_a_waiting_place_stands_on_the_fewest_goal_poses_clear_of_the_blocks(
     me = refiner.scene.instance.obj("block1-0")
     for spot in spots:
         assert spot is not None
-        for name, pose in poses.items():
-            gap = math.hypot(spot[0] - pose[0][0], spot[1] - pose[0][1])
-            gap -= me.radius + refiner.scene.instance.obj(name).radius
-            assert gap >= refiner.settings.putdown_clearance, (spot, name)
+        assert least_gap(refiner, "block1-0", spot, poses) >= refiner.settings.putdown_clearance, spot
         reach = me.radius + APPROACH_HALF_WIDTH
         met = sum(math.hypot(spot[0] - rx, spot[1] - ry) < reach for rx, ry in refiner.reserved)
         assert met <= 2, spot
