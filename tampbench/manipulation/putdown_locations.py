@@ -50,10 +50,11 @@ class PutdownLocations(SceneToolkit):
         that meets them least: the put-down then fails on them and names them (`pdobstructs`),
         where an empty generator would teach nothing. Where other objects' goal poses (`reserved`)
         leave no room on any surface (a goal grid filling the table), the draw on the fewest of
-        them: the put-down at such a goal pose later fails on this object and names it. Where no
-        draw keeps the clearance from the objects resting, 20 points drawn where the object meets
-        none of them (`_gap_points`, the hole in a grid of blocks): the put-down there fails on
-        the neighbours it meets and names them, where an empty generator would teach nothing."""
+        them: the put-down at such a goal pose later fails on this object and names it. Where still
+        nothing is found (no draw keeps the clearance among crowded objects), 20 points drawn
+        where the object meets none of them (`_gap_points`, the hole in a grid of blocks): the
+        put-down there fails on the neighbours it meets and names them, where an empty generator
+        would teach nothing."""
         own_box = self.location_boxes.get(loc) if loc is not None else None
         reach = self.settings.base_radius[1]
         ways = [
@@ -76,7 +77,7 @@ class PutdownLocations(SceneToolkit):
             found = self._draw_on_surfaces(
                 state, obj, rng, keep_clear, ways, resting, places, on_reserved=True
             )
-        if found is None:  # no draw keeps the clearance: the gaps between the objects resting
+        if found is None:  # nothing found (among crowded objects no draw keeps the clearance): the gaps
             found = self._draw_on_surfaces(
                 state, obj, rng, keep_clear, ways, resting, places, on_reserved=True, in_gaps=True
             )
@@ -141,7 +142,7 @@ class PutdownLocations(SceneToolkit):
         on_reserved: bool = False,
         points: Sequence[tuple[float, float]] | None = None,
     ) -> tuple[float, float] | None:
-        """The best of 20 draws in `box` (`near`: within reach of the base only), `ways` the
+        """The best of `DRAWS` draws in `box` (`near`: within reach of the base only), `ways` the
         approaches to stay out of, `resting` the objects standing now and `places` the goal
         places to stay out of (`_goal_places`); `crowded`: a draw may meet the resting objects
         (the widest gap first, however small); `on_reserved`: a draw may stand where the hand
@@ -158,7 +159,7 @@ class PutdownLocations(SceneToolkit):
                 y = float(rng.uniform(y_min, y_max))
             else:
                 x, y = points[i]
-            if near and math.hypot(x - base[0], y - base[1]) > self.settings.putdown_radius + 0.6:
+            if near and math.hypot(x - base[0], y - base[1]) > self._near_radius():
                 continue
             gap = min((math.hypot(x - ox, y - oy) - me.radius - r for _, ox, oy, r in resting), default=1.0)
             if gap < self.settings.putdown_clearance and not crowded:
@@ -176,6 +177,10 @@ class PutdownLocations(SceneToolkit):
                 continue  # fixed bodies leave the hand no way in (`hand_room`)
             best = (unreserved, out, clear, gap, (round(x, 4), round(y, 4)))
         return None if best is None else best[4]
+
+    def _near_radius(self) -> float:
+        """How far from the base a location drawn near it may lie (`putdown_radius` and 0.6 m)."""
+        return self.settings.putdown_radius + 0.6
 
     def _gap_points(
         self,
@@ -199,7 +204,7 @@ class PutdownLocations(SceneToolkit):
             keep &= np.hypot(grid[:, 0] - ox, grid[:, 1] - oy) >= me + r
         if near:
             base = state.conf.base
-            keep &= np.hypot(grid[:, 0] - base[0], grid[:, 1] - base[1]) <= self.settings.putdown_radius + 0.6
+            keep &= np.hypot(grid[:, 0] - base[0], grid[:, 1] - base[1]) <= self._near_radius()
         free = grid[keep]
         chosen = rng.choice(len(free), size=min(DRAWS, len(free)), replace=False) if len(free) else []
         return [(float(free[i, 0]), float(free[i, 1])) for i in chosen]

@@ -6,7 +6,7 @@ import math
 import time
 from dataclasses import dataclass
 
-from tampbench.motion.query import MotionQuery, MotionResult, MotionStatus, SpaceKind, Vector
+from tampbench.motion.query import MotionQuery, MotionResult, MotionStatus, SpaceKind, Vector, wrap_yaw
 
 OMPL_PLANNERS = (
     "RRTConnect",
@@ -185,7 +185,7 @@ def _write(kind: SpaceKind, state: object, values: Vector) -> None:
         state.setY(values[1])  # type: ignore[attr-defined]
         # OMPL's SO(2) holds [-pi, pi): a yaw of exactly pi is out of its bounds, and a planner
         # skips such a start or goal as invalid, so the yaw is wrapped (pi becomes -pi)
-        state.setYaw((values[2] + math.pi) % (2 * math.pi) - math.pi)  # type: ignore[attr-defined]
+        state.setYaw(wrap_yaw(values[2]))  # type: ignore[attr-defined]
     else:
         for i, v in enumerate(values):
             state[i] = v  # type: ignore[index]

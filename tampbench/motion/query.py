@@ -58,11 +58,16 @@ class MotionPlanner(Protocol):
     def plan(self, query: MotionQuery, time_limit_s: float) -> MotionResult: ...
 
 
+def wrap_yaw(yaw: float) -> float:
+    """`yaw` in [-pi, pi), the range of OMPL's SO(2) (pi becomes -pi)."""
+    return (yaw + math.pi) % (2 * math.pi) - math.pi
+
+
 def difference(kind: SpaceKind, a: Vector, b: Vector) -> Vector:
     """b - a, with yaw wrapped for SE(2)."""
     delta = [y - x for x, y in zip(a, b, strict=False)]
     if kind is SpaceKind.SE2:
-        delta[2] = (delta[2] + math.pi) % (2 * math.pi) - math.pi
+        delta[2] = wrap_yaw(delta[2])
     return tuple(delta)
 
 
