@@ -3,6 +3,12 @@
 One check = `resetJointStatesMultiDof` + `performCollisionDetection` + `getContactPoints(bodyA=...)`,
 the fastest combination measured with pybullet. Collision filter groups keep the scene's resting
 objects from being tested against each other: only the robot and held objects are tested.
+
+`getContactPoints` reads bullet's persistent contact manifolds, which can keep a point from an earlier
+check: its depth is recomputed from where the two bodies are now (-0.75 m between the base and a table
+no part of it is within a centimetre of), so a free configuration would be refused, depending on the
+checks before it. Every contact that would count is therefore confirmed with `getClosestPoints` on its
+own pair of links, a fresh query that keeps no state (only on hits, so free checks cost the same).
 """
 
 from __future__ import annotations
@@ -114,21 +120,24 @@ class CollisionChecker:
             self.place_held_objects()
         p.performCollisionDetection(physicsClientId=client)
         hits: set[str] = set()
+        confirmed = _Confirmations(client)
         robot_body = self.robot.body
         for contact in p.getContactPoints(bodyA=robot_body, physicsClientId=client):
             other, distance = contact[2], contact[8]
             if other == robot_body:
-                if distance < 0.0:
+                if distance < 0.0 and "robot" not in hits and confirmed.within(contact, 0.0):
                     hits.add("robot")
                 continue
             name = self._names.get(other, "?")
-            if name in ignore:
+            if name in ignore or name in hits:
                 continue
             held = self._held.get(name)
             if held is not None:
                 if distance >= 0.0 or contact[3] in self._touching[name]:
                     continue
-            elif distance >= self.margin:
+                if not confirmed.within(contact, 0.0):
+                    continue
+            elif distance >= self.margin or not confirmed.within(contact, self.margin):
                 continue
             hits.add(name)
             if stop_at_first:
@@ -138,7 +147,9 @@ class CollisionChecker:
             body = self.world.bodies[name].body_id
             for contact in p.getContactPoints(bodyA=body, physicsClientId=client):
                 other_name = self._names.get(contact[2], "?")
-                if contact[2] == robot_body or other_name in ignore or contact[8] >= 0.0:
+                if contact[2] == robot_body or other_name in ignore or other_name in hits:
+                    continue
+                if contact[8] >= 0.0 or not confirmed.within(contact, 0.0):
                     continue
                 hits.add(other_name)
                 if stop_at_first:
@@ -147,3 +158,24 @@ class CollisionChecker:
 
     def is_free(self, conf: RobotConf, ignore: frozenset[str] = frozenset()) -> bool:
         return not self.colliding(conf, ignore)
+
+
+class _Confirmations:
+    """Fresh distances of the link pairs one check's contacts name, each pair queried once."""
+
+    def __init__(self, client: int) -> None:
+        self._client = client
+        self._least: dict[tuple[int, int, int, int], float] = {}
+
+    def within(self, contact: tuple, bound: float) -> bool:
+        """Whether the contact's two links are really nearer than `bound` (a manifold point may be stale)."""
+        key = (contact[1], contact[3], contact[2], contact[4])
+        least = self._least.get(key)
+        if least is None:
+            points = p.getClosestPoints(
+                key[0], key[2], max(bound, 0.0), linkIndexA=key[1], linkIndexB=key[3],
+                physicsClientId=self._client,
+            )
+            least = min((point[8] for point in points), default=float("inf"))
+            self._least[key] = least
+        return least < bound
