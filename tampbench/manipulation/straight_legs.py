@@ -25,6 +25,12 @@ from tampbench.world.transforms import Pose, invert, multiply
 
 LEG_STEP = 0.02  # metres of tool motion between waypoints
 MAX_JUMP = 0.3  # rad: a larger change of one joint between waypoints is a switch of branch: refused
+# other solutions of the contact pose tried, each from one random seed, when a leg cannot be drawn
+# from the first: the first may lie near a joint limit the leg runs into. Measured on dinner's shelf
+# (the first grasp from 48 sampled bases: 15 legs failed, 8 drawn from another solution; rearrangement_6:
+# 8 and 7) and on pink1 from one base close to the shelf, 20 rng seeds: a free grasp from 9 without
+# redraws, 17 with 3, 20 with 6
+LEG_REDRAWS = 6
 
 Leg = tuple[ArmConf, ...]  # joint configurations along a straight leg, from one end to the other
 
@@ -70,8 +76,17 @@ class StraightLegs(SceneToolkit):
         rng: np.random.Generator,
     ) -> tuple[Leg | None, Leg | None]:
         """The two legs from one contact configuration (a grasp's approach and lift, a place's
-        descent and retreat), each from the contact outwards, drawn in one batch."""
+        descent and retreat), each from the contact outwards, drawn in one batch; where one cannot
+        be drawn, both from up to `LEG_REDRAWS` other solutions of the contact pose, the first that
+        gives both (each leg starts at its contact configuration: callers take it from there)."""
         first, second = self.legs_from(arm_base, [contact] * 2, [contact_tool] * 2, far_tools, rng)
+        for _ in range(LEG_REDRAWS):
+            if first is not None and second is not None:
+                break
+            other = self.ik(arm_base, contact_tool, (), rng, random_seeds=1)
+            if other is None:
+                continue
+            first, second = self.legs_from(arm_base, [other] * 2, [contact_tool] * 2, far_tools, rng)
         return first, second
 
     def pick_checked(
