@@ -364,8 +364,6 @@ class PoseSamplers(PutdownLocations, StraightLegs):
             if checked is None:
                 continue
             touched, data = checked
-            if touched and back[0] != q:
-                continue  # a solution drawn again for its legs (`legs_out`) is offered only free
             approach, roll = approaches[i]
             yield (
                 in_the_way(touched | self._behind_grasp(state, obj, approach), later, self.goal_objects),
@@ -451,8 +449,6 @@ class PoseSamplers(PutdownLocations, StraightLegs):
             if checked is None:
                 continue
             touched, data = checked
-            if touched and up[0] != q:
-                continue  # as for a grasp's
             approach = approaches[i]
             yield (
                 len(touched),

@@ -78,8 +78,7 @@ class StraightLegs(SceneToolkit):
         """The two legs from one contact configuration (a grasp's approach and lift, a place's
         descent and retreat), each from the contact outwards, drawn in one batch; where one cannot
         be drawn, both from up to `LEG_REDRAWS` other solutions of the contact pose, the first that
-        gives both (each leg starts at its contact configuration: callers take it from there; the pose
-        samplers offer a grasp or place drawn again so only where it touches no movable)."""
+        gives both (each leg starts at its contact configuration: callers take it from there)."""
         first, second = self.legs_from(arm_base, [contact] * 2, [contact_tool] * 2, far_tools, rng)
         for _ in range(LEG_REDRAWS):
             if first is not None and second is not None:
