@@ -1,4 +1,4 @@
-"""A pick-and-place refiner on one scene of the published corpus (problems/published/), for the
+"""A scene of the published corpus (problems/published/) and a pick-and-place refiner on it, for the
 tests that probe its pose generators there."""
 
 from __future__ import annotations
@@ -12,7 +12,7 @@ import numpy as np
 from tampbench.config.problem import load_problem
 from tampbench.domains.tabletop import spec
 from tampbench.domains.tabletop.refiner import make_refiner
-from tampbench.domains.tabletop.scene import build_scene
+from tampbench.domains.tabletop.scene import TabletopScene, build_scene
 from tampbench.manipulation.pose_references import putdown_ref
 from tampbench.manipulation.refinement_data import RefinerSettings
 from tampbench.manipulation.refiner import PickPlaceRefiner
@@ -24,15 +24,21 @@ from tests.paths import ROOT
 
 
 @contextmanager
-def published_refiner(name: str) -> Iterator[PickPlaceRefiner]:
-    """The refiner of `problems/published/<name>.yaml` (instance seed 0, default settings, no
-    deadline), its scene closed afterwards."""
+def published_scene(name: str) -> Iterator[TabletopScene]:
+    """The scene of `problems/published/<name>.yaml` (instance seed 0), closed afterwards."""
     instance = spec.generate(load_problem(ROOT / "problems" / "published" / f"{name}.yaml").spec, 0)
     scene = build_scene(instance)
     try:
-        yield make_refiner(scene, MOTION_PLANNERS.make("ompl-rrtconnect"), RefinerSettings(), math.inf)
+        yield scene
     finally:
         scene.close()
+
+
+@contextmanager
+def published_refiner(name: str) -> Iterator[PickPlaceRefiner]:
+    """The refiner of `published_scene(name)` (default settings, no deadline)."""
+    with published_scene(name) as scene:
+        yield make_refiner(scene, MOTION_PLANNERS.make("ompl-rrtconnect"), RefinerSettings(), math.inf)
 
 
 def places_drawn(

@@ -4,6 +4,8 @@ its free front grasp from a base close to the shelf."""
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
 from tampbench.manipulation import grasps
@@ -18,11 +20,7 @@ FRONT = 1.570796  # the approach from the room's side, between no neighbours
 def test_a_grasp_is_lifted_from_another_ik_solution_where_the_first_cannot_be() -> None:
     with published_refiner("dinner") as refiner:
         start = refiner.initial_state()
-        state = type(start)(
-            conf=start.conf.with_base(CLOSE_TO_THE_SHELF),
-            object_poses=start.object_poses,
-            bindings=start.bindings,
-        )
+        state = replace(start, conf=start.conf.with_base(CLOSE_TO_THE_SHELF))
         refiner.load(state)
         rng = np.random.default_rng(0)
         arm_base = refiner.arm_base(CLOSE_TO_THE_SHELF, "left")

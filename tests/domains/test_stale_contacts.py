@@ -5,11 +5,8 @@ from __future__ import annotations
 
 import pybullet as p
 
-from tampbench.config.problem import load_problem
-from tampbench.domains.tabletop import spec
-from tampbench.domains.tabletop.scene import build_scene
 from tampbench.world.robot import RobotConf
-from tests.paths import ROOT
+from tests.domains.published_refiners import published_scene
 
 # Two base poses of a real run (rearrangement_8, planner seed 0, checks 12583-12584): the first pushes the
 # base into the table, the second is on the table's other side, clear of everything.
@@ -18,9 +15,7 @@ ACROSS_THE_TABLE = RobotConf.tucked((-0.52, 0.6, -2.25))
 
 
 def test_a_free_configuration_stays_free_after_a_colliding_one() -> None:
-    instance = spec.generate(load_problem(ROOT / "problems" / "published" / "rearrangement_8.yaml").spec, 0)
-    scene = build_scene(instance)
-    try:
+    with published_scene("rearrangement_8") as scene:
         checker = scene.checker
         assert checker.colliding(ACROSS_THE_TABLE, stop_at_first=False) == set()
         assert checker.colliding(INTO_THE_TABLE, stop_at_first=False) == {"table", "block0-2"}
@@ -29,5 +24,3 @@ def test_a_free_configuration_stays_free_after_a_colliding_one() -> None:
         assert checker.colliding(ACROSS_THE_TABLE, stop_at_first=False) == set()
         assert p.getClosestPoints(scene.robot.body, table, 0.01, physicsClientId=scene.world.client) == ()
         assert checker.colliding(INTO_THE_TABLE, stop_at_first=False) == {"table", "block0-2"}
-    finally:
-        scene.close()
