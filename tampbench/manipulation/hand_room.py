@@ -45,7 +45,8 @@ class HandRoom:
     def blocked(self, point: Point, radius: float, direction: float) -> bool:
         """A fixed body stands in the strip SWEEP long and the hand wide behind an object of
         `radius` at `point` along `direction`, from the object's middle to HAND_HEIGHT above:
-        the hand coming along `direction` meets it."""
+        the hand coming along `direction` meets it. (`radius`: where the strip begins, metres
+        behind the middle: the palm's face, for a grasp that stops short of the middle.)"""
         return _meets(self._near(point, radius), point, radius, direction)
 
     def _near(self, point: Point, radius: float) -> list[Prism]:

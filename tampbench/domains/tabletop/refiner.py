@@ -35,6 +35,15 @@ EDGE = 0.02  # metres an object's footprint keeps from its surface's edge
 # metres of an object the closed fingers take in from its face: the Panda's palm stands about 4 cm
 # behind the tool point (measured against its collision meshes), less a centimetre
 GRASP_DEPTH = 0.03
+# shallower grasps, deepest first, where a fixed body stands where the palm would be at GRASP_DEPTH
+# (blocks_row: a block in a bay whose walls reach the table's edge 2.75 cm in front of it). The
+# fingertips reach 1 cm past the tool point: at 0 their pads still close on 1 cm of the faces
+SHALLOW_DEPTHS = (0.015, 0.005, 0.0)
+# the face of the Panda's palm (20 cm across) behind the tool point along the approach, and its
+# upper front edge above the approach axis, which a grasp tilted down by `pitch` brings forward
+# by PALM_RISE sin(pitch): metres, measured with probe spheres and against a wall (blocks_row)
+PALM_BEHIND = 0.038
+PALM_RISE = 0.010
 # a side grasp this low above the surface (metres, the tool point) tilts down by LOW_PITCH rad: the
 # wrist (the Panda's links 6 and 7) passes higher (measured: 12 x 4 x 8 cm blocks, reached from
 # 0 of 50 base poses horizontally, 63 of 66 at 0.3 rad, none at 0.5 rad: the palm then meets the top)
@@ -57,9 +66,18 @@ def make_refiner(
         return tuple(math.remainder(yaw + face, math.tau) for face in faces)
 
     def grasp_setback(state: ManipulationState, obj: str, approach: float) -> float:
-        """A box deeper than GRASP_DEPTH along `approach` is held GRASP_DEPTH in from its face."""
-        yaw = upright_yaw(state.object_poses[obj][1])
-        return max(0.0, instance.obj(obj).depth(approach - yaw) - GRASP_DEPTH)
+        """A box deeper than GRASP_DEPTH along `approach` is held GRASP_DEPTH in from its face, or,
+        where the palm would meet a fixed body there (`hand_room`, with the collision margin), at
+        the deepest of SHALLOW_DEPTHS that keeps it clear."""
+        pose = state.object_poses[obj]
+        half = instance.obj(obj).depth(approach - upright_yaw(pose[1]))
+        pitch = grasp_pitch(state, obj)
+        palm = PALM_BEHIND * math.cos(pitch) - PALM_RISE * math.sin(pitch) - scene.checker.margin
+        for depth in (GRASP_DEPTH, *SHALLOW_DEPTHS):
+            back = max(0.0, half - depth)
+            if not refiner.hand_room.blocked(pose[0], back + palm, approach):
+                return back
+        return max(0.0, half - GRASP_DEPTH)
 
     def grasp_pitch(state: ManipulationState, obj: str) -> float:
         (x, y, z), _ = state.object_poses[obj]
