@@ -31,12 +31,6 @@ MAX_JUMP = 0.3  # rad: a larger change of one joint between waypoints is a switc
 # 8 and 7) and on pink1 from one base close to the shelf, 20 rng seeds: a free grasp from 9 without
 # redraws, 17 with 3, 20 with 6
 LEG_REDRAWS = 6
-# the leg into a contact (a pick's approach, a put-down's descent) whose far end meets a fixed body
-# starts at the last free waypoint instead, if at least this many waypoints (LEG_STEP apart) of it
-# are free: 6 cm, past the fingertips of a grasp 3 cm deep (they reach 4 cm into the object). cook's
-# obje, 2.75 cm from a wall of a bay 42.5 cm wide, can be taken only from inside the bay, across it:
-# 8 cm back along the 10 cm approach the wrist meets the bay's other wall (probe: 26 of 26 legs)
-SHORTEST_INTO = 3
 
 Leg = tuple[ArmConf, ...]  # joint configurations along a straight leg, from one end to the other
 
@@ -109,10 +103,9 @@ class StraightLegs(SceneToolkit):
             grip.append(multiply(invert(robot.tool_pose(arm)), state.object_poses[obj]))
             self.load(state, (*state.held, Attachment(arm, obj, grip[0])))
 
-        checked = self._legs_checked(state, obj, arm, (approach, lift), self.generator_ignore(obj), take)
-        if checked is None:
+        touched = self._legs_checked(state, obj, arm, (approach, lift), self.generator_ignore(obj), take)
+        if touched is None:
             return None
-        touched, approach = checked
         return touched, PickData(arm, approach[0], approach[-1], lift[-1], grip[0], (approach, lift))
 
     def putdown_checked(
@@ -129,10 +122,9 @@ class StraightLegs(SceneToolkit):
             self.load(state, [h for h in state.held if h.arm != arm])
             self.scene.world.set_pose(obj, placed[0])
 
-        checked = self._legs_checked(state, obj, arm, (descent, retreat), self.movables - {obj}, let_go)
-        if checked is None:
+        touched = self._legs_checked(state, obj, arm, (descent, retreat), self.movables - {obj}, let_go)
+        if touched is None:
             return None
-        touched, descent = checked
         legs = (descent, retreat)
         return touched, PutdownData(arm, descent[0], descent[-1], retreat[-1], placed[0], legs)
 
@@ -144,23 +136,17 @@ class StraightLegs(SceneToolkit):
         legs: tuple[Leg, Leg],
         others: frozenset[str],
         contact: Callable[[], None],
-    ) -> tuple[set[str], Leg] | None:
+    ) -> set[str] | None:
         """The leg into the contact and the leg out of it, their ends and waypoints, free of all but
         `others` (`contact` sets the scene after the hand takes or lets go); the movables the three
-        key poses touch and the leg into the contact (from its last free waypoint on, if its far
-        end is not free: `SHORTEST_INTO`), or None when a check fails. The waypoints are 2 cm of
-        tool motion apart; refinement re-checks each leg at `check_resolution`
-        (`Motions.manoeuvre`), at about ten times the cost."""
+        key poses touch, or None when a check fails. The waypoints are 2 cm of tool motion apart;
+        refinement re-checks each leg at `check_resolution` (`Motions.manoeuvre`), at about ten
+        times the cost."""
         conf, (into, out_of) = state.conf, legs
         self.load(state)
         valid = self.arm_valid(conf, arm, others)
-        if not valid(into[-1]):
+        if not (valid(into[0]) and valid(into[-1]) and all(map(valid, into[1:-1]))):
             return None
-        if not (valid(into[0]) and all(map(valid, into[1:-1]))):
-            free = next(i for i in range(len(into) - 2, -1, -1) if not valid(into[i]))
-            if len(into) - 2 - free < SHORTEST_INTO:
-                return None
-            into = into[free + 1 :]
         contact()
         if not (valid(out_of[-1]) and all(map(valid, out_of[:-1]))):
             return None
@@ -168,7 +154,7 @@ class StraightLegs(SceneToolkit):
         self.load(state)
         touched |= self._touched(conf.with_arm(arm, into[0]), obj)
         touched |= self._touched(conf.with_arm(arm, into[-1]), obj)
-        return touched, into
+        return touched
 
 
 def _line(start: Sequence[float], end: Sequence[float], step: float) -> list[tuple[float, float, float]]:
