@@ -69,8 +69,10 @@ def make_refiner(
         """A box deeper than GRASP_DEPTH along `approach` is held GRASP_DEPTH in from its face, or,
         where the palm would meet a fixed body there (`hand_room`, with the collision margin), at
         the deepest of SHALLOW_DEPTHS that keeps it clear."""
-        pose = state.object_poses[obj]
-        half = instance.obj(obj).depth(approach - upright_yaw(pose[1]))
+        pose, me = state.object_poses[obj], instance.obj(obj)
+        half = me.depth(approach - upright_yaw(pose[1]))
+        if me.shape != "box":  # a cylinder's faces narrow to nothing at its front
+            return max(0.0, half - GRASP_DEPTH)
         pitch = grasp_pitch(state, obj)
         palm = PALM_BEHIND * math.cos(pitch) - PALM_RISE * math.sin(pitch) - scene.checker.margin
         for depth in (GRASP_DEPTH, *SHALLOW_DEPTHS):
