@@ -42,12 +42,12 @@ class HandRoom:
             return self.directions
         return tuple(d for d in self.directions if not _meets(prisms, point, radius, d))
 
-    def blocked(self, point: Point, radius: float, direction: float) -> bool:
-        """A fixed body stands in the strip SWEEP long and the hand wide behind an object of
-        `radius` at `point` along `direction`, from the object's middle to HAND_HEIGHT above:
-        the hand coming along `direction` meets it. (`radius`: where the strip begins, metres
-        behind the middle: the palm's face, for a grasp that stops short of the middle.)"""
-        return _meets(self._near(point, radius), point, radius, direction)
+    def blocked(self, point: Point, standoff: float, direction: float) -> bool:
+        """A fixed body stands in the strip SWEEP long and the hand wide that begins `standoff`
+        behind an object's middle `point` along `direction` (its radius, or where a grasp's palm
+        stops short of it), from the middle to HAND_HEIGHT above: the hand coming along
+        `direction` meets it."""
+        return _meets(self._near(point, standoff), point, standoff, direction)
 
     def _near(self, point: Point, radius: float) -> list[Prism]:
         """The prisms within a strip's reach of `point` that share the hand's height there."""
