@@ -80,6 +80,14 @@ class MemoizingRefiner:
         return result
 
 
+    def explain_empty(
+        self, plan: Sequence[GroundAction], index: int, state: GeoState
+    ) -> tuple[list[Atom], str] | None:
+        """The inner refiner's reason for an empty generator, if it gives reasons."""
+        explain = getattr(self.inner, "explain_empty", None)
+        return None if explain is None else explain(plan, index, state)
+
+
 def _once(explain: Callable[[], list[Atom]]) -> Callable[[], list[Atom]]:
     remembered: list[list[Atom]] = []
 

@@ -83,7 +83,9 @@ class RefinedStep:
 
 
 class Refiner(Protocol):
-    """A domain's pose generators and motion refinement of its actions."""
+    """A domain's pose generators and motion refinement of its actions. A refiner may also say why
+    one of its generators gave nothing at all: `explain_empty(plan, index, state)` returns the
+    facts and a message, or None (TryRefine's partial-trajectory mode then learns from it)."""
 
     def candidates(
         self, plan: Sequence[GroundAction], index: int, state: GeoState, seed: int

@@ -2,7 +2,8 @@
 
 Both modes share one generator. In error-free mode it returns the refinement through
 `RefinementFound` at the end; in partial-trajectory mode it also *yields* a `PartialRefinement` at
-every motion-planning failure and resumes from there on the next `next()`, like the paper's `yield`.
+every motion-planning failure and resumes from there on the next `next()`, like the paper's `yield`;
+also where a pose generator gives nothing at all and the refiner can say why (`explain_empty`).
 """
 
 from __future__ import annotations
@@ -124,6 +125,10 @@ def try_refine(
             if not yielded[index]:
                 stats.empty_generators[index] = stats.empty_generators.get(index, 0) + 1
                 conflicts[index].update(range(step, index))  # what it drew from, not known
+                if mode is Mode.PARTIAL:
+                    empty = _explained_emptiness(refiner, plan, index, state_now(), tuple(records))
+                    if empty is not None:
+                        yield empty
             depends = conflicts.pop(index)
             del generators[index], yielded[index]
             back = max(depends, default=step - 1) if limits.backjumping else index - 1
@@ -167,3 +172,21 @@ def try_refine(
                 return
         elif result.definite:
             return
+
+
+def _explained_emptiness(
+    refiner: Refiner,
+    plan: Sequence[GroundAction],
+    index: int,
+    state: GeoState,
+    records: tuple[RefinedStep, ...],
+) -> PartialRefinement | None:
+    """A pose generator that gave nothing at all, as a failure to learn from where the refiner can
+    say why (its optional `explain_empty(plan, index, state)`: facts and a message, or None); the
+    prefix it yields is the refinement up to that step, as for a motion-planning failure."""
+    explain = getattr(refiner, "explain_empty", None)
+    answer = None if explain is None else explain(plan, index, state)
+    if answer is None:
+        return None
+    facts, message = answer
+    return PartialRefinement(records, state, index, tuple(facts), message)

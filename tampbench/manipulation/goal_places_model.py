@@ -10,7 +10,10 @@ the fixed geometry. Putting b back at its goal then brings `(pdobstructs b l)` b
 addition), so the task planner knows that b must stay away until l is filled: the non-monotonic
 case. With `grasp_places`, the same for grasps: `(loc-obstructs-grasp gl_b gp_o)` (whatever stands
 at b's goal place is in the way of grasping o, until o moves) brings `(obstructs b gp_o)` back when b
-returns to its place. Shared by the rearrangement and the tabletop domains.
+returns to its place. With `regrasps`, `(grasp-unfit o l)`: o, as it is held now, cannot be put
+down at l (the hand would meet fixed bodies there: learned when a put-down's base-pose generator at
+a fixed place gives nothing); picking o again (a new grasp) deletes it, so the task planner puts o
+down elsewhere and takes it again: a regrasp. Shared by the rearrangement and the tabletop domains.
 """
 
 from __future__ import annotations
@@ -26,9 +29,9 @@ _PICK = shared.DOMAIN.action(PICK)
 _PUTDOWN = shared.DOMAIN.action(PUTDOWN)
 
 
-def goal_places_domain(name: str, grasp_places: bool = False) -> Domain:
+def goal_places_domain(name: str, grasp_places: bool = False, regrasps: bool = False) -> Domain:
     """The model, named `name` (the name its PDDL files carry); `grasp_places`: with the goal
-    places' grasp obstructions too."""
+    places' grasp obstructions too; `regrasps`: with `grasp-unfit`."""
     predicates = [
         *(p for p in shared.DOMAIN.predicates if p[0] != "is-bpfpd"),
         ("at", (("?o", "obj"), ("?l", "loc"))),
@@ -43,6 +46,11 @@ def goal_places_domain(name: str, grasp_places: bool = False) -> Domain:
         putdown_adds.append(
             WhenAdd((("?r", "gpose"),), ("loc-obstructs-grasp", "?l", "?r"), ("obstructs", "?o", "?r"))
         )
+    putdown_not: tuple[Atom, ...] = ()
+    if regrasps:
+        predicates.append(("grasp-unfit", (("?o", "obj"), ("?l", "loc"))))
+        pick_deletes.append(Quantified((("?m", "loc"),), ("grasp-unfit", "?o", "?m")))
+        putdown_not = (("grasp-unfit", "?o", "?l"),)
     return Domain(
         name=name,
         types=shared.DOMAIN.types,
@@ -53,6 +61,7 @@ def goal_places_domain(name: str, grasp_places: bool = False) -> Domain:
             replace(
                 _PUTDOWN,
                 pre=(("in", "?o", "?g"), ("robot-at", "?p"), ("is-bpfl", "?p", "?l"), ("is-pdp", "?l", "?o")),
+                pre_not=putdown_not,
                 add=(*_PUTDOWN.add, ("at", "?o", "?l")),
                 add_forall_when=tuple(putdown_adds),
             ),

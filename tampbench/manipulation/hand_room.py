@@ -42,12 +42,14 @@ class HandRoom:
             return self.directions
         return tuple(d for d in self.directions if not _meets(prisms, point, radius, d))
 
-    def blocked(self, point: Point, standoff: float, direction: float) -> bool:
-        """A fixed body stands in the strip SWEEP long and the hand wide that begins `standoff`
-        behind an object's middle `point` along `direction` (its radius, or where a grasp's palm
-        stops short of it), from the middle to HAND_HEIGHT above: the hand coming along
-        `direction` meets it."""
-        return _meets(self._near(point, standoff), point, standoff, direction)
+    def blocked(
+        self, point: Point, standoff: float, direction: float, half_width: float = HALF_WIDTH
+    ) -> bool:
+        """A fixed body stands in the strip SWEEP long and `half_width` either side that begins
+        `standoff` behind an object's middle `point` along `direction` (its radius, or where a
+        grasp's palm stops short of it), from the middle to HAND_HEIGHT above: the hand coming
+        along `direction` meets it."""
+        return _meets(self._near(point, standoff), point, standoff, direction, half_width)
 
     def _near(self, point: Point, radius: float) -> list[Prism]:
         """The prisms within a strip's reach of `point` that share the hand's height there."""
@@ -61,10 +63,12 @@ class HandRoom:
         ]
 
 
-def _meets(prisms: Sequence[Prism], point: Point, radius: float, direction: float) -> bool:
+def _meets(
+    prisms: Sequence[Prism], point: Point, radius: float, direction: float, half_width: float = HALF_WIDTH
+) -> bool:
     """The strip behind `point` along `direction` overlaps one of `prisms` in the plane."""
     c, s = math.cos(direction), math.sin(direction)
     half = SWEEP / 2
-    strip = Prism("box", 0.0, 0.0, c, s, half, HALF_WIDTH, 0.0, 0.0, math.hypot(half, HALF_WIDTH))
+    strip = Prism("box", 0.0, 0.0, c, s, half, half_width, 0.0, 0.0, math.hypot(half, half_width))
     x, y = point[0] - (radius + half) * c, point[1] - (radius + half) * s
     return any(box_meets(strip, x, y, c, s, prism) for prism in prisms)

@@ -102,7 +102,9 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
     table with BASE_MARGIN around it); `base_redraws` how many draws a base-pose proposal makes
     until one lies within those bounds (a narrow region such as an aisle wants many; they cost
     arithmetic only); `putdown_facts` what a failed put-down teaches, from its state, the movables
-    in its way and its location (default: `(pdobstructs b loc)` for each).
+    in its way and its location (default: `(pdobstructs b loc)` for each); `grasp_unfit` whether an
+    object, as held, would meet fixed bodies when put down at a fixed location (the model then
+    has `grasp-unfit`; default: never said).
     """
 
     def __init__(
@@ -138,6 +140,7 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
         sideways_bases: bool = False,
         placement_check: Callable[[str, str, float, float, float], bool] | None = None,
         approach_surface: Callable[[tuple[float, float]], Any] | None = None,
+        grasp_unfit: Callable[[ManipulationState, Attachment, str], bool] | None = None,
     ) -> None:
         self.scene = scene
         self.planner = motion_planner
@@ -178,6 +181,7 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
         self.reserved = tuple(reserved)
         self.base_redraws = base_redraws
         self.putdown_facts = putdown_facts or putdown_obstructions
+        self.grasp_unfit = grasp_unfit
         moving = set(self.scene_parts(self.initial_state())) | set(scene.checker.articulated)
         self.base_footprint = BaseFootprint(scene.world, scene.robot.geometry, skip=moving)
         self.hand_room = HandRoom(self.base_footprint.prisms)
@@ -348,6 +352,22 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
         if held is None or held.obj != obj or location is None:
             return
         yield from self.ranked(self._placement_samples(state, obj, arm, held, loc, location, rng))
+
+    def explain_empty(
+        self, plan: Sequence[GroundAction], index: int, state: ManipulationState
+    ) -> tuple[list[Atom], str] | None:
+        """Why the base-pose generator of a put-down at a fixed location gave nothing, where
+        `grasp_unfit` says the object as held does not fit there: `(grasp-unfit o l)`."""
+        action = plan[index]
+        if action.name != MOVE or self.grasp_unfit is None:
+            return None
+        _, placing = reference_subject(action.args[1])
+        loc = placement_location(action.args[1])
+        held = next((h for h in state.held if h.obj == placing), None)
+        if held is None or loc not in self.fixed_locations or not self.grasp_unfit(state, held, loc):
+            return None
+        why = f"no base to put {held.obj} down at {loc}: held so, the hand meets fixed bodies there"
+        return [("grasp-unfit", held.obj, loc)], why
 
     def refine(
         self, action: GroundAction, candidate: Candidate, state: ManipulationState, index: int

@@ -36,18 +36,20 @@ from tampbench.taskplan.pddl import Atom, Domain, Problem, Quantified, WhenAdd, 
 BASE_GOAL = "base_goal"
 CLASS_TYPE = "cls"
 
-_PLACES = goal_places_domain("tabletop", grasp_places=True)
 
-
-def tabletop_domain(classes: bool, kitchen: bool, class_places: bool = False) -> Domain:
+def tabletop_domain(
+    classes: bool, kitchen: bool, class_places: bool = False, regrasps: bool = False
+) -> Domain:
     """The model with what a problem's goals need: `classes` (holding any object of a class),
-    `class_places` (any object of a class in a region),
+    `class_places` (any object of a class in a region), `regrasps` (goal poses, where an object
+    held one way may not fit: `grasp-unfit`, see `goal_places_model`),
     `kitchen` (cleaned at a sink place `cl_<o>`; that makes o's stove place `ck_<o>` one to put it
     down at; cooked there): each a predicate or two and conditional effects, left out when not
     needed (planners refuse a type without objects; every conditional effect is grounded)."""
-    types = _PLACES.types + ((CLASS_TYPE,) if classes or class_places else ())
-    predicates = list(_PLACES.predicates)
-    pick, putdown = _PLACES.action(PICK), _PLACES.action(PUTDOWN)
+    places = goal_places_domain("tabletop", grasp_places=True, regrasps=regrasps)
+    types = places.types + ((CLASS_TYPE,) if classes or class_places else ())
+    predicates = list(places.predicates)
+    pick, putdown = places.action(PICK), places.action(PUTDOWN)
     if classes or class_places:
         predicates.append(("member", (("?o", "obj"), ("?c", CLASS_TYPE))))
     if class_places:
@@ -76,12 +78,12 @@ def tabletop_domain(classes: bool, kitchen: bool, class_places: bool = False) ->
             WhenAdd((("?x", "obj"),), ("cooks", "?l", "?x"), ("cooked", "?x")),
         )
         putdown = replace(putdown, add_forall_when=(*putdown.add_forall_when, *effects))
-    actions = tuple(pick if a.name == PICK else putdown if a.name == PUTDOWN else a for a in _PLACES.actions)
+    actions = tuple(pick if a.name == PICK else putdown if a.name == PUTDOWN else a for a in places.actions)
     return Domain(name="tabletop", types=types, predicates=tuple(predicates), actions=actions)
 
 
 # every feature any tabletop problem needs
-DOMAIN = tabletop_domain(classes=True, kitchen=True, class_places=True)
+DOMAIN = tabletop_domain(classes=True, kitchen=True, class_places=True, regrasps=True)
 
 
 def initial_problem(instance: TabletopInstance) -> Problem:
@@ -139,6 +141,7 @@ def initial_problem(instance: TabletopInstance) -> Problem:
         classes=instance.goal.holding_class is not None,
         kitchen=bool(instance.goal.cleaned or instance.goal.cooked),
         class_places=bool(instance.goal.class_regions),
+        regrasps=bool(instance.goal.poses),
     )
     if not instance.objects:  # the base's moves alone (planners refuse types without objects)
         domain = Domain(

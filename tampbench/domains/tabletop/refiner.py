@@ -27,6 +27,7 @@ from tampbench.manipulation.state import ManipulationState
 from tampbench.manipulation.table import REST_GAP, Scene
 from tampbench.motion.query import MotionPlanner, Vector
 from tampbench.taskplan.pddl import Atom, GroundAction
+from tampbench.world.collision import Attachment
 from tampbench.world.transforms import Pose, invert, multiply, upright_yaw, yaw_quat
 
 __all__ = ["RefinerSettings", "make_refiner"]
@@ -44,6 +45,7 @@ SHALLOW_DEPTHS = (0.015, 0.005, 0.0)
 # by PALM_RISE sin(pitch): metres, measured with probe spheres and against a wall (blocks_row)
 PALM_BEHIND = 0.038
 PALM_RISE = 0.010
+PALM_HALF_WIDTH = 0.102  # metres either side of the approach (its collision mesh, measured)
 # a side grasp this low above the surface (metres, the tool point) tilts down by LOW_PITCH rad: the
 # wrist (the Panda's links 6 and 7) passes higher (measured: 12 x 4 x 8 cm blocks, reached from
 # 0 of 50 base poses horizontally, 63 of 66 at 0.3 rad, none at 0.5 rad: the palm then meets the top)
@@ -65,21 +67,51 @@ def make_refiner(
         yaw = upright_yaw(state.object_poses[obj][1])
         return tuple(math.remainder(yaw + face, math.tau) for face in faces)
 
+    def palm_clear(point: Point, approach: float, back: float, pitch: float) -> bool:
+        """The palm of a grasp whose tool point stands `back` behind an object's middle `point`
+        along `approach`, tilted down by `pitch`, meets no fixed body (`hand_room`'s strip from
+        the palm's face, as wide as the palm, with the collision margin)."""
+        margin = scene.checker.margin
+        palm = PALM_BEHIND * math.cos(pitch) - PALM_RISE * math.sin(pitch) - margin
+        return not refiner.hand_room.blocked(point, back + palm, approach, PALM_HALF_WIDTH + margin)
+
+    def goal_sides(obj: str, turn: float) -> list[tuple[Point, float]]:
+        """Where a grasp `turn` from the object's yaw comes at it on its goal pose, one (middle,
+        approach) per yaw it may stand at there; none without a fixed goal yaw."""
+        if obj not in refs:
+            return []
+        middle = resting_point(obj, fixed[refs[obj]])
+        return [(middle, yaw + turn) for yaw in instance.goal_yaws(obj)]
+
     def grasp_setback(state: ManipulationState, obj: str, approach: float) -> float:
         """A box deeper than GRASP_DEPTH along `approach` is held GRASP_DEPTH in from its face, or,
-        where the palm would meet a fixed body there (`hand_room`, with the collision margin), at
-        the deepest of SHALLOW_DEPTHS that keeps it clear."""
+        where the palm would meet a fixed body there, at the deepest of SHALLOW_DEPTHS that keeps
+        it clear; of those, the deepest that keeps it clear on the box's goal pose too, if any
+        does (the same grasp puts it down there: move_regrasp's slot between two walls)."""
         pose, me = state.object_poses[obj], instance.obj(obj)
-        half = me.depth(approach - upright_yaw(pose[1]))
+        yaw = upright_yaw(pose[1])
+        half = me.depth(approach - yaw)
+        nominal = max(0.0, half - GRASP_DEPTH)
         if me.shape != "box":  # a cylinder's faces narrow to nothing at its front
-            return max(0.0, half - GRASP_DEPTH)
+            return nominal
         pitch = grasp_pitch(state, obj)
-        palm = PALM_BEHIND * math.cos(pitch) - PALM_RISE * math.sin(pitch) - scene.checker.margin
-        for depth in (GRASP_DEPTH, *SHALLOW_DEPTHS):
-            back = max(0.0, half - depth)
-            if not refiner.hand_room.blocked(pose[0], back + palm, approach):
-                return back
-        return max(0.0, half - GRASP_DEPTH)
+        backs = [max(0.0, half - depth) for depth in (GRASP_DEPTH, *SHALLOW_DEPTHS)]
+        here = [back for back in backs if palm_clear(pose[0], approach, back, pitch)]
+        sides = goal_sides(obj, approach - yaw)
+        there = [back for back in here if any(palm_clear(p, a, back, pitch) for p, a in sides)]
+        return (there or here or [nominal])[0]
+
+    def grasp_unfit(state: ManipulationState, held: Attachment, loc: str) -> bool:
+        """Held as it is, the box's palm meets a fixed body at every yaw its fixed place `loc`
+        allows (a grasp from a side walled in there, or too deep for a slot)."""
+        if instance.obj(held.obj).shape != "box" or not instance.goal_yaws(held.obj):
+            return False
+        (tx, ty, tz), (qx, qy, qz, qw) = invert(held.tool_to_object)  # the tool in the box's frame
+        turn = approach_of(((tx, ty, tz), (qx, qy, qz, qw)))
+        back = -(tx * math.cos(turn) + ty * math.sin(turn))
+        pitch = math.asin(max(-1.0, min(1.0, 2 * (qx * qx + qy * qy) - 1)))  # the z axis's tilt down
+        middle = resting_point(held.obj, fixed[loc])
+        return not any(palm_clear(middle, yaw + turn, back, pitch) for yaw in instance.goal_yaws(held.obj))
 
     def grasp_pitch(state: ManipulationState, obj: str) -> float:
         (x, y, z), _ = state.object_poses[obj]
@@ -196,6 +228,7 @@ def make_refiner(
         sideways_bases=True,
         approach_surface=lambda point: instance.surface_at(*point),
         initial_bindings=bindings,
+        grasp_unfit=grasp_unfit,
     )
     return refiner
 
