@@ -79,7 +79,6 @@ class MemoizingRefiner:
         self._results[key] = result
         return result
 
-
     def explain_empty(
         self, plan: Sequence[GroundAction], index: int, state: GeoState
     ) -> tuple[list[Atom], str] | None:

@@ -133,3 +133,18 @@ def test_two_blocks_in_a_bay_between_walls_trade_places(tmp_path: Path) -> None:
     assert record.outcome == "solved" and record.solved, record.reason
     facts = [f for it in trace["iterations"] for u in it.get("updates", []) for f in u["facts"]]
     assert "(pdobstructs obja gl_objb)" in facts and "(loc-obstructs gl_obja gl_objb)" in facts, facts
+
+
+def test_a_box_held_the_wrong_way_for_its_slot_is_put_down_and_taken_again(tmp_path: Path) -> None:
+    """move_regrasp.yaml: green can be taken from its bay only across its 7 cm, and must end turned
+    a right angle in a 20 cm slot, where only a grasp across its 3 cm fits the hand. The base-pose
+    generator for the slot comes back empty and says why, `(grasp-unfit green gl_green)`, and the
+    next plan puts green down elsewhere and picks it again (before: out of time, every reset
+    replanning the same plan)."""
+    data = yaml.safe_load((ROOT / "problems" / "published" / "move_regrasp.yaml").read_text(encoding="utf-8"))
+    record, trace = run_scene(tmp_path, "regrasp", data)
+    assert record.outcome == "solved" and record.solved, record.reason
+    facts = [f for it in trace["iterations"] for u in it.get("updates", []) for f in u["facts"]]
+    assert "(grasp-unfit green gl_green)" in facts, facts
+    picks = [a for a in trace["iterations"][-1]["plan"] if a.startswith("(pick green")]
+    assert len(picks) >= 2, trace["iterations"][-1]["plan"]

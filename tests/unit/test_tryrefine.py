@@ -444,3 +444,48 @@ def test_backjumping_goes_back_to_a_step_the_failures_depend_on() -> None:
         refiner = Blocked(blockers)
         (found,) = search_with(refiner, backjumping=True)
         assert isinstance(found, RefinementFound) and found.steps[0].candidate.data == 2
+
+
+class EmptyAtB(GridRefiner):
+    """Action b's pose generator gives nothing while a's candidate is 0 or 1; with `reason`, the
+    refiner says why (`explain_empty`)."""
+
+    def __init__(self, reason: bool) -> None:
+        super().__init__(set())
+        self.reason = reason
+
+    def candidates(self, plan, index, state, seed):  # type: ignore[no-untyped-def]
+        if plan[index].name == "b" and state.bindings.get("a") != 2:
+            return iter(())
+        return super().candidates(plan, index, state, seed)
+
+    def explain_empty(self, plan, index, state):  # type: ignore[no-untyped-def]
+        if not self.reason:
+            return None
+        return [("unfit", str(state.bindings["a"]))], "nothing for b"
+
+
+def test_partial_mode_learns_from_an_empty_generator_the_refiner_explains() -> None:
+    partials = list(run(EmptyAtB(reason=True), plan_of("a", "b", "c"), Mode.PARTIAL))
+    facts = [p.facts for p in partials if isinstance(p, PartialRefinement)]
+    assert facts == [(("unfit", "0"),), (("unfit", "1"),)]  # a=2 then refines the whole plan
+    first = partials[0]
+    assert isinstance(first, PartialRefinement) and first.fail_step == 1 and first.message == "nothing for b"
+    assert [s.action.name for s in first.prefix] == ["a"] and first.end.bindings == {"a": 0}
+    assert isinstance(partials[-1], RefinementFound)
+    silent = list(run(EmptyAtB(reason=False), plan_of("a", "b", "c"), Mode.PARTIAL))
+    assert len(silent) == 1 and isinstance(silent[0], RefinementFound)
+    found = next(run(EmptyAtB(reason=True), plan_of("a", "b", "c"), Mode.ERROR_FREE))
+    assert isinstance(found, RefinementFound)  # error-free mode only backtracks
+
+
+def test_the_memoizing_refiner_forwards_the_reason_for_an_empty_generator() -> None:
+    from tampbench.interface.memo import MemoizingRefiner
+
+    plan = plan_of("a", "b")
+    state = START.bind({"a": 1})
+    assert MemoizingRefiner(EmptyAtB(reason=True)).explain_empty(plan, 1, state) == (
+        [("unfit", "1")],
+        "nothing for b",
+    )
+    assert MemoizingRefiner(GridRefiner(set())).explain_empty(plan, 1, state) is None

@@ -106,8 +106,9 @@ def make_refiner(
         allows (a grasp from a side walled in there, or too deep for a slot)."""
         if instance.obj(held.obj).shape != "box" or not instance.goal_yaws(held.obj):
             return False
-        (tx, ty, tz), (qx, qy, qz, qw) = invert(held.tool_to_object)  # the tool in the box's frame
-        turn = approach_of(((tx, ty, tz), (qx, qy, qz, qw)))
+        tool = invert(held.tool_to_object)  # the tool in the box's frame
+        (tx, ty, _), (qx, qy, _, _) = tool
+        turn = approach_of(tool)
         back = -(tx * math.cos(turn) + ty * math.sin(turn))
         pitch = math.asin(max(-1.0, min(1.0, 2 * (qx * qx + qy * qy) - 1)))  # the z axis's tilt down
         middle = resting_point(held.obj, fixed[loc])
