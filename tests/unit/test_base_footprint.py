@@ -7,24 +7,20 @@ import math
 
 import numpy as np
 
-from tampbench.config.problem import load_problem
-from tampbench.domains.tabletop import spec
-from tampbench.domains.tabletop.scene import build_scene
 from tampbench.world.base_footprint import BaseFootprint
 from tampbench.world.robot import RobotConf
 from tampbench.world.robot_model import BaseGeometry
 from tampbench.world.transforms import quat_from_euler, yaw_quat
 from tampbench.world.world import World
-from tests.paths import ROOT
+from tests.domains.published_refiners import published_scene
 
 G = BaseGeometry()
 
 
 def test_refused_bases_collide_in_pybullet_and_most_collisions_are_refused() -> None:
     """blocked.yaml: rotated table tops, walls, cylinder legs; 400 random bases in the room."""
-    instance = spec.generate(load_problem(ROOT / "problems" / "published" / "blocked.yaml").spec, 0)
-    scene = build_scene(instance)
-    try:
+    with published_scene("blocked") as scene:
+        instance = scene.instance
         movables = frozenset(o.name for o in instance.objects)
         footprint = BaseFootprint(scene.world, scene.robot.geometry, skip=movables)
         scene.checker.set_scene(scene.initial_object_poses())
@@ -40,8 +36,6 @@ def test_refused_bases_collide_in_pybullet_and_most_collisions_are_refused() -> 
                 assert hit, f"refused a free base {base}"
             colliding += hit
         assert refused > 100 and refused >= 0.9 * colliding  # the tucked arms add few collisions of their own
-    finally:
-        scene.world.close()
 
 
 def test_boxes_at_a_yaw_and_cylinders_block_by_overlap_only() -> None:

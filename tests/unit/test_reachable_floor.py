@@ -8,10 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from tampbench.config.problem import load_problem
-from tampbench.domains.tabletop import spec
 from tampbench.domains.tabletop.refiner import room_bounds
-from tampbench.domains.tabletop.scene import build_scene
 from tampbench.motion.ompl_planner import OmplPlanner, configure_ompl
 from tampbench.motion.query import MotionQuery, MotionStatus, SpaceKind
 from tampbench.world.base_footprint import BaseFootprint
@@ -20,7 +17,7 @@ from tampbench.world.robot import RobotConf
 from tampbench.world.robot_model import BaseGeometry
 from tampbench.world.transforms import yaw_quat
 from tampbench.world.world import World
-from tests.paths import ROOT
+from tests.domains.published_refiners import published_scene
 
 G = BaseGeometry()  # 0.50 x 0.56 m: no gap narrower than 0.50 m lets it through
 
@@ -61,9 +58,8 @@ def test_every_place_a_planned_base_path_reaches_in_organize_is_kept() -> None:
     """organize.yaml: four tables along the walls of a room; the corners behind the shorter
     table's ends are entered through gaps of 0.56 m, those behind the longer table's are closed
     (0.44 m). Bases drawn in the four corners, free in pybullet, planned to from the start."""
-    instance = spec.generate(load_problem(ROOT / "problems" / "published" / "organize.yaml").spec, 0)
-    scene = build_scene(instance)
-    try:
+    with published_scene("organize") as scene:
+        instance = scene.instance
         movables = frozenset(o.name for o in instance.objects)
         footprint = BaseFootprint(scene.world, scene.robot.geometry, skip=movables)
         lower, upper = room_bounds(instance)
@@ -97,5 +93,3 @@ def test_every_place_a_planned_base_path_reaches_in_organize_is_kept() -> None:
                 break
         assert reached >= 2  # bases in the open corners, through their narrow gaps
         assert refused >= 2  # in the closed corners, where no path was found either
-    finally:
-        scene.world.close()
