@@ -47,7 +47,3 @@ def planar_pose(x: float, y: float, yaw: float, z: float = 0.0) -> Pose:
 
 def distance(a: Vec3, b: Vec3) -> float:
     return math.dist(a, b)
-
-
-def wrap_angle(angle: float) -> float:
-    return (angle + math.pi) % (2.0 * math.pi) - math.pi
