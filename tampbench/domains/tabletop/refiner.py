@@ -129,17 +129,11 @@ def make_refiner(
 
     def place_reach(focus: Point, approach: float, obj: str, state: ManipulationState) -> Pose:
         """The nominal put-down of a base pose: the held object at `focus`, turned so that the
-        hand comes at it from the arm (as it is held), or, at its goal pose, at the goal yaw
-        that brings the hand nearest that (the put-down there takes no other); the grasp facing
-        the arm if not held."""
+        hand comes at it from the arm (as it is held); the grasp facing the arm if not held."""
         held = next((h for h in state.held if h.obj == obj), None)
         if held is None:
             return reach_tool(focus, approach, obj, state)
         turn = approach - approach_of(invert(held.tool_to_object))
-        if obj in refs and math.dist(focus[:2], fixed[refs[obj]]) < 1e-9:
-            near = turn
-            yaws = instance.goal_yaws(obj) or (near,)
-            turn = min(yaws, key=lambda yaw: abs(math.remainder(yaw - near, math.tau)))
         return multiply((tuple(focus), yaw_quat(turn)), invert(held.tool_to_object))  # type: ignore[arg-type]
 
     def location_box(obj: str) -> Box:
