@@ -79,6 +79,7 @@ class PoseSamplers(PutdownLocations, StraightLegs):
                     if focus_xy is None:
                         continue
                     bindings[loc] = focus_xy
+                    bindings[f"_for_{target_ref}"] = state.held_object(placing)
                     focus = self.resting_point(placing, focus_xy)
                 facing = None
                 if placing is not None:  # where fixed bodies leave the hand a few ways in: along one

@@ -233,7 +233,11 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
             None,
         )
         bound = state.bindings.get(target_ref)
-        fresh = obj is None or state.bindings.get(f"_for_{target_ref}") == state.object_poses.get(obj)
+        # a grasp base serves the object where it stood when drawn, a put-down base the hand and
+        # grasp that held it then (the same place may be reached again with another arm or grasp)
+        fresh = state.bindings.get(f"_for_{target_ref}") == (
+            state.object_poses.get(obj) if obj is not None else state.held_object(placing)
+        )
         loc = placement_location(target_ref)
         if (
             placing is not None

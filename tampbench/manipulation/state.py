@@ -44,3 +44,7 @@ class ManipulationState:
             if attachment.arm == arm:
                 return attachment
         return None
+
+    def held_object(self, obj: str | None) -> Attachment | None:
+        """The attachment by which `obj` is held, or None."""
+        return next((h for h in self.held if h.obj == obj), None)

@@ -177,7 +177,8 @@ def test_an_object_moved_again_from_where_it_was_put_down_gets_a_new_place_and_b
     refiner: PickPlaceRefiner,
 ) -> None:
     """The plan picks b2 up again from the place pdp_b2 it was put down at (it stood in a later
-    pick's way): the put-down base bpd_b2 bound then is not offered again, nor that place."""
+    pick's way): the put-down base bpd_b2 bound then is not offered again, nor that place. Held
+    another way, the place stands and its base is drawn again."""
     from dataclasses import replace
 
     from tampbench.world.collision import Attachment
@@ -186,12 +187,12 @@ def test_an_object_moved_again_from_where_it_was_put_down_gets_a_new_place_and_b
     spot, base = (1.30, 0.40), (0.55, 0.40, 0.0)
     (_, quaternion) = start.object_poses["b2"]
     z = start.object_poses["b2"][0][2]
-    bound = {"pdp_b2": spot, "bpd_b2": base}
     plan = (
         GroundAction("move", ("bp_b1", "bpd_b2")),
         GroundAction("putdown", ("b2", "left", "bpd_b2", "pdp_b2")),
     )
     held = (Attachment("left", "b2", ((0.0, 0.0, 0.1), (0.0, 0.0, 0.0, 1.0))),)
+    bound = {"pdp_b2": spot, "bpd_b2": base, "_for_bpd_b2": held[0]}  # drawn for b2 held so
     again = replace(
         start,
         object_poses={**start.object_poses, "b2": ((*spot, z), quaternion)},
@@ -203,6 +204,11 @@ def test_an_object_moved_again_from_where_it_was_put_down_gets_a_new_place_and_b
     elsewhere = replace(again, object_poses=start.object_poses)  # picked from where it started
     (kept,) = list(refiner.candidates(plan, 0, elsewhere, seed=0))
     assert kept.bindings == {"bpd_b2": base}
+    # held another way (picked again with another grasp), the base drawn for the first is not offered
+    other_grasp = replace(held[0], tool_to_object=((0.0, 0.02, 0.1), (0.0, 0.0, 0.0, 1.0)))
+    regrasped = replace(elsewhere, held=(other_grasp,))
+    fresh = next(refiner.candidates(plan, 0, regrasped, seed=0), None)
+    assert fresh is not None and fresh.bindings["bpd_b2"] != base and fresh.bindings["pdp_b2"] == spot
 
 
 def _tool_points(refiner: PickPlaceRefiner, conf, arm: str, leg) -> np.ndarray:  # type: ignore[no-untyped-def]
