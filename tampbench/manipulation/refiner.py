@@ -367,7 +367,7 @@ class PickPlaceRefiner(PoseSamplers, BlockerSearch):
             return None
         _, placing = reference_subject(action.args[1])
         loc = placement_location(action.args[1])
-        held = next((h for h in state.held if h.obj == placing), None)
+        held = state.held_object(placing)
         if held is None or loc not in self.fixed_locations or not self.grasp_unfit(state, held, loc):
             return None
         why = f"no base to put {held.obj} down at {loc}: held so, the hand meets fixed bodies there"

@@ -46,7 +46,7 @@ class TrayHandling:
 
     def _tray_lands(self, state: ManipulationState, base: tuple[float, float, float]) -> bool:
         """With the tray held: set down from `base`, it lies on that table, clear of the pieces there."""
-        tray = next((h for h in state.held if h.obj == TRAY), None)
+        tray = state.held_object(TRAY)
         if tray is None:
             return True
         robot = self.scene.robot

@@ -130,7 +130,7 @@ def make_refiner(
     def place_reach(focus: Point, approach: float, obj: str, state: ManipulationState) -> Pose:
         """The nominal put-down of a base pose: the held object at `focus`, turned so that the
         hand comes at it from the arm (as it is held); the grasp facing the arm if not held."""
-        held = next((h for h in state.held if h.obj == obj), None)
+        held = state.held_object(obj)
         if held is None:
             return reach_tool(focus, approach, obj, state)
         turn = approach - approach_of(invert(held.tool_to_object))
