@@ -125,6 +125,11 @@ def _vars(variables: Sequence[tuple[str, str]]) -> str:
     return " ".join(f"{v} - {t}" for v, t in variables)
 
 
+def _conditional(variables: Sequence[tuple[str, str]], when: str) -> str:
+    """A conditional effect, under `forall` over `variables` where it has any."""
+    return f"(forall ({_vars(variables)}) {when})" if variables else when
+
+
 def render_domain(domain: Domain) -> str:
     features = domain.features
     requirements = [":strips", ":typing"]
@@ -153,11 +158,11 @@ def render_domain(domain: Domain) -> str:
         eff = [_atom(x) for x in a.add] + [f"(not {_atom(x)})" for x in a.delete]
         eff += [f"(forall ({_vars(q.variables)}) (not {_atom(q.atom)}))" for q in a.delete_forall]
         eff += [
-            f"(forall ({_vars(w.variables)}) (when {_atom(w.condition)} {_atom(w.atom)}))"
+            _conditional(w.variables, f"(when {_atom(w.condition)} {_atom(w.atom)})")
             for w in a.add_forall_when
         ]
         eff += [
-            f"(forall ({_vars(w.variables)}) (when {_atom(w.condition)} (not {_atom(w.atom)})))"
+            _conditional(w.variables, f"(when {_atom(w.condition)} (not {_atom(w.atom)}))")
             for w in a.delete_forall_when
         ]
         if a.cost is not None:

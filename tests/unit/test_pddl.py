@@ -11,6 +11,7 @@ from tampbench.taskplan.pddl import (
     Domain,
     GroundAction,
     Problem,
+    WhenAdd,
     WhenDelete,
     apply,
     parse_plan,
@@ -98,3 +99,18 @@ def test_a_conditional_delete_renders_and_applies_only_where_its_condition_holds
     problem = Problem("toy-1", domain, {"a": "thing", "b": "thing"}, init, ())
     after = apply(problem, init, GroundAction("touch", ("a",)))
     assert ("marked", "b") not in after and ("marked", "a") in after  # only what a is linked to
+
+
+def test_a_conditional_effect_over_the_actions_own_arguments_renders_without_forall() -> None:
+    thing = (("?t", "thing"),)
+    domain = Domain(
+        "toy",
+        ("thing",),
+        (("marked", thing), ("ready", thing)),
+        (ActionSchema("touch", thing, add_forall_when=(WhenAdd((), ("ready", "?t"), ("marked", "?t")),)),),
+    )
+    text = render_domain(domain)
+    assert "      (when (ready ?t) (marked ?t))" in text and "forall ()" not in text
+    problem = Problem("toy-1", domain, {"a": "thing", "b": "thing"}, frozenset({("ready", "a")}), ())
+    assert ("marked", "a") in apply(problem, problem.init, GroundAction("touch", ("a",)))
+    assert ("marked", "b") not in apply(problem, problem.init, GroundAction("touch", ("b",)))

@@ -72,10 +72,12 @@ def tabletop_domain(
             ("cleaned", (("?o", "obj"),)),
             ("cooked", (("?o", "obj"),)),
         ]
+        # over the object put down only (a place cleans, cooks or opens for its own object alone):
+        # the translators ground one effect per put-down, not one per object and location
         effects = (
-            WhenAdd((("?x", "obj"),), ("cleans", "?l", "?x"), ("cleaned", "?x")),
-            WhenAdd((("?x", "obj"), ("?m", "loc")), ("opens", "?l", "?x", "?m"), ("is-pdp", "?m", "?x")),
-            WhenAdd((("?x", "obj"),), ("cooks", "?l", "?x"), ("cooked", "?x")),
+            WhenAdd((), ("cleans", "?l", "?o"), ("cleaned", "?o")),
+            WhenAdd((("?m", "loc"),), ("opens", "?l", "?o", "?m"), ("is-pdp", "?m", "?o")),
+            WhenAdd((), ("cooks", "?l", "?o"), ("cooked", "?o")),
         )
         putdown = replace(putdown, add_forall_when=(*putdown.add_forall_when, *effects))
     actions = tuple(pick if a.name == PICK else putdown if a.name == PUTDOWN else a for a in places.actions)
