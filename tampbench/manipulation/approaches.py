@@ -14,12 +14,16 @@ from tampbench.world.transforms import Pose
 APPROACH_HALF_WIDTH = 0.09
 
 
-def in_the_way(touched: set[str], later: frozenset[str], goals: frozenset[str]) -> tuple[int, int, int]:
+def in_the_way(
+    touched: set[str], later: frozenset[str], goals: frozenset[str]
+) -> tuple[int, int, int, int]:
     """A candidate's rank: whether a goal's object is in its way (every other pick is there to
-    clear the goal's way, so that is a cycle), then the movables in its way that the plan does not
-    pick up later anyway, then those it does (a pose in the way of removals the plan makes
-    already costs no new one)."""
-    return int(bool(touched & goals)), len(touched - later - goals), len(touched & later)
+    clear the goal's way, so that is a cycle), then how many goal objects are (where the goal
+    names many, as in a rearrangement, each one more is one more removal that may wait for this
+    one), then the movables in its way that the plan does not pick up later anyway, then those it
+    does (a pose in the way of removals the plan makes already costs no new one)."""
+    in_goals = len(touched & goals)
+    return int(in_goals > 0), in_goals, len(touched - later - goals), len(touched & later)
 
 
 def approaches_from(directions: Sequence[float], direction: float) -> list[float]:

@@ -51,7 +51,7 @@ class PoseSamplers(PutdownLocations, StraightLegs):
         keep_clear: Sequence[tuple[tuple[float, float], tuple[float, float]]] = (),
         later: frozenset[str] = frozenset(),
         avoid: Sequence[tuple[float, float]] = (),
-    ) -> Iterator[tuple[tuple[bool, int, int, int], Candidate]]:
+    ) -> Iterator[tuple[tuple[bool, int, int, int, int], Candidate]]:
         """Base poses, each with its rank: behind a passage barely wider than the base (last: its
         base path rarely succeeds), then the movables its nominal grasp (and, for a grasp, the
         stretch behind it) runs into, those the plan does not pick later first. Raw samples are
@@ -339,7 +339,7 @@ class PoseSamplers(PutdownLocations, StraightLegs):
         grasp_ref: str,
         rng: np.random.Generator,
         later: frozenset[str] = frozenset(),
-    ) -> Iterator[tuple[tuple[int, int], Candidate]]:
+    ) -> Iterator[tuple[tuple[int, int, int, int], Candidate]]:
         """Side grasps around the arm-to-object direction; IK of all raw samples' grasps in one
         batch, then, in order, each reached grasp's approach and lift drawn and checked (legs only
         for the samples the generator gets to before its pool is full)."""
