@@ -14,9 +14,7 @@ from tampbench.world.transforms import Pose
 APPROACH_HALF_WIDTH = 0.09
 
 
-def in_the_way(
-    touched: set[str], later: frozenset[str], goals: frozenset[str]
-) -> tuple[int, int, int, int]:
+def in_the_way(touched: set[str], later: frozenset[str], goals: frozenset[str]) -> tuple[int, int, int, int]:
     """A candidate's rank: whether a goal's object is in its way (every other pick is there to
     clear the goal's way, so that is a cycle), then how many goal objects are (where the goal
     names many, as in a rearrangement, each one more is one more removal that may wait for this

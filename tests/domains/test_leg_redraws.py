@@ -35,7 +35,7 @@ def test_a_grasp_is_lifted_from_another_ik_solution_where_the_first_cannot_be() 
             refiner.load(state)
             rng = np.random.default_rng(seed)
             samples = list(refiner._grasp_samples(state, "pink1", "left", "gp_pink1", rng))
-            free = [c for rank, c in samples if rank == (0, 0, 0)]
+            free = [c for rank, c in samples if not any(rank)]
             assert all(f"approach {FRONT:.2f}" in c.description for c in free)
             found += bool(free)
         assert found == 10

@@ -12,7 +12,12 @@ import numpy as np
 import pytest
 
 from tampbench.domains.cluttered_table.domain import DOMAIN
-from tampbench.manipulation.approaches import APPROACH_HALF_WIDTH, expected_approaches, segment_distance
+from tampbench.manipulation.approaches import (
+    APPROACH_HALF_WIDTH,
+    expected_approaches,
+    in_the_way,
+    segment_distance,
+)
 from tampbench.manipulation.motions import fold_first
 from tampbench.manipulation.pose_references import goal_ref
 from tampbench.manipulation.refinement_data import RefinerSettings
@@ -299,3 +304,11 @@ def test_a_put_down_to_come_whose_place_and_base_are_chosen_is_kept_clear(refine
     ((place, arm_xy),) = refiner._pending_approaches(rest, chosen)
     assert place == spot
     assert arm_xy == pytest.approx(refiner.arm_base(base, "left")[0][:2])
+
+
+def test_a_candidate_with_fewer_goal_objects_in_its_way_ranks_first() -> None:
+    goals = frozenset({"a", "b", "c"})
+    ranks = [in_the_way(touched, frozenset(), goals) for touched in ({"a", "b"}, {"x"}, {"c"}, set())]
+    assert sorted(range(4), key=lambda i: ranks[i]) == [3, 1, 2, 0]  # none, a non-goal, one, two
+    one_goal = frozenset({"a"})  # a single goal object: the order is what it was, in or not in the way
+    assert in_the_way({"a", "x"}, frozenset(), one_goal) > in_the_way({"x", "y"}, frozenset(), one_goal)
