@@ -17,7 +17,6 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from tampbench.domains.tabletop.goal_occupants import goal_pose_occupants
 from tampbench.domains.tabletop.spec import TabletopInstance
 from tampbench.manipulation import pick_place_model as shared
 from tampbench.manipulation.action_names import MOVE, PICK, PUTDOWN
@@ -105,8 +104,6 @@ def initial_problem(instance: TabletopInstance) -> Problem:
             init.add(("at", name, goal_ref(name)))
         if name in own:
             goal.append(("at", name, goal_ref(name)))
-    # the paper's initial defaults for obstruction atoms: whoever starts on a goal pose is in its way
-    init |= {("pdobstructs", b, goal_ref(o)) for b, o in goal_pose_occupants(instance)}
     for kind, _, members in instance.goal.class_regions:
         objects[kind] = CLASS_TYPE
         init |= {("member", o, kind) for o in members} | {("fills", goal_ref(o), kind) for o in members}
