@@ -29,7 +29,7 @@ class Quantified:
 @dataclass(frozen=True)
 class WhenAdd:
     """`(forall (?v - type ...) (when condition atom))` in an effect: adds each grounding of `atom`
-    whose `condition` holds before the action."""
+    whose `condition` holds before the action (without variables, a plain `(when condition atom)`)."""
 
     variables: tuple[tuple[str, str], ...]
     condition: Atom
@@ -39,7 +39,7 @@ class WhenAdd:
 @dataclass(frozen=True)
 class WhenDelete:
     """`(forall (?v - type ...) (when condition (not atom)))` in an effect: deletes each grounding
-    of `atom` whose `condition` holds before the action."""
+    of `atom` whose `condition` holds before the action (without variables, a plain `when`)."""
 
     variables: tuple[tuple[str, str], ...]
     condition: Atom
