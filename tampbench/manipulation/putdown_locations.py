@@ -52,9 +52,11 @@ class PutdownLocations(SceneToolkit):
         leave no room on any surface (a goal grid filling the table), the draw on the fewest of
         them: the put-down at such a goal pose later fails on this object and names it. Where still
         nothing is found (no draw keeps the clearance among crowded objects), 20 points drawn
-        where the object meets none of them (`_gap_points`, the hole in a grid of blocks): the
-        put-down there fails on the neighbours it meets and names them, where an empty generator
-        would teach nothing."""
+        where the object meets none of them (`_gap_points`, the hole in a grid of blocks), in the
+        fewest approaches `keep_clear` first but in them if every hole is (a full grid, whose
+        every later pick comes across the holes): the put-down there fails on the neighbours it
+        meets, or the later pick on it, and names them, where an empty generator would teach
+        nothing."""
         own_box = self.location_boxes.get(loc) if loc is not None else None
         reach = self.settings.base_radius[1]
         ways = [
@@ -147,12 +149,13 @@ class PutdownLocations(SceneToolkit):
         places to stay out of (`_goal_places`); `crowded`: a draw may meet the resting objects
         (the widest gap first, however small); `on_reserved`: a draw may stand where the hand
         will put another object down at its goal pose (`reserved`; the fewest first); `points`:
-        these candidates instead of the draws: `_sample_location`."""
+        these candidates instead of the draws, in `keep_clear` too if need be (the fewest
+        first): `_sample_location`."""
         me = self.scene.instance.obj(obj)
         base = state.conf.base
         x_min, x_max, y_min, y_max = box
         reach = me.radius + APPROACH_HALF_WIDTH  # the hand's half-width beyond the object's side
-        best: tuple[int, int, int, float, tuple[float, float]] | None = None
+        best: tuple[int, int, int, int, float, tuple[float, float]] | None = None
         for i in range(DRAWS if points is None else len(points)):
             if points is None:
                 x = float(rng.uniform(x_min, x_max))
@@ -164,19 +167,20 @@ class PutdownLocations(SceneToolkit):
             gap = min((math.hypot(x - ox, y - oy) - me.radius - r for _, ox, oy, r in resting), default=1.0)
             if gap < self.settings.putdown_clearance and not crowded:
                 continue
-            if any(segment_distance((x, y), a, b) < reach for a, b in keep_clear):
+            kept = -sum(segment_distance((x, y), a, b) < reach for a, b in keep_clear)
+            if kept and points is None:
                 continue
             unreserved = -sum(math.hypot(x - rx, y - ry) < reach for rx, ry in self.reserved)
             if unreserved and not on_reserved:
                 continue
             out = -sum(_box_distance((x, y), place[:4]) < place[4] for place in places)
             clear = -sum(segment_distance((x, y), a, b) < reach for a, b in ways)
-            if best is not None and (unreserved, out, clear, gap) <= best[:4]:
+            if best is not None and (kept, unreserved, out, clear, gap) <= best[:5]:
                 continue
             if not self.hand_room.approaches(self.resting_point(obj, (x, y)), me.radius):
                 continue  # fixed bodies leave the hand no way in (`hand_room`)
-            best = (unreserved, out, clear, gap, (round(x, 4), round(y, 4)))
-        return None if best is None else best[4]
+            best = (kept, unreserved, out, clear, gap, (round(x, 4), round(y, 4)))
+        return None if best is None else best[5]
 
     def _near_radius(self) -> float:
         """How far from the base a location drawn near it may lie (`putdown_radius` and 0.6 m)."""
