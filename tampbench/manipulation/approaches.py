@@ -12,16 +12,24 @@ from tampbench.world.transforms import Pose
 # metres either side of a pending approach that put-downs keep clear: about half the Panda hand's
 # width (its collision mesh spans 0.204 m across the fingers), less the margin a touch may have
 APPROACH_HALF_WIDTH = 0.09
+# metres behind an object, along its failed grasp's approach, kept clear: as far back as the wrist
+# and forearm pass low over the table (`pose_samplers.BEHIND`'s far end, 0.32 m), and 3 cm
+FAILED_CORRIDOR = 0.35
 
 
-def in_the_way(touched: set[str], later: frozenset[str], goals: frozenset[str]) -> tuple[int, int, int, int]:
-    """A candidate's rank: whether a goal's object is in its way (every other pick is there to
-    clear the goal's way, so that is a cycle), then how many goal objects are (where the goal
-    names many, as in a rearrangement, each one more is one more removal that may wait for this
-    one), then the movables in its way that the plan does not pick up later anyway, then those it
-    does (a pose in the way of removals the plan makes already costs no new one)."""
+def in_the_way(
+    touched: set[str], later: frozenset[str], goals: frozenset[str], waiting: frozenset[str] = frozenset()
+) -> tuple[int, int, int, int, int]:
+    """A candidate's rank: whether a movable in its way waits for this one (`waiting`: this object
+    stands in the way of that one's failed grasp, so that is a cycle the task planner cannot
+    break), whether a goal's object is in its way (every other pick is there to clear the goal's
+    way, so that is a cycle too), then how many goal objects are (where the goal names many, as in
+    a rearrangement, each one more is one more removal that may wait for this one), then the
+    movables in its way that the plan does not pick up later anyway, then those it does (a pose in
+    the way of removals the plan makes already costs no new one)."""
     in_goals = len(touched & goals)
-    return int(in_goals > 0), in_goals, len(touched - later - goals), len(touched & later)
+    cycle = int(bool(touched & waiting))
+    return cycle, int(in_goals > 0), in_goals, len(touched - later - goals), len(touched & later)
 
 
 def approaches_from(directions: Sequence[float], direction: float) -> list[float]:

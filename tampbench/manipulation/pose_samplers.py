@@ -15,6 +15,7 @@ from tampbench.interface.refinement import Candidate
 from tampbench.manipulation import grasps
 from tampbench.manipulation.approaches import (
     APPROACH_HALF_WIDTH,
+    FAILED_CORRIDOR,
     approach_of,
     approaches_from,
     in_the_way,
@@ -51,7 +52,7 @@ class PoseSamplers(PutdownLocations, StraightLegs):
         keep_clear: Sequence[tuple[tuple[float, float], tuple[float, float]]] = (),
         later: frozenset[str] = frozenset(),
         avoid: Sequence[tuple[float, float]] = (),
-    ) -> Iterator[tuple[tuple[bool, int, int, int, int], Candidate]]:
+    ) -> Iterator[tuple[tuple[bool, int, int, int, int, int], Candidate]]:
         """Base poses, each with its rank: behind a passage barely wider than the base (last: its
         base path rarely succeeds), then the movables its nominal grasp (and, for a grasp, the
         stretch behind it) runs into, those the plan does not pick later first. Raw samples are
@@ -59,6 +60,7 @@ class PoseSamplers(PutdownLocations, StraightLegs):
         arms = self.scene.instance.arms
         reach_ignore = self._reach_ignore(obj or placing)
         failed = None if obj is None else self._failed_approach(state, obj)
+        waiting = frozenset() if obj is None else self._waiting_for(state, obj)
         for _ in range(0, self.settings.base_samples, BASE_CHUNK):
             proposals = []
             self.load(state)  # generators are lazy: refinement may have loaded another state
@@ -111,7 +113,7 @@ class PoseSamplers(PutdownLocations, StraightLegs):
                     touched |= self._behind_grasp(state, obj, direction)
                 cramped = self.reachable_floor.behind_a_narrow(base)
                 yield (
-                    (cramped, *in_the_way(touched, later, self.goal_objects)),
+                    (cramped, *in_the_way(touched, later, self.goal_objects, waiting)),
                     Candidate(bindings, base, f"{target_ref}=({base[0]:.2f}, {base[1]:.2f}, {base[2]:.2f})"),
                 )
 
@@ -331,6 +333,24 @@ class PoseSamplers(PutdownLocations, StraightLegs):
             return None
         return value  # type: ignore[no-any-return]
 
+    def _waiting_for(self, state: ManipulationState, obj: str) -> frozenset[str]:
+        """The movables whose remembered failed grasp `obj` stands in the way of (within the hand's
+        half-width of the FAILED_CORRIDOR behind them): each waits for `obj` to move, so a pose of
+        `obj` with one of them in its way would make a cycle."""
+        if obj not in state.object_poses:
+            return frozenset()
+        x, y = state.object_poses[obj][0][:2]
+        radius = self.scene.instance.obj(obj).radius
+        waiting = set()
+        for other, ox, oy, _ in self._resting(state, obj):
+            failed = self._failed_approach(state, other)
+            if failed is None:
+                continue
+            back = (ox - FAILED_CORRIDOR * math.cos(failed[0]), oy - FAILED_CORRIDOR * math.sin(failed[0]))
+            if segment_distance((x, y), (ox, oy), back) < APPROACH_HALF_WIDTH + radius:
+                waiting.add(other)
+        return frozenset(waiting)
+
     def _grasp_samples(
         self,
         state: ManipulationState,
@@ -339,7 +359,7 @@ class PoseSamplers(PutdownLocations, StraightLegs):
         grasp_ref: str,
         rng: np.random.Generator,
         later: frozenset[str] = frozenset(),
-    ) -> Iterator[tuple[tuple[int, int, int, int], Candidate]]:
+    ) -> Iterator[tuple[tuple[int, int, int, int, int], Candidate]]:
         """Side grasps around the arm-to-object direction; IK of all raw samples' grasps in one
         batch, then, in order, each reached grasp's approach and lift drawn and checked (legs only
         for the samples the generator gets to before its pool is full)."""
@@ -351,6 +371,7 @@ class PoseSamplers(PutdownLocations, StraightLegs):
         q_grasps = self.ik_many([arm_base], tools, [REACH_SEEDS] * len(tools), rng)
         reached = [i for i, q in enumerate(q_grasps) if q is not None]
         context = (arm, state.conf.base, state.object_poses[obj])
+        waiting = self._waiting_for(state, obj)
         for i in reached:
             if time.perf_counter() > self.deadline:
                 return
@@ -366,8 +387,9 @@ class PoseSamplers(PutdownLocations, StraightLegs):
                 continue
             touched, data = checked
             approach, roll = approaches[i]
+            touched = touched | self._behind_grasp(state, obj, approach)
             yield (
-                in_the_way(touched | self._behind_grasp(state, obj, approach), later, self.goal_objects),
+                in_the_way(touched, later, self.goal_objects, waiting),
                 Candidate(
                     {grasp_ref: (round(approach, 4), roll), f"_for_{grasp_ref}": context},
                     data,

@@ -26,6 +26,7 @@ import numpy as np
 
 from tampbench.interface.refinement import Candidate, StepFailure, StepSuccess
 from tampbench.manipulation.action_names import MOVE, PICK, PUTDOWN
+from tampbench.manipulation.approaches import FAILED_CORRIDOR
 from tampbench.manipulation.blocker_search import BlockerSearch
 from tampbench.manipulation.failure_facts import grasp_obstructions, putdown_obstructions
 from tampbench.manipulation.hand_room import HandRoom
@@ -59,10 +60,6 @@ from tampbench.world.collision import Attachment
 from tampbench.world.reachable_floor import ReachableFloor
 from tampbench.world.robot import RobotConf
 from tampbench.world.transforms import Pose
-
-# metres behind an object, along its failed grasp's approach, kept clear: as far back as the wrist
-# and forearm pass low over the table (`pose_samplers.BEHIND`'s far end, 0.32 m), and 3 cm
-FAILED_CORRIDOR = 0.35
 
 
 class PickPlaceRefiner(PoseSamplers, BlockerSearch):

@@ -312,3 +312,27 @@ def test_a_candidate_with_fewer_goal_objects_in_its_way_ranks_first() -> None:
     assert sorted(range(4), key=lambda i: ranks[i]) == [3, 1, 2, 0]  # none, a non-goal, one, two
     one_goal = frozenset({"a"})  # a single goal object: the order is what it was, in or not in the way
     assert in_the_way({"a", "x"}, frozenset(), one_goal) > in_the_way({"x", "y"}, frozenset(), one_goal)
+
+
+def test_a_candidate_in_the_way_of_one_that_waits_for_it_ranks_last() -> None:
+    none = frozenset[str]()
+    cycle = in_the_way({"b"}, none, none, frozenset({"b"}))
+    assert cycle > in_the_way({"c", "d"}, none, frozenset({"c"}))  # behind even a goal object in the way
+
+
+def test_an_object_waits_for_the_one_its_failed_grasp_is_blocked_by() -> None:
+    from tests.domains.published_refiners import published_refiner
+
+    with published_refiner("rearrangement_10") as refiner:
+        start = refiner.initial_state()
+        here, there = start.object_poses["block0-3"][0], start.object_poses["block1-4"][0]
+        towards = math.atan2(there[1] - here[1], there[0] - here[0])  # block1-4, 22 cm from block0-3
+
+        def failed_from(approach: float) -> frozenset[str]:
+            context = ("left", start.conf.base, start.object_poses["block0-3"])
+            state = start.remember_failed({"gp_block0-3": (approach, 0.0), "_for_gp_block0-3": context})
+            return refiner._waiting_for(state, "block1-4")
+
+        assert failed_from(towards + math.pi) == {"block0-3"}  # the hand came past block1-4
+        assert failed_from(towards) == frozenset()  # from the other side
+        assert refiner._waiting_for(start, "block1-4") == frozenset()  # no failed grasp remembered
