@@ -167,9 +167,13 @@ class PutdownLocations(SceneToolkit):
             gap = min((math.hypot(x - ox, y - oy) - me.radius - r for _, ox, oy, r in resting), default=1.0)
             if gap < self.settings.putdown_clearance and not crowded:
                 continue
-            kept = -sum(segment_distance((x, y), a, b) < reach for a, b in keep_clear)
-            if kept and points is None:
-                continue
+            crossed = (segment_distance((x, y), a, b) < reach for a, b in keep_clear)
+            if points is None:  # a draw: out of every approach to come (the first one crossed refuses it)
+                if any(crossed):
+                    continue
+                kept = 0
+            else:  # a gap point: the fewest approaches first
+                kept = -sum(crossed)
             unreserved = -sum(math.hypot(x - rx, y - ry) < reach for rx, ry in self.reserved)
             if unreserved and not on_reserved:
                 continue

@@ -4,7 +4,7 @@ tests that probe its pose generators there."""
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 
 import numpy as np
@@ -14,6 +14,7 @@ from tampbench.domains.tabletop import spec
 from tampbench.domains.tabletop.refiner import make_refiner
 from tampbench.domains.tabletop.scene import TabletopScene, build_scene
 from tampbench.manipulation.pose_references import putdown_ref
+from tampbench.manipulation.putdown_locations import Segment
 from tampbench.manipulation.refinement_data import RefinerSettings
 from tampbench.manipulation.refiner import PickPlaceRefiner
 from tampbench.manipulation.state import ManipulationState
@@ -42,15 +43,16 @@ def published_refiner(name: str) -> Iterator[PickPlaceRefiner]:
 
 
 def places_drawn(
-    refiner: PickPlaceRefiner, held: str, draws: int = 10
+    refiner: PickPlaceRefiner, held: str, draws: int = 10, keep_clear: Sequence[Segment] = ()
 ) -> tuple[dict[str, Pose], list[tuple[float, float] | None]]:
     """`held` in the hand, the robot tucked beside the table at (-0.6, 0, yaw 0), the others
     where they start: the other objects' poses, and `draws` put-down locations for `held`
-    (`_sample_location`, one generator seeded 0)."""
+    (`_sample_location`, one generator seeded 0; `keep_clear`: the approaches of picks to come)."""
     poses = {name: pose for name, pose in refiner.initial_state().object_poses.items() if name != held}
     state = ManipulationState(RobotConf.tucked((-0.6, 0.0, 0.0)), poses)
     rng = np.random.default_rng(0)
-    return poses, [refiner._sample_location(state, held, rng, loc=putdown_ref(held)) for _ in range(draws)]
+    loc = putdown_ref(held)
+    return poses, [refiner._sample_location(state, held, rng, keep_clear, loc=loc) for _ in range(draws)]
 
 
 def least_gap(

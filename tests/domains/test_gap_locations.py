@@ -7,14 +7,10 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
-import numpy as np
 import pytest
 
 from tampbench.manipulation.approaches import APPROACH_HALF_WIDTH, segment_distance
-from tampbench.manipulation.pose_references import putdown_ref
 from tampbench.manipulation.refiner import PickPlaceRefiner
-from tampbench.manipulation.state import ManipulationState
-from tampbench.world.robot import RobotConf
 from tests.domains.published_refiners import least_gap, places_drawn, published_refiner
 
 
@@ -34,22 +30,13 @@ def test_a_cube_in_the_hand_is_put_down_in_a_hole_of_the_grid(refiner: PickPlace
         assert -0.01 <= spot[0] <= 0.16 and abs(spot[1]) <= 0.04, spot
 
 
-def _drawn_with(
-    refiner: PickPlaceRefiner, held: str, keep_clear: list[tuple[tuple[float, float], tuple[float, float]]]
-) -> list[tuple[float, float] | None]:
-    """As `places_drawn`, with `keep_clear` (the approaches of picks still to come) passed."""
-    poses = {name: pose for name, pose in refiner.initial_state().object_poses.items() if name != held}
-    state = ManipulationState(RobotConf.tucked((-0.6, 0.0, 0.0)), poses)
-    rng = np.random.default_rng(0)
-    return [refiner._sample_location(state, held, rng, keep_clear, loc=putdown_ref(held)) for _ in range(5)]
-
-
 def test_a_hole_out_of_the_approaches_to_come_comes_first(refiner: PickPlaceRefiner) -> None:
     """An approach still to come that ends in the centre hole: the other hole, (0.14, 0), clear of
     it (farther than the cube's radius and the hand's half-width), is chosen every time."""
     reach = refiner.scene.instance.obj("block2-1").radius + APPROACH_HALF_WIDTH
     approach = ((-0.4, 0.0), (0.0, 0.0))
-    for spot in _drawn_with(refiner, "block2-1", [approach]):
+    _, spots = places_drawn(refiner, "block2-1", 5, [approach])
+    for spot in spots:
         assert spot is not None
         assert segment_distance(spot, *approach) >= reach, spot
 
@@ -58,8 +45,8 @@ def test_a_full_grid_whose_approaches_cross_every_hole_still_gives_a_hole(refine
     """An approach across both holes: a hole all the same (before, no location at all, and the
     put-down's empty base generator taught nothing); the later pick then fails on the cube put
     there and names it."""
-    poses = {name: pose for name, pose in refiner.initial_state().object_poses.items() if name != "block2-1"}
-    for spot in _drawn_with(refiner, "block2-1", [((-0.4, 0.0), (0.4, 0.0))]):
+    poses, spots = places_drawn(refiner, "block2-1", 5, [((-0.4, 0.0), (0.4, 0.0))])
+    for spot in spots:
         assert spot is not None
         assert least_gap(refiner, "block2-1", spot, poses) >= -1e-9, spot
         assert -0.01 <= spot[0] <= 0.16 and abs(spot[1]) <= 0.04, spot
