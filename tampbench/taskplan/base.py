@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import contextlib
 import os
+import shutil
 import signal
 import subprocess
 import time
@@ -121,8 +122,17 @@ def planner_version(planner: TaskPlanner) -> str:
     return str(version()) if callable(version) else "unknown"
 
 
+SCRATCH = "tmp"  # a call's folder for the planner's temporary files, removed when the call ends
+
+
 def run_in_process_group(argv: list[str], cwd: Path, time_limit: float) -> tuple[int, str, bool]:
-    """Run `argv` in a new session; on timeout kill the whole group. Returns (code, output, timed_out)."""
+    """Run `argv` in a new session; on timeout kill the whole group. Returns (code, output, timed_out).
+
+    The planner's temporary files go to `cwd`/tmp (its TMPDIR), removed when it ends: Tarski, the
+    grounder of LAPKT, writes three files to the temporary folder on every call and deletes none,
+    and nothing may be written outside the folder the user chose."""
+    scratch = cwd / SCRATCH
+    scratch.mkdir(parents=True, exist_ok=True)
     process = subprocess.Popen(
         argv,
         cwd=cwd,
@@ -132,6 +142,7 @@ def run_in_process_group(argv: list[str], cwd: Path, time_limit: float) -> tuple
         start_new_session=True,
         text=True,
         errors="replace",
+        env={**os.environ, "TMPDIR": str(scratch.resolve())},
     )
     try:
         output, _ = process.communicate(timeout=max(time_limit, 0.01))
@@ -141,3 +152,5 @@ def run_in_process_group(argv: list[str], cwd: Path, time_limit: float) -> tuple
             os.killpg(process.pid, signal.SIGKILL)
         output, _ = process.communicate()
         return -signal.SIGKILL, output or "", True
+    finally:
+        shutil.rmtree(scratch, ignore_errors=True)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -64,6 +65,24 @@ def test_planner_reports_unsolvable(name: str, tmp_path: Path) -> None:
     )
     assert result.status is TaskStatus.UNSOLVABLE, result.message
     assert result.plan is None
+
+
+@pytest.mark.parametrize("name", ["lapkt-1-bfws", "fd-lama-first"])
+def test_a_planner_leaves_nothing_in_the_temporary_folder(
+    name: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    # Tarski (LAPKT's grounder) writes three files to $TMPDIR on every call and deletes none
+    system_tmp = tmp_path / "system-tmp"
+    system_tmp.mkdir()
+    monkeypatch.setenv("TMPDIR", str(system_tmp))
+    toy = strips_problem()  # `broken` is in no effect nor the initial state: gringo says so on stderr
+    action = replace(toy.domain.actions[0], add_forall_when=(WhenAdd((), ("broken", "?t"), ("at-a", "?t")),))
+    predicates = (*toy.domain.predicates, ("broken", (("?t", "thing"),)))
+    problem = replace(toy, domain=replace(toy.domain, predicates=predicates, actions=(action,)))
+    result = make_task_planner(name).solve(problem, tmp_path / "call", PlannerLimits(time_s=60))
+    assert result.status is TaskStatus.SOLVED, result.message
+    assert list(system_tmp.iterdir()) == []
+    assert not (tmp_path / "call" / "tmp").exists()  # the call's own scratch folder, removed
 
 
 def test_one_bfws_gives_up_and_the_portfolio_asks_lama(tmp_path: Path) -> None:
