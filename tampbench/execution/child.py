@@ -46,7 +46,7 @@ def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
     from tampbench.motion.ompl_planner import configure_ompl
     from tampbench.motion.recording import RecordingPlanner
     from tampbench.motion.registry import MOTION_PLANNERS
-    from tampbench.taskplan.base import PlannerLimits
+    from tampbench.taskplan.base import PlannerLimits, close_planner
     from tampbench.taskplan.pddl import plan_cost
     from tampbench.taskplan.registry import make_task_planner
 
@@ -102,6 +102,7 @@ def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
         ik_calls, checks, ik_time = scene.ik.calls, scene.checker.checks, scene.ik.time_s
     finally:
         scene.close()
+        close_planner(task_planner)  # its prestarted Python, reaped: its calls count in planner memory
     segments = [s for step in loop.steps for s in step.segments]
     plan = list(loop.plan)
     write_json(folder / "trace.json", {"iterations": loop.trace, "learned_facts": loop.learned_facts})

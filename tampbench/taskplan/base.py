@@ -12,6 +12,7 @@ import os
 import shutil
 import signal
 import subprocess
+import sys
 import time
 from dataclasses import dataclass, field
 from enum import Enum
@@ -20,6 +21,7 @@ from typing import Protocol
 
 from tampbench.features import Feature
 from tampbench.taskplan.pddl import GroundAction, Problem, parse_plan, render_domain, render_problem
+from tampbench.taskplan.prestarted import NotStarted, PrestartedPython
 
 
 class TaskStatus(str, Enum):
@@ -64,6 +66,8 @@ class TaskPlanner(Protocol):
 class Command:
     argv: list[str]
     plan_file: Path
+    # a command `python script ...` whose script may run in a prestarted Python that imported these
+    preload: tuple[str, ...] = ()
 
 
 @dataclass
@@ -72,6 +76,7 @@ class SubprocessPlanner:
 
     name: str
     features: frozenset[Feature] = field(default_factory=frozenset)
+    _prestarted: PrestartedPython | None = field(default=None, init=False, repr=False, compare=False)
 
     def command(self, domain: Path, problem: Path, folder: Path, limits: PlannerLimits) -> Command:
         raise NotImplementedError
@@ -91,7 +96,7 @@ class SubprocessPlanner:
         command = self.command(domain_file, problem_file, folder, limits)
         (folder / "command.txt").write_text(" ".join(command.argv) + "\n", encoding="utf-8")
         start = time.perf_counter()
-        exit_code, output, timed_out = run_in_process_group(command.argv, folder, limits.time_s)
+        exit_code, output, timed_out = self._run(command, folder, limits.time_s)
         elapsed = time.perf_counter() - start
         (folder / "planner.log").write_text(output, encoding="utf-8")
         if timed_out:
@@ -110,6 +115,28 @@ class SubprocessPlanner:
             write_plan(folder, plan)
         return TaskPlanResult(status, plan, elapsed, exit_code, str(folder), message)
 
+    def _run(self, command: Command, folder: Path, time_limit: float) -> tuple[int, str, bool]:
+        """In the prestarted Python where the command allows it (`Command.preload`), else cold."""
+        argv = command.argv
+        if command.preload and len(argv) >= 2 and argv[0] == sys.executable:
+            if self._prestarted is None:
+                self._prestarted = PrestartedPython(command.preload)
+            scratch = folder / SCRATCH
+            scratch.mkdir(parents=True, exist_ok=True)
+            try:
+                return self._prestarted.run(argv[1], argv[2:], folder, time_limit, scratch.resolve())
+            except NotStarted:
+                pass  # run cold
+            finally:
+                shutil.rmtree(scratch, ignore_errors=True)
+        return run_in_process_group(argv, folder, time_limit)
+
+    def close(self) -> None:
+        """End the prestarted Python, if one was started (a later call starts another)."""
+        if self._prestarted is not None:
+            self._prestarted.close()
+            self._prestarted = None
+
 
 def write_plan(folder: Path, plan: tuple[GroundAction, ...]) -> None:
     """A call's plan, one action a line, in `folder`/plan.txt."""
@@ -123,6 +150,13 @@ def planner_version(planner: TaskPlanner) -> str:
 
 
 SCRATCH = "tmp"  # a call's folder for the planner's temporary files, removed when the call ends
+
+
+def close_planner(planner: TaskPlanner) -> None:
+    """End what a planner holds open (its prestarted Python); a no-op for one that holds nothing."""
+    close = getattr(planner, "close", None)
+    if callable(close):
+        close()
 
 
 def run_in_process_group(argv: list[str], cwd: Path, time_limit: float) -> tuple[int, str, bool]:

@@ -24,6 +24,10 @@ LAPKT_FEATURES = frozenset(
 )
 
 
+# what `lapkt_cmd.py` imports: a prestarted Python imports them once (`taskplan.prestarted`)
+LAPKT_MODULES = ("lapkt.parseargs", "lapkt.load_planner", "lapkt.pddl.tarski")
+
+
 def lapkt_command() -> str:
     found = shutil.which("lapkt_cmd.py", path=str(Path(sys.executable).parent))
     if found is None:
@@ -57,7 +61,7 @@ class Lapkt(SubprocessPlanner):
         ]
         if self.search_type:
             argv += ["--search_type", self.search_type]
-        return Command(argv, plan_file)
+        return Command(argv, plan_file, preload=LAPKT_MODULES)
 
     def interpret(self, exit_code: int, output: str, plan_file: Path) -> tuple[TaskStatus, str]:
         if "ReachabilityLPUnsolvable" in output:

@@ -20,6 +20,7 @@ from tampbench.taskplan.base import (
     TaskPlanner,
     TaskPlanResult,
     TaskStatus,
+    close_planner,
     planner_version,
     write_plan,
 )
@@ -66,6 +67,11 @@ class SequentialPortfolio:
 
     def version(self) -> str:
         return " + ".join(planner_version(m) for m in self.members)
+
+    def close(self) -> None:
+        """Close the members that hold a process (a prestarted Python)."""
+        for member in self.members:
+            close_planner(member)
 
 
 def portfolio(name: str, members: Sequence[str]) -> SequentialPortfolio:
