@@ -46,7 +46,7 @@ def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
     from tampbench.motion.ompl_planner import configure_ompl
     from tampbench.motion.recording import RecordingPlanner
     from tampbench.motion.registry import MOTION_PLANNERS
-    from tampbench.taskplan.base import PlannerLimits, close_planner
+    from tampbench.taskplan.base import PlannerLimits, close_planner, planner_peak_rss_mb
     from tampbench.taskplan.pddl import plan_cost
     from tampbench.taskplan.registry import make_task_planner
 
@@ -102,7 +102,7 @@ def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
         ik_calls, checks, ik_time = scene.ik.calls, scene.checker.checks, scene.ik.time_s
     finally:
         scene.close()
-        close_planner(task_planner)  # its prestarted Python, reaped: its calls count in planner memory
+        close_planner(task_planner)  # its prestarted Python, reaped
     segments = [s for step in loop.steps for s in step.segments]
     plan = list(loop.plan)
     write_json(folder / "trace.json", {"iterations": loop.trace, "learned_facts": loop.learned_facts})
@@ -120,7 +120,9 @@ def execute(request: RunRequest, folder: Path) -> dict[str, Any]:
         outcome = loop.failure
         reason = loop.message or loop.failure.value
     validation_time = time.perf_counter() - validation_started
+    planner_peak = planner_peak_rss_mb(task_planner)  # measured per call, else the children's count
     return {
+        **({} if planner_peak is None else {"planner_peak_rss_mb": planner_peak}),
         "outcome": outcome.value,
         "reason": reason,
         "wall_time_s": wall,
@@ -175,7 +177,8 @@ def main(argv: list[str]) -> int:
         traceback.print_exc()
         result = {"outcome": Outcome.CRASH.value, "reason": f"{type(error).__name__}: {error}"}
     result["peak_rss_mb"] = peak_rss_mb(resource.RUSAGE_SELF)
-    result["planner_peak_rss_mb"] = peak_rss_mb(resource.RUSAGE_CHILDREN)
+    if "planner_peak_rss_mb" not in result:  # an upper bound: a child counts from its parent's peak
+        result["planner_peak_rss_mb"] = peak_rss_mb(resource.RUSAGE_CHILDREN)
     undeclared = sorted(set(result) - run_keys())
     if undeclared:  # a metric reported but declared nowhere (results.record): a bug, said so
         result = {

@@ -90,7 +90,10 @@ class RunRecord:
     validation_states: int = column("states the validator checked while replaying the solution", MEASURED)
     peak_rss_mb: float = column("peak resident memory of the run's process", MEASURED)
     planner_peak_rss_mb: float = column(
-        "peak resident memory of the largest task-planner subprocess", MEASURED
+        "peak resident memory of the largest task-planner call, its own (each call is forked from a "
+        "small prestarted process); where a call ran cold, the kernel's count for the run's children, "
+        "an upper bound that starts at the run's own peak",
+        MEASURED,
     )
     time_limit_s: float = column("the run's time limit", REQUEST)
     variant: str = column(

@@ -77,6 +77,7 @@ class SubprocessPlanner:
     name: str
     features: frozenset[Feature] = field(default_factory=frozenset)
     _prestarted: PrestartedPython | None = field(default=None, init=False, repr=False, compare=False)
+    _peak_rss_mb: float | None = field(default=0.0, init=False, repr=False, compare=False)
 
     def command(self, domain: Path, problem: Path, folder: Path, limits: PlannerLimits) -> Command:
         raise NotImplementedError
@@ -116,20 +117,28 @@ class SubprocessPlanner:
         return TaskPlanResult(status, plan, elapsed, exit_code, str(folder), message)
 
     def _run(self, command: Command, folder: Path, time_limit: float) -> tuple[int, str, bool]:
-        """In the prestarted Python where the command allows it (`Command.preload`), else cold."""
+        """From the planner's prestarted Python: its script in a fork of it where the command allows
+        it (`Command.preload`), else the command exec'd from a fork; cold where it cannot start."""
         argv = command.argv
-        if command.preload and len(argv) >= 2 and argv[0] == sys.executable:
-            if self._prestarted is None:
-                self._prestarted = PrestartedPython(command.preload)
-            scratch = folder / SCRATCH
-            scratch.mkdir(parents=True, exist_ok=True)
-            try:
+        if self._prestarted is None:
+            self._prestarted = PrestartedPython(command.preload)
+        scratch = folder / SCRATCH
+        scratch.mkdir(parents=True, exist_ok=True)
+        try:
+            if command.preload and len(argv) >= 2 and argv[0] == sys.executable:
                 return self._prestarted.run(argv[1], argv[2:], folder, time_limit, scratch.resolve())
-            except NotStarted:
-                pass  # run cold
-            finally:
-                shutil.rmtree(scratch, ignore_errors=True)
+            return self._prestarted.run_command(argv, folder, time_limit, scratch.resolve())
+        except NotStarted:
+            self._peak_rss_mb = None  # a cold call's peak is not its own: unknown
+        finally:
+            shutil.rmtree(scratch, ignore_errors=True)
+            if self._peak_rss_mb is not None:
+                self._peak_rss_mb = max(self._peak_rss_mb, self._prestarted.peak_rss_mb)
         return run_in_process_group(argv, folder, time_limit)
+
+    def peak_rss_mb(self) -> float | None:
+        """The peak resident memory of the largest call so far; None where some call ran cold."""
+        return self._peak_rss_mb
 
     def close(self) -> None:
         """End the prestarted Python, if one was started (a later call starts another)."""
@@ -150,6 +159,12 @@ def planner_version(planner: TaskPlanner) -> str:
 
 
 SCRATCH = "tmp"  # a call's folder for the planner's temporary files, removed when the call ends
+
+
+def planner_peak_rss_mb(planner: TaskPlanner) -> float | None:
+    """The largest call's peak memory where the planner measured it (None: it did not)."""
+    peak = getattr(planner, "peak_rss_mb", None)
+    return peak() if callable(peak) else None
 
 
 def close_planner(planner: TaskPlanner) -> None:

@@ -21,6 +21,7 @@ from tampbench.taskplan.base import (
     TaskPlanResult,
     TaskStatus,
     close_planner,
+    planner_peak_rss_mb,
     planner_version,
     write_plan,
 )
@@ -67,6 +68,11 @@ class SequentialPortfolio:
 
     def version(self) -> str:
         return " + ".join(planner_version(m) for m in self.members)
+
+    def peak_rss_mb(self) -> float | None:
+        """The largest member call's peak memory; None where a member did not measure its own."""
+        peaks = [planner_peak_rss_mb(m) for m in self.members]
+        return None if any(peak is None for peak in peaks) else max(peaks, default=0.0)  # type: ignore[type-var]
 
     def close(self) -> None:
         """Close the members that hold a process (a prestarted Python)."""

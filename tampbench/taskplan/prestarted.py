@@ -7,6 +7,10 @@ same PDDL files, in its own session, as a fresh process would: the output goes t
 temporary files to the call's scratch folder, the time limit kills the fork's whole group. The
 interpreter is a child of the run's process (same resource limits), single-threaded, reads one
 request a line on its stdin and ends when that closes: with its parent, or at `close()`.
+
+A planner that is not a Python script (Fast Downward's driver starts its translator and search as
+processes of their own) is exec'd from a fork of it all the same: forked from a 30 MB process, a
+planner's peak memory is its own, where one forked from the run's process starts at the run's.
 """
 
 from __future__ import annotations
@@ -32,22 +36,37 @@ class NotStarted(RuntimeError):
 
 
 class PrestartedPython:
-    """A Python process that has imported `preload`, running scripts in forks of itself."""
+    """A Python process that has imported `preload`, running scripts (or commands) in forks of itself."""
 
     def __init__(self, preload: tuple[str, ...]) -> None:
         self.preload = preload
         self._process: subprocess.Popen[bytes] | None = None
         self._failed = ""  # why it could not start: said again at once, not retried on every call
+        self.peak_rss_mb = 0.0  # the largest call's peak resident memory (with its own children)
 
     def run(
         self, script: str, args: list[str], cwd: Path, time_limit: float, tmpdir: Path
     ) -> tuple[int, str, bool]:
-        """Run `script args` in `cwd` like `base.run_in_process_group`: (code, output, timed_out).
-        Raises `NotStarted` where the interpreter could not fork the call (run it cold then)."""
+        """Run `python script args` in a fork of this interpreter, in `cwd`, like
+        `base.run_in_process_group`: (code, output, timed_out). Raises `NotStarted` where the
+        interpreter could not fork the call (run it cold then)."""
+        return self._call({"script": script, "args": args}, cwd, time_limit, tmpdir)
+
+    def run_command(
+        self, argv: list[str], cwd: Path, time_limit: float, tmpdir: Path
+    ) -> tuple[int, str, bool]:
+        """Run any command the same way, forked from this small process and exec'd: its peak memory
+        (`peak_rss_mb`) is its own, where a process started from the run's, hundreds of MB, starts
+        its count at the run's peak."""
+        return self._call({"argv": argv}, cwd, time_limit, tmpdir)
+
+    def _call(
+        self, what: dict[str, Any], cwd: Path, time_limit: float, tmpdir: Path
+    ) -> tuple[int, str, bool]:
         if self._failed:
             raise NotStarted(self._failed)
         log = cwd / "planner.out"
-        request = {"script": script, "args": args, "cwd": str(cwd), "log": str(log), "tmpdir": str(tmpdir)}
+        request = {**what, "cwd": str(cwd), "log": str(log), "tmpdir": str(tmpdir)}
         process = self._started()
         assert process.stdin is not None and process.stdout is not None
         try:
@@ -66,6 +85,8 @@ class PrestartedPython:
                     os.killpg(pid, signal.SIGKILL)
                 ended = _answer(process.stdout, None)
             code = int(ended["exit"]) if ended else -signal.SIGKILL
+            if ended:
+                self.peak_rss_mb = max(self.peak_rss_mb, float(ended["peak_kb"]) / 1024.0)
         except (OSError, ValueError, KeyError, TypeError):  # the interpreter died during the call
             self.close()
             code, timed_out = -signal.SIGKILL, False
@@ -118,7 +139,7 @@ def _answer(stream: BinaryIO, timeout: float | None) -> dict[str, Any] | None:
 
 
 def _run_forked(request: dict[str, Any]) -> None:
-    """In the fork: become the process a fresh `python script args` would be, run, exit."""
+    """In the fork: become the process a fresh `python script args` (or `argv`) would be, run, exit."""
     os.setsid()
     null = os.open(os.devnull, os.O_RDONLY)
     os.dup2(null, 0)
@@ -131,6 +152,12 @@ def _run_forked(request: dict[str, Any]) -> None:
     os.chdir(request["cwd"])
     os.environ["TMPDIR"] = request["tmpdir"]
     tempfile.tempdir = None  # read TMPDIR again
+    if "argv" in request:
+        try:
+            os.execvp(request["argv"][0], request["argv"])
+        except OSError as error:  # as a shell says it: the command, why, exit code 127
+            print(f"{request['argv'][0]}: {error}", flush=True)
+            os._exit(127)
     sys.argv = [request["script"], *request["args"]]
     code = 0
     try:
@@ -158,8 +185,9 @@ def main(preload: list[str]) -> None:
             _run_forked(request)
         answers.write((json.dumps({"pid": pid}) + "\n").encode())
         answers.flush()
-        _, status = os.waitpid(pid, 0)
-        answers.write((json.dumps({"exit": os.waitstatus_to_exitcode(status)}) + "\n").encode())
+        _, status, usage = os.wait4(pid, 0)  # its peak: its own and its waited children's
+        ended = {"exit": os.waitstatus_to_exitcode(status), "peak_kb": usage.ru_maxrss}
+        answers.write((json.dumps(ended) + "\n").encode())
         answers.flush()
 
 

@@ -95,3 +95,37 @@ def test_lapkt_prestarted_finds_the_plan_a_fresh_process_finds(tmp_path: Path) -
     assert code == 0, output
     assert (cold / "plan.ipc").read_text() == (tmp_path / "first" / "plan.ipc").read_text()
     assert plans[0] == plans[1]
+
+
+def test_a_command_is_execd_from_a_fork(tmp_path: Path) -> None:
+    python = PrestartedPython(())
+    try:
+        argv = [sys.executable, "-c", "import os, sys; print('in', os.getcwd()); sys.exit(4)"]
+        assert python.run_command(argv, tmp_path, 30.0, tmp_path) == (4, f"in {tmp_path}\n", False)
+        code, output, _ = python.run_command(["tampbench-no-such-command"], tmp_path, 30.0, tmp_path)
+        assert code == 127 and "tampbench-no-such-command" in output
+    finally:
+        python.close()
+
+
+MEASURE_PEAK = """
+import resource, sys
+from pathlib import Path
+from tampbench.taskplan.base import run_in_process_group
+from tampbench.taskplan.prestarted import PrestartedPython
+ballast = bytearray(300 * 2**20)
+ballast[::4096] = b"x" * len(ballast[::4096])  # 300 MB resident in this process, like a run's
+folder = Path(sys.argv[1])
+python = PrestartedPython(())
+python.run_command([sys.executable, "-c", "pass"], folder, 30.0, folder)
+python.close()
+run_in_process_group([sys.executable, "-c", "pass"], folder, 30.0)
+print(round(python.peak_rss_mb), resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss // 1024)
+"""
+
+
+def test_a_command_from_the_prestarted_python_has_its_own_peak_memory(tmp_path: Path) -> None:
+    answer = run_in_process_group([sys.executable, "-c", MEASURE_PEAK, str(tmp_path)], tmp_path, 60.0)
+    assert answer[0] == 0, answer[1]
+    own, counted_from_the_parent = map(int, answer[1].split()[-2:])
+    assert 0 < own < 150 < 300 <= counted_from_the_parent, (own, counted_from_the_parent)
