@@ -159,6 +159,7 @@ def _run_forked(request: dict[str, Any]) -> None:
             print(f"{request['argv'][0]}: {error}", flush=True)
             os._exit(127)
     sys.argv = [request["script"], *request["args"]]
+    sys.path[0] = os.path.dirname(os.path.abspath(request["script"]))  # as `python script` puts it
     code = 0
     try:
         runpy.run_path(request["script"], run_name="__main__")

@@ -16,6 +16,7 @@ from tests.unit.test_task_planners import problem_with
 SCRIPT = """
 import os, sys, tempfile, time
 print("argv", sys.argv[1:], "cwd", os.getcwd(), "tmp", tempfile.gettempdir(), flush=True)
+print("path", sys.path[0], flush=True)
 print("to stderr", file=sys.stderr, flush=True)
 if sys.argv[1] == "sleep":
     time.sleep(30)
@@ -39,6 +40,7 @@ def test_a_script_sees_its_arguments_folder_and_temporary_folder(script: Path, t
         assert (code, timed_out) == (3, False)
         assert f"argv ['exit', '3'] cwd {call} tmp {scratch}" in output
         assert "to stderr" in output
+        assert f"path {script.parent}" in output  # the script's folder first, as `python script`
         assert python.run(str(script), ["exit", "0"], call, 30.0, scratch)[0] == 0  # the same process again
     finally:
         python.close()
