@@ -15,8 +15,9 @@ removable). A sampling-based answer, not a proof: a grasp the draws missed may e
 from __future__ import annotations
 
 import argparse
+import itertools
 import math
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 from common import ROOT
 
@@ -35,29 +36,37 @@ from tampbench.world.collision import Attachment
 ARMS = ("left", "right")
 
 
+@dataclass(frozen=True)
+class Draws:
+    bases: int  # base poses asked of each arm's generator, for each seed
+    grasps: int  # grasps asked at each base
+    seeds: int  # generator seeds
+
+
 def blocker_sets(
-    refiner: PickPlaceRefiner, start: ManipulationState, obj: str, bases: int, grasps: int
-) -> set[frozenset[str]]:
-    """The smallest sets of movables in the way of the grasps drawn for `obj` at the start."""
+    refiner: PickPlaceRefiner, start: ManipulationState, obj: str, draws: Draws
+) -> tuple[set[frozenset[str]], int, int]:
+    """The smallest sets of movables in the way of the grasps drawn for `obj` at the start, and
+    how many bases and grasps were drawn (a generator may give fewer than asked)."""
     found: set[frozenset[str]] = set()
+    n_bases = n_grasps = 0
     for arm in ARMS:
         plan = [
             GroundAction("move", ("base_init", grasp_base_ref(obj))),
             GroundAction("pick", (obj, arm, grasp_base_ref(obj), grasp_ref(obj))),
         ]
-        for k, base in enumerate(refiner.candidates(plan, 0, start, 7)):
-            if k >= bases:
-                break
-            conf, bindings = start.conf.with_base(tuple(base.data)), {**start.bindings, **base.bindings}
-            at = replace(start, conf=conf, bindings=bindings)
-            for j, grasp in enumerate(refiner.candidates(plan, 1, at, 11)):
-                if j >= grasps:
-                    break
-                data = grasp.data
-                held = Attachment(data.arm, obj, data.tool_to_object)
-                tucked = at.conf.arm(data.arm)
-                found.add(frozenset(refiner._pick_blockers(at, data, held, tucked) - {obj}))  # noqa: SLF001
-    return {b for b in found if not any(c < b for c in found)}
+        for seed in range(draws.seeds):  # a generator's seed, as a reset gives it a new one
+            for base in itertools.islice(refiner.candidates(plan, 0, start, 7 + seed), draws.bases):
+                n_bases += 1
+                conf, bindings = start.conf.with_base(tuple(base.data)), {**start.bindings, **base.bindings}
+                at = replace(start, conf=conf, bindings=bindings)
+                for grasp in itertools.islice(refiner.candidates(plan, 1, at, 11 + seed), draws.grasps):
+                    n_grasps += 1
+                    data = grasp.data
+                    held = Attachment(data.arm, obj, data.tool_to_object)
+                    tucked = at.conf.arm(data.arm)
+                    found.add(frozenset(refiner._pick_blockers(at, data, held, tucked) - {obj}))  # noqa: SLF001
+    return {b for b in found if not any(c < b for c in found)}, n_bases, n_grasps
 
 
 def greedy_order(sets: dict[str, set[frozenset[str]]], others: set[str]) -> tuple[list[str], list[str]]:
@@ -78,6 +87,7 @@ def main() -> None:
     parser.add_argument("--files", required=True, help="comma-separated names of problems/published/ files")
     parser.add_argument("--bases", type=int, default=12, help="base poses drawn for each arm")
     parser.add_argument("--grasps", type=int, default=6, help="grasps drawn at each base")
+    parser.add_argument("--seeds", type=int, default=1, help="generator seeds (a reset's new draws)")
     parser.add_argument("--objects", default="", help="only these objects (comma-separated)")
     args = parser.parse_args()
     for name in args.files.split(","):
@@ -90,11 +100,14 @@ def main() -> None:
             start = refiner.initial_state()
             objects = args.objects.split(",") if args.objects else sorted(start.object_poses)
             sets = {}
-            print(f"{name}: {args.bases} bases per arm, {args.grasps} grasps at each")
+            draws = Draws(args.bases, args.grasps, args.seeds)
+            asked = f"up to {draws.bases} bases per arm and seed, {draws.grasps} grasps at each"
+            print(f"{name}: {asked}, {draws.seeds} seeds")
             for obj in objects:
-                sets[obj] = blocker_sets(refiner, start, obj, args.bases, args.grasps)
+                sets[obj], n_bases, n_grasps = blocker_sets(refiner, start, obj, draws)
                 shown = "; ".join(", ".join(sorted(b)) or "nothing" for b in sorted(sets[obj], key=sorted))
-                print(f"  {obj:12s} in the way: {shown or 'no grasp drawn'}", flush=True)
+                drawn = f"({n_bases} bases, {n_grasps} grasps)"
+                print(f"  {obj:12s} {drawn:24s} in the way: {shown or 'no grasp drawn'}", flush=True)
             order, stuck = greedy_order(sets, set(start.object_poses) - set(sets))
             print(f"  an order of removals: {', '.join(order) or '-'}")
             print(f"  no order frees: {', '.join(stuck) or '-'}")
