@@ -47,7 +47,8 @@ def blocker_sets(
     refiner: PickPlaceRefiner, start: ManipulationState, obj: str, draws: Draws
 ) -> tuple[set[frozenset[str]], int, int]:
     """The smallest sets of movables in the way of the grasps drawn for `obj` at the start, and
-    how many bases and grasps were drawn (a generator may give fewer than asked)."""
+    how many bases and grasps were drawn (a generator yields `samples_per_reference` values, 4 by
+    default, whatever is asked: more seeds draw more)."""
     found: set[frozenset[str]] = set()
     n_bases = n_grasps = 0
     for arm in ARMS:
