@@ -33,8 +33,6 @@ from tampbench.motion.registry import MOTION_PLANNERS
 from tampbench.taskplan.pddl import GroundAction
 from tampbench.world.collision import Attachment
 
-ARMS = ("left", "right")
-
 
 @dataclass(frozen=True)
 class Draws:
@@ -51,7 +49,7 @@ def blocker_sets(
     default, whatever is asked: more seeds draw more)."""
     found: set[frozenset[str]] = set()
     n_bases = n_grasps = 0
-    for arm in ARMS:
+    for arm in refiner.scene.instance.arms:
         plan = [
             GroundAction("move", ("base_init", grasp_base_ref(obj))),
             GroundAction("pick", (obj, arm, grasp_base_ref(obj), grasp_ref(obj))),

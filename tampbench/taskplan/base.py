@@ -14,6 +14,7 @@ import signal
 import subprocess
 import sys
 import time
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from enum import Enum
 from pathlib import Path
@@ -122,16 +123,14 @@ class SubprocessPlanner:
         argv = command.argv
         if self._prestarted is None:
             self._prestarted = PrestartedPython(command.preload)
-        scratch = folder / SCRATCH
-        scratch.mkdir(parents=True, exist_ok=True)
         try:
-            if command.preload and len(argv) >= 2 and argv[0] == sys.executable:
-                return self._prestarted.run(argv[1], argv[2:], folder, time_limit, scratch.resolve())
-            return self._prestarted.run_command(argv, folder, time_limit, scratch.resolve())
+            with scratch_folder(folder) as scratch:
+                if command.preload and len(argv) >= 2 and argv[0] == sys.executable:
+                    return self._prestarted.run(argv[1], argv[2:], folder, time_limit, scratch)
+                return self._prestarted.run_command(argv, folder, time_limit, scratch)
         except NotStarted:
             self._peak_rss_mb = None  # a cold call's peak is not its own: unknown
         finally:
-            shutil.rmtree(scratch, ignore_errors=True)
             if self._peak_rss_mb is not None:
                 self._peak_rss_mb = max(self._peak_rss_mb, self._prestarted.peak_rss_mb)
         return run_in_process_group(argv, folder, time_limit)
@@ -161,6 +160,19 @@ def planner_version(planner: TaskPlanner) -> str:
 SCRATCH = "tmp"  # a call's folder for the planner's temporary files, removed when the call ends
 
 
+@contextlib.contextmanager
+def scratch_folder(cwd: Path) -> Iterator[Path]:
+    """`cwd`/tmp, the planner's TMPDIR for one call (resolved), removed when the call ends: Tarski,
+    LAPKT's grounder, leaves gringo's stderr in the temporary folder whenever gringo warns, and
+    nothing may be written outside the folder the user chose."""
+    scratch = cwd / SCRATCH
+    scratch.mkdir(parents=True, exist_ok=True)
+    try:
+        yield scratch.resolve()
+    finally:
+        shutil.rmtree(scratch, ignore_errors=True)
+
+
 def planner_peak_rss_mb(planner: TaskPlanner) -> float | None:
     """The largest call's peak memory where the planner measured it (None: it did not)."""
     peak = getattr(planner, "peak_rss_mb", None)
@@ -176,30 +188,24 @@ def close_planner(planner: TaskPlanner) -> None:
 
 def run_in_process_group(argv: list[str], cwd: Path, time_limit: float) -> tuple[int, str, bool]:
     """Run `argv` in a new session; on timeout kill the whole group. Returns (code, output, timed_out).
-
-    The planner's temporary files go to `cwd`/tmp (its TMPDIR), removed when it ends: Tarski, the
-    grounder of LAPKT, writes three files to the temporary folder on every call and deletes none,
-    and nothing may be written outside the folder the user chose."""
-    scratch = cwd / SCRATCH
-    scratch.mkdir(parents=True, exist_ok=True)
-    process = subprocess.Popen(
-        argv,
-        cwd=cwd,
-        stdout=subprocess.PIPE,
-        stderr=subprocess.STDOUT,
-        stdin=subprocess.DEVNULL,
-        start_new_session=True,
-        text=True,
-        errors="replace",
-        env={**os.environ, "TMPDIR": str(scratch.resolve())},
-    )
-    try:
-        output, _ = process.communicate(timeout=max(time_limit, 0.01))
-        return process.returncode, output, False
-    except subprocess.TimeoutExpired:
-        with contextlib.suppress(ProcessLookupError):
-            os.killpg(process.pid, signal.SIGKILL)
-        output, _ = process.communicate()
-        return -signal.SIGKILL, output or "", True
-    finally:
-        shutil.rmtree(scratch, ignore_errors=True)
+    Its temporary files go to the call's `scratch_folder`."""
+    with scratch_folder(cwd) as scratch:
+        process = subprocess.Popen(
+            argv,
+            cwd=cwd,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.STDOUT,
+            stdin=subprocess.DEVNULL,
+            start_new_session=True,
+            text=True,
+            errors="replace",
+            env={**os.environ, "TMPDIR": str(scratch)},
+        )
+        try:
+            output, _ = process.communicate(timeout=max(time_limit, 0.01))
+            return process.returncode, output, False
+        except subprocess.TimeoutExpired:
+            with contextlib.suppress(ProcessLookupError):
+                os.killpg(process.pid, signal.SIGKILL)
+            output, _ = process.communicate()
+            return -signal.SIGKILL, output or "", True
